@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.16)
+project(liggghts_friction LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+
+option(FRICTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(FRICTION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(LIGGGHTS REQUIRED)
+
+# Engine-independent physics: no LIGGGHTS headers here.
+add_library(friction_core STATIC
+  src/core/arg_parse.cpp
+  src/core/pressure_wall_args.cpp
+  src/core/pressure_servo.cpp)
+target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(friction_core PRIVATE -Wall -Wextra)
+set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
+add_library(friction_styles SHARED
+  src/fix_pressure_wall/fix_pressure_wall.cpp
+  src/register_styles.cpp)
+target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)
+target_compile_options(friction_styles PRIVATE -Wall)
+
+add_executable(liggghts-friction src/main.cpp)
+target_link_libraries(liggghts-friction PRIVATE friction_styles)
+set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,61 @@
+// The constant-pressure servo of fix pressure/wall, engine-independent.
+//
+// The servo wall is a rigid piston of mass M (default: the mass of its grains),
+// pushed towards the grains by the target pressure P over the wall area A, and
+// damped by a dashpot C:
+//
+//     M dv/dt = F - P A - C v          (y axis; v > 0 opens the gap)
+//
+// F is the y force the grains exert on the wall (> 0 when they push it out).
+// In a steady state <dv/dt> = 0 and <v> = 0, so the time-averaged F/A equals P
+// exactly, whatever M and C: they only set how fast and how smoothly the wall
+// follows dilation. Defaults come from the pressure time scale
+// t_P = d sqrt(rho/P): C = zeta * A * sqrt(rho P), the impedance at which a
+// stress excess of P moves the wall at the pressure velocity sqrt(P/rho)
+// (zeta = 1 by default); the piston then relaxes in M/C, of order t_P for a
+// wall a grain or two thick.
+//
+// Time stepping is velocity Verlet, as LIGGGHTS' nve: a half kick and a drift
+// before the force pass, a half kick after it. The dashpot is integrated
+// implicitly in the second half kick, so any C >= 0 is stable.
+#pragma once
+
+namespace friction {
+
+struct ServoParams {
+  double mass = 0.0;     // piston mass M [mass], > 0
+  double damping = 0.0;  // dashpot C [mass/time], >= 0
+  double area = 0.0;     // wall area A [length^2], > 0
+};
+
+struct ServoState {
+  double velocity = 0.0;      // v [length/time], full step
+  double acceleration = 0.0;  // dv/dt from the last force pass [length/time^2]
+};
+
+// C = zeta * A * sqrt(rho * P): rho grain density [mass/length^3], P [force/area].
+double default_servo_damping(double zeta, double area, double rho, double pressure);
+
+class PistonServo {
+ public:
+  PistonServo() = default;
+  PistonServo(const ServoParams& params, const ServoState& state);
+
+  // First half kick and drift; returns the displacement over dt and leaves the
+  // half-step velocity in velocity().
+  double drift(double dt);
+  // Second half kick from the new force F (grains on wall, +y) and target P.
+  void kick(double dt, double force, double pressure);
+
+  double velocity() const { return state_.velocity; }
+  const ServoState& state() const { return state_; }
+  const ServoParams& params() const { return params_; }
+  void set_state(const ServoState& s) { state_ = s; }
+  void set_damping(double c) { params_.damping = c; }
+
+ private:
+  ServoParams params_;
+  ServoState state_;
+};
+
+}  // namespace friction

@@ -1,0 +1,333 @@
+#include "fix_pressure_wall/fix_pressure_wall.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "input.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include "core/arg_error.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Output columns (0-based here, f_ID[n] is n+1). Units are those of the
+// LIGGGHTS `units` in force.
+enum Column {
+  kSigmaTop = 0,  // [1] y force of the grains on the top (servo) wall / A, > 0 compressive
+  kTarget,        // [2] target pressure P
+  kSigmaBottom,   // [3] -y force of the grains on the bottom wall / A, > 0 compressive
+  kShear,         // [4] (Fx_bottom - Fx_top) / (2A), > 0 when the top wall moves +x
+  kGap,           // [5] distance in y between the wall centroids
+  kVy,            // [6] y velocity of the top wall (> 0 opens the gap)
+  kPower,         // [7] power of the walls on the grains, -(F_top.V_top + F_bottom.V_bottom)
+  kWork,          // [8] time integral of [7] since the fix was defined (trapezoid rule)
+  kVxTop,         // [9] x velocity of the top wall
+  kShearRate,     // [10] (vx_top - vx_bottom) / gap
+  kNumColumns
+};
+constexpr int kRestartVersion = 1;
+
+}  // namespace
+
+FixPressureWall::FixPressureWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  std::vector<std::string> tokens(arg + 3, arg + narg);
+  try {
+    args_ = friction::parse_pressure_wall_args(tokens);
+  } catch (const friction::ArgError& e) {
+    fail(e.what());
+  }
+  const int ib = group->find(args_.bottom_group.c_str());
+  if (ib < 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' does not exist");
+  const int it = group->find(args_.top_group.c_str());
+  if (it < 0) fail("keyword 'top': group '" + args_.top_group + "' does not exist");
+  bottom_bit_ = group->bitmask[ib];
+  top_bit_ = group->bitmask[it];
+
+  vector_flag = 1;
+  size_vector = kNumColumns;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+}
+
+int FixPressureWall::setmask() {
+  return FixConst::INITIAL_INTEGRATE | FixConst::POST_FORCE | FixConst::FINAL_INTEGRATE;
+}
+
+void FixPressureWall::fail(const std::string& msg) const {
+  error->all(FLERR, ("fix pressure/wall: " + msg).c_str());
+  throw;  // not reached: error->all aborts
+}
+
+int FixPressureWall::find_variable(const friction::NumberOrVariable& v, const char* keyword) const {
+  if (!v.is_variable) return -1;
+  std::vector<char> name(v.variable.begin(), v.variable.end());
+  name.push_back('\0');
+  const int ivar = input->variable->find(name.data());
+  if (ivar < 0) fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' does not exist");
+  if (!input->variable->equalstyle(ivar))
+    fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' is not equal-style");
+  return ivar;
+}
+
+double FixPressureWall::evaluate(const friction::NumberOrVariable& v, const char* keyword) const {
+  if (!v.is_variable) return v.value;
+  const int ivar = std::strcmp(keyword, "pressure") == 0 ? pressure_var_ : vx_var_;
+  modify->clearstep_compute();
+  const double value = input->variable->compute_equal(ivar);
+  modify->addstep_compute(update->ntimestep + 1);
+  if (!std::isfinite(value))
+    fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' is not finite");
+  if (std::strcmp(keyword, "pressure") == 0 && !(value > 0.0))
+    fail("keyword 'pressure': variable '" + v.variable + "' evaluated to " + std::to_string(value) +
+         ", must be > 0");
+  return value;
+}
+
+void FixPressureWall::check_other_integrators() const {
+  const int walls = top_bit_ | bottom_bit_;
+  for (int k = 0; k < modify->nfix; ++k) {
+    const Fix* other = modify->fix[k];
+    if (other == this || !other->time_integrate) continue;
+    int local = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if ((atom->mask[i] & walls) && (atom->mask[i] & other->groupbit)) ++local;
+    int total = 0;
+    MPI_Allreduce(&local, &total, 1, MPI_INT, MPI_SUM, world);
+    if (total > 0)
+      fail(std::to_string(total) + " wall grains (groups '" + args_.bottom_group + "', '" + args_.top_group +
+           "') are also time-integrated by fix " + other->id + " (" + other->style +
+           "); exclude the walls from that fix's group");
+  }
+}
+
+void FixPressureWall::init() {
+  if (!atom->radius || !atom->rmass) fail("needs per-atom radius and mass (atom_style granular/sphere)");
+  if (domain->triclinic) fail("does not support triclinic boxes");
+  if (!domain->xperiodic || !domain->zperiodic)
+    fail("needs a box periodic in x and z (boundary p f p); the wall area is x*z of the box");
+  if (domain->yperiodic) fail("needs a non-periodic y boundary (boundary p f p)");
+
+  const int ib = group->find(args_.bottom_group.c_str());
+  const int it = group->find(args_.top_group.c_str());
+  if (ib < 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' no longer exists");
+  if (it < 0) fail("keyword 'top': group '" + args_.top_group + "' no longer exists");
+  bottom_count_ = static_cast<double>(group->count(ib));
+  top_count_ = static_cast<double>(group->count(it));
+  if (bottom_count_ == 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' has no atoms");
+  if (top_count_ == 0) fail("keyword 'top': group '" + args_.top_group + "' has no atoms");
+
+  // Overlap of the walls, extent of the top wall, smallest grain, density.
+  int local_overlap = 0;
+  double local[3] = {0.0, 0.0, 0.0};  // sum of top y, sum of mass, sum of volume
+  double local_min_r = 1e300;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int m = atom->mask[i];
+    if ((m & top_bit_) && (m & bottom_bit_)) ++local_overlap;
+    if (m & top_bit_) local[0] += atom->x[i][1];
+    local[1] += atom->rmass[i];
+    local[2] += 4.0 / 3.0 * M_PI * std::pow(atom->radius[i], 3);
+    if (atom->radius[i] < local_min_r) local_min_r = atom->radius[i];
+  }
+  int overlap = 0;
+  double global[3];
+  MPI_Allreduce(&local_overlap, &overlap, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local_min_r, &min_radius_, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (overlap > 0) fail(std::to_string(overlap) + " grains belong to both the top and the bottom wall");
+  const double top_centroid = global[0] / top_count_;
+  double local_extent = -1e300;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & top_bit_)
+      local_extent = std::fmax(local_extent, atom->x[i][1] + atom->radius[i] - top_centroid);
+  MPI_Allreduce(&local_extent, &top_extent_, 1, MPI_DOUBLE, MPI_MAX, world);
+
+  check_other_integrators();
+  pressure_var_ = find_variable(args_.pressure, "pressure");
+  vx_var_ = find_variable(args_.vx, "vx");
+  pressure_ = evaluate(args_.pressure, "pressure");
+
+  friction::ServoParams params;
+  params.area = domain->xprd * domain->zprd;
+  params.mass = args_.mass ? *args_.mass : group->mass(it);
+  density_ = global[1] / global[2];
+  params.damping = friction::default_servo_damping(args_.zeta, params.area, density_, pressure_);
+  servo_ = friction::PistonServo(params, servo_.state());
+
+  if (comm->me == 0) {
+    const double d = 2.0 * std::cbrt(global[2] / atom->natoms * 3.0 / (4.0 * M_PI));
+    const double t_p = d * std::sqrt(density_ / pressure_);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "fix pressure/wall: area %g, piston mass %g (%s), dashpot %g (zeta %g), "
+                  "relaxation M/C = %g t_P, t_P = d sqrt(rho/P) = %g, dt = %g t_P\n",
+                  params.area, params.mass, args_.mass ? "keyword mass" : "top wall grains", params.damping,
+                  args_.zeta, params.damping > 0 ? params.mass / params.damping / t_p : INFINITY, t_p,
+                  update->dt / t_p);
+    if (screen) std::fputs(line, screen);
+    if (logfile) std::fputs(line, logfile);
+  }
+}
+
+void FixPressureWall::set_wall_velocities() {
+  const double vx = evaluate(args_.vx, "vx");
+  vx_top_ = vx;
+  vx_bottom_ = args_.shear == friction::ShearMode::Both ? -vx : 0.0;
+  pressure_ = evaluate(args_.pressure, "pressure");
+}
+
+FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
+  double local[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double** f = atom->f;
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int m = atom->mask[i];
+    if (m & top_bit_) {
+      local[0] += f[i][0];
+      local[1] += f[i][1];
+      local[2] += f[i][2];
+      local[6] += x[i][1];
+    } else if (m & bottom_bit_) {
+      local[3] += f[i][0];
+      local[4] += f[i][1];
+      local[5] += f[i][2];
+      local[7] += x[i][1];
+    }
+  }
+  double g[8];
+  MPI_Allreduce(local, g, 8, MPI_DOUBLE, MPI_SUM, world);
+  WallSums s;
+  for (int k = 0; k < 3; ++k) {
+    s.top_force[k] = g[k];
+    s.bottom_force[k] = g[3 + k];
+  }
+  s.top_y = g[6];
+  s.bottom_y = g[7];
+  return s;
+}
+
+void FixPressureWall::setup(int) {
+  set_wall_velocities();
+  sums_ = reduce_wall_sums();
+  // Acceleration from the setup force pass, velocity unchanged (dt = 0).
+  servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
+  servo_.kick(0.0, sums_.top_force[1], pressure_);
+  apply_velocities();
+  measure(false);
+}
+
+void FixPressureWall::apply_velocities() {
+  const double vy = servo_.velocity();
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int m = atom->mask[i];
+    if (!(m & (top_bit_ | bottom_bit_))) continue;
+    const bool top = m & top_bit_;
+    atom->v[i][0] = top ? vx_top_ : vx_bottom_;
+    atom->v[i][1] = top ? vy : 0.0;
+    atom->v[i][2] = 0.0;
+    atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
+  }
+}
+
+void FixPressureWall::initial_integrate(int) {
+  set_wall_velocities();
+  const double dt = update->dt;
+  const double dy = servo_.drift(dt);
+  if (!(std::fabs(dy) < 0.1 * min_radius_))
+    fail("servo wall moved " + std::to_string(dy) + " in one step (limit 0.1 x smallest radius = " +
+         std::to_string(0.1 * min_radius_) + "): numerical blow-up; reduce the timestep or check the pressure");
+  const double dx_top = vx_top_ * dt, dx_bottom = vx_bottom_ * dt;
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int m = atom->mask[i];
+    if (m & top_bit_) {
+      x[i][0] += dx_top;
+      x[i][1] += dy;
+    } else if (m & bottom_bit_) {
+      x[i][0] += dx_bottom;
+    }
+  }
+  apply_velocities();
+}
+
+void FixPressureWall::post_force(int) {
+  sums_ = reduce_wall_sums();
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(sums_.top_force[k]) || !std::isfinite(sums_.bottom_force[k]))
+      fail("non-finite force on the walls at step " + std::to_string(update->ntimestep) +
+           ": numerical blow-up; reduce the timestep");
+  servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
+  servo_.kick(update->dt, sums_.top_force[1], pressure_);
+}
+
+void FixPressureWall::final_integrate() {
+  apply_velocities();
+  measure(true);
+}
+
+void FixPressureWall::measure(bool accumulate) {
+  const double area = servo_.params().area;
+  const WallSums& s = sums_;
+  const double vy = servo_.velocity();
+  const double top_centroid = s.top_y / top_count_;
+  const double gap = top_centroid - s.bottom_y / bottom_count_;
+  out_[kSigmaTop] = s.top_force[1] / area;
+  out_[kTarget] = pressure_;
+  out_[kSigmaBottom] = -s.bottom_force[1] / area;
+  out_[kShear] = (s.bottom_force[0] - s.top_force[0]) / (2.0 * area);
+  out_[kGap] = gap;
+  out_[kVy] = vy;
+  const double power = -(s.top_force[0] * vx_top_ + s.top_force[1] * vy + s.bottom_force[0] * vx_bottom_);
+  if (accumulate && have_power_) work_ += 0.5 * update->dt * (power + last_power_);
+  last_power_ = power;
+  have_power_ = true;
+  out_[kPower] = power;
+  out_[kWork] = work_;
+  out_[kVxTop] = vx_top_;
+  out_[kShearRate] = (vx_top_ - vx_bottom_) / gap;
+  if (top_centroid + top_extent_ > domain->boxhi[1])
+    fail("the top wall reached the upper y boundary of the box at step " + std::to_string(update->ntimestep) +
+         " (the grains dilated or the pressure is too low): enlarge the box in y");
+  if (!(gap > 0.0)) fail("the top wall passed below the bottom wall: numerical blow-up");
+}
+
+double FixPressureWall::compute_vector(int n) { return out_[n]; }
+
+void FixPressureWall::write_restart(FILE* fp) {
+  const friction::ServoState& st = servo_.state();
+  double list[6] = {static_cast<double>(kRestartVersion), st.velocity, st.acceleration, work_, last_power_,
+                    have_power_ ? 1.0 : 0.0};
+  if (comm->me == 0) {
+    int size = sizeof(list);
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(list, sizeof(double), 6, fp);
+  }
+}
+
+void FixPressureWall::restart(char* buf) {
+  double list[6];
+  std::memcpy(list, buf, sizeof(list));
+  if (static_cast<int>(list[0]) != kRestartVersion)
+    fail("restart file holds state of an unknown version " + std::to_string(list[0]));
+  friction::ServoState st;
+  st.velocity = list[1];
+  st.acceleration = list[2];
+  servo_.set_state(st);
+  work_ = list[3];
+  last_power_ = list[4];
+  have_power_ = list[5] != 0.0;
+}

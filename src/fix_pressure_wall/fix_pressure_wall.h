@@ -1,0 +1,76 @@
+// fix pressure/wall: two groups of grains driven as rigid, rough walls for
+// constant-pressure simple shear (Hurley & Andrade 2015, Sect. 3.1).
+//
+//   fix ID group-ID pressure/wall bottom Gb top Gt pressure P [vx V] [shear both|top]
+//                                 [mass M] [zeta Z]
+//
+// The bottom wall is fixed in y; the top wall is a piston servo-controlled so
+// that the time-averaged y force of the grains on it equals P times the
+// periodic x-z area (src/core/pressure_servo.h). In x the walls move at +V
+// (top) and -V (bottom) or, with `shear top`, +V and 0. Wall grains keep
+// their arrangement (rigid translation), have zero spin and zero z velocity,
+// and must not be integrated by any other fix. group-ID is not used (give
+// `all`). Output: a global vector, columns in README.md and in the .cpp.
+#pragma once
+
+#include "fix.h"
+#include "core/pressure_servo.h"
+#include "core/pressure_wall_args.h"
+
+namespace LAMMPS_NS {
+
+class FixPressureWall : public Fix {
+ public:
+  FixPressureWall(class LAMMPS* lmp, int narg, char** arg);
+  ~FixPressureWall() override = default;
+
+  int setmask() override;
+  void init() override;
+  void setup(int vflag) override;
+  void initial_integrate(int vflag) override;
+  void post_force(int vflag) override;
+  void final_integrate() override;
+  double compute_vector(int n) override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
+
+ private:
+  // Sums over the wall grains of this rank, reduced over all ranks.
+  struct WallSums {
+    double top_force[3];     // force of everything else on the top wall grains
+    double bottom_force[3];  // same for the bottom wall
+    double top_y;            // sum of y of top wall grains
+    double bottom_y;
+  };
+  WallSums reduce_wall_sums() const;
+  double evaluate(const friction::NumberOrVariable& v, const char* keyword) const;
+  int find_variable(const friction::NumberOrVariable& v, const char* keyword) const;
+  void check_other_integrators() const;
+  void set_wall_velocities();   // evaluates vx and pressure for this step
+  void apply_velocities();      // wall grains: v = wall velocity, omega = 0
+  void measure(bool accumulate);  // output columns from the last force pass
+  [[noreturn]] void fail(const std::string& msg) const;
+
+  friction::PressureWallArgs args_;
+  int bottom_bit_ = 0, top_bit_ = 0;
+  int pressure_var_ = -1, vx_var_ = -1;
+  double top_count_ = 0.0, bottom_count_ = 0.0;
+  double min_radius_ = 0.0;
+  double top_extent_ = 0.0;  // highest point of the top wall above its centroid
+
+  double density_ = 0.0;     // mean grain density [mass/length^3], for the dashpot
+  friction::PistonServo servo_;
+  WallSums sums_{};          // from the last force pass
+
+  // Wall velocities in x for this step [length/time].
+  double vx_top_ = 0.0, vx_bottom_ = 0.0;
+  double pressure_ = 0.0;  // target of this step [force/area]
+
+  // Output, refreshed after each force pass (see compute_vector).
+  double out_[10] = {};
+  double work_ = 0.0;        // accumulated work of the walls on the grains [energy]
+  double last_power_ = 0.0;  // power of the previous step, for the trapezoid rule
+  bool have_power_ = false;
+};
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,61 @@
+// LIGGGHTS 3.8 has no plugin loader: its style tables are the private members
+// Modify::fix_map and Modify::compute_map, filled in the Modify constructor.
+// C++ allows an explicit template instantiation to name a private member
+// ([temp.explicit]/12), so the templates below hand out pointers-to-member for
+// the two maps; registration then inserts our creators. This is the only place
+// in the project that reaches into LIGGGHTS internals.
+#include "register_styles.h"
+
+#include <map>
+#include <string>
+
+#include "compute.h"
+#include "fix.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include "fix_pressure_wall/fix_pressure_wall.h"
+
+namespace {
+
+using LAMMPS_NS::Compute;
+using LAMMPS_NS::Fix;
+using LAMMPS_NS::LAMMPS;
+using LAMMPS_NS::Modify;
+
+// Same signatures as the private typedefs Modify::ComputeCreator / FixCreator.
+using ComputeCreator = Compute* (*)(LAMMPS*, int, int, char**);
+using FixCreator = Fix* (*)(LAMMPS*, int, char**);
+
+struct ComputeMapTag {
+  using type = std::map<std::string, ComputeCreator>* Modify::*;
+  friend type member(ComputeMapTag);
+};
+struct FixMapTag {
+  using type = std::map<std::string, FixCreator>* Modify::*;
+  friend type member(FixMapTag);
+};
+
+template <typename Tag, typename Tag::type M>
+struct Expose {
+  friend typename Tag::type member(Tag) { return M; }
+};
+template struct Expose<ComputeMapTag, &Modify::compute_map>;
+template struct Expose<FixMapTag, &Modify::fix_map>;
+
+template <typename T>
+Fix* make_fix(LAMMPS* lmp, int narg, char** arg) {
+  return new T(lmp, narg, arg);
+}
+
+}  // namespace
+
+namespace friction {
+
+void register_styles(LAMMPS* lmp) {
+  std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag{}));
+  fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
+  (void)member(ComputeMapTag{});  // compute styles are added here as they land
+}
+
+}  // namespace friction
