@@ -69,7 +69,11 @@ int FixPressureWall::setmask() {
 }
 
 void FixPressureWall::fail(const std::string& msg) const {
-  error->all(FLERR, ("fix pressure/wall: " + msg).c_str());
+  // LIGGGHTS may print the message again while exiting, after this frame is
+  // gone: keep it in storage that outlives the call.
+  static std::string message;
+  message = "fix pressure/wall: " + msg;
+  error->all(FLERR, message.c_str());
   throw;  // not reached: error->all aborts
 }
 
