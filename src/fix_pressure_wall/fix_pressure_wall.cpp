@@ -41,6 +41,12 @@ enum Column {
 };
 constexpr int kRestartVersion = 1;
 
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 FixPressureWall::FixPressureWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
@@ -252,8 +258,8 @@ void FixPressureWall::initial_integrate(int) {
   const double dt = update->dt;
   const double dy = servo_.drift(dt);
   if (!(std::fabs(dy) < 0.1 * min_radius_))
-    fail("servo wall moved " + std::to_string(dy) + " in one step (limit 0.1 x smallest radius = " +
-         std::to_string(0.1 * min_radius_) + "): numerical blow-up; reduce the timestep or check the pressure");
+    fail("servo wall moved " + format_number(dy) + " in one step (limit 0.1 x smallest radius = " +
+         format_number(0.1 * min_radius_) + "): numerical blow-up; reduce the timestep or check the pressure");
   const double dx_top = vx_top_ * dt, dx_bottom = vx_bottom_ * dt;
   double** x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -326,7 +332,7 @@ void FixPressureWall::restart(char* buf) {
   double list[6];
   std::memcpy(list, buf, sizeof(list));
   if (static_cast<int>(list[0]) != kRestartVersion)
-    fail("restart file holds state of an unknown version " + std::to_string(list[0]));
+    fail("restart file holds state of an unknown version " + format_number(list[0]));
   friction::ServoState st;
   st.velocity = list[1];
   st.acceleration = list[2];

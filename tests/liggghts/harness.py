@@ -1,0 +1,155 @@
+"""Runs liggghts-friction on a script and parses what it prints.
+
+Used by the integration tests (each test is a script that CTest runs with
+/usr/bin/python3). Environment: FRICTION_EXE (the executable), FRICTION_INPUTS
+(the inputs/ directory); both are set by tests/CMakeLists.txt.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+EXE = os.environ.get("FRICTION_EXE", "build/liggghts-friction")
+INPUTS = os.environ.get("FRICTION_INPUTS", os.path.join(os.path.dirname(__file__), "..", "..", "inputs"))
+
+_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+            OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+class Result:
+    def __init__(self, returncode, output, workdir):
+        self.returncode = returncode
+        self.output = output
+        self.workdir = workdir
+
+    def runs(self):
+        """Thermo tables, one per `run`: list of dicts column -> list of floats."""
+        tables = []
+        lines = self.output.splitlines()
+        i = 0
+        while i < len(lines):
+            if lines[i].split()[:1] == ["Step"]:
+                cols = lines[i].split()
+                rows = []
+                i += 1
+                while i < len(lines):
+                    parts = lines[i].split()
+                    if len(parts) != len(cols):
+                        break
+                    try:
+                        rows.append([float(p) for p in parts])
+                    except ValueError:
+                        break
+                    i += 1
+                tables.append({c: [r[k] for r in rows] for k, c in enumerate(cols)})
+            else:
+                i += 1
+        return tables
+
+    def printed(self, tag):
+        """Values of lines `tag key value key value ...` printed by the script."""
+        out = {}
+        for line in self.output.splitlines():
+            if line.startswith(tag + " "):
+                parts = line.split()[1:]
+                for k in range(0, len(parts) - 1, 2):
+                    try:
+                        out[parts[k]] = float(parts[k + 1])
+                    except ValueError:
+                        out[parts[k]] = parts[k + 1]
+        return out
+
+    def errors(self):
+        return [line for line in self.output.splitlines() if line.startswith("ERROR")]
+
+
+def run(script, np=1, variables=None, workdir=None, timeout=1800):
+    """Writes `script` to a file in `workdir` (a new temporary directory by
+    default) and runs it with `np` MPI ranks. `variables` become -var options;
+    `inputs` is always passed so scripts can include ${inputs}/...."""
+    workdir = workdir or tempfile.mkdtemp(prefix="friction-test-")
+    path = os.path.join(workdir, "in.test")
+    with open(path, "w") as f:
+        f.write(script)
+    args = ["mpirun", "-np", str(np), os.path.abspath(EXE), "-in", "in.test", "-log", "log.test",
+            "-var", "inputs", os.path.abspath(INPUTS)]
+    for k, v in (variables or {}).items():
+        args += ["-var", k, str(v)]
+    proc = subprocess.run(args, cwd=workdir, env=_ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          stdin=subprocess.DEVNULL, timeout=timeout, text=True, errors="replace")
+    return Result(proc.returncode, proc.stdout, workdir)
+
+
+class Checks:
+    """Collects named pass/fail checks and prints them; exit status 1 if any failed."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failed = 0
+        self.count = 0
+
+    def check(self, ok, what):
+        self.count += 1
+        if not ok:
+            self.failed += 1
+        print(("PASS " if ok else "FAIL ") + what, flush=True)
+        return ok
+
+    def done(self):
+        print(f"{self.name}: {self.count - self.failed} passed, {self.failed} failed", flush=True)
+        sys.exit(1 if self.failed else 0)
+
+
+def block_mean_error(values, nblocks=10):
+    """Mean and standard error of the mean from `nblocks` block averages (the
+    blocks must be longer than the correlation time for the error to hold)."""
+    n = len(values) // nblocks
+    if n == 0:
+        raise ValueError("too few values for block averaging")
+    means = [sum(values[b * n:(b + 1) * n]) / n for b in range(nblocks)]
+    m = sum(means) / nblocks
+    var = sum((x - m) ** 2 for x in means) / (nblocks - 1)
+    return m, (var / nblocks) ** 0.5
+
+
+def lattice_script(boundary="p f p", walls_fix="", extra="", integrate_group="flow"):
+    """A tiny deterministic cell (simple-cubic lattice of equal grains, walls =
+    bottom and top rows) for argument and error tests; runs in a second."""
+    return f"""
+units si
+atom_style sphere
+atom_modify map array
+boundary {boundary}
+newton off
+communicate single vel yes
+region box block 0 0.0063 -0.001 0.014 0 0.0063 units box
+create_box 1 box
+lattice sc 0.00105
+region fill block 0 0.0063 0 0.0085 0 0.0063 units box
+create_atoms 1 region fill
+set group all diameter 0.001
+set group all density 2500
+fix m1 all property/global kn peratomtypepair 1 1e9
+fix m2 all property/global kt peratomtypepair 1 5e8
+fix m3 all property/global gamman peratomtypepair 1 1e8
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
+pair_style gran model hertz/stiffness tangential history tangential_damping off
+pair_coeff * *
+timestep 2e-7
+neighbor 0.0002 bin
+neigh_modify delay 0
+region rb block INF INF INF 0.0012 INF INF units box
+region rt block INF INF 0.0072 INF INF INF units box
+region nowhere block INF INF 1.0 2.0 INF INF units box
+group bot region rb
+group top region rt
+group empty region nowhere
+group flow subtract all bot top
+fix integ {integrate_group} nve/sphere
+{walls_fix}
+{extra}
+thermo 50
+run 100
+"""
