@@ -103,7 +103,7 @@ double FixPressureWall::evaluate(const friction::NumberOrVariable& v, const char
   if (!std::isfinite(value))
     fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' is not finite");
   if (std::strcmp(keyword, "pressure") == 0 && !(value > 0.0))
-    fail("keyword 'pressure': variable '" + v.variable + "' evaluated to " + std::to_string(value) +
+    fail("keyword 'pressure': variable '" + v.variable + "' evaluated to " + format_number(value) +
          ", must be > 0");
   return value;
 }
