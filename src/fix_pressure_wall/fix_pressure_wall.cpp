@@ -141,30 +141,42 @@ void FixPressureWall::init() {
   if (bottom_count_ == 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' has no atoms");
   if (top_count_ == 0) fail("keyword 'top': group '" + args_.top_group + "' has no atoms");
 
-  // Overlap of the walls, extent of the top wall, smallest grain, density.
+  // Overlap of the walls, their extent about their centroids, smallest grain, density.
   int local_overlap = 0;
-  double local[3] = {0.0, 0.0, 0.0};  // sum of top y, sum of mass, sum of volume
+  double local[4] = {0.0, 0.0, 0.0, 0.0};  // sum of top y, bottom y, mass, volume
   double local_min_r = 1e300;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int m = atom->mask[i];
     if ((m & top_bit_) && (m & bottom_bit_)) ++local_overlap;
     if (m & top_bit_) local[0] += atom->x[i][1];
-    local[1] += atom->rmass[i];
-    local[2] += 4.0 / 3.0 * M_PI * std::pow(atom->radius[i], 3);
+    if (m & bottom_bit_) local[1] += atom->x[i][1];
+    local[2] += atom->rmass[i];
+    local[3] += 4.0 / 3.0 * M_PI * std::pow(atom->radius[i], 3);
     if (atom->radius[i] < local_min_r) local_min_r = atom->radius[i];
   }
   int overlap = 0;
-  double global[3];
+  double global[4];
   MPI_Allreduce(&local_overlap, &overlap, 1, MPI_INT, MPI_SUM, world);
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local_min_r, &min_radius_, 1, MPI_DOUBLE, MPI_MIN, world);
   if (overlap > 0) fail(std::to_string(overlap) + " grains belong to both the top and the bottom wall");
-  const double top_centroid = global[0] / top_count_;
-  double local_extent = -1e300;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & top_bit_)
-      local_extent = std::fmax(local_extent, atom->x[i][1] + atom->radius[i] - top_centroid);
-  MPI_Allreduce(&local_extent, &top_extent_, 1, MPI_DOUBLE, MPI_MAX, world);
+  top_centroid_ = global[0] / top_count_;
+  bottom_centroid_ = global[1] / bottom_count_;
+  double ext_local[3] = {-1e300, -1e300, -1e300}, ext[3];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double y = atom->x[i][1];
+    if (atom->mask[i] & top_bit_) {
+      ext_local[0] = std::fmax(ext_local[0], y + atom->radius[i] - top_centroid_);
+      ext_local[1] = std::fmax(ext_local[1], y - top_centroid_);
+    } else if (atom->mask[i] & bottom_bit_) {
+      ext_local[2] = std::fmax(ext_local[2], bottom_centroid_ - y);
+    }
+  }
+  MPI_Allreduce(ext_local, ext, 3, MPI_DOUBLE, MPI_MAX, world);
+  top_extent_ = ext[0];
+  top_reach_ = ext[1];
+  bottom_reach_ = ext[2];
+  if (top_centroid_ <= bottom_centroid_) fail("keyword 'top': the top wall must lie above the bottom wall (in y)");
 
   check_other_integrators();
   pressure_var_ = find_variable(args_.pressure, "pressure");
@@ -174,12 +186,12 @@ void FixPressureWall::init() {
   friction::ServoParams params;
   params.area = domain->xprd * domain->zprd;
   params.mass = args_.mass ? *args_.mass : group->mass(it);
-  density_ = global[1] / global[2];
+  density_ = global[2] / global[3];
   params.damping = friction::default_servo_damping(args_.zeta, params.area, density_, pressure_);
   servo_ = friction::PistonServo(params, servo_.state());
 
   if (comm->me == 0) {
-    const double d = 2.0 * std::cbrt(global[2] / atom->natoms * 3.0 / (4.0 * M_PI));
+    const double d = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * M_PI));
     const double t_p = d * std::sqrt(density_ / pressure_);
     char line[512];
     std::snprintf(line, sizeof line,
@@ -201,12 +213,16 @@ void FixPressureWall::set_wall_velocities() {
 }
 
 FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
-  double local[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double local[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   double** f = atom->f;
   double** x = atom->x;
+  // Grain centres beyond the walls' outermost centres have passed through.
+  const double y_max = top_centroid_ + top_reach_, y_min = bottom_centroid_ - bottom_reach_;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int m = atom->mask[i];
-    if (m & top_bit_) {
+    if (!(m & (top_bit_ | bottom_bit_))) {
+      if (x[i][1] > y_max || x[i][1] < y_min) local[8] += 1.0;
+    } else if (m & top_bit_) {
       local[0] += f[i][0];
       local[1] += f[i][1];
       local[2] += f[i][2];
@@ -218,8 +234,8 @@ FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
       local[7] += x[i][1];
     }
   }
-  double g[8];
-  MPI_Allreduce(local, g, 8, MPI_DOUBLE, MPI_SUM, world);
+  double g[9];
+  MPI_Allreduce(local, g, 9, MPI_DOUBLE, MPI_SUM, world);
   WallSums s;
   for (int k = 0; k < 3; ++k) {
     s.top_force[k] = g[k];
@@ -227,6 +243,7 @@ FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
   }
   s.top_y = g[6];
   s.bottom_y = g[7];
+  s.escaped = g[8];
   return s;
 }
 
@@ -293,8 +310,9 @@ void FixPressureWall::measure(bool accumulate) {
   const double area = servo_.params().area;
   const WallSums& s = sums_;
   const double vy = servo_.velocity();
-  const double top_centroid = s.top_y / top_count_;
-  const double gap = top_centroid - s.bottom_y / bottom_count_;
+  top_centroid_ = s.top_y / top_count_;
+  bottom_centroid_ = s.bottom_y / bottom_count_;
+  const double gap = top_centroid_ - bottom_centroid_;
   out_[kSigmaTop] = s.top_force[1] / area;
   out_[kTarget] = pressure_;
   out_[kSigmaBottom] = -s.bottom_force[1] / area;
@@ -309,10 +327,14 @@ void FixPressureWall::measure(bool accumulate) {
   out_[kWork] = work_;
   out_[kVxTop] = vx_top_;
   out_[kShearRate] = (vx_top_ - vx_bottom_) / gap;
-  if (top_centroid + top_extent_ > domain->boxhi[1])
+  if (top_centroid_ + top_extent_ > domain->boxhi[1])
     fail("the top wall reached the upper y boundary of the box at step " + std::to_string(update->ntimestep) +
          " (the grains dilated or the pressure is too low): enlarge the box in y");
   if (!(gap > 0.0)) fail("the top wall passed below the bottom wall: numerical blow-up");
+  if (s.escaped > 0)
+    fail(format_number(s.escaped) + " grains passed through a wall (centre above the top wall's highest grain or below "
+         "the bottom wall's lowest) at step " + std::to_string(update->ntimestep) +
+         ": the walls are too thin or porous; take thicker wall layers");
 }
 
 double FixPressureWall::compute_vector(int n) { return out_[n]; }

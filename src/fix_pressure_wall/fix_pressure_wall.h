@@ -41,6 +41,7 @@ class FixPressureWall : public Fix {
     double bottom_force[3];  // same for the bottom wall
     double top_y;            // sum of y of top wall grains
     double bottom_y;
+    double escaped;          // other grains above the top wall or below the bottom wall
   };
   WallSums reduce_wall_sums() const;
   double evaluate(const friction::NumberOrVariable& v, const char* keyword) const;
@@ -57,6 +58,9 @@ class FixPressureWall : public Fix {
   double top_count_ = 0.0, bottom_count_ = 0.0;
   double min_radius_ = 0.0;
   double top_extent_ = 0.0;  // highest point of the top wall above its centroid
+  double top_reach_ = 0.0;   // highest grain centre of the top wall above its centroid
+  double bottom_reach_ = 0.0;  // lowest grain centre of the bottom wall below its centroid (> 0)
+  double top_centroid_ = 0.0, bottom_centroid_ = 0.0;  // of the last force pass
 
   double density_ = 0.0;     // mean grain density [mass/length^3], for the dashpot
   friction::PistonServo servo_;

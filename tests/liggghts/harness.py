@@ -23,8 +23,10 @@ class Result:
         self.output = output
         self.workdir = workdir
 
-    def runs(self):
-        """Thermo tables, one per `run`: list of dicts column -> list of floats."""
+    def runs(self, names=None):
+        """Thermo tables, one per `run`: dicts column -> list of floats. LIGGGHTS
+        shortens the header names (f_walls[1] prints as walls[1]), so callers
+        may pass `names`, the thermo_style keywords in order, to key by those."""
         tables = []
         lines = self.output.splitlines()
         i = 0
@@ -42,7 +44,8 @@ class Result:
                     except ValueError:
                         break
                     i += 1
-                tables.append({c: [r[k] for r in rows] for k, c in enumerate(cols)})
+                keys = names if names and len(names) == len(cols) else cols
+                tables.append({c: [r[k] for r in rows] for k, c in enumerate(keys)})
             else:
                 i += 1
         return tables

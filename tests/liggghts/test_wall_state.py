@@ -1,0 +1,154 @@
+"""fix pressure/wall state: walls move rigidly (translation only, zero spin),
+1 and 2 MPI ranks give the same wall trajectory, and a restart in the middle
+continues the run as if uninterrupted.
+
+One packing is made and sheared briefly on 1 rank, then written to a restart
+file; every comparison starts from that file."""
+import os
+
+import harness
+
+CELL = dict(N=600, hd=10, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.1, strain=0.3)
+NSTEP = 2000  # steps compared after the restart point (~4 t_P, ~0.4 strain)
+
+PREPARE = """
+include ${inputs}/shear_params.lmp
+include ${inputs}/shear_pack.lmp
+include ${inputs}/shear_start.lmp
+run ${nshear}
+print "prepared Vw ${Vw} gap $(f_walls[5])"
+write_restart base.restart
+"""
+
+# Re-creates the styles after read_restart (LIGGGHTS restores atoms, groups,
+# the box, contact history and fix pressure/wall's state, but not pair/fix
+# settings), then runs with thermo every 100 steps.
+CONTINUE = """
+variable inputs index .
+include ${{inputs}}/shear_params.lmp
+read_restart {restart}
+newton off
+neighbor $(0.2*v_d) bin
+neigh_modify delay 0
+communicate single vel yes
+variable kn equal ${{P}}*${{stiff}}^1.5
+variable gn equal ${{gstar}}/(${{d}}^2*sqrt(${{rho}}/${{kn}}))
+fix m1 all property/global kn peratomtypepair 1 ${{kn}}
+fix m2 all property/global kt peratomtypepair 1 $(v_kn/2)
+fix m3 all property/global gamman peratomtypepair 1 ${{gn}}
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 ${{mu_p}}
+pair_style gran model hertz/stiffness tangential history tangential_damping off
+pair_coeff * *
+variable vref equal sqrt(${{P}}/${{rho}})
+variable tc equal 2.48*${{d}}*sqrt(${{rho}}/${{kn}})*(${{vref}}*sqrt(${{rho}}/${{kn}}))^(-0.2)
+timestep $(v_dtfrac*v_tc)
+fix integ flow nve/sphere
+fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
+group walls union bot top
+thermo_style custom step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]
+thermo_modify lost error norm no format float %.15g
+thermo 100
+{body}
+"""
+COLS = "step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]".split()
+
+checks = harness.Checks("test_wall_state")
+prep = harness.run(PREPARE, np=1, variables=CELL, timeout=900)
+if not checks.check(prep.returncode == 0, f"prepare packing: exit {prep.returncode} {prep.errors()[:1]}"):
+    checks.done()
+vw = prep.printed("prepared")["Vw"]
+base = os.path.join(prep.workdir, "base.restart")
+
+
+def cont(np, restart, body):
+    script = CONTINUE.format(restart=restart, vw=repr(vw), body=body)
+    return harness.run(script, np=np, variables=dict(CELL), timeout=900)
+
+
+# (a) Continuous run on 1 rank, dumping wall grains at start and end, with a
+# restart file written half-way.
+dump = f"""dump dw walls custom {NSTEP} walls.dump id x y z vx vy vz omegax omegay omegaz
+dump_modify dw sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
+run {NSTEP // 2}
+write_restart mid.restart
+run {NSTEP // 2}"""
+one = cont(1, base, dump)
+checks.check(one.returncode == 0, f"1-rank run: exit {one.returncode} {one.errors()[:1]}")
+
+
+def read_dump(path):
+    frames, lines = [], open(path).read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            n = int(lines[i + 3])
+            box_x = [float(v) for v in lines[i + 5].split()]
+            rows = [[float(v) for v in l.split()] for l in lines[i + 9:i + 9 + n]]
+            frames.append((box_x[1] - box_x[0], {int(r[0]): r[1:] for r in rows}))
+            i += 9 + n
+        else:
+            i += 1
+    return frames
+
+
+frames = read_dump(os.path.join(one.workdir, "walls.dump"))
+(lx, a), (_, b) = frames[0], frames[-1]
+top_y = max(r[1] for r in a.values())
+bot_y = min(r[1] for r in a.values())
+spreads = []
+for name, sel in (("top", lambda r: r[1] > 0.5 * (top_y + bot_y)), ("bottom", lambda r: r[1] <= 0.5 * (top_y + bot_y))):
+    ids = [i for i, r in a.items() if sel(r)]
+    dx = [((b[i][0] - a[i][0]) % lx) for i in ids]
+    # unwrap around the first grain's displacement
+    dx = [((d - dx[0] + 0.5 * lx) % lx) - 0.5 * lx + dx[0] for d in dx]
+    dy = [b[i][1] - a[i][1] for i in ids]
+    dz = [b[i][2] - a[i][2] for i in ids]
+    spread = max(max(v) - min(v) for v in (dx, dy))
+    spreads.append(spread)
+    print(f"{name} wall: {len(ids)} grains, displacement x {dx[0]:.6e} y {dy[0]:.6e}; spread {spread:.2e} m; "
+          f"max |dz| {max(abs(v) for v in dz):.1e}")
+    checks.check(spread < 1e-12 and max(abs(v) for v in dz) == 0.0,
+                 f"{name} wall moves rigidly: displacement spread {spread:.2e} m < 1e-12 m (1e-9 d), no z motion")
+    spin = max(abs(v) for i in ids for v in b[i][6:9])
+    vz = max(abs(b[i][5]) for i in ids)
+    checks.check(spin == 0.0 and vz == 0.0, f"{name} wall: zero spin and zero z velocity (max {spin}, {vz})")
+    vxs = {b[i][3] for i in ids}
+    checks.check(len(vxs) == 1 and abs(abs(vxs.pop()) - vw) < 1e-12 * vw, f"{name} wall: every grain at vx = +-{vw:.6g}")
+
+# (b) Same run on 2 ranks.
+two = cont(2, base, f"run {NSTEP // 2}\nrun {NSTEP // 2}")
+checks.check(two.returncode == 0, f"2-rank run: exit {two.returncode} {two.errors()[:1]}")
+t1 = one.runs(COLS)
+t2 = two.runs(COLS)
+
+
+def rel_diff(ta, tb, col, scale):
+    return max(abs(x - y) / scale for x, y in zip(ta[col], tb[col]))
+
+
+gap_scale = t1[0]["f_walls[5]"][0]
+P = float(CELL.get("P", 1000))
+for k in range(2):
+    dgap = rel_diff(t1[k], t2[k], "f_walls[5]", gap_scale)
+    dsig = rel_diff(t1[k], t2[k], "f_walls[1]", P)
+    print(f"1 vs 2 ranks, part {k + 1}: max |gap1-gap2|/gap {dgap:.2e}, max |sig1-sig2|/P {dsig:.2e}")
+# The force sums differ in the order of additions between rank counts; the
+# granular dynamics amplifies that round-off (~1e-16) chaotically, so over
+# 2000 steps we allow 1e-9 of the gap and 1e-6 of P.
+checks.check(max(rel_diff(t1[k], t2[k], "f_walls[5]", gap_scale) for k in range(2)) < 1e-9,
+             "1 and 2 ranks: same gap trajectory within 1e-9 relative")
+checks.check(max(rel_diff(t1[k], t2[k], "f_walls[1]", P) for k in range(2)) < 1e-6,
+             "1 and 2 ranks: same wall stress trajectory within 1e-6 P")
+
+# (c) Restart in the middle, continued on 1 rank.
+mid = cont(1, os.path.join(one.workdir, "mid.restart"), f"run {NSTEP // 2}")
+checks.check(mid.returncode == 0, f"restarted run: exit {mid.returncode} {mid.errors()[:1]}")
+tm = mid.runs(COLS)[0]
+ref = t1[1]
+for col, scale, tol in (("f_walls[5]", gap_scale, 1e-12), ("f_walls[6]", vw, 1e-9), ("f_walls[1]", P, 1e-9),
+                        ("f_walls[8]", max(abs(v) for v in ref["f_walls[8]"]), 1e-9)):
+    d = rel_diff(ref, tm, col, scale)
+    checks.check(tm["step"] == ref["step"] and d < tol,
+                 f"restart continues as uninterrupted: {col} max diff {d:.2e} (relative) < {tol}")
+checks.done()
