@@ -16,7 +16,7 @@ include ${inputs}/shear_params.lmp
 include ${inputs}/shear_pack.lmp
 include ${inputs}/shear_start.lmp
 run ${nshear}
-print "prepared Vw ${Vw} gap $(f_walls[5])"
+print "prepared Vw ${Vw} gap $(f_walls[5]) dt ${dt} lx $(lx)"
 write_restart base.restart
 """
 
@@ -68,11 +68,11 @@ def cont(np, restart, body):
 
 # (a) Continuous run on 1 rank, dumping wall grains at start and end, with a
 # restart file written half-way.
-dump = f"""dump dw walls custom {NSTEP} walls.dump id x y z vx vy vz omegax omegay omegaz
-dump_modify dw sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
-run {NSTEP // 2}
-write_restart mid.restart
-run {NSTEP // 2}"""
+DUMP = ('dump {name} walls custom 1 {name}.dump id x y z vx vy vz omegax omegay omegaz\n'
+        'dump_modify {name} sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"\n'
+        'run 0\nundump {name}\n')
+dump = (DUMP.format(name="start") + f"run {NSTEP // 2}\nwrite_restart mid.restart\nrun {NSTEP // 2}\n" +
+        DUMP.format(name="end"))
 one = cont(1, base, dump)
 checks.check(one.returncode == 0, f"1-rank run: exit {one.returncode} {one.errors()[:1]}")
 
@@ -85,29 +85,33 @@ def read_dump(path):
             n = int(lines[i + 3])
             box_x = [float(v) for v in lines[i + 5].split()]
             rows = [[float(v) for v in l.split()] for l in lines[i + 9:i + 9 + n]]
-            frames.append((box_x[1] - box_x[0], {int(r[0]): r[1:] for r in rows}))
+            frames.append((int(lines[i + 1]), box_x[1] - box_x[0], {int(r[0]): r[1:] for r in rows}))
             i += 9 + n
         else:
             i += 1
     return frames
 
 
-frames = read_dump(os.path.join(one.workdir, "walls.dump"))
-(lx, a), (_, b) = frames[0], frames[-1]
+(s_a, _, a), (s_b, _, b) = (read_dump(os.path.join(one.workdir, f))[0] for f in ("start.dump", "end.dump"))
+lx = prep.printed("prepared")["lx"]  # exact; the dump header has 6 digits
+dt = prep.printed("prepared")["dt"]
+checks.check(s_b - s_a == NSTEP, f"wall dump frames {NSTEP} steps apart (steps {s_a}, {s_b})")
 top_y = max(r[1] for r in a.values())
 bot_y = min(r[1] for r in a.values())
 spreads = []
 for name, sel in (("top", lambda r: r[1] > 0.5 * (top_y + bot_y)), ("bottom", lambda r: r[1] <= 0.5 * (top_y + bot_y))):
     ids = [i for i, r in a.items() if sel(r)]
-    dx = [((b[i][0] - a[i][0]) % lx) for i in ids]
-    # unwrap around the first grain's displacement
-    dx = [((d - dx[0] + 0.5 * lx) % lx) - 0.5 * lx + dx[0] for d in dx]
+    expect_dx = (1 if name == "top" else -1) * vw * NSTEP * dt
+    # undo periodic wrapping in x: the image nearest the expected displacement
+    dx = [(b[i][0] - a[i][0]) - lx * round((b[i][0] - a[i][0] - expect_dx) / lx) for i in ids]
     dy = [b[i][1] - a[i][1] for i in ids]
     dz = [b[i][2] - a[i][2] for i in ids]
     spread = max(max(v) - min(v) for v in (dx, dy))
     spreads.append(spread)
     print(f"{name} wall: {len(ids)} grains, displacement x {dx[0]:.6e} y {dy[0]:.6e}; spread {spread:.2e} m; "
           f"max |dz| {max(abs(v) for v in dz):.1e}")
+    checks.check(abs(dx[0] - expect_dx) < 1e-9 * abs(expect_dx),
+                 f"{name} wall: x displacement {dx[0]:.9e} = V t = {expect_dx:.9e}")
     checks.check(spread < 1e-12 and max(abs(v) for v in dz) == 0.0,
                  f"{name} wall moves rigidly: displacement spread {spread:.2e} m < 1e-12 m (1e-9 d), no z motion")
     spin = max(abs(v) for i in ids for v in b[i][6:9])
@@ -117,10 +121,12 @@ for name, sel in (("top", lambda r: r[1] > 0.5 * (top_y + bot_y)), ("bottom", la
     checks.check(len(vxs) == 1 and abs(abs(vxs.pop()) - vw) < 1e-12 * vw, f"{name} wall: every grain at vx = +-{vw:.6g}")
 
 # (b) Same run on 2 ranks.
-two = cont(2, base, f"run {NSTEP // 2}\nrun {NSTEP // 2}")
+# The same commands (a `run 0` re-evaluates forces in its set-up and so is part
+# of the trajectory).
+two = cont(2, base, dump)
 checks.check(two.returncode == 0, f"2-rank run: exit {two.returncode} {two.errors()[:1]}")
-t1 = one.runs(COLS)
-t2 = two.runs(COLS)
+t1 = [t for t in one.runs(COLS) if len(t["step"]) > 2]  # drop the run 0 of the dumps
+t2 = [t for t in two.runs(COLS) if len(t["step"]) > 2]
 
 
 def rel_diff(ta, tb, col, scale):
