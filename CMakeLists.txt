@@ -21,7 +21,12 @@ find_package(LIGGGHTS REQUIRED)
 add_library(friction_core STATIC
   src/core/arg_parse.cpp
   src/core/pressure_wall_args.cpp
-  src/core/pressure_servo.cpp)
+  src/core/pressure_servo.cpp
+  src/core/dissipation_args.cpp
+  src/core/layer_geometry.cpp
+  src/core/hertz_history_contact.cpp
+  src/core/friction_law.cpp
+  src/core/running_stats.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -29,6 +34,8 @@ set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
 add_library(friction_styles SHARED
   src/fix_pressure_wall/fix_pressure_wall.cpp
+  src/compute_dissipation/compute_dissipation.cpp
+  src/compute_dissipation/fix_dissipation_sampler.cpp
   src/register_styles.cpp)
 target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)

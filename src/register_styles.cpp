@@ -14,6 +14,8 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "compute_dissipation/compute_dissipation.h"
+#include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
 
 namespace {
@@ -48,6 +50,13 @@ Fix* make_fix(LAMMPS* lmp, int narg, char** arg) {
   return new T(lmp, narg, arg);
 }
 
+// LIGGGHTS' compute creator passes iarg by value; the Compute constructor
+// takes it by reference and advances it past the arguments it read.
+template <typename T>
+Compute* make_compute(LAMMPS* lmp, int iarg, int narg, char** arg) {
+  return new T(lmp, iarg, narg, arg);
+}
+
 }  // namespace
 
 namespace friction {
@@ -55,7 +64,9 @@ namespace friction {
 void register_styles(LAMMPS* lmp) {
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag{}));
   fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
-  (void)member(ComputeMapTag{});  // compute styles are added here as they land
+  fixes["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
+  std::map<std::string, ComputeCreator>& computes = *(lmp->modify->*member(ComputeMapTag{}));
+  computes["dissipation"] = &make_compute<LAMMPS_NS::ComputeDissipation>;
 }
 
 }  // namespace friction

@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
 add_executable(core_tests
   core/test_arg_parse.cpp
-  core/test_pressure_servo.cpp)
+  core/test_pressure_servo.cpp
+  core/test_dissipation_args.cpp
+  core/test_layer_geometry.cpp
+  core/test_hertz_history_contact.cpp
+  core/test_friction_law.cpp
+  core/test_running_stats.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS core)

@@ -97,9 +97,12 @@ int FixPressureWall::find_variable(const friction::NumberOrVariable& v, const ch
 double FixPressureWall::evaluate(const friction::NumberOrVariable& v, const char* keyword) const {
   if (!v.is_variable) return v.value;
   const int ivar = std::strcmp(keyword, "pressure") == 0 ? pressure_var_ : vx_var_;
-  modify->clearstep_compute();
+  // Inside a run, computes the variable uses must be told to be current (LAMMPS
+  // convention); during init() the compute lists do not exist yet.
+  const bool in_run = evaluating_in_run_;
+  if (in_run) modify->clearstep_compute();
   const double value = input->variable->compute_equal(ivar);
-  modify->addstep_compute(update->ntimestep + 1);
+  if (in_run) modify->addstep_compute(update->ntimestep + 1);
   if (!std::isfinite(value))
     fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' is not finite");
   if (std::strcmp(keyword, "pressure") == 0 && !(value > 0.0))
@@ -181,7 +184,9 @@ void FixPressureWall::init() {
   check_other_integrators();
   pressure_var_ = find_variable(args_.pressure, "pressure");
   vx_var_ = find_variable(args_.vx, "vx");
+  evaluating_in_run_ = false;
   pressure_ = evaluate(args_.pressure, "pressure");
+  evaluating_in_run_ = true;
 
   friction::ServoParams params;
   params.area = domain->xprd * domain->zprd;

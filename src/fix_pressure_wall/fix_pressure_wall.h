@@ -55,6 +55,7 @@ class FixPressureWall : public Fix {
   friction::PressureWallArgs args_;
   int bottom_bit_ = 0, top_bit_ = 0;
   int pressure_var_ = -1, vx_var_ = -1;
+  bool evaluating_in_run_ = true;  // false while init() evaluates the pressure
   double top_count_ = 0.0, bottom_count_ = 0.0;
   double min_radius_ = 0.0;
   double top_extent_ = 0.0;  // highest point of the top wall above its centroid

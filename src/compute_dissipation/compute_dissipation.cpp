@@ -1,0 +1,351 @@
+#include "compute_dissipation/compute_dissipation.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair_gran.h"
+#include "update.h"
+
+#include "core/arg_error.h"
+#include "core/layer_geometry.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Columns of the global vector: c_ID[1..kN] are time means over the samples,
+// c_ID[kN+1..2kN] the sample standard deviations of the same quantities (in
+// time), then the extras below. Units: those of the LIGGGHTS `units`.
+enum Col {
+  kMu7 = 0,       // sigma_yx / sigma_yy, Eq. 7 stress of this sample
+  kMu6,           // Eq. 6 with the actual dissipation (Gamma_n + -F_t.v_t + gamma_t part)
+  kMu6Paper,      // Eq. 6 with the paper's sliding form |F_t||v_t|
+  kMuN,           // Eq. 9, mu_n
+  kMuS,           // Eq. 9, mu_s with |F_t||v_t|
+  kMuSActual,     // mu_s with -F_t.v_t
+  kZ,             // 2 N_c / N_p
+  kPhi,           // solid fraction of the layer
+  kI,             // gammadot d / sqrt(sigma_yy / rho), gammadot from the velocity profile
+  kGammadot,      // slope of v_x(y) of the group's grains (least squares) [1/time]
+  kGnNorm,        // <Gamma_n> / Gamma~
+  kGsNorm,        // <Gamma_s> / Gamma~ (|F_t||v_t|, summed over sliding contacts, / N_c of all)
+  kGammaTilde,    // pi d^2 sigma_yy^{3/2} / (3 sqrt(rho)) [energy/time]
+  kZphiOverI,     // Z phi / I
+  kSlidingFrac,   // sliding contacts / N_c
+  kSigmaYY,       // Eq. 7, > 0 compressive [force/area]
+  kSigmaYX,       // Eq. 7 [force/area]
+  kDissTotal,     // sum of Gamma_n + (-F_t.v_t) + tangential damping [energy/time]
+  kGammadotWall,  // from fix pressure/wall (f_ID[10]); 0 without `wall`
+  kDissPaper,     // sum of Gamma_n + |F_t||v_t| [energy/time]
+  kGammaT,        // tangential damping power (sticking contacts) [energy/time]
+  kNc,            // contacts counted
+  kGammaNSum,     // sum of Gamma_n [energy/time]
+  kGammaSSum,     // sum of |F_t||v_t| over sliding contacts [energy/time]
+  kGammaSActSum,  // sum of -F_t.v_t over sliding contacts [energy/time]
+  kLayerH,        // layer height h_F (lever arm of the wall contact forces) [length]
+  kKinetic,       // kinetic energy of the group (translation + rotation) [energy]
+  kNumCols
+};
+// Extras after the 2 kNumCols mean/std columns.
+enum Extra {
+  kCorrLhs = 0,  // relative covariance cov(gammadot, sigma_yx) / (mean gammadot mean sigma_yx)
+  kCorrRhs,      // relative covariance cov(N_c, <Gamma_c>) / (mean N_c mean <Gamma_c>)
+  kSamples,      // number of samples so far
+  kTimeShare,    // wall time in sample() / wall time since the first sample
+  kMu7OfMeans,   // mean sigma_yx / mean sigma_yy (the paper's mu)
+  kMu6OfMeans,   // Eq. 6 from the mean factors: mean(Z) mean(phi)/mean(I) mean(<Gc>)/mean(Gamma~)
+  kNumExtras
+};
+
+// Per-sample sums reduced over ranks.
+enum Sum {
+  sNc = 0, sSliding, sGn, sGsPaper, sGsActual, sGt,
+  sLF,                 // 9 values: sum l_a f_b, a,b in x,y,z (row a, column b)
+  sTopYF = sLF + 9,    // sum over top-wall contacts of y_wall |f_y|
+  sTopF,               // sum of |f_y| over top-wall contacts
+  sBotYF, sBotF,
+  sNumSums
+};
+enum GrainSum { gN = 0, gVs, gMass, gY, gVx, gYY, gYVx, gKE, gNumSums };
+
+}  // namespace
+
+ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** arg)
+    : Compute(lmp, iarg, narg, arg) {
+  std::vector<std::string> tokens(arg + iarg, arg + narg);
+  iarg = narg;
+  try {
+    args_ = friction::parse_dissipation_args(tokens);
+  } catch (const friction::ArgError& e) {
+    fail(e.what());
+  }
+  vector_flag = 1;
+  size_vector = 2 * kNumCols + kNumExtras;
+  extvector = 0;
+  vector = new double[size_vector]();
+  stats_.resize(kNumCols);
+  last_.assign(kNumCols, 0.0);
+
+  // The sampler fix: post_force of sample steps calls sample().
+  sampler_id_ = std::string(id) + "_SAMPLER";
+  std::string group_name = group->names[igroup];
+  const char* fixarg[4] = {sampler_id_.c_str(), group_name.c_str(), "dissipation/sampler", id};
+  modify->add_fix(4, const_cast<char**>(fixarg));
+}
+
+ComputeDissipation::~ComputeDissipation() {
+  if (modify && modify->find_fix(sampler_id_.c_str()) >= 0) modify->delete_fix(sampler_id_.c_str());
+  delete[] vector;
+}
+
+void ComputeDissipation::fail(const std::string& msg) const {
+  static std::string message;  // outlives this frame: LIGGGHTS may print it while exiting
+  message = "compute dissipation: " + msg;
+  error->all(FLERR, message.c_str());
+  throw;  // not reached
+}
+
+Fix* ComputeDissipation::find_wall_fix() const {
+  if (args_.wall_fix.empty()) return nullptr;
+  const int k = modify->find_fix(args_.wall_fix.c_str());
+  if (k < 0) fail("keyword 'wall': fix '" + args_.wall_fix + "' does not exist");
+  Fix* f = modify->fix[k];
+  if (std::strcmp(f->style, "pressure/wall") != 0 || !f->vector_flag || f->size_vector < 10)
+    fail("keyword 'wall': fix '" + args_.wall_fix + "' is not a fix pressure/wall");
+  return f;
+}
+
+void ComputeDissipation::read_contact_params() {
+  ntypes_ = atom->ntypes;
+  params_.assign(ntypes_ * ntypes_, friction::HertzHistoryParams{});
+  const char* names[5] = {"kn", "kt", "gamman", "gammat", "coefficientFriction"};
+  FixPropertyGlobal* props[5];
+  for (int k = 0; k < 5; ++k) {
+    Fix* f = modify->find_fix_property(names[k], "property/global", "peratomtypepair", ntypes_, ntypes_,
+                                       "compute dissipation", false);
+    if (!f) fail(std::string("no fix property/global ") + names[k] + " peratomtypepair (needed by the contact law)");
+    props[k] = static_cast<FixPropertyGlobal*>(f);
+  }
+  for (int a = 0; a < ntypes_; ++a)
+    for (int b = 0; b < ntypes_; ++b) {
+      friction::HertzHistoryParams& p = params_[a * ntypes_ + b];
+      p.k_n = props[0]->compute_array(a, b);
+      p.k_t = props[1]->compute_array(a, b);
+      p.gamma_n = props[2]->compute_array(a, b);
+      p.gamma_t = props[3]->compute_array(a, b);
+      p.mu = props[4]->compute_array(a, b);
+      p.tangential_damping = args_.tangential_damping;
+      p.limit_force = args_.limit_force;
+      p.nktv2p = force->nktv2p;
+    }
+}
+
+void ComputeDissipation::init() {
+  if (group->count(igroup) == 0) fail("group '" + std::string(group->names[igroup]) + "' has no atoms");
+  if (!force->pair) fail("no pair style is defined; needs pair_style gran model hertz/stiffness tangential history");
+  pair_ = dynamic_cast<PairGran*>(force->pair);
+  if (!pair_ || std::strcmp(force->pair_style, "gran") != 0)
+    fail(std::string("pair style '") + force->pair_style +
+         "' is not supported; needs pair_style gran model hertz/stiffness tangential history");
+  if (!pair_->contact_match("normal", "hertz/stiffness") || !pair_->contact_match("tangential", "history") ||
+      !pair_->contact_match("cohesion", "off") || !pair_->contact_match("rolling_friction", "off") ||
+      !pair_->contact_match("surface", "default"))
+    fail("the pair style's contact law is not supported; needs pair_style gran model hertz/stiffness "
+         "tangential history (no cohesion, no rolling friction, default surface)");
+  if (pair_->dnum_pair() != 3)
+    fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) +
+         " values per contact, expected the 3 of tangential history)");
+  if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
+  read_contact_params();
+  find_wall_fix();
+}
+
+bool ComputeDissipation::is_sample_step(bigint step) const {
+  return step >= args_.start && (step - args_.start) % args_.every == 0;
+}
+
+void ComputeDissipation::sample() {
+  const double t0 = MPI_Wtime();
+  if (first_sample_wall_ < 0) first_sample_wall_ = t0;
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* mask = atom->mask;
+  int* type = atom->type;
+  int* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+
+  // ---- grains of the group: count, volume, velocity profile, kinetic energy
+  double gl[gNumSums] = {}, gs[gNumSums];
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i], m = rmass[i], y = x[i][1];
+    gl[gN] += 1.0;
+    gl[gVs] += 4.0 / 3.0 * M_PI * r * r * r;
+    gl[gMass] += m;
+    gl[gY] += y;
+    gl[gVx] += v[i][0];
+    gl[gYY] += y * y;
+    gl[gYVx] += y * v[i][0];
+    gl[gKE] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) +
+               0.5 * 0.4 * m * r * r * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
+  }
+  MPI_Allreduce(gl, gs, gNumSums, MPI_DOUBLE, MPI_SUM, world);
+  const double y_mid = gs[gY] / gs[gN];
+
+  // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j)
+  double cl[sNumSums] = {}, cs[sNumSums];
+  NeighList* list = pair_->list;
+  NeighList* hist = pair_->listgranhistory;
+  const int dnum = pair_->dnum();
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    const double* allhist = hist ? hist->firstdouble[i] : nullptr;
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool in_i = mask[i] & groupbit, in_j = mask[j] & groupbit;
+      if (!in_i && !in_j) continue;
+      if (j >= nlocal && tag[j] < tag[i]) continue;
+      friction::HertzContactInput in;
+      for (int k = 0; k < 3; ++k) {
+        in.delta[k] = x[i][k] - x[j][k];
+        in.v_i[k] = v[i][k];
+        in.v_j[k] = v[j][k];
+        in.omega_i[k] = omega[i][k];
+        in.omega_j[k] = omega[j][k];
+        in.shear[k] = allhist ? allhist[dnum * jj + k] : 0.0;
+      }
+      in.radi = radius[i];
+      in.radj = radius[j];
+      in.mi = rmass[i];
+      in.mj = rmass[j];
+      const friction::HertzContactResult c =
+          friction::evaluate_hertz_history_contact(in, params_[(type[i] - 1) * ntypes_ + (type[j] - 1)]);
+      if (!c.in_contact) continue;
+      cl[sNc] += 1.0;
+      cl[sSliding] += c.sliding ? 1.0 : 0.0;
+      cl[sGn] += c.gamma_n;
+      cl[sGsPaper] += c.gamma_s_paper;
+      cl[sGsActual] += c.gamma_s_actual;
+      cl[sGt] += c.gamma_t_damp;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) cl[sLF + 3 * a + b] += in.delta[a] * c.f_total[b];
+      if (in_i != in_j) {  // a wall contact: lever arm of the wall's grain
+        const double yw = in_i ? x[j][1] : x[i][1];
+        const double fy = std::fabs(c.f_total[1]);
+        const bool top = yw > y_mid;
+        cl[top ? sTopYF : sBotYF] += yw * fy;
+        cl[top ? sTopF : sBotF] += fy;
+      }
+    }
+  }
+  MPI_Allreduce(cl, cs, sNumSums, MPI_DOUBLE, MPI_SUM, world);
+
+  // ---- the layer: between the force-weighted heights of the wall grains
+  const double area = domain->xprd * domain->zprd;
+  const bool walls = cs[sTopF] > 0.0 && cs[sBotF] > 0.0;
+  double y_lo = domain->boxlo[1], y_hi = domain->boxhi[1];
+  if (walls) {
+    y_hi = cs[sTopYF] / cs[sTopF];
+    y_lo = cs[sBotYF] / cs[sBotF];
+  }
+  const double volume = area * (y_hi - y_lo);
+  double vl = 0.0, vs_layer = 0.0;  // solid volume of all grains inside the layer
+  for (int i = 0; i < nlocal; ++i) vl += friction::sphere_volume_in_slab(x[i][1], radius[i], y_lo, y_hi);
+  MPI_Allreduce(&vl, &vs_layer, 1, MPI_DOUBLE, MPI_SUM, world);
+
+  // ---- the paper's quantities for this sample
+  const double np = gs[gN], nc = cs[sNc];
+  const double rho = gs[gMass] / gs[gVs];
+  const double d = std::cbrt(6.0 * gs[gVs] / (M_PI * np));  // Np (4/3) pi d^3 / 8 = Vs
+  const double phi = vs_layer / volume;
+  const double syy = cs[sLF + 3 * 1 + 1] / volume, syx = cs[sLF + 3 * 1 + 0] / volume;
+  const double var_y = gs[gYY] / np - y_mid * y_mid;
+  const double gdot = var_y > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / var_y : 0.0;
+  const double inertial = syy > 0 ? gdot * d / std::sqrt(syy / rho) : 0.0;
+  const double gtilde = syy > 0 ? M_PI * d * d * std::pow(syy, 1.5) / (3.0 * std::sqrt(rho)) : 0.0;
+  const double z = 2.0 * nc / np;
+  const double zphi_i = inertial != 0.0 ? z * phi / inertial : 0.0;
+  auto mu_of = [&](double sum) { return (nc > 0 && gtilde > 0) ? zphi_i * (sum / nc) / gtilde : 0.0; };
+  const double diss = cs[sGn] + cs[sGsActual] + cs[sGt];
+  const double diss_paper = cs[sGn] + cs[sGsPaper];
+  Fix* wall = find_wall_fix();
+
+  std::vector<double>& q = last_;
+  q[kMu7] = syy > 0 ? syx / syy : 0.0;
+  q[kMu6] = mu_of(diss);
+  q[kMu6Paper] = mu_of(diss_paper);
+  q[kMuN] = mu_of(cs[sGn]);
+  q[kMuS] = mu_of(cs[sGsPaper]);
+  q[kMuSActual] = mu_of(cs[sGsActual]);
+  q[kZ] = z;
+  q[kPhi] = phi;
+  q[kI] = inertial;
+  q[kGammadot] = gdot;
+  q[kGnNorm] = (nc > 0 && gtilde > 0) ? cs[sGn] / nc / gtilde : 0.0;
+  q[kGsNorm] = (nc > 0 && gtilde > 0) ? cs[sGsPaper] / nc / gtilde : 0.0;
+  q[kGammaTilde] = gtilde;
+  q[kZphiOverI] = zphi_i;
+  q[kSlidingFrac] = nc > 0 ? cs[sSliding] / nc : 0.0;
+  q[kSigmaYY] = syy;
+  q[kSigmaYX] = syx;
+  q[kDissTotal] = diss;
+  q[kGammadotWall] = wall ? wall->compute_vector(9) : 0.0;
+  q[kDissPaper] = diss_paper;
+  q[kGammaT] = cs[sGt];
+  q[kNc] = nc;
+  q[kGammaNSum] = cs[sGn];
+  q[kGammaSSum] = cs[sGsPaper];
+  q[kGammaSActSum] = cs[sGsActual];
+  q[kLayerH] = y_hi - y_lo;
+  q[kKinetic] = gs[gKE];
+  for (int k = 0; k < kNumCols; ++k) {
+    if (!std::isfinite(q[k]))
+      fail("non-finite result in column " + std::to_string(k + 1) + " at step " +
+           std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
+    stats_[k].add(q[k]);
+  }
+  corr_lhs_.add(gdot, syx);
+  corr_rhs_.add(nc, nc > 0 ? diss / nc : 0.0);
+  sample_time_ += MPI_Wtime() - t0;
+}
+
+void ComputeDissipation::compute_vector() {
+  invoked_vector = update->ntimestep;
+  for (int k = 0; k < kNumCols; ++k) {
+    vector[k] = stats_[k].mean();
+    vector[kNumCols + k] = stats_[k].stddev();
+  }
+  double* extra = vector + 2 * kNumCols;
+  auto rel_cov = [](const friction::RunningCovariance& c) {
+    const double m = c.mean_x() * c.mean_y();
+    return m != 0.0 ? c.covariance() / m : 0.0;
+  };
+  extra[kCorrLhs] = rel_cov(corr_lhs_);
+  extra[kCorrRhs] = rel_cov(corr_rhs_);
+  extra[kSamples] = stats_[0].count();
+  const double elapsed = first_sample_wall_ >= 0 ? MPI_Wtime() - first_sample_wall_ : 0.0;
+  extra[kTimeShare] = elapsed > 0 ? sample_time_ / elapsed : 0.0;
+  const double syy = stats_[kSigmaYY].mean(), syx = stats_[kSigmaYX].mean();
+  extra[kMu7OfMeans] = syy > 0 ? syx / syy : 0.0;
+  const double gt = stats_[kGammaTilde].mean(), ii = stats_[kI].mean(), nc = stats_[kNc].mean();
+  extra[kMu6OfMeans] = (gt > 0 && ii != 0 && nc > 0)
+                           ? stats_[kZ].mean() * stats_[kPhi].mean() / ii * (stats_[kDissTotal].mean() / nc) / gt
+                           : 0.0;
+}

@@ -1,0 +1,56 @@
+// compute dissipation: per-contact dissipation rates and the friction
+// decomposition of Hurley & Andrade (2015), Eqs. 6-9, in the run.
+//
+//   compute ID group-ID dissipation [wall FIX_ID] [start N] [every N]
+//                                   [tangential_damping on|off] [limitForce on|off]
+//
+// group-ID is the flowing layer. On sample steps (start, start+every, ...) an
+// internal fix (style dissipation/sampler, created by this compute) calls
+// sample() from post_force, i.e. in the exact state of that step's force pass
+// (x(t+dt), v(t+dt/2), tangential history just updated). Every contact with at
+// least one grain of the group is visited once, whatever the rank count, and
+// re-evaluated with the hertz/stiffness + tangential history law. Steps that
+// are not sampled cost one integer test. Output: global vector, see
+// README.md and kColumns in the .cpp.
+#pragma once
+
+#include <vector>
+
+#include "compute.h"
+#include "core/dissipation_args.h"
+#include "core/hertz_history_contact.h"
+#include "core/running_stats.h"
+
+namespace LAMMPS_NS {
+
+class ComputeDissipation : public Compute {
+ public:
+  ComputeDissipation(class LAMMPS* lmp, int& iarg, int narg, char** arg);
+  ~ComputeDissipation() override;
+  void init() override;
+  void compute_vector() override;
+
+  // Called by the sampler fix in post_force.
+  bool is_sample_step(bigint step) const;
+  void sample();
+
+ private:
+  [[noreturn]] void fail(const std::string& msg) const;
+  void read_contact_params();
+  class Fix* find_wall_fix() const;
+
+  friction::DissipationArgs args_;
+  std::string sampler_id_;
+  class PairGran* pair_ = nullptr;
+  int ntypes_ = 0;
+  std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
+
+  std::vector<friction::RunningStats> stats_;  // one per column
+  friction::RunningCovariance corr_lhs_;       // gammadot and sigma_yx (Eq. 3 left side)
+  friction::RunningCovariance corr_rhs_;       // N_c and <Gamma_c> (Eq. 3 right side)
+  std::vector<double> last_;                   // columns of the last sample
+  double sample_time_ = 0.0;                   // wall time spent in sample() [s]
+  double first_sample_wall_ = -1.0;            // MPI_Wtime() at the first sample
+};
+
+}  // namespace LAMMPS_NS

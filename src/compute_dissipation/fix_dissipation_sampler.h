@@ -1,0 +1,25 @@
+// Internal fix created by compute dissipation (style dissipation/sampler,
+// ID <compute-ID>_SAMPLER): on the compute's sample steps its post_force hands
+// the force-pass state to ComputeDissipation::sample(); on other steps it
+// returns after one integer test. Not meant to be used directly.
+#pragma once
+
+#include <string>
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixDissipationSampler : public Fix {
+ public:
+  FixDissipationSampler(class LAMMPS* lmp, int narg, char** arg);
+  int setmask() override;
+  void init() override;
+  void post_force(int vflag) override;
+
+ private:
+  std::string compute_id_;
+  class ComputeDissipation* compute_ = nullptr;
+};
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,80 @@
+#include "friction_law.h"
+
+#include <cmath>
+
+namespace friction {
+
+namespace {
+bool sample_finite(const FrictionSample& s) {
+  const double scalars[] = {s.n_grains, s.n_contacts, s.n_sliding, s.sum_gamma_n,
+                            s.sum_gamma_s_paper, s.sum_gamma_s_actual, s.sum_gamma_t_damp,
+                            s.solid_volume, s.volume, s.shear_rate, s.density};
+  for (double x : scalars)
+    if (!std::isfinite(x)) return false;
+  for (const auto& row : s.branch_force)
+    for (double x : row)
+      if (!std::isfinite(x)) return false;
+  return true;
+}
+}  // namespace
+
+FrictionQuantities friction_quantities(const FrictionSample& s) {
+  FrictionQuantities q;
+  unsigned st = kFrictionOk;
+  if (!sample_finite(s)) st |= kNonFiniteInput;
+  if (!(s.n_grains > 0.0)) st |= kNoGrains;
+  if (!(s.n_contacts > 0.0)) st |= kNoContacts;
+  if (!(s.volume > 0.0) || !(s.solid_volume > 0.0)) st |= kNonPositiveVolume;
+  if (s.shear_rate == 0.0) st |= kZeroShearRate;
+  if (!(s.density > 0.0)) st |= kNonPositiveDensity;
+
+  if (s.n_grains > 0.0) {
+    q.z = 2.0 * s.n_contacts / s.n_grains;
+    if (s.solid_volume > 0.0) q.d = std::cbrt(6.0 * s.solid_volume / (M_PI * s.n_grains));
+  }
+  if (s.volume > 0.0) {
+    q.phi = s.solid_volume > 0.0 ? s.solid_volume / s.volume : 0.0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) q.sigma[a][b] = s.branch_force[a][b] / s.volume;
+  }
+  q.pressure = q.sigma[1][1];
+  if (!(q.pressure > 0.0)) st |= kNonPositivePressure;
+
+  if (s.n_contacts > 0.0) {
+    q.mean_gamma_n = s.sum_gamma_n / s.n_contacts;
+    q.mean_gamma_s_paper = s.sum_gamma_s_paper / s.n_contacts;
+    q.mean_gamma_s_actual = s.sum_gamma_s_actual / s.n_contacts;
+    q.mean_gamma_t_damp = s.sum_gamma_t_damp / s.n_contacts;
+    q.sliding_fraction = s.n_sliding / s.n_contacts;
+  }
+  if (s.n_sliding > 0.0) q.mean_gamma_s_paper_sliding = s.sum_gamma_s_paper / s.n_sliding;
+  q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp;
+  q.total_dissipation_paper = s.sum_gamma_n + s.sum_gamma_s_paper;
+
+  const double p = q.pressure;
+  const double abs_rate = std::fabs(s.shear_rate);
+  if (p > 0.0 && s.density > 0.0) {
+    q.inertial_number = abs_rate * q.d / std::sqrt(p / s.density);
+    q.gamma_tilde = M_PI * q.d * q.d * std::pow(p, 1.5) / (3.0 * std::sqrt(s.density));
+  }
+  if (p > 0.0) {
+    const double sgn = s.shear_rate < 0.0 ? -1.0 : 1.0;
+    q.mu_stress = -q.sigma[1][0] * sgn / p;
+    if (abs_rate > 0.0) q.mu_eq4 = q.total_dissipation / (p * abs_rate * s.volume);
+  }
+  if (q.inertial_number > 0.0 && q.gamma_tilde > 0.0) {
+    q.zphi_over_i = q.z * q.phi / q.inertial_number;
+    const double f = q.zphi_over_i / q.gamma_tilde;  // Eq. 6 prefactor [time/energy]
+    q.mu_n = f * q.mean_gamma_n;
+    q.mu_s_paper = f * q.mean_gamma_s_paper;
+    q.mu_s_actual = f * q.mean_gamma_s_actual;
+    q.mu_t_damp = f * q.mean_gamma_t_damp;
+    q.mu_eq6_paper = q.mu_n + q.mu_s_paper;
+    q.mu_eq6_actual = q.mu_n + q.mu_s_actual;
+    q.mu_eq6_all = q.mu_n + q.mu_s_actual + q.mu_t_damp;
+  }
+  q.status = st;
+  return q;
+}
+
+}  // namespace friction

@@ -1,0 +1,122 @@
+#include "hertz_history_contact.h"
+
+#include <cmath>
+
+namespace friction {
+
+HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
+                                                  const HertzHistoryParams& p,
+                                                  double sliding_eps) {
+  HertzContactResult out;
+  // pair_gran_base.h
+  const double delx = in.delta[0], dely = in.delta[1], delz = in.delta[2];
+  const double rsq = delx * delx + dely * dely + delz * delz;
+  const double radsum = in.radi + in.radj;
+  if (!(rsq < radsum * radsum)) return out;
+  out.in_contact = true;
+  const double r = std::sqrt(rsq);
+  const double rinv = 1.0 / r;
+  const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
+  const double meff = in.mi * in.mj / (in.mi + in.mj);
+
+  // surface_model_default.h
+  const double vr1 = in.v_i[0] - in.v_j[0];
+  const double vr2 = in.v_i[1] - in.v_j[1];
+  const double vr3 = in.v_i[2] - in.v_j[2];
+  const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
+  const double vt1 = vr1 - vn * enx;
+  const double vt2 = vr2 - vn * eny;
+  const double vt3 = vr3 - vn * enz;
+  const double deltan = radsum - r;
+  const double cri = in.radi - 0.5 * deltan;
+  const double crj = in.radj - 0.5 * deltan;
+  const double wr1 = (cri * in.omega_i[0] + crj * in.omega_j[0]) * rinv;
+  const double wr2 = (cri * in.omega_i[1] + crj * in.omega_j[1]) * rinv;
+  const double wr3 = (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv;
+  const double vtr1 = vt1 - (delz * wr2 - dely * wr3);
+  const double vtr2 = vt2 - (delx * wr3 - delz * wr1);
+  const double vtr3 = vt3 - (dely * wr1 - delx * wr2);
+
+  // normal_model_hertz_stiffness.h
+  const double reff = in.radi * in.radj / (in.radi + in.radj);
+  const double polyhertz = std::sqrt(reff * deltan);
+  double kn = polyhertz * p.k_n;
+  double kt = polyhertz * p.k_t;
+  const double gamman = polyhertz * meff * p.gamma_n;
+  const double gammat = p.tangential_damping ? polyhertz * meff * p.gamma_t : 0.0;
+  kn /= p.nktv2p;
+  kt /= p.nktv2p;
+  const double fn_damping = -gamman * vn;
+  const double fn_contact = kn * deltan;
+  double fn = fn_damping + fn_contact;
+  if (p.limit_force && fn < 0.0) {
+    fn = 0.0;
+    out.force_limited = true;
+  }
+
+  // tangential_model_history.h, on the stored (post-update) history
+  const double* shear = in.shear;
+  const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+  double ft1 = -(kt * shear[0]);
+  double ft2 = -(kt * shear[1]);
+  double ft3 = -(kt * shear[2]);
+  const double ft_shear = kt * shrmag;
+  const double ft_friction = p.mu * std::fabs(fn);
+  out.sliding = ft_shear >= ft_friction * (1.0 - sliding_eps);
+  if (out.sliding) {
+    if (ft_shear > ft_friction) {  // LIGGGHTS' own cap; ratio ~ 1 after a rescale
+      if (shrmag != 0.0) {
+        const double ratio = ft_friction / ft_shear;
+        ft1 *= ratio;
+        ft2 *= ratio;
+        ft3 *= ratio;
+      } else {
+        ft1 = ft2 = ft3 = 0.0;
+      }
+    }
+  } else {
+    ft1 -= gammat * vtr1;
+    ft2 -= gammat * vtr2;
+    ft3 -= gammat * vtr3;
+  }
+
+  // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
+  // cancellation against the much larger elastic part of stiff grains.
+  const double fn_viscous = out.force_limited ? -fn_contact : fn_damping;
+  const double en[3] = {enx, eny, enz};
+  const double vtr[3] = {vtr1, vtr2, vtr3};
+  const double ft[3] = {ft1, ft2, ft3};
+  for (int k = 0; k < 3; ++k) {
+    out.en[k] = en[k];
+    out.f_n[k] = fn * en[k];
+    out.f_n_elastic[k] = fn_contact * en[k];
+    out.f_n_viscous[k] = fn_viscous * en[k];
+    out.vt[k] = vtr[k];
+    out.f_t[k] = ft[k];
+    out.f_total[k] = out.f_n[k] + ft[k];
+  }
+  out.deltan = deltan;
+  out.vn = vn;
+  out.kn = kn;
+  out.kt = kt;
+  out.gamman = gamman;
+  out.gammat = gammat;
+  out.fn = fn;
+  out.fn_elastic = fn_contact;
+  out.fn_viscous = fn_viscous;
+
+  // Dissipation rates [energy/time].
+  out.viscous_power = fn_viscous * vn;  // -gamman vn^2, or -kn deltan vn with vn > 0 if limited
+  out.gamma_n = -out.viscous_power;
+  const double ft_dot_vt = ft1 * vtr1 + ft2 * vtr2 + ft3 * vtr3;
+  const double vt_sq = vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3;
+  if (out.sliding) {
+    out.gamma_s_paper = std::sqrt(ft1 * ft1 + ft2 * ft2 + ft3 * ft3) * std::sqrt(vt_sq);
+    out.gamma_s_actual = -ft_dot_vt;
+  } else {
+    out.gamma_t_damp = gammat * vt_sq;
+  }
+  return out;
+}
+
+}  // namespace friction

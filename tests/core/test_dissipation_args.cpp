@@ -1,0 +1,50 @@
+// Parser of compute dissipation arguments: defaults, every keyword, errors name it.
+#include <gtest/gtest.h>
+
+#include "core/arg_error.h"
+#include "core/dissipation_args.h"
+
+using friction::ArgError;
+using friction::parse_dissipation_args;
+
+namespace {
+std::string error_keyword(const std::vector<std::string>& a) {
+  try {
+    parse_dissipation_args(a);
+  } catch (const ArgError& e) {
+    return e.keyword();
+  }
+  return "<no error>";
+}
+}  // namespace
+
+TEST(DissipationArgs, Defaults) {
+  const auto a = parse_dissipation_args({});
+  EXPECT_TRUE(a.wall_fix.empty());
+  EXPECT_EQ(a.start, 0);
+  EXPECT_EQ(a.every, 100);
+  EXPECT_TRUE(a.tangential_damping);
+  EXPECT_FALSE(a.limit_force);
+}
+
+TEST(DissipationArgs, AllKeywords) {
+  const auto a = parse_dissipation_args(
+      {"wall", "walls", "start", "5000", "every", "10", "tangential_damping", "off", "limitForce", "on"});
+  EXPECT_EQ(a.wall_fix, "walls");
+  EXPECT_EQ(a.start, 5000);
+  EXPECT_EQ(a.every, 10);
+  EXPECT_FALSE(a.tangential_damping);
+  EXPECT_TRUE(a.limit_force);
+}
+
+TEST(DissipationArgs, ErrorsNameTheKeyword) {
+  EXPECT_EQ(error_keyword({"start", "-1"}), "start");
+  EXPECT_EQ(error_keyword({"start", "1.5"}), "start");
+  EXPECT_EQ(error_keyword({"start"}), "start");
+  EXPECT_EQ(error_keyword({"every", "0"}), "every");
+  EXPECT_EQ(error_keyword({"every", "ten"}), "every");
+  EXPECT_EQ(error_keyword({"wall"}), "wall");
+  EXPECT_EQ(error_keyword({"tangential_damping", "maybe"}), "tangential_damping");
+  EXPECT_EQ(error_keyword({"limitForce"}), "limitForce");
+  EXPECT_EQ(error_keyword({"sample", "3"}), "sample");
+}
