@@ -29,3 +29,4 @@ friction_liggghts_test(test_wall_servo_steady_I0.3 SCRIPT test_wall_servo ARGS s
 friction_liggghts_test(test_wall_servo_steady_I0.01 SCRIPT test_wall_servo ARGS steady 0.01 TIMEOUT 1500 LABELS "wall;servo")
 friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIMEOUT 1500 LABELS "wall;servo")
 friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
+friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")

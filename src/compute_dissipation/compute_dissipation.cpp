@@ -20,6 +20,7 @@
 #include "update.h"
 
 #include "core/arg_error.h"
+#include "core/friction_law.h"
 #include "core/layer_geometry.h"
 
 using namespace LAMMPS_NS;
@@ -30,8 +31,8 @@ namespace {
 // c_ID[kN+1..2kN] the sample standard deviations of the same quantities (in
 // time), then the extras below. Units: those of the LIGGGHTS `units`.
 enum Col {
-  kMu7 = 0,       // sigma_yx / sigma_yy, Eq. 7 stress of this sample
-  kMu6,           // Eq. 6 with the actual dissipation (Gamma_n + -F_t.v_t + gamma_t part)
+  kMu7 = 0,       // shear stress / sigma_yy, Eq. 7 stress of this sample
+  kMu6,           // Eq. 6 with all the dissipation (Gamma_n + -F_t.v_t + tangential damping)
   kMu6Paper,      // Eq. 6 with the paper's sliding form |F_t||v_t|
   kMuN,           // Eq. 9, mu_n
   kMuS,           // Eq. 9, mu_s with |F_t||v_t|
@@ -46,7 +47,7 @@ enum Col {
   kZphiOverI,     // Z phi / I
   kSlidingFrac,   // sliding contacts / N_c
   kSigmaYY,       // Eq. 7, > 0 compressive [force/area]
-  kSigmaYX,       // Eq. 7 [force/area]
+  kSigmaYX,       // Eq. 7 shear stress -sigma_yx sgn(gammadot), > 0 in the sense of shearing [force/area]
   kDissTotal,     // sum of Gamma_n + (-F_t.v_t) + tangential damping [energy/time]
   kGammadotWall,  // from fix pressure/wall (f_ID[10]); 0 without `wall`
   kDissPaper,     // sum of Gamma_n + |F_t||v_t| [energy/time]
@@ -270,44 +271,49 @@ void ComputeDissipation::sample() {
   for (int i = 0; i < nlocal; ++i) vl += friction::sphere_volume_in_slab(x[i][1], radius[i], y_lo, y_hi);
   MPI_Allreduce(&vl, &vs_layer, 1, MPI_DOUBLE, MPI_SUM, world);
 
-  // ---- the paper's quantities for this sample
+  // ---- the paper's quantities for this sample (src/core/friction_law.h)
   const double np = gs[gN], nc = cs[sNc];
-  const double rho = gs[gMass] / gs[gVs];
-  const double d = std::cbrt(6.0 * gs[gVs] / (M_PI * np));  // Np (4/3) pi d^3 / 8 = Vs
-  const double phi = vs_layer / volume;
-  const double syy = cs[sLF + 3 * 1 + 1] / volume, syx = cs[sLF + 3 * 1 + 0] / volume;
-  const double var_y = gs[gYY] / np - y_mid * y_mid;
-  const double gdot = var_y > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / var_y : 0.0;
-  const double inertial = syy > 0 ? gdot * d / std::sqrt(syy / rho) : 0.0;
-  const double gtilde = syy > 0 ? M_PI * d * d * std::pow(syy, 1.5) / (3.0 * std::sqrt(rho)) : 0.0;
-  const double z = 2.0 * nc / np;
-  const double zphi_i = inertial != 0.0 ? z * phi / inertial : 0.0;
-  auto mu_of = [&](double sum) { return (nc > 0 && gtilde > 0) ? zphi_i * (sum / nc) / gtilde : 0.0; };
-  const double diss = cs[sGn] + cs[sGsActual] + cs[sGt];
-  const double diss_paper = cs[sGn] + cs[sGsPaper];
+  const double y_var = gs[gYY] / np - y_mid * y_mid;
+  friction::FrictionSample fs;
+  fs.n_grains = np;
+  fs.n_contacts = nc;
+  fs.n_sliding = cs[sSliding];
+  fs.sum_gamma_n = cs[sGn];
+  fs.sum_gamma_s_paper = cs[sGsPaper];
+  fs.sum_gamma_s_actual = cs[sGsActual];
+  fs.sum_gamma_t_damp = cs[sGt];
+  fs.solid_volume = gs[gVs];
+  fs.volume = volume;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) fs.branch_force[a][b] = cs[sLF + 3 * a + b];
+  // least-squares slope of v_x(y) over the group's grains
+  fs.shear_rate = y_var > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / y_var : 0.0;
+  fs.density = gs[gMass] / gs[gVs];
+  const friction::FrictionQuantities fq = friction::friction_quantities(fs);
   Fix* wall = find_wall_fix();
 
   std::vector<double>& q = last_;
-  q[kMu7] = syy > 0 ? syx / syy : 0.0;
-  q[kMu6] = mu_of(diss);
-  q[kMu6Paper] = mu_of(diss_paper);
-  q[kMuN] = mu_of(cs[sGn]);
-  q[kMuS] = mu_of(cs[sGsPaper]);
-  q[kMuSActual] = mu_of(cs[sGsActual]);
-  q[kZ] = z;
-  q[kPhi] = phi;
-  q[kI] = inertial;
-  q[kGammadot] = gdot;
-  q[kGnNorm] = (nc > 0 && gtilde > 0) ? cs[sGn] / nc / gtilde : 0.0;
-  q[kGsNorm] = (nc > 0 && gtilde > 0) ? cs[sGsPaper] / nc / gtilde : 0.0;
-  q[kGammaTilde] = gtilde;
-  q[kZphiOverI] = zphi_i;
-  q[kSlidingFrac] = nc > 0 ? cs[sSliding] / nc : 0.0;
-  q[kSigmaYY] = syy;
-  q[kSigmaYX] = syx;
-  q[kDissTotal] = diss;
+  q[kMu7] = fq.mu_stress;
+  q[kMu6] = fq.mu_eq6_all;
+  q[kMu6Paper] = fq.mu_eq6_paper;
+  q[kMuN] = fq.mu_n;
+  q[kMuS] = fq.mu_s_paper;
+  q[kMuSActual] = fq.mu_s_actual;
+  q[kZ] = fq.z;
+  // phi counts the solid volume of all grains (walls' caps included) inside the layer
+  q[kPhi] = volume > 0 ? vs_layer / volume : 0.0;
+  q[kI] = fq.inertial_number;
+  q[kGammadot] = fs.shear_rate;
+  q[kGnNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_n / fq.gamma_tilde : 0.0;
+  q[kGsNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_s_paper / fq.gamma_tilde : 0.0;
+  q[kGammaTilde] = fq.gamma_tilde;
+  q[kZphiOverI] = fq.zphi_over_i;
+  q[kSlidingFrac] = fq.sliding_fraction;
+  q[kSigmaYY] = fq.pressure;
+  q[kSigmaYX] = fq.mu_stress * fq.pressure;  // shear stress, > 0 in the sense of shearing
+  q[kDissTotal] = fq.total_dissipation;
   q[kGammadotWall] = wall ? wall->compute_vector(9) : 0.0;
-  q[kDissPaper] = diss_paper;
+  q[kDissPaper] = fq.total_dissipation_paper;
   q[kGammaT] = cs[sGt];
   q[kNc] = nc;
   q[kGammaNSum] = cs[sGn];
@@ -321,8 +327,8 @@ void ComputeDissipation::sample() {
            std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
     stats_[k].add(q[k]);
   }
-  corr_lhs_.add(gdot, syx);
-  corr_rhs_.add(nc, nc > 0 ? diss / nc : 0.0);
+  corr_lhs_.add(fs.shear_rate, q[kSigmaYX]);
+  corr_rhs_.add(nc, nc > 0 ? fq.total_dissipation / nc : 0.0);
   sample_time_ += MPI_Wtime() - t0;
 }
 
