@@ -23,10 +23,10 @@ add_library(friction_core STATIC
   src/core/pressure_wall_args.cpp
   src/core/pressure_servo.cpp
   src/core/dissipation_args.cpp
-  src/core/layer_geometry.cpp
   src/core/hertz_history_contact.cpp
   src/core/friction_law.cpp
-  src/core/running_stats.cpp)
+  src/core/running_stats.cpp
+  src/core/contact_power.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,7 +3,7 @@ add_executable(core_tests
   core/test_arg_parse.cpp
   core/test_pressure_servo.cpp
   core/test_dissipation_args.cpp
-  core/test_layer_geometry.cpp
+  core/test_contact_power.cpp
   core/test_hertz_history_contact.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp)

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -21,7 +22,6 @@
 
 #include "core/arg_error.h"
 #include "core/friction_law.h"
-#include "core/layer_geometry.h"
 
 using namespace LAMMPS_NS;
 
@@ -31,16 +31,18 @@ namespace {
 // c_ID[kN+1..2kN] the sample standard deviations of the same quantities (in
 // time), then the extras below. Units: those of the LIGGGHTS `units`.
 enum Col {
-  kMu7 = 0,       // shear stress / sigma_yy, Eq. 7 stress of this sample
-  kMu6,           // Eq. 6 with all the dissipation (Gamma_n + -F_t.v_t + tangential damping)
+  kMu7 = 0,       // shear stress / sigma_yy, Eq. 7 stress of this sample (inner slab of the layer)
+  kMu6,           // Eq. 6 (= Eq. 4) with all the work of the contact forces on the relative motion:
+                  // Gamma_n + sliding -F_t.v_t + tangential damping + sticking-spring work (kStickPower)
   kMu6Paper,      // Eq. 6 with the paper's sliding form |F_t||v_t|
   kMuN,           // Eq. 9, mu_n
   kMuS,           // Eq. 9, mu_s with |F_t||v_t|
   kMuSActual,     // mu_s with -F_t.v_t
   kZ,             // 2 N_c / N_p
-  kPhi,           // solid fraction of the layer
+  kPhi,           // solid fraction: volume of the group's grains / layer volume A h
   kI,             // gammadot d / sqrt(sigma_yy / rho), gammadot from the velocity profile
-  kGammadot,      // slope of v_x(y) of the group's grains (least squares) [1/time]
+  kGammadot,      // shear rate of the layer, (v_x top - v_x bottom) / h of the wall grains in
+                  // contact; the profile slope when the group touches no walls [1/time]
   kGnNorm,        // <Gamma_n> / Gamma~
   kGsNorm,        // <Gamma_s> / Gamma~ (|F_t||v_t|, summed over sliding contacts, / N_c of all)
   kGammaTilde,    // pi d^2 sigma_yy^{3/2} / (3 sqrt(rho)) [energy/time]
@@ -56,8 +58,11 @@ enum Col {
   kGammaNSum,     // sum of Gamma_n [energy/time]
   kGammaSSum,     // sum of |F_t||v_t| over sliding contacts [energy/time]
   kGammaSActSum,  // sum of -F_t.v_t over sliding contacts [energy/time]
-  kLayerH,        // layer height h_F (lever arm of the wall contact forces) [length]
+  kLayerH,        // layer height h: between the mean heights of the wall grains touching the group [length]
   kKinetic,       // kinetic energy of the group (translation + rotation) [energy]
+  kElastic,       // normal elastic (Hertz) energy of the counted contacts, 0.4 F_n^el deltan [energy]
+  kGammadotProfile,  // least-squares slope of v_x(y) over the group's grains [1/time]
+  kStickPower,    // sum over sticking contacts of -(F_t spring) . v_t [energy/time] (see contact_power.h)
   kNumCols
 };
 // Extras after the 2 kNumCols mean/std columns.
@@ -67,7 +72,10 @@ enum Extra {
   kSamples,      // number of samples so far
   kTimeShare,    // wall time in sample() / wall time since the first sample
   kMu7OfMeans,   // mean sigma_yx / mean sigma_yy (the paper's mu)
-  kMu6OfMeans,   // Eq. 6 from the mean factors: mean(Z) mean(phi)/mean(I) mean(<Gc>)/mean(Gamma~)
+  kMu6OfMeans,   // Eq. 6 from time means (the paper's use): mean contact work /
+                 // (mean sigma_yy * mean |gammadot| V), identical to (Z phi / I) <Gamma_c> / Gamma~
+  kLastKinetic,  // kinetic energy of the group at the last sample [energy]
+  kLastElastic,  // elastic contact energy at the last sample [energy]
   kNumExtras
 };
 
@@ -75,9 +83,12 @@ enum Extra {
 enum Sum {
   sNc = 0, sSliding, sGn, sGsPaper, sGsActual, sGt,
   sLF,                 // 9 values: sum l_a f_b, a,b in x,y,z (row a, column b)
-  sTopYF = sLF + 9,    // sum over top-wall contacts of y_wall |f_y|
-  sTopF,               // sum of |f_y| over top-wall contacts
+  sTopYF = sLF + 9,    // sum over top-wall contacts of y of the wall grain
+  sTopF,               // number of top-wall contacts
   sBotYF, sBotF,
+  sElastic,            // Hertz normal elastic energy 0.4 F_el deltan
+  sTopVF, sBotVF,      // sums of vx of the wall grain over top / bottom wall contacts
+  sStick,              // sticking spring power
   sNumSums
 };
 enum GrainSum { gN = 0, gVs, gMass, gY, gVx, gYY, gYVx, gKE, gNumSums };
@@ -178,7 +189,7 @@ bool ComputeDissipation::is_sample_step(bigint step) const {
   return step >= args_.start && (step - args_.start) % args_.every == 0;
 }
 
-void ComputeDissipation::sample() {
+void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
   double** x = atom->x;
@@ -190,27 +201,19 @@ void ComputeDissipation::sample() {
   int* type = atom->type;
   int* tag = atom->tag;
   const int nlocal = atom->nlocal;
-
-  // ---- grains of the group: count, volume, velocity profile, kinetic energy
-  double gl[gNumSums] = {}, gs[gNumSums];
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    const double r = radius[i], m = rmass[i], y = x[i][1];
-    gl[gN] += 1.0;
-    gl[gVs] += 4.0 / 3.0 * M_PI * r * r * r;
-    gl[gMass] += m;
-    gl[gY] += y;
-    gl[gVx] += v[i][0];
-    gl[gYY] += y * y;
-    gl[gYVx] += y * v[i][0];
-    gl[gKE] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) +
-               0.5 * 0.4 * m * r * r * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
-  }
-  MPI_Allreduce(gl, gs, gNumSums, MPI_DOUBLE, MPI_SUM, world);
-  const double y_mid = gs[gY] / gs[gN];
-
+  // mid-plane between the walls, from the group's centroid (top/bottom wall contacts)
+  double yl[2] = {0.0, 0.0}, yg[2];
+  for (int i = 0; i < nlocal; ++i)
+    if (mask[i] & groupbit) {
+      yl[0] += x[i][1];
+      yl[1] += 1.0;
+    }
+  MPI_Allreduce(yl, yg, 2, MPI_DOUBLE, MPI_SUM, world);
+  y_mid_ = yg[1] > 0 ? yg[0] / yg[1] : 0.0;
+  stored_.clear();
+  double* cl = force_sums_;
+  for (int k = 0; k < sNumSums; ++k) cl[k] = 0.0;
   // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j)
-  double cl[sNumSums] = {}, cs[sNumSums];
   NeighList* list = pair_->list;
   NeighList* hist = pair_->listgranhistory;
   const int dnum = pair_->dnum();
@@ -241,24 +244,69 @@ void ComputeDissipation::sample() {
       if (!c.in_contact) continue;
       cl[sNc] += 1.0;
       cl[sSliding] += c.sliding ? 1.0 : 0.0;
-      cl[sGn] += c.gamma_n;
-      cl[sGsPaper] += c.gamma_s_paper;
-      cl[sGsActual] += c.gamma_s_actual;
-      cl[sGt] += c.gamma_t_damp;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) cl[sLF + 3 * a + b] += in.delta[a] * c.f_total[b];
-      if (in_i != in_j) {  // a wall contact: lever arm of the wall's grain
+      stored_.push_back({i, j, friction::contact_forces(in, c), {in.delta[0], in.delta[1], in.delta[2]},
+                         {c.f_total[0], c.f_total[1], c.f_total[2]}});
+      // Hertz: U_n = integral of k_n sqrt(reff) s^{3/2} ds = 0.4 F_el deltan. (The
+      // tangential spring's energy is not a potential; its work is kStickPower.)
+      cl[sElastic] += 0.4 * c.fn_elastic * c.deltan;
+      if (in_i != in_j) {  // a wall contact: where the wall meets the layer
         const double yw = in_i ? x[j][1] : x[i][1];
-        const double fy = std::fabs(c.f_total[1]);
-        const bool top = yw > y_mid;
+        const double fy = 1.0;  // each contact counts once (force weights fluctuate too much)
+        const bool top = yw > y_mid_;
         cl[top ? sTopYF : sBotYF] += yw * fy;
+        cl[top ? sTopVF : sBotVF] += (in_i ? v[j][0] : v[i][0]) * fy;
         cl[top ? sTopF : sBotF] += fy;
       }
     }
   }
+  sample_time_ += MPI_Wtime() - t0;
+  pending_ = true;
+}
+
+void ComputeDissipation::finish_sample() {
+  if (!pending_) return;
+  pending_ = false;
+  const double t0 = MPI_Wtime();
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  // rates: force-pass forces times full-step velocities (src/core/contact_power.h);
+  // the sampler fix has just sent v(t+dt), omega(t+dt) to the ghosts
+  double* cl = force_sums_;
+  for (const StoredContact& sc : stored_) {
+    const friction::ContactRates r = friction::contact_rates(sc.forces, v[sc.i], v[sc.j], omega[sc.i], omega[sc.j]);
+    cl[sGn] += r.gamma_n;
+    cl[sGsPaper] += r.gamma_s_paper;
+    cl[sGsActual] += r.gamma_s_actual;
+    cl[sGt] += r.gamma_t_damp;
+    cl[sStick] += r.sticking_spring_power;
+  }
+  double cs[sNumSums];
+  // ---- grains of the group: count, volume, velocity profile, kinetic energy
+  double gl[gNumSums] = {}, gs[gNumSums];
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i], m = rmass[i], y = x[i][1];
+    gl[gN] += 1.0;
+    gl[gVs] += 4.0 / 3.0 * M_PI * r * r * r;
+    gl[gMass] += m;
+    gl[gY] += y;
+    gl[gVx] += v[i][0];
+    gl[gYY] += y * y;
+    gl[gYVx] += y * v[i][0];
+    gl[gKE] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) +
+               0.5 * 0.4 * m * r * r * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
+  }
+  MPI_Allreduce(gl, gs, gNumSums, MPI_DOUBLE, MPI_SUM, world);
+  const double y_mid = gs[gY] / gs[gN];
+
   MPI_Allreduce(cl, cs, sNumSums, MPI_DOUBLE, MPI_SUM, world);
 
-  // ---- the layer: between the force-weighted heights of the wall grains
+  // ---- the layer: between the mean heights of the wall grains touching the group
   const double area = domain->xprd * domain->zprd;
   const bool walls = cs[sTopF] > 0.0 && cs[sBotF] > 0.0;
   double y_lo = domain->boxlo[1], y_hi = domain->boxhi[1];
@@ -267,9 +315,36 @@ void ComputeDissipation::sample() {
     y_lo = cs[sBotYF] / cs[sBotF];
   }
   const double volume = area * (y_hi - y_lo);
-  double vl = 0.0, vs_layer = 0.0;  // solid volume of all grains inside the layer
-  for (int i = 0; i < nlocal; ++i) vl += friction::sphere_volume_in_slab(x[i][1], radius[i], y_lo, y_hi);
-  MPI_Allreduce(&vl, &vs_layer, 1, MPI_DOUBLE, MPI_SUM, world);
+  // Eq. 7 over the inner part of the layer, one grain diameter d away from the
+  // wall planes: each contact weighted by the fraction of its branch vector's y
+  // extent inside the slab (the volume average of the contact stress over the
+  // slab, valid for any slab of freely moving grains). The wall grains are
+  // driven, not free, so slabs that contain them do not average the stress;
+  // by momentum balance the shear stress of the slab is the one the walls feel.
+  const double d_grain = std::cbrt(6.0 * gs[gVs] / (M_PI * gs[gN]));
+  double s_lo = y_lo, s_hi = y_hi;
+  if (walls && y_hi - y_lo > 3.0 * d_grain) {
+    s_lo = y_lo + d_grain;
+    s_hi = y_hi - d_grain;
+  }
+  double sl[9] = {}, ss[9];
+  for (const StoredContact& sc : stored_) {
+    const double yi = x[sc.i][1], yj = yi - sc.delta[1];
+    const double a = std::min(yi, yj), b = std::max(yi, yj);
+    double w = 1.0;
+    if (walls) {
+      if (b > a)
+        w = std::max(0.0, std::min(b, s_hi) - std::max(a, s_lo)) / (b - a);
+      else
+        w = (a >= s_lo && a <= s_hi) ? 1.0 : 0.0;
+    }
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) sl[3 * p + q] += w * sc.delta[p] * sc.f[q];
+  }
+  MPI_Allreduce(sl, ss, 9, MPI_DOUBLE, MPI_SUM, world);
+  // friction_law divides by the layer volume: scale the slab sums to it
+  const double slab_to_layer = (y_hi - y_lo) / (s_hi - s_lo);
+  for (int k = 0; k < 9; ++k) cs[sLF + k] = ss[k] * slab_to_layer;
 
   // ---- the paper's quantities for this sample (src/core/friction_law.h)
   const double np = gs[gN], nc = cs[sNc];
@@ -286,22 +361,25 @@ void ComputeDissipation::sample() {
   fs.volume = volume;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) fs.branch_force[a][b] = cs[sLF + 3 * a + b];
-  // least-squares slope of v_x(y) over the group's grains
-  fs.shear_rate = y_var > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / y_var : 0.0;
+  // least-squares slope of v_x(y) over the group's grains; between walls the
+  // layer's mean shear rate, which is what the energy balance (Eq. 2) needs
+  const double gdot_profile = y_var > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / y_var : 0.0;
+  fs.shear_rate = walls ? (cs[sTopVF] / cs[sTopF] - cs[sBotVF] / cs[sBotF]) / (y_hi - y_lo) : gdot_profile;
   fs.density = gs[gMass] / gs[gVs];
   const friction::FrictionQuantities fq = friction::friction_quantities(fs);
   Fix* wall = find_wall_fix();
 
   std::vector<double>& q = last_;
   q[kMu7] = fq.mu_stress;
-  q[kMu6] = fq.mu_eq6_all;
+  const double contact_work = fq.total_dissipation + cs[sStick];
+  const double gdot_v = std::fabs(fs.shear_rate) * volume;  // (v_top - v_bottom) A between walls
+  q[kMu6] = (fq.pressure > 0 && gdot_v > 0) ? contact_work / (fq.pressure * gdot_v) : 0.0;
   q[kMu6Paper] = fq.mu_eq6_paper;
   q[kMuN] = fq.mu_n;
   q[kMuS] = fq.mu_s_paper;
   q[kMuSActual] = fq.mu_s_actual;
   q[kZ] = fq.z;
-  // phi counts the solid volume of all grains (walls' caps included) inside the layer
-  q[kPhi] = volume > 0 ? vs_layer / volume : 0.0;
+  q[kPhi] = fq.phi;
   q[kI] = fq.inertial_number;
   q[kGammadot] = fs.shear_rate;
   q[kGnNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_n / fq.gamma_tilde : 0.0;
@@ -321,12 +399,17 @@ void ComputeDissipation::sample() {
   q[kGammaSActSum] = cs[sGsActual];
   q[kLayerH] = y_hi - y_lo;
   q[kKinetic] = gs[gKE];
+  q[kElastic] = cs[sElastic];
+  q[kGammadotProfile] = gdot_profile;
+  q[kStickPower] = cs[sStick];
   for (int k = 0; k < kNumCols; ++k) {
     if (!std::isfinite(q[k]))
       fail("non-finite result in column " + std::to_string(k + 1) + " at step " +
            std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
     stats_[k].add(q[k]);
   }
+  gdot_v_.add(gdot_v);
+  work_.add(contact_work);
   corr_lhs_.add(fs.shear_rate, q[kSigmaYX]);
   corr_rhs_.add(nc, nc > 0 ? fq.total_dissipation / nc : 0.0);
   sample_time_ += MPI_Wtime() - t0;
@@ -350,8 +433,8 @@ void ComputeDissipation::compute_vector() {
   extra[kTimeShare] = elapsed > 0 ? sample_time_ / elapsed : 0.0;
   const double syy = stats_[kSigmaYY].mean(), syx = stats_[kSigmaYX].mean();
   extra[kMu7OfMeans] = syy > 0 ? syx / syy : 0.0;
-  const double gt = stats_[kGammaTilde].mean(), ii = stats_[kI].mean(), nc = stats_[kNc].mean();
-  extra[kMu6OfMeans] = (gt > 0 && ii != 0 && nc > 0)
-                           ? stats_[kZ].mean() * stats_[kPhi].mean() / ii * (stats_[kDissTotal].mean() / nc) / gt
-                           : 0.0;
+  const double den = syy * gdot_v_.mean();
+  extra[kMu6OfMeans] = den > 0 ? work_.mean() / den : 0.0;
+  extra[kLastKinetic] = last_[kKinetic];
+  extra[kLastElastic] = last_[kElastic];
 }

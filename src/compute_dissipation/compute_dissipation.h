@@ -18,6 +18,7 @@
 
 #include "compute.h"
 #include "core/dissipation_args.h"
+#include "core/contact_power.h"
 #include "core/hertz_history_contact.h"
 #include "core/running_stats.h"
 
@@ -30,9 +31,11 @@ class ComputeDissipation : public Compute {
   void init() override;
   void compute_vector() override;
 
-  // Called by the sampler fix in post_force.
+  // Called by the sampler fix: the contact forces in post_force, the rates
+  // (with full-step velocities) and the rest of the sample in end_of_step.
   bool is_sample_step(bigint step) const;
-  void sample();
+  void sample_forces();
+  void finish_sample();
 
  private:
   [[noreturn]] void fail(const std::string& msg) const;
@@ -45,7 +48,20 @@ class ComputeDissipation : public Compute {
   int ntypes_ = 0;
   std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
 
+  struct StoredContact {
+    int i, j;  // local / ghost indices, valid until the end of the step
+    friction::ContactForces forces;
+    double delta[3];  // branch vector x_i - x_j [length]
+    double f[3];      // total contact force on i [force]
+  };
+  std::vector<StoredContact> stored_;  // contacts of the pending sample
+  double force_sums_[32] = {};         // sums of the pending sample (local)
+  double y_mid_ = 0.0;
+  bool pending_ = false;
+
   std::vector<friction::RunningStats> stats_;  // one per column
+  friction::RunningStats gdot_v_;   // |gammadot| V per sample
+  friction::RunningStats work_;     // all contact work per sample (numerator of kMu6)
   friction::RunningCovariance corr_lhs_;       // gammadot and sigma_yx (Eq. 3 left side)
   friction::RunningCovariance corr_rhs_;       // N_c and <Gamma_c> (Eq. 3 right side)
   std::vector<double> last_;                   // columns of the last sample

@@ -1,6 +1,8 @@
 #include "compute_dissipation/fix_dissipation_sampler.h"
 
 #include "compute_dissipation/compute_dissipation.h"
+#include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "modify.h"
 #include "update.h"
@@ -10,9 +12,10 @@ using namespace LAMMPS_NS;
 FixDissipationSampler::FixDissipationSampler(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   if (narg != 4) error->all(FLERR, "fix dissipation/sampler is internal to compute dissipation");
   compute_id_ = arg[3];
+  comm_forward = 6;  // v, omega
 }
 
-int FixDissipationSampler::setmask() { return FixConst::POST_FORCE; }
+int FixDissipationSampler::setmask() { return FixConst::POST_FORCE | FixConst::END_OF_STEP; }
 
 void FixDissipationSampler::init() {
   const int k = modify->find_compute(compute_id_.c_str());
@@ -21,5 +24,29 @@ void FixDissipationSampler::init() {
 }
 
 void FixDissipationSampler::post_force(int) {
-  if (compute_->is_sample_step(update->ntimestep)) compute_->sample();
+  if (compute_->is_sample_step(update->ntimestep)) compute_->sample_forces();
+}
+
+void FixDissipationSampler::end_of_step() {
+  if (!compute_->is_sample_step(update->ntimestep)) return;
+  comm->forward_comm_fix(this);
+  compute_->finish_sample();
+}
+
+int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int, int*) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list[k];
+    for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d];
+    for (int d = 0; d < 3; ++d) buf[m++] = atom->omega[i][d];
+  }
+  return 6;  // LIGGGHTS' Comm::forward_comm_fix expects the values per atom
+}
+
+void FixDissipationSampler::unpack_comm(int n, int first, double* buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    for (int d = 0; d < 3; ++d) atom->v[i][d] = buf[m++];
+    for (int d = 0; d < 3; ++d) atom->omega[i][d] = buf[m++];
+  }
 }

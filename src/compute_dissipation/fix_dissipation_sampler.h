@@ -1,7 +1,9 @@
 // Internal fix created by compute dissipation (style dissipation/sampler,
 // ID <compute-ID>_SAMPLER): on the compute's sample steps its post_force hands
-// the force-pass state to ComputeDissipation::sample(); on other steps it
-// returns after one integer test. Not meant to be used directly.
+// the force-pass state to ComputeDissipation::sample_forces(), and its
+// end_of_step sends the full-step velocities and spins to the ghost atoms and
+// calls finish_sample(); on other steps both return after one integer test.
+// Not meant to be used directly.
 #pragma once
 
 #include <string>
@@ -16,6 +18,9 @@ class FixDissipationSampler : public Fix {
   int setmask() override;
   void init() override;
   void post_force(int vflag) override;
+  void end_of_step() override;
+  int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
+  void unpack_comm(int n, int first, double* buf) override;
 
  private:
   std::string compute_id_;

@@ -43,7 +43,7 @@ compute diss all dissipation every 1 tangential_damping off
 compute ke all ke
 compute rke all erotate/sphere
 variable etot equal c_ke+c_rke
-thermo_style custom step v_etot c_diss[18] c_diss[20] c_diss[15] c_diss[22] c_diss[23] c_diss[25] c_diss[57]
+thermo_style custom step v_etot c_diss[18] c_diss[20] c_diss[15] c_diss[22] c_diss[23] c_diss[25] c_diss[61]
 thermo_modify format float %.16g
 thermo ${nsteps}
 run ${nsteps}

@@ -1,0 +1,48 @@
+// Dissipation rates of one contact with the integrator's energy bookkeeping.
+//
+// Velocity Verlet applies the force F of the pass at x(t+dt) in two half kicks,
+// v(t+dt/2) -> v(t+dt) -> v(t+3dt/2); the kinetic energy they change is
+// F . v(t+dt) dt exactly (v(t+dt) is the mean of the two half-step
+// velocities). Rates built from the force pass's half-step velocity differ
+// from that by a first-order term (measured: 0.6 % of a sliding collision at
+// dt = t_c/180, ~5 % of the dissipation in dense shear at dt = t_c/20). So
+// the forces, the sliding state and the contact geometry are taken from the
+// force pass (hertz_history_contact.h) and the rates are F . v at the full
+// step:  Gamma_n = -F_n^v . v_n,  Gamma_s = -F_t . v_t (actual) or
+// |F_t| |v_t| (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t.
+#pragma once
+
+#include "hertz_history_contact.h"
+
+namespace friction {
+
+// What the rates need from the force pass [SI-consistent units, on i].
+struct ContactForces {
+  double en[3] = {0, 0, 0};      // unit normal j -> i
+  double fn_viscous = 0.0;       // non-elastic normal force along en [force]
+  double f_t[3] = {0, 0, 0};     // tangential force [force]
+  double f_t_damp[3] = {0, 0, 0};  // its tangential-damping part (sticking contacts) [force]
+  double cri = 0.0, crj = 0.0;   // contact radii r - deltan/2 (LIGGGHTS' lever arms for spin) [length]
+  bool sliding = false;
+};
+
+ContactForces contact_forces(const HertzContactInput& in, const HertzContactResult& c);
+
+struct ContactRates {
+  double gamma_n = 0.0;         // -F_n^v . v_n [energy/time]
+  double gamma_s_paper = 0.0;   // sliding: |F_t| |v_t|
+  double gamma_s_actual = 0.0;  // sliding: -F_t . v_t
+  double gamma_t_damp = 0.0;    // sticking: -F_t^damp . v_t
+  // sticking: -(F_t - F_t^damp) . v_t, the work rate of the tangential spring
+  // on the relative motion. For a conservative spring this would be the rate of
+  // change of its energy and average to zero; LIGGGHTS' incremental spring
+  // (stiffness kt ~ sqrt(deltan), history projected every step) is not
+  // conservative, and the mean of this term is the energy it loses.
+  double sticking_spring_power = 0.0;
+};
+
+// Velocities and spins of i and j at the full step t+dt.
+ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],
+                           const double omega_i[3], const double omega_j[3]);
+
+}  // namespace friction

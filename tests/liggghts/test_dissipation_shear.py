@@ -1,0 +1,136 @@
+"""compute dissipation in steady shear of a small cell (fix pressure/wall):
+
+- rank invariance: from one restart file, the first sample's sums on 1, 2 and
+  4 MPI ranks agree to 1e-10 relative (each contact counted once);
+- energy balance: over a window of steady shear, the work of the walls
+  (fix pressure/wall f_ID[8]) equals the integral of the total dissipation
+  (flowing-flowing and flowing-wall contacts, -F_t.v_t for sliding) plus the
+  change of kinetic and elastic energy, within 1 %;
+- Eq. 6 (all dissipation, mean factors) within 2 % of Eq. 7 (mean stresses);
+- reports the size of the paper's |F_t||v_t| bias.
+
+    test_dissipation_shear.py I
+"""
+import os
+import sys
+
+import harness
+
+I = float(sys.argv[1])
+CELL = dict(N=600, hd=10, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=I, strain=2.0)
+WINDOW = 4.0 if I < 0.2 else 10.0  # strain of the averaging window (longer at high I: larger fluctuations)
+
+PREPARE = """
+include ${inputs}/shear_params.lmp
+include ${inputs}/shear_pack.lmp
+include ${inputs}/shear_start.lmp
+run ${nshear}
+print "prepared Vw ${Vw} dt ${dt} gap $(f_walls[5])"
+write_restart base.restart
+"""
+
+CONTINUE = """
+include ${{inputs}}/shear_params.lmp
+read_restart {restart}
+newton off
+neighbor $(0.2*v_d) bin
+neigh_modify delay 0
+communicate single vel yes
+variable kn equal ${{P}}*${{stiff}}^1.5
+variable gn equal ${{gstar}}/(${{d}}^2*sqrt(${{rho}}/${{kn}}))
+fix m1 all property/global kn peratomtypepair 1 ${{kn}}
+fix m2 all property/global kt peratomtypepair 1 $(v_kn/2)
+fix m3 all property/global gamman peratomtypepair 1 ${{gn}}
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 ${{mu_p}}
+pair_style gran model hertz/stiffness tangential history tangential_damping off
+pair_coeff * *
+timestep {dt}
+fix integ flow nve/sphere
+fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
+compute diss flow dissipation wall walls every 1 start $(step+1) tangential_damping off
+compute ke flow ke
+compute rke flow erotate/sphere
+variable ekin equal c_ke+c_rke
+{body}
+"""
+NC = 30  # columns of means in compute dissipation
+checks = harness.Checks(f"test_dissipation_shear I={I}")
+prep = harness.run(PREPARE, np=2, variables=CELL, timeout=900)
+if not checks.check(prep.returncode == 0, f"prepare: exit {prep.returncode} {prep.errors()[:1]}"):
+    checks.done()
+pv = prep.printed("prepared")
+base = os.path.join(prep.workdir, "base.restart")
+
+
+def cont(np, body):
+    return harness.run(CONTINUE.format(restart=base, dt=repr(pv["dt"]), vw=repr(pv["Vw"]), body=body), np=np,
+                       variables=dict(CELL), timeout=1200)
+
+
+# ---- rank invariance of one sample
+SUMS = [16, 17, 18, 20, 22, 23, 24, 25, 15, 26, 28]  # sigma_yy, shear stress, dissipation, ..., elastic
+one_step = ("thermo_style custom step " + " ".join(f"c_diss[{k}]" for k in SUMS) +
+            "\nthermo_modify format float %.17g\nthermo 1\nrun 1\n")
+vals = {}
+for np in (1, 2, 4):
+    r = cont(np, one_step)
+    if checks.check(r.returncode == 0, f"{np} ranks: one sampled step ({r.errors()[:1]})"):
+        t = r.runs()[0]
+        vals[np] = [t[c][-1] for c in list(t)[1:]]
+if len(vals) == 3:
+    worst = max(abs(a - b) / max(abs(a), 1e-300) for np in (2, 4) for a, b in zip(vals[1], vals[np]))
+    print("1-rank sums:", ["%.10e" % v for v in vals[1]])
+    checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
+    checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")
+
+# ---- energy balance and Eq. 6 vs Eq. 7 over a window
+window = f"""
+variable nwin equal ceil({WINDOW}*{pv['gap']}/(2*{pv['Vw']}*{pv['dt']}))
+thermo_style custom step f_walls[8] v_ekin c_diss[{2 * NC + 8}] c_diss[{2 * NC + 3}]
+thermo_modify format float %.17g
+thermo 1
+run 1
+thermo ${{nwin}}
+run $(v_nwin-1)
+thermo_style custom step f_walls[8] v_ekin c_diss[{2 * NC + 8}] c_diss[{2 * NC + 3}] c_diss[18] c_diss[20] c_diss[25] c_diss[24] c_diss[1] c_diss[2] c_diss[3] c_diss[{2 * NC + 5}] c_diss[{2 * NC + 6}] c_diss[{NC + 18}] c_diss[7] c_diss[8] c_diss[9] c_diss[10] c_diss[19] c_diss[15] c_diss[{2 * NC + 1}] c_diss[{2 * NC + 2}] c_diss[{2 * NC + 4}] c_diss[30] c_diss[16] f_walls[1] c_diss[17] f_walls[4]
+fix wavg all ave/time 1 ${{nwin}} ${{nwin}} f_walls[1] f_walls[4]
+run 0
+"""
+r = cont(2, window)
+if checks.check(r.returncode == 0, f"window run ({r.errors()[:1]})"):
+    t0, t1 = r.runs()[0], r.runs()[2]
+    names = ["step", "work", "ekin", "elastic", "samples", "diss", "diss_paper", "gs_act", "gs_paper", "mu7", "mu6",
+             "mu6p", "mu7m", "mu6m", "diss_std", "Z", "phi", "I", "gdot", "gdot_wall", "slide", "corr_l", "corr_r",
+             "time_share", "stick", "syy", "sig_wall", "syx", "tau_wall"]
+    end = dict(zip(names, [t1[c][-1] for c in t1]))
+    start = dict(zip(names, [t0[c][0] for c in t0]))
+    # the compute's elastic energy at the window start: its first sample (one step in)
+    start["elastic"] = t0[list(t0)[3]][1]
+    dt = pv["dt"]
+    work = end["work"] - start["work"]
+    diss = end["diss"] * end["samples"] * dt
+    d_kin = end["ekin"] - start["ekin"]
+    d_el = end["elastic"] - start["elastic"]
+    stick = end["stick"] * end["samples"] * dt
+    # Every term is measured on the same steps, so the balance is an identity
+    # of the discrete dynamics up to the integrator's O(dt^2) error: no
+    # statistical error enters (wall work and dissipation fluctuate together).
+    bal = (diss + stick + d_kin + d_el) / work - 1
+    print(f"I={I}: window {WINDOW} strain, {end['samples']:.0f} samples; wall work {work:.6e} J = "
+          f"dissipation {diss:.6e} J + sticking-spring work {stick:+.3e} J + dKE {d_kin:+.3e} J + "
+          f"dU_n {d_el:+.3e} J; balance error {bal:+.4e}; without the sticking-spring term "
+          f"{(diss + d_kin + d_el) / work - 1:+.4e}")
+    checks.check(abs(bal) < 0.01, f"I={I}: energy balance closes within 1 % ({bal:+.2e})")
+    print(f"I={I}: mu Eq.7 {end['mu7m']:.4f}, Eq.6 {end['mu6m']:.4f} (means of per-sample values: {end['mu7']:.4f}, "
+          f"{end['mu6']:.4f}); Z {end['Z']:.3f} phi {end['phi']:.4f} I {end['I']:.4f} gammadot {end['gdot']:.2f} "
+          f"(walls {end['gdot_wall']:.2f}) sliding fraction {end['slide']:.3f}")
+    print(f"I={I}: layer stress sigma_yy {end['syy']:.2f} Pa, shear {end['syx']:.2f} Pa (means over samples)")
+    checks.check(abs(end["mu6m"] / end["mu7m"] - 1) < 0.02,
+                 f"I={I}: Eq. 6 within 2 % of Eq. 7 ({end['mu6m'] / end['mu7m'] - 1:+.3e})")
+    bias = end["gs_paper"] / end["gs_act"] - 1
+    print(f"I={I}: paper's |F_t||v_t| exceeds -F_t.v_t by {bias:.2%} of the sliding term "
+          f"(Eq. 6 paper form {end['mu6p']:.4f}); Eq. 3 fluctuation correlations {end['corr_l']:+.3e} (lhs), "
+          f"{end['corr_r']:+.3e} (rhs); compute time share {end['time_share']:.3f} at every-step sampling")
+    checks.check(bias >= 0, f"I={I}: |F_t||v_t| >= -F_t.v_t")
+checks.done()
