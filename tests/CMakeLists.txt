@@ -30,3 +30,6 @@ friction_liggghts_test(test_wall_servo_steady_I0.01 SCRIPT test_wall_servo ARGS 
 friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIMEOUT 1500 LABELS "wall;servo")
 friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
+friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
+friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
+friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")

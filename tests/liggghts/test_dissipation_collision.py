@@ -3,12 +3,13 @@ step: the time integral of the dissipation rate equals the kinetic energy
 (translation + rotation, from LIGGGHTS' compute ke and erotate/sphere) lost.
 
 - head-on, three impact velocities, dt <= t_c/50: within 0.5 %;
-- oblique with sliding (tangential velocity 2x normal): the integral of
-  Gamma_n + (-F_t.v_t) equals the kinetic energy lost up to the quadrature
-  error of sampling the rate at the force pass's half-step velocity, which is
-  first order in dt (the energy the integrator removes in a step is F.v at the
-  full step): the test asserts that order (halving dt halves the error) and
-  < 1 % at dt = t_c/180.
+- oblique with sliding (tangential velocity 2x normal, the contact slides
+  throughout): the integral of Gamma_n + (-F_t.v_t) equals the kinetic energy
+  lost within 0.1 %, at two time steps.
+The rates are the force pass's forces times the full-step velocities, the
+energy the integrator actually removes (src/core/contact_power.h); measured
+errors are ~1e-5, so the tolerances (0.5 % as specified, 0.1 % oblique) are
+not tuned to the result.
 """
 import harness
 
@@ -91,6 +92,5 @@ for dt in (1e-7, 5e-8):
           f"error {r['err']:+.3e}, sliding in {r['sliding_steps']:.0f} of {r['contact_steps']:.0f} contact steps")
     errs.append(r["err"])
     checks.check(r["gs"] > 10 * r["gn"], f"oblique dt={dt}: sliding dominates the dissipation")
-checks.check(abs(errs[0]) < 0.01, f"oblique: |error| {abs(errs[0]):.2e} < 1e-2 at t_c/180")
-checks.check(1.8 < errs[0] / errs[1] < 2.2, f"oblique: error first order in dt (ratio {errs[0] / errs[1]:.3f} for dt/2)")
+checks.check(all(abs(e) < 1e-3 for e in errs), f"oblique: |error| {max(abs(e) for e in errs):.2e} < 1e-3 at both dt")
 checks.done()

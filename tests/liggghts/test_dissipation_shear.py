@@ -84,6 +84,28 @@ if len(vals) == 3:
     checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
     checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")
 
+# ---- Eq. 7 against LIGGGHTS' own virial: with the group `all` (no walls, no
+# slab) sigma_yy V = sum l_y f_y must equal -sum of compute stress/atom over all
+# grains, which LIGGGHTS accumulates in its own force pass of the same step.
+virial = CONTINUE.replace("compute diss flow dissipation wall walls", "compute diss all dissipation")
+virial = virial.format(restart=base, dt=repr(pv["dt"]), vw=repr(pv["Vw"]), body="""
+compute sa all stress/atom pair
+compute st all reduce sum c_sa[1] c_sa[2] c_sa[3]
+variable lig equal -c_st[2]
+variable ours equal c_diss[16]*vol
+thermo_style custom step v_lig v_ours c_diss[22]
+thermo_modify format float %.17g
+thermo 1
+run 3
+""")
+for np in (1, 2):
+    r = harness.run(virial, np=np, variables=dict(CELL), timeout=600)
+    if checks.check(r.returncode == 0, f"virial check on {np} ranks: run ({r.errors()[:1]})"):
+        t = r.runs("step lig ours nc".split())[0]
+        rel = max(abs(a - b) / abs(a) for a, b in zip(t["lig"][1:], t["ours"][1:]))
+        checks.check(rel < 1e-12 and t["nc"][-1] > 0,
+                     f"{np} ranks: sum l_y f_y = LIGGGHTS' stress/atom sum to {rel:.1e} (< 1e-12) over 3 steps")
+
 # ---- energy balance and Eq. 6 vs Eq. 7 over a window
 window = f"""
 variable nwin equal ceil({WINDOW}*{pv['gap']}/(2*{pv['Vw']}*{pv['dt']}))
