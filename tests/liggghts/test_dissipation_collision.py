@@ -44,12 +44,15 @@ compute diss all dissipation every 1 tangential_damping off
 compute ke all ke
 compute rke all erotate/sphere
 variable etot equal c_ke+c_rke
-thermo_style custom step v_etot c_diss[18] c_diss[20] c_diss[15] c_diss[22] c_diss[23] c_diss[25] c_diss[61]
+thermo_style custom step v_etot {cols}
 thermo_modify format float %.16g
 thermo ${nsteps}
 run ${nsteps}
 """
 COLS = "step etot diss diss_paper slide nc gn gs_act samples".split()
+SCRIPT = SCRIPT.replace("{cols}", " ".join(f"c_diss[{harness.diss(c)}]" for c in
+                                          ["diss", "diss_paper", "sliding_fraction", "nc", "gn_sum", "gs_act_sum",
+                                           "samples"]))
 T_END = 6e-4  # [s] long after the contact (t_c ~ 2e-5 s)
 
 

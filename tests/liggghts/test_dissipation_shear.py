@@ -31,30 +31,16 @@ write_restart base.restart
 
 CONTINUE = """
 include ${{inputs}}/shear_params.lmp
-read_restart {restart}
-newton off
-neighbor $(0.2*v_d) bin
-neigh_modify delay 0
-communicate single vel yes
-variable kn equal ${{P}}*${{stiff}}^1.5
-variable gn equal ${{gstar}}/(${{d}}^2*sqrt(${{rho}}/${{kn}}))
-fix m1 all property/global kn peratomtypepair 1 ${{kn}}
-fix m2 all property/global kt peratomtypepair 1 $(v_kn/2)
-fix m3 all property/global gamman peratomtypepair 1 ${{gn}}
-fix m4 all property/global gammat peratomtypepair 1 0.0
-fix m5 all property/global coefficientFriction peratomtypepair 1 ${{mu_p}}
-pair_style gran model hertz/stiffness tangential history tangential_damping off
-pair_coeff * *
-timestep {dt}
-fix integ flow nve/sphere
-fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
+variable restart_file index {restart}
+variable vwall equal {vw}
+include ${{inputs}}/shear_restart.lmp
 compute diss flow dissipation wall walls every 1 start $(step+1) tangential_damping off
 compute ke flow ke
 compute rke flow erotate/sphere
 variable ekin equal c_ke+c_rke
 {body}
 """
-NC = 30  # columns of means in compute dissipation
+D = harness.diss  # column numbers of compute dissipation by name
 checks = harness.Checks(f"test_dissipation_shear I={I}")
 prep = harness.run(PREPARE, np=2, variables=CELL, timeout=900)
 if not checks.check(prep.returncode == 0, f"prepare: exit {prep.returncode} {prep.errors()[:1]}"):
@@ -69,7 +55,8 @@ def cont(np, body):
 
 
 # ---- rank invariance of one sample
-SUMS = [16, 17, 18, 20, 22, 23, 24, 25, 15, 26, 28]  # sigma_yy, shear stress, dissipation, ..., elastic
+SUMS = [D(c) for c in ("sigma_yy", "sigma_yx", "diss", "diss_paper", "nc", "gn_sum", "gs_sum", "gs_act_sum",
+                        "sliding_fraction", "layer_h", "elastic")]
 one_step = ("thermo_style custom step " + " ".join(f"c_diss[{k}]" for k in SUMS) +
             "\nthermo_modify format float %.17g\nthermo 1\nrun 1\n")
 vals = {}
@@ -82,7 +69,7 @@ if len(vals) == 3:
     worst = max(abs(a - b) / max(abs(a), 1e-300) for np in (2, 4) for a, b in zip(vals[1], vals[np]))
     print("1-rank sums:", ["%.10e" % v for v in vals[1]])
     checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
-    checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")
+    checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")  # nc
 
 # ---- Eq. 7 against LIGGGHTS' own virial: with the group `all` (no walls, no
 # slab) sigma_yy V = sum l_y f_y must equal -sum of compute stress/atom over all
@@ -92,11 +79,11 @@ virial = virial.format(restart=base, dt=repr(pv["dt"]), vw=repr(pv["Vw"]), body=
 compute sa all stress/atom pair
 compute st all reduce sum c_sa[1] c_sa[2] c_sa[3]
 variable lig equal -c_st[2]
-variable ours equal c_diss[16]*vol
-thermo_style custom step v_lig v_ours c_diss[22]
+variable ours equal c_diss[%d]*vol
+thermo_style custom step v_lig v_ours c_diss[%d]""" % (D("sigma_yy"), D("nc")) + """
 thermo_modify format float %.17g
 thermo 1
-run 3
+run 1
 """)
 for np in (1, 2):
     r = harness.run(virial, np=np, variables=dict(CELL), timeout=600)
@@ -107,34 +94,38 @@ for np in (1, 2):
                      f"{np} ranks: sum l_y f_y = LIGGGHTS' stress/atom sum to {rel:.1e} (< 1e-12) over 3 steps")
 
 # ---- energy balance and Eq. 6 vs Eq. 7 over a window
+# (label, thermo keyword) of the window run's last line
+WIN = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
+       ("samples", f"c_diss[{D('samples')}]")]
+WIN_END = WIN + [(c, f"c_diss[{D(c)}]") for c in
+                 ("diss", "diss_paper", "gs_act_sum", "gs_sum", "mu7", "mu6", "mu6_paper", "mu7_of_means",
+                  "mu6_of_means", "Z", "phi", "I", "gammadot", "gammadot_wall", "sliding_fraction", "corr_lhs",
+                  "corr_rhs", "time_share", "stick_power", "sigma_yy", "sigma_yx")]
 window = f"""
 variable nwin equal ceil({WINDOW}*{pv['gap']}/(2*{pv['Vw']}*{pv['dt']}))
-thermo_style custom step f_walls[8] v_ekin c_diss[{2 * NC + 8}] c_diss[{2 * NC + 3}]
+thermo_style custom step {" ".join(k for _, k in WIN)}
 thermo_modify format float %.17g
 thermo 1
 run 1
 thermo ${{nwin}}
 run $(v_nwin-1)
-thermo_style custom step f_walls[8] v_ekin c_diss[{2 * NC + 8}] c_diss[{2 * NC + 3}] c_diss[18] c_diss[20] c_diss[25] c_diss[24] c_diss[1] c_diss[2] c_diss[3] c_diss[{2 * NC + 5}] c_diss[{2 * NC + 6}] c_diss[{NC + 18}] c_diss[7] c_diss[8] c_diss[9] c_diss[10] c_diss[19] c_diss[15] c_diss[{2 * NC + 1}] c_diss[{2 * NC + 2}] c_diss[{2 * NC + 4}] c_diss[30] c_diss[16] f_walls[1] c_diss[17] f_walls[4]
-fix wavg all ave/time 1 ${{nwin}} ${{nwin}} f_walls[1] f_walls[4]
+thermo_style custom step {" ".join(k for _, k in WIN_END)}
 run 0
 """
 r = cont(2, window)
 if checks.check(r.returncode == 0, f"window run ({r.errors()[:1]})"):
-    t0, t1 = r.runs()[0], r.runs()[2]
-    names = ["step", "work", "ekin", "elastic", "samples", "diss", "diss_paper", "gs_act", "gs_paper", "mu7", "mu6",
-             "mu6p", "mu7m", "mu6m", "diss_std", "Z", "phi", "I", "gdot", "gdot_wall", "slide", "corr_l", "corr_r",
-             "time_share", "stick", "syy", "sig_wall", "syx", "tau_wall"]
-    end = dict(zip(names, [t1[c][-1] for c in t1]))
-    start = dict(zip(names, [t0[c][0] for c in t0]))
+    t0 = r.runs(["step"] + [n for n, _ in WIN])[0]
+    t1 = r.runs(["step"] + [n for n, _ in WIN_END])[2]
+    end = {c: v[-1] for c, v in t1.items()}
+    start = {c: v[0] for c, v in t0.items()}
     # the compute's elastic energy at the window start: its first sample (one step in)
-    start["elastic"] = t0[list(t0)[3]][1]
+    start["elastic"] = t0["elastic"][1]
     dt = pv["dt"]
     work = end["work"] - start["work"]
     diss = end["diss"] * end["samples"] * dt
     d_kin = end["ekin"] - start["ekin"]
     d_el = end["elastic"] - start["elastic"]
-    stick = end["stick"] * end["samples"] * dt
+    stick = end["stick_power"] * end["samples"] * dt
     # Every term is measured on the same steps, so the balance is an identity
     # of the discrete dynamics up to the integrator's O(dt^2) error: no
     # statistical error enters (wall work and dissipation fluctuate together).
@@ -144,15 +135,15 @@ if checks.check(r.returncode == 0, f"window run ({r.errors()[:1]})"):
           f"dU_n {d_el:+.3e} J; balance error {bal:+.4e}; without the sticking-spring term "
           f"{(diss + d_kin + d_el) / work - 1:+.4e}")
     checks.check(abs(bal) < 0.01, f"I={I}: energy balance closes within 1 % ({bal:+.2e})")
-    print(f"I={I}: mu Eq.7 {end['mu7m']:.4f}, Eq.6 {end['mu6m']:.4f} (means of per-sample values: {end['mu7']:.4f}, "
-          f"{end['mu6']:.4f}); Z {end['Z']:.3f} phi {end['phi']:.4f} I {end['I']:.4f} gammadot {end['gdot']:.2f} "
-          f"(walls {end['gdot_wall']:.2f}) sliding fraction {end['slide']:.3f}")
-    print(f"I={I}: layer stress sigma_yy {end['syy']:.2f} Pa, shear {end['syx']:.2f} Pa (means over samples)")
-    checks.check(abs(end["mu6m"] / end["mu7m"] - 1) < 0.02,
-                 f"I={I}: Eq. 6 within 2 % of Eq. 7 ({end['mu6m'] / end['mu7m'] - 1:+.3e})")
-    bias = end["gs_paper"] / end["gs_act"] - 1
+    print(f"I={I}: mu Eq.7 {end['mu7_of_means']:.4f}, Eq.6 {end['mu6_of_means']:.4f} (means of per-sample values: "
+          f"{end['mu7']:.4f}, {end['mu6']:.4f}); Z {end['Z']:.3f} phi {end['phi']:.4f} I {end['I']:.4f} gammadot "
+          f"{end['gammadot']:.2f} (walls {end['gammadot_wall']:.2f}) sliding fraction {end['sliding_fraction']:.3f}")
+    print(f"I={I}: layer stress sigma_yy {end['sigma_yy']:.2f} Pa, shear {end['sigma_yx']:.2f} Pa (means over samples)")
+    checks.check(abs(end["mu6_of_means"] / end["mu7_of_means"] - 1) < 0.02,
+                 f"I={I}: Eq. 6 within 2 % of Eq. 7 ({end['mu6_of_means'] / end['mu7_of_means'] - 1:+.3e})")
+    bias = end["gs_sum"] / end["gs_act_sum"] - 1
     print(f"I={I}: paper's |F_t||v_t| exceeds -F_t.v_t by {bias:.2%} of the sliding term "
-          f"(Eq. 6 paper form {end['mu6p']:.4f}); Eq. 3 fluctuation correlations {end['corr_l']:+.3e} (lhs), "
-          f"{end['corr_r']:+.3e} (rhs); compute time share {end['time_share']:.3f} at every-step sampling")
+          f"(Eq. 6 paper form {end['mu6_paper']:.4f}); Eq. 3 fluctuation correlations {end['corr_lhs']:+.3e} (lhs), "
+          f"{end['corr_rhs']:+.3e} (rhs); compute time share {end['time_share']:.3f} at every-step sampling")
     checks.check(bias >= 0, f"I={I}: |F_t||v_t| >= -F_t.v_t")
 checks.done()

@@ -24,27 +24,10 @@ write_restart base.restart
 # the box, contact history and fix pressure/wall's state, but not pair/fix
 # settings), then runs with thermo every 100 steps.
 CONTINUE = """
-variable inputs index .
 include ${{inputs}}/shear_params.lmp
-read_restart {restart}
-newton off
-neighbor $(0.2*v_d) bin
-neigh_modify delay 0
-communicate single vel yes
-variable kn equal ${{P}}*${{stiff}}^1.5
-variable gn equal ${{gstar}}/(${{d}}^2*sqrt(${{rho}}/${{kn}}))
-fix m1 all property/global kn peratomtypepair 1 ${{kn}}
-fix m2 all property/global kt peratomtypepair 1 $(v_kn/2)
-fix m3 all property/global gamman peratomtypepair 1 ${{gn}}
-fix m4 all property/global gammat peratomtypepair 1 0.0
-fix m5 all property/global coefficientFriction peratomtypepair 1 ${{mu_p}}
-pair_style gran model hertz/stiffness tangential history tangential_damping off
-pair_coeff * *
-variable vref equal sqrt(${{P}}/${{rho}})
-variable tc equal 2.48*${{d}}*sqrt(${{rho}}/${{kn}})*(${{vref}}*sqrt(${{rho}}/${{kn}}))^(-0.2)
-timestep $(v_dtfrac*v_tc)
-fix integ flow nve/sphere
-fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
+variable restart_file index {restart}
+variable vwall equal {vw}
+include ${{inputs}}/shear_restart.lmp
 group walls union bot top
 thermo_style custom step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]
 thermo_modify lost error norm no format float %.15g
