@@ -28,7 +28,10 @@ class Result:
         shortens the header names (f_walls[1] prints as walls[1]), so callers
         may pass `names`, the thermo_style keywords in order, to key by those."""
         tables = []
-        lines = self.output.splitlines()
+        # LIGGGHTS' own log: stdout may interleave MPI runtime messages
+        log = os.path.join(self.workdir, "log.test")
+        text = open(log, errors="replace").read() if os.path.exists(log) else self.output
+        lines = text.splitlines()
         i = 0
         while i < len(lines):
             if lines[i].split()[:1] == ["Step"]:

@@ -67,7 +67,8 @@ for np in (1, 2, 4):
         vals[np] = [t[c][-1] for c in list(t)[1:]]
 if len(vals) == 3:
     worst = max(abs(a - b) / max(abs(a), 1e-300) for np in (2, 4) for a, b in zip(vals[1], vals[np]))
-    print("1-rank sums:", ["%.10e" % v for v in vals[1]])
+    for np in (1, 2, 4):
+        print(f"{np}-rank sums:", ["%.10e" % v for v in vals[np]])
     checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
     checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")  # nc
 
@@ -89,9 +90,10 @@ for np in (1, 2):
     r = harness.run(virial, np=np, variables=dict(CELL), timeout=600)
     if checks.check(r.returncode == 0, f"virial check on {np} ranks: run ({r.errors()[:1]})"):
         t = r.runs("step lig ours nc".split())[0]
-        rel = max(abs(a - b) / abs(a) for a, b in zip(t["lig"][1:], t["ours"][1:]))
+        # one sampled step: the compute's mean over one sample is that step's value
+        rel = abs(t["lig"][1] - t["ours"][1]) / abs(t["lig"][1])
         checks.check(rel < 1e-12 and t["nc"][-1] > 0,
-                     f"{np} ranks: sum l_y f_y = LIGGGHTS' stress/atom sum to {rel:.1e} (< 1e-12) over 3 steps")
+                     f"{np} ranks: sum l_y f_y = LIGGGHTS' stress/atom sum to {rel:.1e} (< 1e-12)")
 
 # ---- energy balance and Eq. 6 vs Eq. 7 over a window
 # (label, thermo keyword) of the window run's last line
