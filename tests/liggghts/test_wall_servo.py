@@ -12,9 +12,9 @@ import sys
 
 import harness
 
-# Small cell: 600 grains, h/d ~ 10. Stiffness 1e3 at I = 0.01 keeps the step
+# Small cell: 600 grains, flowing layer ~6 d~ (cell ~10 d~ high). Stiffness 1e3 at I = 0.01 keeps the step
 # count affordable in CI (dt grows as stiffness^-0.6); 1e4 (paper) at I = 0.3.
-CELL = dict(N=600, hd=10, nthermo=100000, np_pack=20000, tcomp=30)
+CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=30)
 
 MEASURE = """
 compute fyt top reduce sum fy
