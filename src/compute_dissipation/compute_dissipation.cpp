@@ -73,7 +73,7 @@ enum Extra {
   kTimeShare,    // wall time in sample() / wall time since the first sample
   kMu7OfMeans,   // mean sigma_yx / mean sigma_yy (the paper's mu)
   kMu6OfMeans,   // Eq. 6 from time means (the paper's use): mean contact work /
-                 // (mean sigma_yy * mean |gammadot| V), identical to (Z phi / I) <Gamma_c> / Gamma~
+                 // (mean sigma_yy * mean |gammadot| V); per sample this equals (Z phi / I) <Gamma_c> / Gamma~
   kLastKinetic,  // kinetic energy of the group at the last sample [energy]
   kLastElastic,  // elastic contact energy at the last sample [energy]
   kNumExtras
@@ -181,6 +181,10 @@ void ComputeDissipation::init() {
     fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) +
          " values per contact, expected the 3 of tangential history)");
   if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
+  if (pair_->freeze_group_bit() || pair_->fr_pair())
+    fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
+  if (modify->find_fix(sampler_id_.c_str()) < 0)
+    fail("its internal fix " + sampler_id_ + " was removed (unfix); re-create the compute");
   read_contact_params();
   find_wall_fix();
 }
@@ -201,15 +205,13 @@ void ComputeDissipation::sample_forces() {
   int* type = atom->type;
   int* tag = atom->tag;
   const int nlocal = atom->nlocal;
-  // mid-plane between the walls, from the group's centroid (top/bottom wall contacts)
-  double yl[2] = {0.0, 0.0}, yg[2];
-  for (int i = 0; i < nlocal; ++i)
-    if (mask[i] & groupbit) {
-      yl[0] += x[i][1];
-      yl[1] += 1.0;
-    }
-  MPI_Allreduce(yl, yg, 2, MPI_DOUBLE, MPI_SUM, world);
-  y_mid_ = yg[1] > 0 ? yg[0] / yg[1] : 0.0;
+  // the wall groups of the `wall` fix, read through Fix::extract
+  int top_bit = 0, bottom_bit = 0;
+  if (Fix* wall = find_wall_fix()) {
+    int dim = 0;
+    top_bit = *static_cast<int*>(wall->extract("top_groupbit", dim));
+    bottom_bit = *static_cast<int*>(wall->extract("bottom_groupbit", dim));
+  }
   stored_.clear();
   double* cl = force_sums_;
   for (int k = 0; k < sNumSums; ++k) cl[k] = 0.0;
@@ -249,13 +251,12 @@ void ComputeDissipation::sample_forces() {
       // Hertz: U_n = integral of k_n sqrt(reff) s^{3/2} ds = 0.4 F_el deltan. (The
       // tangential spring's energy is not a potential; its work is kStickPower.)
       cl[sElastic] += 0.4 * c.fn_elastic * c.deltan;
-      if (in_i != in_j) {  // a wall contact: where the wall meets the layer
-        const double yw = in_i ? x[j][1] : x[i][1];
-        const double fy = 1.0;  // each contact counts once (force weights fluctuate too much)
-        const bool top = yw > y_mid_;
-        cl[top ? sTopYF : sBotYF] += yw * fy;
-        cl[top ? sTopVF : sBotVF] += (in_i ? v[j][0] : v[i][0]) * fy;
-        cl[top ? sTopF : sBotF] += fy;
+      const int w = in_i ? j : i;  // the partner outside the group, if any
+      const bool top = (mask[w] & top_bit) && in_i != in_j, bottom = (mask[w] & bottom_bit) && in_i != in_j;
+      if (top || bottom) {  // a wall contact: where the wall meets the layer (each counts once)
+        cl[top ? sTopYF : sBotYF] += x[w][1];
+        cl[top ? sTopVF : sBotVF] += v[w][0];
+        cl[top ? sTopF : sBotF] += 1.0;
       }
     }
   }
@@ -308,11 +309,15 @@ void ComputeDissipation::finish_sample() {
 
   // ---- the layer: between the mean heights of the wall grains touching the group
   const double area = domain->xprd * domain->zprd;
-  const bool walls = cs[sTopF] > 0.0 && cs[sBotF] > 0.0;
+  const bool walls = !args_.wall_fix.empty();
   double y_lo = domain->boxlo[1], y_hi = domain->boxhi[1];
   if (walls) {
+    if (!(cs[sTopF] > 0.0 && cs[sBotF] > 0.0))
+      fail("keyword 'wall': the group touches " + std::string(cs[sTopF] > 0.0 ? "no bottom" : "no top") +
+           " wall grain at step " + std::to_string(update->ntimestep) + ": no layer between the walls");
     y_hi = cs[sTopYF] / cs[sTopF];
     y_lo = cs[sBotYF] / cs[sBotF];
+    if (!(y_hi > y_lo)) fail("keyword 'wall': the top wall is not above the bottom wall");
   }
   const double volume = area * (y_hi - y_lo);
   // Eq. 7 over the inner part of the layer, one grain diameter d away from the
@@ -429,8 +434,10 @@ void ComputeDissipation::compute_vector() {
   extra[kCorrLhs] = rel_cov(corr_lhs_);
   extra[kCorrRhs] = rel_cov(corr_rhs_);
   extra[kSamples] = stats_[0].count();
+  // the same value on every rank (scripts may branch on it): the slowest rank's share
   const double elapsed = first_sample_wall_ >= 0 ? MPI_Wtime() - first_sample_wall_ : 0.0;
-  extra[kTimeShare] = elapsed > 0 ? sample_time_ / elapsed : 0.0;
+  const double share = elapsed > 0 ? sample_time_ / elapsed : 0.0;
+  MPI_Allreduce(&share, &extra[kTimeShare], 1, MPI_DOUBLE, MPI_MAX, world);
   const double syy = stats_[kSigmaYY].mean(), syx = stats_[kSigmaYX].mean();
   extra[kMu7OfMeans] = syy > 0 ? syx / syy : 0.0;
   const double den = syy * gdot_v_.mean();

@@ -10,7 +10,7 @@
 // (x(t+dt), v(t+dt/2), tangential history just updated). Every contact with at
 // least one grain of the group is visited once, whatever the rank count, and
 // re-evaluated with the hertz/stiffness + tangential history law. Steps that
-// are not sampled cost one integer test. Output: global vector, see
+// are not sampled cost two integer tests. Output: global vector, see
 // README.md and kColumns in the .cpp.
 #pragma once
 
@@ -56,7 +56,6 @@ class ComputeDissipation : public Compute {
   };
   std::vector<StoredContact> stored_;  // contacts of the pending sample
   double force_sums_[32] = {};         // sums of the pending sample (local)
-  double y_mid_ = 0.0;
   bool pending_ = false;
 
   std::vector<friction::RunningStats> stats_;  // one per column

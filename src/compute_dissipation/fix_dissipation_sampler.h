@@ -2,7 +2,7 @@
 // ID <compute-ID>_SAMPLER): on the compute's sample steps its post_force hands
 // the force-pass state to ComputeDissipation::sample_forces(), and its
 // end_of_step sends the full-step velocities and spins to the ghost atoms and
-// calls finish_sample(); on other steps both return after one integer test.
+// calls finish_sample(); on other steps each returns after one integer test.
 // Not meant to be used directly.
 #pragma once
 

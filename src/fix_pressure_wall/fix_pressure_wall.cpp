@@ -97,12 +97,11 @@ int FixPressureWall::find_variable(const friction::NumberOrVariable& v, const ch
 double FixPressureWall::evaluate(const friction::NumberOrVariable& v, const char* keyword) const {
   if (!v.is_variable) return v.value;
   const int ivar = std::strcmp(keyword, "pressure") == 0 ? pressure_var_ : vx_var_;
-  // Inside a run, computes the variable uses must be told to be current (LAMMPS
-  // convention); during init() the compute lists do not exist yet.
-  const bool in_run = evaluating_in_run_;
-  if (in_run) modify->clearstep_compute();
+  // computes the variable uses must be told to be current (LAMMPS convention);
+  // only called from setup() and the time steps, never from init()
+  modify->clearstep_compute();
   const double value = input->variable->compute_equal(ivar);
-  if (in_run) modify->addstep_compute(update->ntimestep + 1);
+  modify->addstep_compute(update->ntimestep + 1);
   if (!std::isfinite(value))
     fail(std::string("keyword '") + keyword + "': variable '" + v.variable + "' is not finite");
   if (std::strcmp(keyword, "pressure") == 0 && !(value > 0.0))
@@ -115,7 +114,10 @@ void FixPressureWall::check_other_integrators() const {
   const int walls = top_bit_ | bottom_bit_;
   for (int k = 0; k < modify->nfix; ++k) {
     const Fix* other = modify->fix[k];
-    if (other == this || !other->time_integrate) continue;
+    if (other == this) continue;
+    // integrators, and other pressure/wall fixes (which do not set time_integrate,
+    // so that LIGGGHTS does not count the fix group `all` as integrated)
+    if (!other->time_integrate && std::strcmp(other->style, "pressure/wall") != 0) continue;
     int local = 0;
     for (int i = 0; i < atom->nlocal; ++i)
       if ((atom->mask[i] & walls) && (atom->mask[i] & other->groupbit)) ++local;
@@ -134,6 +136,9 @@ void FixPressureWall::init() {
   if (!domain->xperiodic || !domain->zperiodic)
     fail("needs a box periodic in x and z (boundary p f p); the wall area is x*z of the box");
   if (domain->yperiodic) fail("needs a non-periodic y boundary (boundary p f p)");
+  if (domain->boundary[1][0] != 1 || domain->boundary[1][1] != 1)
+    fail("needs a fixed y boundary (boundary p f p): the top wall must stay inside a box that does not "
+         "follow it (shrink-wrapped y is not supported)");
 
   const int ib = group->find(args_.bottom_group.c_str());
   const int it = group->find(args_.top_group.c_str());
@@ -184,20 +189,19 @@ void FixPressureWall::init() {
   check_other_integrators();
   pressure_var_ = find_variable(args_.pressure, "pressure");
   vx_var_ = find_variable(args_.vx, "vx");
-  evaluating_in_run_ = false;
-  pressure_ = evaluate(args_.pressure, "pressure");
-  evaluating_in_run_ = true;
+  density_ = global[2] / global[3];
+  mean_diameter_ = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * M_PI));
+}
 
+void FixPressureWall::setup_servo() {
   friction::ServoParams params;
   params.area = domain->xprd * domain->zprd;
+  const int it = group->find(args_.top_group.c_str());
   params.mass = args_.mass ? *args_.mass : group->mass(it);
-  density_ = global[2] / global[3];
   params.damping = friction::default_servo_damping(args_.zeta, params.area, density_, pressure_);
   servo_ = friction::PistonServo(params, servo_.state());
-
   if (comm->me == 0) {
-    const double d = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * M_PI));
-    const double t_p = d * std::sqrt(density_ / pressure_);
+    const double t_p = mean_diameter_ * std::sqrt(density_ / pressure_);
     char line[512];
     std::snprintf(line, sizeof line,
                   "fix pressure/wall: area %g, piston mass %g (%s), dashpot %g (zeta %g), "
@@ -254,6 +258,7 @@ FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
 
 void FixPressureWall::setup(int) {
   set_wall_velocities();
+  setup_servo();
   sums_ = reduce_wall_sums();
   // Acceleration from the setup force pass, velocity unchanged (dt = 0).
   servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
@@ -357,9 +362,10 @@ void FixPressureWall::write_restart(FILE* fp) {
 
 void FixPressureWall::restart(char* buf) {
   double list[6];
-  std::memcpy(list, buf, sizeof(list));
+  std::memcpy(list, buf, sizeof(double));  // the version first: the layout depends on it
   if (static_cast<int>(list[0]) != kRestartVersion)
     fail("restart file holds state of an unknown version " + format_number(list[0]));
+  std::memcpy(list, buf, sizeof(list));
   friction::ServoState st;
   st.velocity = list[1];
   st.acceleration = list[2];
@@ -367,4 +373,11 @@ void FixPressureWall::restart(char* buf) {
   work_ = list[3];
   last_power_ = list[4];
   have_power_ = list[5] != 0.0;
+}
+
+void* FixPressureWall::extract(const char* name, int& dim) {
+  dim = 0;
+  if (std::strcmp(name, "top_groupbit") == 0) return &top_bit_;
+  if (std::strcmp(name, "bottom_groupbit") == 0) return &bottom_bit_;
+  return nullptr;
 }

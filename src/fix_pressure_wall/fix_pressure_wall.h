@@ -33,6 +33,9 @@ class FixPressureWall : public Fix {
   double compute_vector(int n) override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
+  // "top_groupbit", "bottom_groupbit" (int, dim 0): the wall groups, for
+  // computes that classify wall contacts (compute dissipation's `wall`).
+  void* extract(const char* name, int& dim) override;
 
  private:
   // Sums over the wall grains of this rank, reduced over all ranks.
@@ -48,6 +51,7 @@ class FixPressureWall : public Fix {
   int find_variable(const friction::NumberOrVariable& v, const char* keyword) const;
   void check_other_integrators() const;
   void set_wall_velocities();   // evaluates vx and pressure for this step
+  void setup_servo();           // piston parameters from the current pressure
   void apply_velocities();      // wall grains: v = wall velocity, omega = 0
   void measure(bool accumulate);  // output columns from the last force pass
   [[noreturn]] void fail(const std::string& msg) const;
@@ -55,7 +59,6 @@ class FixPressureWall : public Fix {
   friction::PressureWallArgs args_;
   int bottom_bit_ = 0, top_bit_ = 0;
   int pressure_var_ = -1, vx_var_ = -1;
-  bool evaluating_in_run_ = true;  // false while init() evaluates the pressure
   double top_count_ = 0.0, bottom_count_ = 0.0;
   double min_radius_ = 0.0;
   double top_extent_ = 0.0;  // highest point of the top wall above its centroid
@@ -64,6 +67,7 @@ class FixPressureWall : public Fix {
   double top_centroid_ = 0.0, bottom_centroid_ = 0.0;  // of the last force pass
 
   double density_ = 0.0;     // mean grain density [mass/length^3], for the dashpot
+  double mean_diameter_ = 0.0;  // for the printed pressure time scale [length]
   friction::PistonServo servo_;
   WallSums sums_{};          // from the last force pass
 
