@@ -5,7 +5,8 @@ step: the time integral of the dissipation rate equals the kinetic energy
 - head-on, three impact velocities, dt <= t_c/50: within 0.5 %;
 - oblique with sliding (tangential velocity 2x normal, the contact slides
   throughout): the integral of Gamma_n + (-F_t.v_t) equals the kinetic energy
-  lost within 0.1 %, at two time steps.
+  lost within 0.1 %, at two time steps; with an elastic normal law
+  (gamma_n = 0) the integral of -F_t.v_t alone equals the energy lost.
 The rates are the force pass's forces times the full-step velocities, the
 energy the integrator actually removes (src/core/contact_power.h); measured
 errors are ~1e-5, so the tolerances (0.5 % as specified, 0.1 % oblique) are
@@ -32,7 +33,7 @@ velocity a set $(v_vn/2) $(v_vt/2) 0 units box
 velocity b set $(-v_vn/2) $(-v_vt/2) 0 units box
 fix m1 all property/global kn peratomtypepair 1 1e9
 fix m2 all property/global kt peratomtypepair 1 5e8
-fix m3 all property/global gamman peratomtypepair 1 3e8
+fix m3 all property/global gamman peratomtypepair 1 ${gn}
 fix m4 all property/global gammat peratomtypepair 1 0.0
 fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
 pair_style gran model hertz/stiffness tangential history tangential_damping off
@@ -56,9 +57,9 @@ SCRIPT = SCRIPT.replace("{cols}", " ".join(f"c_diss[{harness.diss(c)}]" for c in
 T_END = 6e-4  # [s] long after the contact (t_c ~ 2e-5 s)
 
 
-def collide(vn, vt, dt):
+def collide(vn, vt, dt, gn=3e8):
     n = int(round(T_END / dt))
-    res = harness.run(SCRIPT, variables=dict(vn=vn, vt=vt, dt=dt, nsteps=n), timeout=300)
+    res = harness.run(SCRIPT, variables=dict(vn=vn, vt=vt, dt=dt, nsteps=n, gn=gn), timeout=300)
     if res.returncode != 0:
         return None, res
     t = res.runs(COLS)[0]
@@ -96,4 +97,15 @@ for dt in (1e-7, 5e-8):
     errs.append(r["err"])
     checks.check(r["gs"] > 10 * r["gn"], f"oblique dt={dt}: sliding dominates the dissipation")
 checks.check(all(abs(e) < 1e-3 for e in errs), f"oblique: |error| {max(abs(e) for e in errs):.2e} < 1e-3 at both dt")
+
+# Elastic normal law (gamma_n = 0): the whole kinetic energy lost is the work
+# of the sliding friction force, -F_t.v_t; the paper's |F_t||v_t| is checked
+# against it too (equal here: the slip keeps one direction).
+r, res = collide(0.5, 1.0, 1e-7, gn=0.0)
+if checks.check(r is not None, f"oblique elastic: run ({res.errors()[:1]})"):
+    err = r["gs"] / r["lost"] - 1
+    print(f"oblique, gamma_n = 0: KE lost {r['lost']:.6e} J, integral of -F_t.v_t {r['gs']:.6e} J (error {err:+.2e}), "
+          f"Gamma_n integral {r['gn']:.1e} J, paper form {r['paper']:.6e} J")
+    checks.check(r["gn"] == 0.0 and abs(err) < 1e-3,
+                 f"oblique elastic: integral of -F_t.v_t = kinetic energy lost within 1e-3 ({err:+.2e})")
 checks.done()
