@@ -91,6 +91,7 @@ enum Sum {
   sStick,              // sticking spring power
   sNumSums
 };
+static_assert(sNumSums <= 32, "ComputeDissipation::force_sums_ is too small");
 enum GrainSum { gN = 0, gVs, gMass, gY, gVx, gYY, gYVx, gKE, gNumSums };
 
 }  // namespace
