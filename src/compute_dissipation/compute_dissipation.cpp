@@ -446,3 +446,44 @@ void ComputeDissipation::compute_vector() {
   extra[kLastKinetic] = last_[kKinetic];
   extra[kLastElastic] = last_[kElastic];
 }
+
+std::vector<double> ComputeDissipation::statistics() const {
+  std::vector<double> out;
+  double buf[friction::RunningCovariance::kArraySize];
+  for (const friction::RunningStats& st : stats_) {
+    st.to_array(buf);
+    out.insert(out.end(), buf, buf + friction::RunningStats::kArraySize);
+  }
+  for (const friction::RunningStats* st : {&gdot_v_, &work_}) {
+    st->to_array(buf);
+    out.insert(out.end(), buf, buf + friction::RunningStats::kArraySize);
+  }
+  for (const friction::RunningCovariance* c : {&corr_lhs_, &corr_rhs_}) {
+    c->to_array(buf);
+    out.insert(out.end(), buf, buf + friction::RunningCovariance::kArraySize);
+  }
+  return out;
+}
+
+bool ComputeDissipation::restore_statistics(const double* data, int n) {
+  if (n != static_cast<int>(statistics().size())) return false;
+  constexpr std::size_t ks = friction::RunningStats::kArraySize, kc = friction::RunningCovariance::kArraySize;
+  std::vector<friction::RunningStats> stats(kNumCols);
+  friction::RunningStats gv, wk;
+  friction::RunningCovariance cl, cr;
+  const double* p = data;
+  for (auto& st : stats) {
+    if (!friction::RunningStats::from_array(p, &st)) return false;
+    p += ks;
+  }
+  if (!friction::RunningStats::from_array(p, &gv) || !friction::RunningStats::from_array(p + ks, &wk)) return false;
+  p += 2 * ks;
+  if (!friction::RunningCovariance::from_array(p, &cl) || !friction::RunningCovariance::from_array(p + kc, &cr))
+    return false;
+  stats_ = stats;
+  gdot_v_ = gv;
+  work_ = wk;
+  corr_lhs_ = cl;
+  corr_rhs_ = cr;
+  return true;
+}

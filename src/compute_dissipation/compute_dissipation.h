@@ -36,6 +36,9 @@ class ComputeDissipation : public Compute {
   bool is_sample_step(bigint step) const;
   void sample_forces();
   void finish_sample();
+  // Running statistics as a flat array, for the sampler fix's restart data.
+  std::vector<double> statistics() const;
+  bool restore_statistics(const double* data, int n);
 
  private:
   [[noreturn]] void fail(const std::string& msg) const;

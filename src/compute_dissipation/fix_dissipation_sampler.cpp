@@ -1,6 +1,8 @@
 #include "compute_dissipation/fix_dissipation_sampler.h"
 
 #include "compute_dissipation/compute_dissipation.h"
+#include <cstring>
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -13,6 +15,7 @@ FixDissipationSampler::FixDissipationSampler(LAMMPS* lmp, int narg, char** arg) 
   if (narg != 4) error->all(FLERR, "fix dissipation/sampler is internal to compute dissipation");
   compute_id_ = arg[3];
   comm_forward = 6;  // v, omega
+  restart_global = 1;
 }
 
 int FixDissipationSampler::setmask() { return FixConst::POST_FORCE | FixConst::END_OF_STEP; }
@@ -21,6 +24,31 @@ void FixDissipationSampler::init() {
   const int k = modify->find_compute(compute_id_.c_str());
   compute_ = k >= 0 ? dynamic_cast<ComputeDissipation*>(modify->compute[k]) : nullptr;
   if (!compute_) error->all(FLERR, "fix dissipation/sampler: its compute dissipation no longer exists");
+  if (!pending_restart_.empty()) {
+    if (!compute_->restore_statistics(pending_restart_.data(), static_cast<int>(pending_restart_.size())))
+      error->all(FLERR, "compute dissipation: the running statistics in the restart file do not match this version");
+    pending_restart_.clear();
+  }
+}
+
+void FixDissipationSampler::write_restart(FILE* fp) {
+  const std::vector<double> data = compute_ ? compute_->statistics() : std::vector<double>();
+  if (comm->me == 0) {
+    const int n = static_cast<int>(data.size());
+    const int size = static_cast<int>((n + 1) * sizeof(double));
+    const double count = n;
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(&count, sizeof(double), 1, fp);
+    std::fwrite(data.data(), sizeof(double), data.size(), fp);
+  }
+}
+
+void FixDissipationSampler::restart(char* buf) {
+  double count;
+  std::memcpy(&count, buf, sizeof(double));
+  const int n = static_cast<int>(count);
+  pending_restart_.resize(n);
+  std::memcpy(pending_restart_.data(), buf + sizeof(double), n * sizeof(double));
 }
 
 void FixDissipationSampler::post_force(int) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "fix.h"
 
@@ -20,11 +21,16 @@ class FixDissipationSampler : public Fix {
   void post_force(int vflag) override;
   void end_of_step() override;
   int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
+  // The compute's running statistics go into restart files with this fix;
+  // a compute of the same ID defined after read_restart continues them.
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
   void unpack_comm(int n, int first, double* buf) override;
 
  private:
   std::string compute_id_;
   class ComputeDissipation* compute_ = nullptr;
+  std::vector<double> pending_restart_;  // statistics read before the compute was found
 };
 
 }  // namespace LAMMPS_NS

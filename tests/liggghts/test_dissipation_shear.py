@@ -95,6 +95,24 @@ for np in (1, 2):
         checks.check(rel < 1e-12 and t["nc"][-1] > 0,
                      f"{np} ranks: sum l_y f_y = LIGGGHTS' stress/atom sum to {rel:.1e} (< 1e-12)")
 
+# ---- the running statistics survive a restart: 200 + 200 sampled steps in one
+# run vs. the second 200 from the restart file written in the middle (1 rank)
+STAT_COLS = [f"c_diss[{D(c)}]" for c in ("diss", "sigma_yy", "mu7", "Z", "samples", "corr_lhs")] + \
+            [f"c_diss[{D('diss', std=True)}]"]
+stat_out = "thermo_style custom step " + " ".join(STAT_COLS) + "\nthermo_modify format float %.17g\nthermo 100\n"
+a = cont(1, stat_out + "run 200\nwrite_restart mid.restart\nrun 200\n")
+if checks.check(a.returncode == 0, f"statistics restart: first run ({a.errors()[:1]})"):
+    b_script = CONTINUE.format(restart=os.path.join(a.workdir, "mid.restart"), vw=repr(pv["Vw"]),
+                               body=stat_out + "run 200\n")
+    b = harness.run(b_script, np=1, variables=dict(CELL), timeout=600)
+    if checks.check(b.returncode == 0, f"statistics restart: restarted run ({b.errors()[:1]})"):
+        ra, rb = a.runs()[-1], b.runs()[-1]
+        last_a = [ra[c][-1] for c in ra]
+        last_b = [rb[c][-1] for c in rb]
+        print("after 400 samples, uninterrupted:", last_a[1:], "\n                      restarted:", last_b[1:])
+        checks.check(last_a == last_b and last_a[5] == 400,
+                     "running means, std devs and correlations continue bit-for-bit across write_restart/read_restart")
+
 # ---- energy balance and Eq. 6 vs Eq. 7 over a window
 # (label, thermo keyword) of the window run's last line
 WIN = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
