@@ -12,8 +12,7 @@ import sys
 
 import harness
 
-# Small cell: 600 grains, flowing layer ~6 d~ (cell ~10 d~ high). Stiffness 1e3 at I = 0.01 keeps the step
-# count affordable in CI (dt grows as stiffness^-0.6); 1e4 (paper) at I = 0.3.
+# Small cell: 600 grains, flowing layer ~6 d~ (cell ~10 d~ high), the paper's stiffness 1e4.
 CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=30)
 
 MEASURE = """
@@ -24,7 +23,7 @@ variable ratio equal f_walls[1]/v_sig_lig
 
 
 def steady(I, checks):
-    stiff, settle, window = (1e3, 1.0, 3.0) if I < 0.1 else (1e4, 5.0, 40.0)
+    stiff, settle, window = (1e4, 1.0, 2.0) if I < 0.1 else (1e4, 5.0, 40.0)
     script = f"""
 include ${{inputs}}/shear_params.lmp
 include ${{inputs}}/shear_pack.lmp

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Overhead of this package's styles on the same shear scene, measured side by
+side in one invocation (the machine is noisy: configurations are interleaved
+and repeated, ratios are medians of per-round ratios).
+
+Configurations, all continuing from one restart file of a sheared packing and
+running the same number of steps:
+  stock      walls moved by stock `fix move linear` at the same speed (no servo)
+  wall       fix pressure/wall
+  diss100    + compute dissipation every 100 steps (the default)
+  diss10     + compute dissipation every 10 steps
+  diss1      + compute dissipation every step
+  pgl100     the users' alternative: stock walls (fix move) + compute
+             pair/gran/local + dump local of per-contact data every 100 steps
+             (offline recomputation not included; bytes written reported)
+
+    benchmarks/overhead.py [--grains N] [--steps S] [--rounds R] [--np P]
+
+Prints the time of each configuration (LIGGGHTS' "Loop time") and its ratio
+to `stock`, and the compute's own reported time share.
+"""
+import argparse
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "liggghts"))
+import harness  # noqa: E402
+
+PREPARE = """
+include ${inputs}/shear_params.lmp
+include ${inputs}/shear_pack.lmp
+include ${inputs}/shear_start.lmp
+run ${nshear}
+print "prepared Vw ${Vw}"
+write_restart base.restart
+"""
+
+HEAD = """
+include ${{inputs}}/shear_params.lmp
+variable restart_file index {restart}
+variable vwall equal {vw}
+"""
+WALL = HEAD + "include ${{inputs}}/shear_restart.lmp\n"
+# Stock dynamics: the same restart, walls translated by fix move at +-V (no servo).
+STOCK = HEAD + """
+read_restart    ${{restart_file}}
+newton          off
+communicate     single vel yes
+neighbor        $(0.2*v_d) bin
+neigh_modify    delay 0
+include ${{inputs}}/contact_law.lmp
+timestep        ${{dt}}
+fix integ flow nve/sphere
+fix mtop top move linear {vw} 0 0
+fix mbot bot move linear {mvw} 0 0
+"""
+TAIL = """
+thermo_style custom step ke {extra}
+thermo {steps}
+run {steps}
+"""
+
+
+def loop_time(res):
+    for line in reversed(res.output.splitlines()):
+        if line.startswith("Loop time of"):
+            return float(line.split()[3])
+    raise RuntimeError("no loop time:\n" + res.output[-2000:])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--grains", type=int, default=3000)
+    ap.add_argument("--steps", type=int, default=5000)
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--np", type=int, default=1)
+    a = ap.parse_args()
+    cell = dict(N=a.grains, hd=20, nthermo=100000, strain=0.5, I=0.1)
+    prep = harness.run(PREPARE, np=a.np, variables=cell, timeout=3600)
+    if prep.returncode != 0:
+        sys.exit("prepare failed: " + str(prep.errors()))
+    vw = prep.printed("prepared")["Vw"]
+    base = os.path.join(prep.workdir, "base.restart")
+    fmt = dict(restart=base, vw=repr(vw), mvw=repr(-vw), steps=a.steps)
+    configs = {
+        "stock": STOCK.format(**fmt) + TAIL.format(extra="", **fmt),
+        "wall": WALL.format(**fmt) + TAIL.format(extra="f_walls[1]", **fmt),
+    }
+    for every in (100, 10, 1):
+        configs[f"diss{every}"] = (WALL.format(**fmt) +
+                                   f"compute diss flow dissipation wall walls every {every}\n" +
+                                   TAIL.format(extra=f"c_diss[{harness.diss('time_share')}]", **fmt))
+    configs["pgl100"] = (STOCK.format(**fmt) +
+                         "compute pgl all pair/gran/local pos vel id force\n"
+                         "dump dl all local 100 contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] "
+                         "c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14] "
+                         "c_pgl[15] c_pgl[16] c_pgl[17] c_pgl[18] c_pgl[19] c_pgl[20] c_pgl[21]\n" +
+                         TAIL.format(extra="", **fmt))
+    times = {k: [] for k in configs}
+    extra = {}
+    dump_bytes = 0
+    for r in range(a.rounds):
+        for name, script in configs.items():
+            res = harness.run(script, np=a.np, variables=cell, timeout=3600)
+            if res.returncode != 0:
+                sys.exit(f"{name} failed: {res.errors()[:2]} {res.output[-1500:]}")
+            times[name].append(loop_time(res))
+            if name.startswith("diss"):
+                extra[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
+            if name == "pgl100":
+                dump_bytes = os.path.getsize(os.path.join(res.workdir, "contacts.dump"))
+        print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in times.items()), flush=True)
+    print(f"\n{a.grains} grains, {a.steps} steps, {a.np} rank(s), {a.rounds} rounds; median of per-round ratios:")
+    print(f"{'config':<10} {'time [s]':>9} {'ratio to stock':>15} {'compute share':>14}")
+    for name, ts in times.items():
+        ratio = statistics.median(t / s for t, s in zip(ts, times["stock"]))
+        share = f"{extra[name]:.4f}" if name in extra else ""
+        print(f"{name:<10} {statistics.median(ts):>9.3f} {ratio:>15.4f} {share:>14}")
+    print(f"pgl100 wrote {dump_bytes / 1e6:.2f} MB of per-contact data for {a.steps // 100} samples")
+
+
+if __name__ == "__main__":
+    main()
