@@ -93,9 +93,9 @@ def main():
                                    TAIL.format(extra=f"c_diss[{harness.diss('time_share')}]", **fmt))
     configs["pgl100"] = (STOCK.format(**fmt) +
                          "compute pgl all pair/gran/local pos vel id force\n"
-                         "dump dl all local 100 contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] "
-                         "c_pgl[6] c_pgl[7] c_pgl[8] c_pgl[9] c_pgl[10] c_pgl[11] c_pgl[12] c_pgl[13] c_pgl[14] "
-                         "c_pgl[15] c_pgl[16] c_pgl[17] c_pgl[18] c_pgl[19] c_pgl[20] c_pgl[21]\n" +
+                         # pos (6) vel (6) id (3) force (3) = 18 columns per contact
+                         "dump dl all local 100 contacts.dump " +
+                         " ".join(f"c_pgl[{k}]" for k in range(1, 19)) + "\n" +
                          TAIL.format(extra="", **fmt))
     times = {k: [] for k in configs}
     extra = {}
