@@ -14,7 +14,7 @@ running the same number of steps:
              pair/gran/local + dump local of per-contact data every 100 steps
              (offline recomputation not included; bytes written reported)
 
-    benchmarks/overhead.py [--grains N] [--steps S] [--rounds R] [--np P]
+    benchmarks/overhead.py [--grains N] [--steps S] [--rounds R] [--np P] [--hd H]
 
 Prints the time of each configuration (LIGGGHTS' "Loop time") and its ratio
 to `stock`, and the compute's own reported time share.
@@ -75,8 +75,9 @@ def main():
     ap.add_argument("--steps", type=int, default=5000)
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--hd", type=float, default=20, help="flowing-layer height / d (in.shear's hd)")
     a = ap.parse_args()
-    cell = dict(N=a.grains, hd=20, nthermo=100000, strain=0.5, I=0.1)
+    cell = dict(N=a.grains, hd=a.hd, nthermo=100000, strain=0.5, I=0.1)
     prep = harness.run(PREPARE, np=a.np, variables=cell, timeout=3600)
     if prep.returncode != 0:
         sys.exit("prepare failed: " + str(prep.errors()))

@@ -35,7 +35,7 @@ friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
 add_test(NAME benchmark_overhead_smoke
-         COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/overhead.py --grains 300 --steps 200 --rounds 1)
+         COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/overhead.py --grains 400 --hd 6 --steps 200 --rounds 1)
 set_tests_properties(benchmark_overhead_smoke PROPERTIES
   ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 600 LABELS "bench")
