@@ -229,6 +229,10 @@ void ComputeDissipation::sample_forces() {
       const bool in_i = mask[i] & groupbit, in_j = mask[j] & groupbit;
       if (!in_i && !in_j) continue;
       if (j >= nlocal && tag[j] < tag[i]) continue;
+      // most neighbours do not touch: test before building the kernel's input
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
       friction::HertzContactInput in;
       for (int k = 0; k < 3; ++k) {
         in.delta[k] = x[i][k] - x[j][k];
