@@ -39,3 +39,8 @@ add_test(NAME benchmark_overhead_smoke
 set_tests_properties(benchmark_overhead_smoke PROPERTIES
   ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 600 LABELS "bench")
+add_test(NAME benchmark_scaling_smoke
+         COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/scaling.py --grains 400 --hd 6 --steps 200 --rounds 1)
+set_tests_properties(benchmark_scaling_smoke PROPERTIES
+  ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+  TIMEOUT 600 LABELS "bench")
