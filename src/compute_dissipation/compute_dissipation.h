@@ -6,12 +6,14 @@
 //
 // group-ID is the flowing layer. On sample steps (start, start+every, ...) an
 // internal fix (style dissipation/sampler, created by this compute) calls
-// sample() from post_force, i.e. in the exact state of that step's force pass
-// (x(t+dt), v(t+dt/2), tangential history just updated). Every contact with at
-// least one grain of the group is visited once, whatever the rank count, and
-// re-evaluated with the hertz/stiffness + tangential history law. Steps that
-// are not sampled cost two integer tests. Output: global vector, see
-// README.md and kColumns in the .cpp.
+// sample_forces() from post_force, in the exact state of that step's force
+// pass (x(t+dt), v(t+dt/2), tangential history just updated): every contact
+// with at least one grain of the group is visited once, whatever the rank
+// count, and re-evaluated with the hertz/stiffness + tangential history law.
+// At end_of_step it calls finish_sample(): rates from those forces and the
+// full-step velocities, reductions, the friction law, running statistics.
+// Steps that are not sampled cost two integer tests. Output: global vector,
+// see README.md and enum Col / Extra in the .cpp.
 #pragma once
 
 #include <vector>

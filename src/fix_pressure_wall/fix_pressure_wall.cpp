@@ -261,7 +261,6 @@ void FixPressureWall::setup(int) {
   setup_servo();
   sums_ = reduce_wall_sums();
   // Acceleration from the setup force pass, velocity unchanged (dt = 0).
-  servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
   servo_.kick(0.0, sums_.top_force[1], pressure_);
   apply_velocities();
   measure(false);
@@ -307,6 +306,7 @@ void FixPressureWall::post_force(int) {
     if (!std::isfinite(sums_.top_force[k]) || !std::isfinite(sums_.bottom_force[k]))
       fail("non-finite force on the walls at step " + std::to_string(update->ntimestep) +
            ": numerical blow-up; reduce the timestep");
+  // the dashpot follows the target pressure (a variable may change it)
   servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
   servo_.kick(update->dt, sums_.top_force[1], pressure_);
 }
