@@ -27,21 +27,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "liggghts"))
 import harness  # noqa: E402
 
-PREPARE = """
-include ${inputs}/shear_params.lmp
-include ${inputs}/shear_pack.lmp
-include ${inputs}/shear_start.lmp
-run ${nshear}
-print "prepared Vw ${Vw}"
-write_restart base.restart
-"""
 
-HEAD = """
-include ${{inputs}}/shear_params.lmp
-variable restart_file index {restart}
-variable vwall equal {vw}
-"""
-WALL = HEAD + "include ${{inputs}}/shear_restart.lmp\n"
+HEAD = harness.CONTINUE_HEAD.replace("include ${{inputs}}/shear_restart.lmp\n", "")
+WALL = harness.CONTINUE_HEAD
 # Stock dynamics: the same restart, walls translated by fix move at +-V (no servo).
 STOCK = HEAD + """
 read_restart    ${{restart_file}}
@@ -62,13 +50,6 @@ run {steps}
 """
 
 
-def loop_time(res):
-    for line in reversed(res.output.splitlines()):
-        if line.startswith("Loop time of"):
-            return float(line.split()[3])
-    raise RuntimeError("no loop time:\n" + res.output[-2000:])
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--grains", type=int, default=3000)
@@ -78,11 +59,10 @@ def main():
     ap.add_argument("--hd", type=float, default=20, help="flowing-layer height / d (in.shear's hd)")
     a = ap.parse_args()
     cell = dict(N=a.grains, hd=a.hd, nthermo=100000, strain=0.5, I=0.1)
-    prep = harness.run(PREPARE, np=a.np, variables=cell, timeout=3600)
+    prep, pv, base = harness.prepare(cell, np=a.np, timeout=3600)
     if prep.returncode != 0:
         sys.exit("prepare failed: " + str(prep.errors()))
-    vw = prep.printed("prepared")["Vw"]
-    base = os.path.join(prep.workdir, "base.restart")
+    vw = pv["Vw"]
     fmt = dict(restart=base, vw=repr(vw), mvw=repr(-vw), steps=a.steps)
     configs = {
         "stock": STOCK.format(**fmt) + TAIL.format(extra="", **fmt),
@@ -106,7 +86,7 @@ def main():
             res = harness.run(script, np=a.np, variables=cell, timeout=3600)
             if res.returncode != 0:
                 sys.exit(f"{name} failed: {res.errors()[:2]} {res.output[-1500:]}")
-            times[name].append(loop_time(res))
+            times[name].append(harness.loop_time(res))
             if name.startswith("diss"):
                 extra[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
             if name == "pgl100":

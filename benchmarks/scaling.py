@@ -16,33 +16,13 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "liggghts"))
 import harness  # noqa: E402
 
-PREPARE = """
-include ${inputs}/shear_params.lmp
-include ${inputs}/shear_pack.lmp
-include ${inputs}/shear_start.lmp
-run ${nshear}
-print "prepared Vw ${Vw}"
-write_restart base.restart
-"""
-RUN = """
-include ${{inputs}}/shear_params.lmp
-variable restart_file index {restart}
-variable vwall equal {vw}
-include ${{inputs}}/shear_restart.lmp
-compute diss flow dissipation wall walls every {every} start $(step+1)
+RUN = harness.CONTINUE_HEAD + """compute diss flow dissipation wall walls every {every} start $(step+1)
 thermo_style custom step {cols}
 thermo_modify format float %.17g
 thermo {steps}
 run {steps}
 """
 SUMS = ["sigma_yy", "sigma_yx", "diss", "diss_paper", "nc", "gn_sum", "gs_sum", "gs_act_sum", "stick_power"]
-
-
-def loop_time(res):
-    for line in reversed(res.output.splitlines()):
-        if line.startswith("Loop time of"):
-            return float(line.split()[3])
-    raise RuntimeError("no loop time:\n" + res.output[-2000:])
 
 
 def main():
@@ -55,11 +35,10 @@ def main():
     a = ap.parse_args()
     ranks = [int(r) for r in a.ranks.split(",")]
     cell = dict(N=a.grains, hd=a.hd, nthermo=100000, strain=0.5, I=0.1)
-    prep = harness.run(PREPARE, np=max(ranks), variables=cell, timeout=7200)
+    prep, pv, base = harness.prepare(cell, np=max(ranks), timeout=7200)
     if prep.returncode != 0:
         sys.exit("prepare failed: " + str(prep.errors()))
-    vw = prep.printed("prepared")["Vw"]
-    base = os.path.join(prep.workdir, "base.restart")
+    vw = pv["Vw"]
     cols = " ".join(f"c_diss[{harness.diss(c)}]" for c in SUMS)
 
     # identical physics: one sampled step from the same state
@@ -81,7 +60,7 @@ def main():
                               variables=cell, timeout=3600)
             if res.returncode != 0:
                 sys.exit(f"{np} ranks failed: {res.errors()[:2]}")
-            times[np].append(loop_time(res))
+            times[np].append(harness.loop_time(res))
         print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{np} ranks {t[-1]:.2f} s" for np, t in times.items()),
               flush=True)
     print(f"\n{a.grains} grains, {a.steps} steps (fix pressure/wall + compute dissipation every 100), "

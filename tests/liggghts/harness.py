@@ -5,7 +5,6 @@ Used by the integration tests (each test is a script that CTest runs with
 (the inputs/ directory); both are set by tests/CMakeLists.txt.
 """
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -176,3 +175,39 @@ def diss(name, std=False):
     if name in DISS_MEANS:
         return DISS_MEANS.index(name) + 1 + (len(DISS_MEANS) if std else 0)
     return 2 * len(DISS_MEANS) + DISS_EXTRAS.index(name) + 1
+
+
+# A sheared packing of inputs/in.shear written to base.restart (the starting
+# state of the restart-based tests and benchmarks).
+PREPARE = """
+include ${inputs}/shear_params.lmp
+include ${inputs}/shear_pack.lmp
+include ${inputs}/shear_start.lmp
+run ${nshear}
+print "prepared Vw ${Vw} dt ${dt} gap $(f_walls[5]) lx $(lx)"
+write_restart base.restart
+"""
+
+# Head of a script that continues from a restart file of PREPARE; format with
+# restart=<path>, vw=<wall speed>, then append the body.
+CONTINUE_HEAD = """
+include ${{inputs}}/shear_params.lmp
+variable restart_file index {restart}
+variable vwall equal {vw}
+include ${{inputs}}/shear_restart.lmp
+"""
+
+
+def prepare(variables, np=1, timeout=3600):
+    """Runs PREPARE; returns (result, printed values Vw dt gap lx, restart path)."""
+    res = run(PREPARE, np=np, variables=variables, timeout=timeout)
+    values = res.printed("prepared") if res.returncode == 0 else {}
+    return res, values, os.path.join(res.workdir, "base.restart")
+
+
+def loop_time(res):
+    """LIGGGHTS' "Loop time" of the last run in a result [s]."""
+    for line in reversed(res.output.splitlines()):
+        if line.startswith("Loop time of"):
+            return float(line.split()[3])
+    raise RuntimeError("no loop time:\n" + res.output[-2000:])

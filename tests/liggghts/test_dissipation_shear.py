@@ -20,21 +20,8 @@ I = float(sys.argv[1])
 CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=I, strain=2.0)
 WINDOW = 4.0 if I < 0.2 else 10.0  # strain of the averaging window (longer at high I: larger fluctuations)
 
-PREPARE = """
-include ${inputs}/shear_params.lmp
-include ${inputs}/shear_pack.lmp
-include ${inputs}/shear_start.lmp
-run ${nshear}
-print "prepared Vw ${Vw} dt ${dt} gap $(f_walls[5])"
-write_restart base.restart
-"""
 
-CONTINUE = """
-include ${{inputs}}/shear_params.lmp
-variable restart_file index {restart}
-variable vwall equal {vw}
-include ${{inputs}}/shear_restart.lmp
-compute diss flow dissipation wall walls every 1 start $(step+1) tangential_damping off
+CONTINUE = harness.CONTINUE_HEAD + """compute diss flow dissipation wall walls every 1 start $(step+1) tangential_damping off
 compute ke flow ke
 compute rke flow erotate/sphere
 variable ekin equal c_ke+c_rke
@@ -42,11 +29,9 @@ variable ekin equal c_ke+c_rke
 """
 D = harness.diss  # column numbers of compute dissipation by name
 checks = harness.Checks(f"test_dissipation_shear I={I}")
-prep = harness.run(PREPARE, np=2, variables=CELL, timeout=900)
+prep, pv, base = harness.prepare(CELL, np=2, timeout=900)
 if not checks.check(prep.returncode == 0, f"prepare: exit {prep.returncode} {prep.errors()[:1]}"):
     checks.done()
-pv = prep.printed("prepared")
-base = os.path.join(prep.workdir, "base.restart")
 
 
 def cont(np, body):

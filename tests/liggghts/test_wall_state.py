@@ -11,24 +11,11 @@ import harness
 CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.1, strain=0.3)
 NSTEP = 2000  # steps compared after the restart point (~4 t_P, ~0.4 strain)
 
-PREPARE = """
-include ${inputs}/shear_params.lmp
-include ${inputs}/shear_pack.lmp
-include ${inputs}/shear_start.lmp
-run ${nshear}
-print "prepared Vw ${Vw} gap $(f_walls[5]) dt ${dt} lx $(lx)"
-write_restart base.restart
-"""
 
 # Re-creates the styles after read_restart (LIGGGHTS restores atoms, groups,
 # the box, contact history and fix pressure/wall's state, but not pair/fix
 # settings), then runs with thermo every 100 steps.
-CONTINUE = """
-include ${{inputs}}/shear_params.lmp
-variable restart_file index {restart}
-variable vwall equal {vw}
-include ${{inputs}}/shear_restart.lmp
-group walls union bot top
+CONTINUE = harness.CONTINUE_HEAD + """group walls union bot top
 thermo_style custom step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]
 thermo_modify lost error norm no format float %.15g
 thermo 100
@@ -37,11 +24,10 @@ thermo 100
 COLS = "step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]".split()
 
 checks = harness.Checks("test_wall_state")
-prep = harness.run(PREPARE, np=1, variables=CELL, timeout=900)
+prep, pv, base = harness.prepare(CELL, np=1, timeout=900)
 if not checks.check(prep.returncode == 0, f"prepare packing: exit {prep.returncode} {prep.errors()[:1]}"):
     checks.done()
-vw = prep.printed("prepared")["Vw"]
-base = os.path.join(prep.workdir, "base.restart")
+vw = pv["Vw"]
 
 
 def cont(np, restart, body):
@@ -76,8 +62,8 @@ def read_dump(path):
 
 
 (s_a, _, a), (s_b, _, b) = (read_dump(os.path.join(one.workdir, f))[0] for f in ("start.dump", "end.dump"))
-lx = prep.printed("prepared")["lx"]  # exact; the dump header has 6 digits
-dt = prep.printed("prepared")["dt"]
+lx = pv["lx"]  # exact; the dump header has 6 digits
+dt = pv["dt"]
 checks.check(s_b - s_a == NSTEP, f"wall dump frames {NSTEP} steps apart (steps {s_a}, {s_b})")
 top_y = max(r[1] for r in a.values())
 bot_y = min(r[1] for r in a.values())
