@@ -187,7 +187,14 @@ void ComputeDissipation::init() {
   if (modify->find_fix(sampler_id_.c_str()) < 0)
     fail("its internal fix " + sampler_id_ + " was removed (unfix); re-create the compute");
   read_contact_params();
-  find_wall_fix();
+  // the wall fix and its groups, once per run (fixes cannot change during a run)
+  wall_ = find_wall_fix();
+  wall_top_bit_ = wall_bottom_bit_ = 0;
+  if (wall_) {
+    int dim = 0;
+    wall_top_bit_ = *static_cast<int*>(wall_->extract("top_groupbit", dim));
+    wall_bottom_bit_ = *static_cast<int*>(wall_->extract("bottom_groupbit", dim));
+  }
 }
 
 bool ComputeDissipation::is_sample_step(bigint step) const {
@@ -206,13 +213,7 @@ void ComputeDissipation::sample_forces() {
   int* type = atom->type;
   int* tag = atom->tag;
   const int nlocal = atom->nlocal;
-  // the wall groups of the `wall` fix, read through Fix::extract
-  int top_bit = 0, bottom_bit = 0;
-  if (Fix* wall = find_wall_fix()) {
-    int dim = 0;
-    top_bit = *static_cast<int*>(wall->extract("top_groupbit", dim));
-    bottom_bit = *static_cast<int*>(wall->extract("bottom_groupbit", dim));
-  }
+  const int top_bit = wall_top_bit_, bottom_bit = wall_bottom_bit_;  // from init(), via Fix::extract
   stored_.clear();
   double* cl = force_sums_;
   for (int k = 0; k < sNumSums; ++k) cl[k] = 0.0;
@@ -377,7 +378,6 @@ void ComputeDissipation::finish_sample() {
   fs.shear_rate = walls ? (cs[sTopVF] / cs[sTopF] - cs[sBotVF] / cs[sBotF]) / (y_hi - y_lo) : gdot_profile;
   fs.density = gs[gMass] / gs[gVs];
   const friction::FrictionQuantities fq = friction::friction_quantities(fs);
-  Fix* wall = find_wall_fix();
 
   std::vector<double>& q = last_;
   q[kMu7] = fq.mu_stress;
@@ -400,7 +400,7 @@ void ComputeDissipation::finish_sample() {
   q[kSigmaYY] = fq.pressure;
   q[kSigmaYX] = fq.mu_stress * fq.pressure;  // shear stress, > 0 in the sense of shearing
   q[kDissTotal] = fq.total_dissipation;
-  q[kGammadotWall] = wall ? wall->compute_vector(9) : 0.0;
+  q[kGammadotWall] = wall_ ? wall_->compute_vector(9) : 0.0;
   q[kDissPaper] = fq.total_dissipation_paper;
   q[kGammaT] = cs[sGt];
   q[kNc] = nc;

@@ -50,6 +50,8 @@ class ComputeDissipation : public Compute {
   friction::DissipationArgs args_;
   std::string sampler_id_;
   class PairGran* pair_ = nullptr;
+  class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
+  int wall_top_bit_ = 0, wall_bottom_bit_ = 0;
   int ntypes_ = 0;
   std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
 
