@@ -26,7 +26,8 @@ add_library(friction_core STATIC
   src/core/hertz_history_contact.cpp
   src/core/friction_law.cpp
   src/core/running_stats.cpp
-  src/core/contact_power.cpp)
+  src/core/contact_power.cpp
+  src/core/restitution.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -44,6 +45,10 @@ target_compile_options(friction_styles PRIVATE -Wall)
 add_executable(liggghts-friction src/main.cpp)
 target_link_libraries(liggghts-friction PRIVATE friction_styles)
 set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+
+# Restitution of the contact law (binary head-on collision), for choosing gamma_n.
+add_executable(friction-restitution src/tools/restitution_main.cpp)
+target_link_libraries(friction-restitution PRIVATE friction_core)
 
 enable_testing()
 add_subdirectory(tests)

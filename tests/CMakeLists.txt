@@ -6,7 +6,8 @@ add_executable(core_tests
   core/test_contact_power.cpp
   core/test_hertz_history_contact.cpp
   core/test_friction_law.cpp
-  core/test_running_stats.cpp)
+  core/test_running_stats.cpp
+  core/test_restitution.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS core)
@@ -21,7 +22,7 @@ function(friction_liggghts_test name)
   endif()
   add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/${T_SCRIPT}.py ${T_ARGS})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
 endfunction()
 friction_liggghts_test(test_wall_bad_input TIMEOUT 600 LABELS "wall;input")
@@ -31,6 +32,7 @@ friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIM
 friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
+friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).

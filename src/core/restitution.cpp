@@ -1,0 +1,111 @@
+#include "restitution.h"
+
+#include <cmath>
+#include <string>
+
+#include "arg_error.h"
+#include "hertz_history_contact.h"
+
+namespace friction {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void require_positive(double x, const char* name) {
+  if (!(x > 0.0) || !std::isfinite(x)) throw ArgError(name, "must be positive, got " + std::to_string(x));
+}
+}  // namespace
+
+CollisionResult head_on_collision(const CollisionSetup& s, double v) {
+  require_positive(s.d_i, "d_i");
+  require_positive(s.d_j, "d_j");
+  require_positive(s.rho, "rho");
+  require_positive(s.k_n, "k_n");
+  require_positive(s.dt, "dt");
+  require_positive(v, "v");
+  if (!(s.gamma_n >= 0.0) || !std::isfinite(s.gamma_n)) throw ArgError("gamma_n", "must be >= 0");
+  if (!(s.gap >= 0.0) || !std::isfinite(s.gap)) throw ArgError("gap", "must be >= 0");
+
+  HertzHistoryParams p;
+  p.k_n = s.k_n;
+  p.gamma_n = s.gamma_n;
+  p.limit_force = s.limit_force;
+  HertzContactInput in;
+  in.radi = 0.5 * s.d_i;
+  in.radj = 0.5 * s.d_j;
+  in.mi = s.rho * kPi / 6.0 * s.d_i * s.d_i * s.d_i;
+  in.mj = s.rho * kPi / 6.0 * s.d_j * s.d_j * s.d_j;
+
+  // Centre of mass at rest; i at x_i < x_j. Force on i along en = (x_i - x_j)/r = -x.
+  double xi = -(in.radi + 0.5 * s.gap), xj = in.radj + 0.5 * s.gap;
+  double vi = 0.5 * v, vj = -0.5 * v;
+  double fi = 0.0;  // x force on i; j gets -fi (no force before contact)
+  CollisionResult out;
+  bool touched = false;
+  const double dt = s.dt;
+  for (long step = 0; step < 10000000; ++step) {
+    vi += 0.5 * dt * fi / in.mi;
+    vj -= 0.5 * dt * fi / in.mj;
+    xi += dt * vi;
+    xj += dt * vj;
+    in.delta[0] = xi - xj;
+    in.v_i[0] = vi;
+    in.v_j[0] = vj;
+    const HertzContactResult c = evaluate_hertz_history_contact(in, p);
+    fi = c.in_contact ? c.f_total[0] : 0.0;
+    if (c.in_contact) {
+      touched = true;
+      ++out.contact_steps;
+      if (c.deltan > out.max_overlap) out.max_overlap = c.deltan;
+    }
+    vi += 0.5 * dt * fi / in.mi;
+    vj -= 0.5 * dt * fi / in.mj;
+    if (touched && !c.in_contact) {
+      out.e = (vj - vi) / v;
+      out.contact_time = out.contact_steps * dt;
+      return out;
+    }
+  }
+  throw ArgError("dt", "the grains did not separate within 1e7 steps");
+}
+
+double gamma_n_for_restitution(CollisionSetup s, double v, double e_target) {
+  s.gamma_n = 0.0;
+  const double e_max = head_on_collision(s, v).e;
+  if (!(e_target > 0.0 && e_target < e_max))
+    throw ArgError("e", "target restitution must be in (0, " + std::to_string(e_max) + ")");
+  // Bracket: grow gamma_n until e < e_target (e falls monotonically with gamma_n).
+  // gamma* = gamma_n d^2 sqrt(rho/k_n) ~ 1 is strong damping: start there.
+  const double dred = s.d_i * s.d_j / (s.d_i + s.d_j) * 2.0;
+  const double meff_scale = std::sqrt(s.k_n / s.rho) / (dred * dred);
+  double lo = 0.0, hi = meff_scale;
+  for (int k = 0; k < 200; ++k) {
+    s.gamma_n = hi;
+    if (head_on_collision(s, v).e < e_target) break;
+    lo = hi;
+    hi *= 2.0;
+  }
+  for (int k = 0; k < 200 && (hi - lo) > 1e-12 * hi; ++k) {
+    s.gamma_n = 0.5 * (lo + hi);
+    const double e = head_on_collision(s, v).e;
+    if (std::fabs(e - e_target) < 1e-10 * e_target) return s.gamma_n;
+    (e > e_target ? lo : hi) = s.gamma_n;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double hertz_contact_time(const CollisionSetup& s, double v) {
+  const double ri = 0.5 * s.d_i, rj = 0.5 * s.d_j;
+  const double reff = ri * rj / (ri + rj);
+  const double mi = s.rho * kPi / 6.0 * s.d_i * s.d_i * s.d_i;
+  const double mj = s.rho * kPi / 6.0 * s.d_j * s.d_j * s.d_j;
+  const double meff = mi * mj / (mi + mj);
+  // meff x'' = -K x^(3/2): x_max = (5 meff v^2 / (4 K))^(2/5) and
+  // t = 2 (x_max / v) int_0^1 du / sqrt(1 - u^(5/2)) = 2 (x_max / v) (2/5) B(2/5, 1/2).
+  const double K = s.k_n * std::sqrt(reff);
+  const double x_max = std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
+  const double beta = std::tgamma(0.4) * std::sqrt(kPi) / std::tgamma(0.9);
+  return 2.0 * (x_max / v) * 0.4 * beta;
+}
+
+}  // namespace friction
