@@ -76,6 +76,8 @@ enum Extra {
                  // (mean sigma_yy * mean |gammadot| V); per sample this equals (Z phi / I) <Gamma_c> / Gamma~
   kLastKinetic,  // kinetic energy of the group at the last sample [energy]
   kLastElastic,  // elastic contact energy at the last sample [energy]
+  kDetached,     // fraction of samples in which the group touched a wall not at all (rapid
+                 // flow): that wall's layer bound and speed came from its rigid motion
   kNumExtras
 };
 
@@ -92,7 +94,9 @@ enum Sum {
   sNumSums
 };
 static_assert(sNumSums <= 32, "ComputeDissipation::force_sums_ is too small");
-enum GrainSum { gN = 0, gVs, gMass, gY, gVx, gYY, gYVx, gKE, gNumSums };
+enum GrainSum { gN = 0, gVs, gMass, gY, gVx, gYY, gYVx, gKE,
+                gTopN, gTopY, gTopVx, gBotN, gBotY, gBotVx,  // all wall grains: count, sums of y, vx
+                gNumSums };
 
 }  // namespace
 
@@ -308,6 +312,15 @@ void ComputeDissipation::finish_sample() {
     gl[gKE] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) +
                0.5 * 0.4 * m * r * r * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
   }
+  if (wall_top_bit_ | wall_bottom_bit_) {
+    for (int i = 0; i < nlocal; ++i) {
+      const int base = (mask[i] & wall_top_bit_) ? gTopN : (mask[i] & wall_bottom_bit_) ? gBotN : -1;
+      if (base < 0) continue;
+      gl[base] += 1.0;
+      gl[base + 1] += x[i][1];
+      gl[base + 2] += v[i][0];
+    }
+  }
   MPI_Allreduce(gl, gs, gNumSums, MPI_DOUBLE, MPI_SUM, world);
   const double y_mid = gs[gY] / gs[gN];
 
@@ -317,12 +330,32 @@ void ComputeDissipation::finish_sample() {
   const double area = domain->xprd * domain->zprd;
   const bool walls = !args_.wall_fix.empty();
   double y_lo = domain->boxlo[1], y_hi = domain->boxhi[1];
+  double v_top = 0.0, v_bot = 0.0;
   if (walls) {
-    if (!(cs[sTopF] > 0.0 && cs[sBotF] > 0.0))
-      fail("keyword 'wall': the group touches " + std::string(cs[sTopF] > 0.0 ? "no bottom" : "no top") +
-           " wall grain at step " + std::to_string(update->ntimestep) + ": no layer between the walls");
-    y_hi = cs[sTopYF] / cs[sTopF];
-    y_lo = cs[sBotYF] / cs[sBotF];
+    // A wall the group does not touch in this sample (rapid flow, a grain gas
+    // near the wall): its bound is its wall grains' mean height plus the offset
+    // of the touching grains seen last (the walls move rigidly), its speed the
+    // wall's own; with no offset seen yet, the wall grains' mean height.
+    if (!(gs[gTopN] > 0.0 && gs[gBotN] > 0.0)) fail("keyword 'wall': a wall group has no grains");
+    const double top_mean = gs[gTopY] / gs[gTopN], bot_mean = gs[gBotY] / gs[gBotN];
+    const bool detached = !(cs[sTopF] > 0.0 && cs[sBotF] > 0.0);
+    if (cs[sTopF] > 0.0) {
+      y_hi = cs[sTopYF] / cs[sTopF];
+      v_top = cs[sTopVF] / cs[sTopF];
+      top_offset_ = y_hi - top_mean;
+    } else {
+      y_hi = top_mean + top_offset_;
+      v_top = gs[gTopVx] / gs[gTopN];
+    }
+    if (cs[sBotF] > 0.0) {
+      y_lo = cs[sBotYF] / cs[sBotF];
+      v_bot = cs[sBotVF] / cs[sBotF];
+      bot_offset_ = y_lo - bot_mean;
+    } else {
+      y_lo = bot_mean + bot_offset_;
+      v_bot = gs[gBotVx] / gs[gBotN];
+    }
+    detached_.add(detached ? 1.0 : 0.0);
     if (!(y_hi > y_lo)) fail("keyword 'wall': the top wall is not above the bottom wall");
   }
   const double volume = area * (y_hi - y_lo);
@@ -375,7 +408,7 @@ void ComputeDissipation::finish_sample() {
   // least-squares slope of v_x(y) over the group's grains; between walls the
   // layer's mean shear rate, which is what the energy balance (Eq. 2) needs
   const double gdot_profile = y_var > 0 ? (gs[gYVx] / np - y_mid * gs[gVx] / np) / y_var : 0.0;
-  fs.shear_rate = walls ? (cs[sTopVF] / cs[sTopF] - cs[sBotVF] / cs[sBotF]) / (y_hi - y_lo) : gdot_profile;
+  fs.shear_rate = walls ? (v_top - v_bot) / (y_hi - y_lo) : gdot_profile;
   fs.density = gs[gMass] / gs[gVs];
   const friction::FrictionQuantities fq = friction::friction_quantities(fs);
 
@@ -449,6 +482,7 @@ void ComputeDissipation::compute_vector() {
   extra[kMu6OfMeans] = den > 0 ? work_.mean() / den : 0.0;
   extra[kLastKinetic] = last_[kKinetic];
   extra[kLastElastic] = last_[kElastic];
+  extra[kDetached] = detached_.mean();
 }
 
 std::vector<double> ComputeDissipation::statistics() const {
@@ -458,7 +492,7 @@ std::vector<double> ComputeDissipation::statistics() const {
     st.to_array(buf);
     out.insert(out.end(), buf, buf + friction::RunningStats::kArraySize);
   }
-  for (const friction::RunningStats* st : {&gdot_v_, &work_}) {
+  for (const friction::RunningStats* st : {&gdot_v_, &work_, &detached_}) {
     st->to_array(buf);
     out.insert(out.end(), buf, buf + friction::RunningStats::kArraySize);
   }
@@ -466,6 +500,8 @@ std::vector<double> ComputeDissipation::statistics() const {
     c->to_array(buf);
     out.insert(out.end(), buf, buf + friction::RunningCovariance::kArraySize);
   }
+  out.push_back(top_offset_);
+  out.push_back(bot_offset_);
   return out;
 }
 
@@ -473,15 +509,17 @@ bool ComputeDissipation::restore_statistics(const double* data, int n) {
   if (n != static_cast<int>(statistics().size())) return false;
   constexpr std::size_t ks = friction::RunningStats::kArraySize, kc = friction::RunningCovariance::kArraySize;
   std::vector<friction::RunningStats> stats(kNumCols);
-  friction::RunningStats gv, wk;
+  friction::RunningStats gv, wk, dt;
   friction::RunningCovariance cl, cr;
   const double* p = data;
   for (auto& st : stats) {
     if (!friction::RunningStats::from_array(p, &st)) return false;
     p += ks;
   }
-  if (!friction::RunningStats::from_array(p, &gv) || !friction::RunningStats::from_array(p + ks, &wk)) return false;
-  p += 2 * ks;
+  if (!friction::RunningStats::from_array(p, &gv) || !friction::RunningStats::from_array(p + ks, &wk) ||
+      !friction::RunningStats::from_array(p + 2 * ks, &dt))
+    return false;
+  p += 3 * ks;
   if (!friction::RunningCovariance::from_array(p, &cl) || !friction::RunningCovariance::from_array(p + kc, &cr))
     return false;
   stats_ = stats;
@@ -489,5 +527,8 @@ bool ComputeDissipation::restore_statistics(const double* data, int n) {
   work_ = wk;
   corr_lhs_ = cl;
   corr_rhs_ = cr;
+  detached_ = dt;
+  top_offset_ = p[2 * kc];
+  bot_offset_ = p[2 * kc + 1];
   return true;
 }

@@ -71,6 +71,8 @@ class ComputeDissipation : public Compute {
   friction::RunningCovariance corr_lhs_;       // gammadot and sigma_yx (Eq. 3 left side)
   friction::RunningCovariance corr_rhs_;       // N_c and <Gamma_c> (Eq. 3 right side)
   std::vector<double> last_;                   // columns of the last sample
+  double top_offset_ = 0.0, bot_offset_ = 0.0;  // touching wall grains' mean y minus the wall's [length]
+  friction::RunningStats detached_;            // 1 for a sample with a wall out of contact
   double sample_time_ = 0.0;                   // wall time spent in sample() [s]
   double first_sample_wall_ = -1.0;            // MPI_Wtime() at the first sample
 };

@@ -167,7 +167,7 @@ DISS_MEANS = ["mu7", "mu6", "mu6_paper", "mu_n", "mu_s", "mu_s_actual", "Z", "ph
               "diss", "gammadot_wall", "diss_paper", "gamma_t", "nc", "gn_sum", "gs_sum", "gs_act_sum", "layer_h",
               "kinetic", "elastic", "gammadot_profile", "stick_power"]
 DISS_EXTRAS = ["corr_lhs", "corr_rhs", "samples", "time_share", "mu7_of_means", "mu6_of_means", "last_kinetic",
-               "last_elastic"]
+               "last_elastic", "detached_fraction"]
 
 
 def diss(name, std=False):

@@ -1,0 +1,468 @@
+#!/usr/bin/python3
+"""Shear sweeps: one data set (tools/sweep_config.py) at one preset, each point
+a steady-state average of inputs/in.shear's cell, run with mpirun.
+
+  /usr/bin/python3 tools/sweep.py run ds1 --preset reduced --np 1
+  /usr/bin/python3 tools/sweep.py run ds1 --preset paper --points 3,4   # some points only
+  /usr/bin/python3 tools/sweep.py slurm ds1 --preset paper --np 32 > ds1.sbatch
+  /usr/bin/python3 tools/sweep.py table ds1 --preset reduced             # rebuild the CSV
+
+Work goes to runs/<dataset>-<preset>/ (--work), the table to
+results/<dataset>-<preset>.csv (--csv). How a point runs:
+  1. the data set's packing (inputs/sweep_pack.lmp) is made once and shared;
+  2. the point shears it at the wall speed of its I in segments of seg_strain,
+     each one LIGGGHTS run (inputs/sweep_segment.lmp) from the previous
+     segment's restart file with a fresh compute dissipation: one block average
+     per segment;
+  3. after each segment the steady window is chosen (steady_window) and the
+     point stops when the window holds at least min_segments - 1 blocks... see
+     `point_done`; its row is the mean of the window's blocks, with standard
+     errors from the block-to-block scatter.
+Resuming: every finished segment leaves seg_KK.json (written atomically after
+LIGGGHTS exits) and seg_KK.restart; a rerun of the same command skips finished
+points and continues an unfinished one from its last finished segment, so a
+sweep killed even with SIGKILL loses at most the segment in progress.
+"""
+import argparse
+import csv
+import fcntl
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import sweep_config as cfg  # noqa: E402
+
+EXE = os.environ.get("FRICTION_EXE", os.path.join(ROOT, "build", "liggghts-friction"))
+RESTITUTION = os.environ.get("FRICTION_RESTITUTION", os.path.join(ROOT, "build", "friction-restitution"))
+INPUTS = os.environ.get("FRICTION_INPUTS", os.path.join(ROOT, "inputs"))
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+# Quantities whose block series decide the steady window (MSER on each).
+# mu_wall (wall force ratio) is left out: a few dozen wall contacts make its
+# block means 5-10 times noisier than the volume-averaged mu7.
+STEADY_KEYS = ("mu7", "phi", "Z")
+
+
+def write_json(path, obj):
+    """Atomic: a reader (or a resumed sweep) sees the old file or the new one."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(obj, f, indent=1, sort_keys=True)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def parse_pairs(text, tag):
+    out = {}
+    for line in text.splitlines():
+        if line.startswith(tag):
+            parts = line[len(tag):].split()
+            for k in range(0, len(parts) - 1, 2):
+                try:
+                    out[parts[k]] = float(parts[k + 1])
+                except ValueError:
+                    out[parts[k]] = float("nan")
+    return out
+
+
+class Sweep:
+    def __init__(self, dataset, preset, np_, work=None, csv_path=None, launcher="mpirun -np {np}", quiet=False):
+        if dataset not in cfg.DATASETS:
+            raise SystemExit(f"sweep.py: unknown data set '{dataset}' (have {', '.join(cfg.DATASETS)})")
+        if preset not in cfg.PRESETS:
+            raise SystemExit(f"sweep.py: unknown preset '{preset}' (have {', '.join(cfg.PRESETS)})")
+        self.dataset, self.preset, self.np = dataset, preset, np_
+        self.ds, self.pr = cfg.DATASETS[dataset], cfg.PRESETS[preset]
+        self.num = cfg.scene_numbers(preset)
+        self.work = os.path.abspath(work or os.path.join(ROOT, "runs", f"{dataset}-{preset}"))
+        self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", f"{dataset}-{preset}.csv"))
+        self.launcher = launcher
+        self.quiet = quiet
+        os.makedirs(self.work, exist_ok=True)
+        self.t0 = time.time()
+        self.cost_steps = 0      # grain-steps run by this process (for the ETA)
+        self.cost_seconds = 0.0
+
+    # ---- running LIGGGHTS
+    def say(self, msg):
+        if not self.quiet:
+            print(f"[{self.dataset}-{self.preset} {time.strftime('%H:%M:%S')}] {msg}", flush=True)
+
+    def variables(self):
+        p = self.pr
+        return dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], mu_p=self.ds["mu_p"],
+                    gstar=self.gstar())
+
+    def gstar(self):
+        """gamma* of the data set at this preset: e(v_ref) = e_ref (friction-restitution)."""
+        if not hasattr(self, "_gstar"):
+            cache = os.path.join(self.work, "restitution.json")
+            if os.path.exists(cache):
+                self._gstar = read_json(cache)["gstar"]
+            else:
+                n = self.num
+                d, rho = cfg.SCENE["d"], cfg.SCENE["rho"]
+                out = subprocess.run([RESTITUTION, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
+                                      repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                if out.returncode != 0:
+                    raise SystemExit(out.stdout)
+                first = out.stdout.split()
+                self._gstar = float(first[3])
+                write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
+                                       v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
+        return self._gstar
+
+    def liggghts(self, script, cwd, extra_vars, log):
+        # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
+        args = self.launcher.format(np=self.np).split() + [EXE, "-in", os.path.join(INPUTS, script), "-log", log,
+                                                          "-var", "inputs", INPUTS]
+        for k, v in {**self.variables(), **extra_vars}.items():
+            args += ["-var", k, str(v)]
+        t = time.time()
+        with open(os.path.join(cwd, log + ".screen"), "w") as screen:
+            proc = subprocess.run(args, cwd=cwd, env=ENV, stdout=screen, stderr=subprocess.STDOUT,
+                                  stdin=subprocess.DEVNULL)
+        elapsed = time.time() - t
+        text = ""
+        for name in (log, log + ".screen"):  # the log has the run; the screen has MPI's messages
+            if os.path.exists(os.path.join(cwd, name)):
+                text += open(os.path.join(cwd, name), errors="replace").read()
+        return proc.returncode, text, elapsed
+
+    # ---- packing (once per data set and preset; shared by all points)
+    def pack(self):
+        path = os.path.join(self.work, "pack.json")
+        with open(os.path.join(self.work, "pack.lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # Slurm array tasks share one packing
+            if os.path.exists(path):
+                return read_json(path)
+            self.say(f"packing {self.pr['N']} grains (stiffness {self.pr['stiff']:g}, gamma* {self.gstar():.4g})")
+            rc, text, elapsed = self.liggghts("sweep_pack.lmp", self.work, dict(restart_out="pack.restart"),
+                                              "log.pack")
+            if rc != 0:
+                raise SystemExit("sweep.py: the packing failed:\n" + "\n".join(errors(text) or text.splitlines()[-20:]))
+            info = parse_pairs(text, "sweep pack:")
+            info.update(wall_time=elapsed, restart="pack.restart")
+            write_json(path, info)
+            self.say(f"packed in {elapsed:.0f} s: gap {info['gap']:.4g} m, {info['flowing']:.0f} flowing grains")
+            return info
+
+    # ---- one point
+    def point_plan(self, k, pack):
+        """Wall speed, steps per segment and sampling interval of point k."""
+        I = self.ds["I"][k]
+        d, dvol = cfg.SCENE["d"], cfg.SCENE["d"] * ((0.8 ** 3 + 1.2 ** 3) / 2) ** (1 / 3)
+        vw = I * self.num["vref"] * pack["gap"] / (2 * dvol)
+        # a segment is seg_strain of strain, and at least min_seg_time t_P long (at
+        # high I the dilation takes a few t_P, more than a few strain units)
+        t_seg = max(self.pr["seg_strain"] * pack["gap"] / (2 * vw), self.pr["min_seg_time"] * self.num["tP"])
+        nseg = int(math.ceil(t_seg / self.num["dt"]))
+        every = max(1, min(100, nseg // self.pr["samples_per_segment"]))
+        return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d)
+
+    def segments(self, pdir):
+        """Finished segments of a point, in order (stops at the first gap)."""
+        segs = []
+        while True:
+            j = os.path.join(pdir, f"seg_{len(segs):02d}.json")
+            if not os.path.exists(j):
+                return segs
+            s = read_json(j)
+            segs.append(s)
+
+    def run_point(self, k, pack, progress):
+        pdir = os.path.join(self.work, f"point_{k:02d}")
+        os.makedirs(pdir, exist_ok=True)
+        done_path = os.path.join(pdir, "point.json")
+        if os.path.exists(done_path):
+            return read_json(done_path)
+        plan = self.point_plan(k, pack)
+        segs = self.segments(pdir)
+        if segs:
+            self.say(f"point {k} (I = {plan['I']:.4g}): resuming after segment {len(segs) - 1}")
+        while True:
+            n = len(segs)
+            restart_in = os.path.join(pdir, f"seg_{n - 1:02d}.restart") if n else os.path.join(self.work, "pack.restart")
+            out = f"seg_{n:02d}.restart"
+            rc, text, elapsed = self.liggghts("sweep_segment.lmp", pdir, dict(
+                restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
+                restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}")
+            if rc != 0:
+                msg = " | ".join(errors(text)[:2]) or f"LIGGGHTS exited with {rc}"
+                row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
+                write_json(done_path, row)
+                self.say(f"point {k} FAILED in segment {n}: {msg}")
+                return row
+            seg = block_from_log(text)
+            seg.update(wall_time=elapsed, steps=plan["nseg"])
+            write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
+            if n >= 1:  # the previous restart is no longer needed
+                old = os.path.join(pdir, f"seg_{n - 1:02d}.restart")
+                if os.path.exists(old):
+                    os.remove(old)
+            segs.append(seg)
+            self.cost_steps += plan["nseg"]
+            self.cost_seconds += elapsed
+            finished, row = self.point_done(segs)
+            progress(k, len(segs), row)
+            if finished:
+                row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
+                           steps_per_segment=plan["nseg"])
+                write_json(done_path, row)
+                return row
+
+    def point_done(self, segs):
+        """(finished, row) after len(segs) segments.
+
+        Finished when (a) at least min_segments ran, the steady window is
+        accepted (steady_window), it spans at least min_window_tP pressure
+        times, both walls carry the set pressure in it (momentum balance:
+        |<sigma>/P - 1| <= max(3 err, wall_tol) at top and bottom) and the
+        relative standard error of mu7 is <= rel_err; or (b) max_segments ran
+        and the total time is >= max_tP pressure times (steady = 0 unless (a)'s
+        tests pass). The time bounds matter at high I, where the grain gas
+        sloshes between the walls with a period of tens of t_P."""
+        pr = self.pr
+        n = len(segs)
+        start, accepted = steady_window(segs, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
+        row = average(segs[start:])
+        tP = self.num["tP"]
+        window_tP = sum(s["steps"] for s in segs[start:]) * self.num["dt"] / tP
+        total_tP = sum(s["steps"] for s in segs) * self.num["dt"] / tP
+        walls_ok = all(abs(row[k] - 1.0) <= max(3 * row[k + "_err"], pr["wall_tol"])
+                       for k in ("sigma_top_over_P", "sigma_bottom_over_P"))
+        rel = row["mu7_err"] / abs(row["mu7"]) if row["mu7"] else math.inf
+        steady = accepted and walls_ok and window_tP >= pr["min_window_tP"]
+        row.update(steady=int(steady), window_start=start, n_segments=n, window_tP=window_tP,
+                   strain_window=sum(s["strain"] for s in segs[start:]),
+                   strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
+        finished = (n >= pr["min_segments"] and steady and rel <= pr["rel_err"]) \
+            or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])
+        return finished, row
+
+    # ---- the whole data set
+    def run(self, points=None):
+        pack = self.pack()
+        todo = list(points if points is not None else range(len(self.ds["I"])))
+        plans = {k: self.point_plan(k, pack) for k in todo}
+
+        def progress(k, nseg, row):
+            left_min = left_max = 0
+            for j in todo:
+                if os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json")):
+                    continue
+                done = nseg if j == k else len(self.segments(os.path.join(self.work, f"point_{j:02d}")))
+                seg_tP = plans[j]["nseg"] * self.num["dt"] / self.num["tP"]
+                lo = max(self.pr["min_segments"], 1 + math.ceil(self.pr["min_window_tP"] / seg_tP))
+                hi = max(self.pr["max_segments"], math.ceil(self.pr["max_tP"] / seg_tP))
+                left_min += max(0, lo - done) * plans[j]["nseg"]
+                left_max += max(0, hi - done) * plans[j]["nseg"]
+            rate = self.cost_seconds / max(1, self.cost_steps)
+            eta = f"ETA {fmt_time(left_min * rate)} .. {fmt_time(left_max * rate)}" if self.cost_steps else ""
+            self.say(f"point {k} I={plans[k]['I']:.3g} segment {nseg - 1}: mu_wall {row['mu_wall']:.4f} "
+                     f"+- {row['mu_wall_err']:.4f} mu7 {row['mu7']:.4f} phi {row['phi']:.4f} "
+                     f"steady {row['steady']} window {row['window_start']}..{nseg - 1} | "
+                     f"{sum(os.path.exists(os.path.join(self.work, f'point_{j:02d}', 'point.json')) for j in todo)}"
+                     f"/{len(todo)} points done, elapsed {fmt_time(time.time() - self.t0)}, {eta}")
+
+        for k in todo:
+            row = self.run_point(k, pack, progress)
+            self.write_table()
+            if row.get("status") == "ok":
+                self.say(f"point {k} done: I {row['I']:.4g} mu_wall {row['mu_wall']:.4f} mu7 {row['mu7']:.4f} "
+                         f"mu6 {row['mu6_of_means']:.4f} phi {row['phi']:.4f} Z {row['Z']:.3f} "
+                         f"({row['n_segments']} segments, {fmt_time(row['wall_time'])})")
+        self.write_table()
+        self.say(f"table: {self.csv}")
+
+    def write_table(self):
+        pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
+            os.path.join(self.work, "pack.json")) else {}
+        rows = []
+        for k in range(len(self.ds["I"])):
+            p = os.path.join(self.work, f"point_{k:02d}", "point.json")
+            if os.path.exists(p):
+                rows.append(read_json(p))
+        settings = dict(dataset=self.dataset, preset=self.preset, grains=self.pr["N"], hd=self.pr["hd"],
+                        stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
+                        gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
+                        seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
+        os.makedirs(os.path.dirname(self.csv), exist_ok=True)
+        tmp = self.csv + ".tmp"
+        with open(tmp, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(TABLE_COLUMNS)
+            for row in rows:
+                full = {**settings, **row}
+                w.writerow([fmt_cell(full.get(c, "")) for c in TABLE_COLUMNS])
+        os.replace(tmp, self.csv)
+
+
+# ---- blocks, steady window, averages
+
+def errors(text):
+    return [l for l in text.splitlines() if l.startswith("ERROR")]
+
+
+def block_from_log(text):
+    """One segment's block: the compute's columns and the wall averages."""
+    diss = parse_pairs(text, "sweep diss:")
+    walls = parse_pairs(text, "sweep walls:")
+    b = dict(diss)
+    P = cfg.SCENE["P"]
+    b.update(sigma_top_over_P=walls["sigma_top"] / P, sigma_bottom_over_P=walls["sigma_bottom"] / P,
+             mu_wall=walls["shear"] / walls["sigma_top"], gap=walls["gap"], gammadot_wall_fix=walls["gammadot_wall"],
+             wall_power=walls["power"])
+    # strain of the segment from the walls' speed difference and the mean gap
+    vw = abs(walls["vx"])
+    b["strain"] = 2 * vw * walls["steps"] * walls["dt"] / walls["gap"] if walls["gap"] > 0 else float("nan")
+    return b
+
+
+def drift_ok(y, rel_tol):
+    """True when the block series y shows no drift: the change across it from
+    a least-squares line, |slope| len(y), is below both the noise bound (twice
+    its standard error) or the practical bound rel_tol |mean| (whichever is
+    larger), so a trend that is real but negligible does not block a point."""
+    y = np.asarray(y, float)
+    nb = len(y)
+    i = np.arange(nb, dtype=float)
+    slope, icpt = np.polyfit(i, y, 1)
+    change = abs(slope) * nb
+    bound = rel_tol * abs(float(np.mean(y)))
+    if nb > 2:
+        res = y - (icpt + slope * i)
+        se_slope = math.sqrt(float(np.sum(res ** 2)) / (nb - 2) / float(np.sum((i - i.mean()) ** 2)))
+        bound = max(bound, 2.0 * se_slope * nb)
+    return change <= bound
+
+
+def steady_window(blocks, keys, min_left=4, rel_tol=0.02):
+    """(start, accepted): the steady window is blocks[start:].
+
+    Rule (stated in README): segment 0 starts from rest and is always
+    dropped. The window starts at the earliest block s >= 1 such that the
+    blocks s..n-1 (at least min_left of them) show no drift (drift_ok) in any
+    of `keys`; if there is none, the point is not steady yet (the window is the
+    last half, reported with steady = 0).
+    """
+    n = len(blocks)
+    for s in range(1, n - min_left + 1):
+        if all(drift_ok([b[k] for b in blocks[s:]], rel_tol) for k in keys):
+            return s, True
+    return max(1, n // 2) if n > 1 else 0, False
+
+
+def average(blocks):
+    """Mean of equal-strain blocks; *_err = standard error from their scatter
+    (blocks of 0.25-0.5 strain are longer than the correlation time of the
+    sheared cell, a few hundredths of a strain); *_std = RMS of the compute's
+    in-time standard deviations."""
+    keys = [k for k in blocks[0] if isinstance(blocks[0][k], (int, float))]
+    row = {}
+    nb = len(blocks)
+    for k in keys:
+        vals = np.array([b.get(k, np.nan) for b in blocks], float)
+        if k.endswith("_std"):
+            row[k] = float(np.sqrt(np.mean(vals ** 2)))
+            continue
+        row[k] = float(np.mean(vals))
+        if k not in ("wall_time", "steps", "strain"):
+            row[k + "_err"] = float(np.std(vals, ddof=1) / math.sqrt(nb)) if nb > 1 else float("nan")
+    return row
+
+
+def fmt_time(s):
+    s = int(round(s))
+    return f"{s // 3600}h{(s % 3600) // 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+def fmt_cell(v):
+    return f"{v:.10g}" if isinstance(v, float) else v
+
+
+# ---- the table's schema (tests/liggghts/test_sweep.py checks it)
+COMPUTE_MEANS = ["mu7", "mu6", "mu6_paper", "mu_n", "mu_s", "mu_s_actual", "Z", "phi", "I", "gammadot", "gn_norm",
+                 "gs_norm", "gamma_tilde", "zphi_over_i", "sliding_fraction", "sigma_yy", "sigma_yx", "diss",
+                 "gammadot_wall", "diss_paper", "gamma_t", "nc", "gn_sum", "gs_sum", "gs_act_sum", "layer_h",
+                 "kinetic", "elastic", "gammadot_profile", "stick_power"]
+COMPUTE_EXTRAS = ["corr_lhs", "corr_rhs", "samples", "time_share", "mu7_of_means", "mu6_of_means",
+                  "detached_fraction"]
+WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix"]
+TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
+                 + [c for m in COMPUTE_MEANS for c in (m, m + "_err", m + "_std")]
+                 + [c for m in COMPUTE_EXTRAS for c in (m, m + "_err")]
+                 + [c for m in WALL for c in (m, m + "_err")]
+                 + ["grains", "hd", "stiffness", "dtfrac", "dt", "gstar", "e_ref", "mu_p", "np", "vwall", "every",
+                    "steps_per_segment", "seg_strain", "n_segments", "window_start", "window_tP", "strain_window",
+                    "strain_total",
+                    "wall_time", "pack_wall_time"])
+
+
+def slurm_script(args):
+    sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, quiet=True)
+    n = len(sw.ds["I"])
+    me = os.path.abspath(__file__)
+    return f"""#!/bin/bash
+# Slurm array job: {args.dataset} at preset {args.preset}, one array task per point
+# (the same runs as `sweep.py run`; tasks share the packing through a file lock).
+#SBATCH --job-name=friction-{args.dataset}-{args.preset}
+#SBATCH --array=0-{n - 1}
+#SBATCH --ntasks={args.np}
+#SBATCH --time={args.time}
+#SBATCH --output={sw.work}/slurm-%A_%a.out
+set -euo pipefail
+cd {ROOT}
+/usr/bin/python3 {me} run {args.dataset} --preset {args.preset} --np {args.np} --work {sw.work} \\
+    --csv {sw.csv} --points $SLURM_ARRAY_TASK_ID --launcher "srun -n {{np}}"
+"""
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("command", choices=["run", "slurm", "table"])
+    ap.add_argument("dataset")
+    ap.add_argument("--preset", default="reduced")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per LIGGGHTS run")
+    ap.add_argument("--points", default=None, help="comma-separated point indices (default: all)")
+    ap.add_argument("--work", default=None, help="work directory (default runs/<dataset>-<preset>)")
+    ap.add_argument("--csv", default=None, help="table (default results/<dataset>-<preset>.csv)")
+    ap.add_argument("--launcher", default="mpirun -np {np}", help="MPI launcher; {np} is replaced")
+    ap.add_argument("--time", default="24:00:00", help="Slurm time limit per array task")
+    args = ap.parse_args(argv)
+    if args.np < 1:
+        raise SystemExit("sweep.py: --np must be >= 1")
+    if args.command == "slurm":
+        sys.stdout.write(slurm_script(args))
+        return
+    sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, args.launcher)
+    if args.command == "table":
+        sw.write_table()
+        return
+    points = None
+    if args.points:
+        points = [int(p) for p in args.points.split(",")]
+        bad = [p for p in points if not 0 <= p < len(sw.ds["I"])]
+        if bad:
+            raise SystemExit(f"sweep.py: --points {bad} outside 0..{len(sw.ds['I']) - 1}")
+    sw.run(points)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,55 @@
+"""Data sets and presets of the shear sweeps (tools/sweep.py).
+
+A data set fixes the grains (restitution, friction) and the inertial numbers;
+a preset fixes the cell and numerics (grain count, stiffness, time step,
+segment strain and the averaging rule). A sweep is one data set at one preset.
+"""
+import math
+
+# Restitution is set at the pressure velocity scale v_ref = sqrt(P/rho), the
+# typical relative speed of grains in dense flow; gamma_n follows from the
+# restitution tool (friction-restitution --e E --v-ref v_ref) for each preset's
+# stiffness and time step, so e(v_ref) is the same at every preset.
+DATASETS = {
+    # DS1: the paper's primary set, lower restitution, 26 points over I = 1e-3 .. 1
+    "ds1": dict(e_ref=0.5, mu_p=0.3, I=[10 ** (-3 + 3 * k / 25) for k in range(26)]),
+    # DS2: higher restitution, same grains otherwise, 18 points
+    "ds2": dict(e_ref=0.9, mu_p=0.3, I=[10 ** (-3 + 3 * k / 17) for k in range(18)]),
+    # a 3-point set for the CI end-to-end test
+    "tiny": dict(e_ref=0.5, mu_p=0.3, I=[0.05, 0.15, 0.4]),
+}
+
+# Segment rule (all presets): a point is sheared in segments of `seg_strain`;
+# each segment is one LIGGGHTS run from the previous segment's restart file
+# with a fresh compute dissipation, so it is one block average. See sweep.py
+# (steady_window) for how the steady window is chosen from the blocks:
+# min_blocks drift-free blocks at least; rel_err is both the drift tolerance
+# and the target relative standard error of mu7; min_seg_time [t_P] is the
+# shortest segment.
+PRESETS = {
+    # the paper's cell: ~10,000 grains, h/d >= 20, (k_n/P)^(2/3) = 1e4
+    "paper": dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
+                  max_segments=20, min_blocks=4, rel_err=0.01,
+                  min_window_tP=40, max_tP=150, wall_tol=0.03, samples_per_segment=400),
+    # this 2-core machine: ~1,000 grains, h/d = 16, (k_n/P)^(2/3) = 1e3
+    "reduced": dict(N=1000, hd=16, stiff=1e3, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
+                    max_segments=12, min_blocks=4, rel_err=0.02,
+                    min_window_tP=40, max_tP=150, wall_tol=0.05, samples_per_segment=400),
+    # CI: a few hundred grains, short segments
+    "tiny": dict(N=300, hd=6, stiff=1e3, dtfrac=0.05, seg_strain=0.25, min_seg_time=0.5, min_segments=3,
+                 max_segments=3, min_blocks=2, rel_err=1.0,
+                 min_window_tP=0, max_tP=0, wall_tol=10.0, samples_per_segment=50),
+}
+
+# Fixed scene parameters (shear_params.lmp defaults).
+SCENE = dict(d=1e-3, rho=2500.0, P=1000.0)
+
+
+def scene_numbers(preset):
+    """kn, dt and v_ref of a preset, with the formulas of inputs/shear_params.lmp."""
+    p = PRESETS[preset]
+    d, rho, P = SCENE["d"], SCENE["rho"], SCENE["P"]
+    kn = P * p["stiff"] ** 1.5
+    vref = math.sqrt(P / rho)
+    tc = 2.48 * d * math.sqrt(rho / kn) * (vref * math.sqrt(rho / kn)) ** (-0.2)
+    return dict(kn=kn, dt=p["dtfrac"] * tc, vref=vref, tP=d * math.sqrt(rho / P))
