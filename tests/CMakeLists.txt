@@ -33,6 +33,10 @@ friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
+friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
+add_test(NAME test_fits COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_fits.py)
+set_tests_properties(test_fits PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
+                     TIMEOUT 300 LABELS "tools")
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
