@@ -52,3 +52,16 @@ target_link_libraries(friction-restitution PRIVATE friction_core)
 
 enable_testing()
 add_subdirectory(tests)
+
+# libFuzzer target over the parsers (clang only): cmake -DFRICTION_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
+option(FRICTION_FUZZ "Build the libFuzzer target fuzz_args (needs clang)" OFF)
+if(FRICTION_FUZZ)
+  add_executable(fuzz_args tests/fuzz/fuzz_args.cpp)
+  target_compile_options(fuzz_args PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_args PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_args PRIVATE friction_core)
+  target_compile_options(friction_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  # a 60 s fuzzing run from the seed corpus (copied: libFuzzer adds to it)
+  add_test(NAME fuzz_args_60s COMMAND sh -c "rm -rf fuzz-corpus && cp -r ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus fuzz-corpus && $<TARGET_FILE:fuzz_args> fuzz-corpus -max_total_time=60 -max_len=256 -timeout=5")
+  set_tests_properties(fuzz_args_60s PROPERTIES TIMEOUT 300 LABELS "fuzz")
+endif()
