@@ -27,7 +27,8 @@ add_library(friction_core STATIC
   src/core/friction_law.cpp
   src/core/running_stats.cpp
   src/core/contact_power.cpp
-  src/core/restitution.cpp)
+  src/core/restitution.cpp
+  src/core/timestep_guard.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -7,7 +7,8 @@ add_executable(core_tests
   core/test_hertz_history_contact.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
-  core/test_restitution.cpp)
+  core/test_restitution.cpp
+  core/test_timestep_guard.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS core)

@@ -36,6 +36,7 @@ class ComputeDissipation : public Compute {
   // Called by the sampler fix: the contact forces in post_force, the rates
   // (with full-step velocities) and the rest of the sample in end_of_step.
   bool is_sample_step(bigint step) const;
+  void check_timestep();  // prints the recommended dt; WARNING if coarse, ERROR if unstable
   void sample_forces();
   void finish_sample();
   // Running statistics as a flat array, for the sampler fix's restart data.

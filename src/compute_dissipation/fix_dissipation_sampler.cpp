@@ -31,6 +31,8 @@ void FixDissipationSampler::init() {
   }
 }
 
+void FixDissipationSampler::setup(int) { compute_->check_timestep(); }
+
 void FixDissipationSampler::write_restart(FILE* fp) {
   const std::vector<double> data = compute_ ? compute_->statistics() : std::vector<double>();
   if (comm->me == 0) {

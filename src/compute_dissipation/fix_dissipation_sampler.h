@@ -18,6 +18,7 @@ class FixDissipationSampler : public Fix {
   FixDissipationSampler(class LAMMPS* lmp, int narg, char** arg);
   int setmask() override;
   void init() override;
+  void setup(int vflag) override;  // the time-step guard, once per run
   void post_force(int vflag) override;
   void end_of_step() override;
   int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;

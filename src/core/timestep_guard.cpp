@@ -1,0 +1,38 @@
+#include "timestep_guard.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "arg_error.h"
+#include "restitution.h"
+
+namespace friction {
+
+TimestepAdvice timestep_advice(double d_min, double rho_min, double k_n_max, double v_p, double v_max, double dt) {
+  auto positive = [](double x, const char* name) {
+    if (!(x > 0.0) || !std::isfinite(x)) throw ArgError(name, "must be positive, got " + std::to_string(x));
+  };
+  positive(d_min, "d_min");
+  positive(rho_min, "rho_min");
+  positive(k_n_max, "k_n_max");
+  positive(v_max, "v_max");
+  positive(dt, "dt");
+  CollisionSetup s;
+  s.d_i = s.d_j = d_min;
+  s.rho = rho_min;
+  s.k_n = k_n_max;
+  TimestepAdvice a;
+  a.t_c_fast = hertz_contact_time(s, std::max(v_max, v_p));
+  a.recommended_dt = kRecommendedDtFraction * a.t_c_fast;
+  a.accuracy_dt = kAccuracyDtFraction * a.t_c_fast;
+  a.coarse = dt > a.accuracy_dt;
+  if (v_p > 0.0 && std::isfinite(v_p)) {
+    a.t_c_slow = hertz_contact_time(s, v_p);
+    a.stability_dt = kStabilityDtFraction * a.t_c_slow;
+    a.unstable = dt > a.stability_dt;
+  }
+  return a;
+}
+
+}  // namespace friction

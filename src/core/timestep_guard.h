@@ -1,0 +1,41 @@
+// Time-step guard for the paper's contact law: from the grains, the pressure
+// and the fastest expected impact, the recommended dt and two bounds, whose
+// values come from binary collisions integrated as LIGGGHTS does
+// (friction-restitution; tests/core/test_timestep_guard.cpp re-measures them):
+//
+//   dt / t_c(v)   error of e, |e(dt) - e(t_c/500)|, e = 0.33 .. 1, v* = 2e-4 .. 1e-2
+//   1/20          <= 0.004
+//   1/10          <= 0.006
+//   0.2           0.01 .. 0.04
+//   0.45          e grows by 0.5 .. 2.9: the integration creates energy
+//
+// so: accuracy bound dt <= t_c(v_max) / 10 (restitution within 0.01),
+// recommended dt = t_c(v_max) / 20, and "unstable" when dt > 0.3 t_c(v_p) at
+// the *slowest* relevant impact v_p = sqrt(P/rho) (the longest contact): then
+// even the gentlest collisions are not resolved.
+// t_c is hertz_contact_time (src/core/restitution.h) for two of the smallest
+// grains (shortest contacts) with the lowest density and the largest k_n.
+#pragma once
+
+namespace friction {
+
+struct TimestepAdvice {
+  double t_c_fast = 0.0;        // collision time at v_max [time]
+  double t_c_slow = 0.0;        // collision time at v_p (0 if no v_p) [time]
+  double recommended_dt = 0.0;  // t_c_fast / 20
+  double accuracy_dt = 0.0;     // t_c_fast / 10
+  double stability_dt = 0.0;    // 0.3 t_c_slow (0 if no v_p)
+  bool coarse = false;          // dt > accuracy_dt
+  bool unstable = false;        // dt > stability_dt (only with v_p > 0)
+};
+
+constexpr double kRecommendedDtFraction = 1.0 / 20.0;
+constexpr double kAccuracyDtFraction = 1.0 / 10.0;
+constexpr double kStabilityDtFraction = 0.3;
+
+// d_min [length], rho_min [mass/length^3], k_n_max (LIGGGHTS "kn"), v_p and
+// v_max [length/time] (v_p may be 0: no stability verdict), dt [time].
+// Throws ArgError for non-positive d_min, rho_min, k_n_max, v_max, dt.
+TimestepAdvice timestep_advice(double d_min, double rho_min, double k_n_max, double v_p, double v_max, double dt);
+
+}  // namespace friction
