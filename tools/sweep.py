@@ -29,6 +29,7 @@ import fcntl
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -94,9 +95,35 @@ class Sweep:
         self.launcher = launcher
         self.quiet = quiet
         os.makedirs(self.work, exist_ok=True)
+        self.snapshot()
         self.t0 = time.time()
         self.cost_steps = 0      # grain-steps run by this process (for the ETA)
         self.cost_seconds = 0.0
+
+    # ---- a frozen copy of what the runs read
+    def snapshot(self):
+        """Copies inputs/ and the executables into <work>/snapshot on the first
+        run and uses that copy from then on (also when resuming): LIGGGHTS
+        reads include files line by line while it runs, and a relinked
+        libfriction_styles.so crashes running processes, so editing or
+        rebuilding the project during a sweep must not reach the sweep.
+        Delete <work>/snapshot to take the current files."""
+        snap = os.path.join(self.work, "snapshot")
+        with open(os.path.join(self.work, "pack.lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not os.path.exists(os.path.join(snap, "done")):
+                shutil.rmtree(snap, ignore_errors=True)
+                shutil.copytree(INPUTS, os.path.join(snap, "inputs"))
+                os.makedirs(os.path.join(snap, "bin"))
+                for f in (EXE, RESTITUTION, os.path.join(os.path.dirname(EXE), "libfriction_styles.so")):
+                    if os.path.exists(f):
+                        shutil.copy2(f, os.path.join(snap, "bin"))
+                open(os.path.join(snap, "done"), "w").close()
+        self.inputs = os.path.join(snap, "inputs")
+        self.exe = os.path.join(snap, "bin", os.path.basename(EXE))
+        self.restitution = os.path.join(snap, "bin", os.path.basename(RESTITUTION))
+        # the executable's RUNPATH points at its build directory; LD_LIBRARY_PATH comes first
+        self.env = dict(ENV, LD_LIBRARY_PATH=os.path.join(snap, "bin") + os.pathsep + ENV.get("LD_LIBRARY_PATH", ""))
 
     # ---- running LIGGGHTS
     def say(self, msg):
@@ -117,7 +144,7 @@ class Sweep:
             else:
                 n = self.num
                 d, rho = cfg.SCENE["d"], cfg.SCENE["rho"]
-                out = subprocess.run([RESTITUTION, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
+                out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
                                       repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
                 if out.returncode != 0:
@@ -130,13 +157,13 @@ class Sweep:
 
     def liggghts(self, script, cwd, extra_vars, log):
         # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
-        args = self.launcher.format(np=self.np).split() + [EXE, "-in", os.path.join(INPUTS, script), "-log", log,
-                                                          "-var", "inputs", INPUTS]
+        args = self.launcher.format(np=self.np).split() + [self.exe, "-in", os.path.join(self.inputs, script),
+                                                          "-log", log, "-var", "inputs", self.inputs]
         for k, v in {**self.variables(), **extra_vars}.items():
             args += ["-var", k, str(v)]
         t = time.time()
         with open(os.path.join(cwd, log + ".screen"), "w") as screen:
-            proc = subprocess.run(args, cwd=cwd, env=ENV, stdout=screen, stderr=subprocess.STDOUT,
+            proc = subprocess.run(args, cwd=cwd, env=self.env, stdout=screen, stderr=subprocess.STDOUT,
                                   stdin=subprocess.DEVNULL)
         elapsed = time.time() - t
         text = ""

@@ -34,7 +34,7 @@ END_KEYS = WINDOW_KEYS + [(c, f"c_diss[{D(c)}]") for c in
     [("sig_top", "f_sum[1]"), ("sig_bot", "f_sum[2]"), ("tau", "f_sum[3]")]
 
 
-def script(window_strain, compute_opts="", mid=""):
+def script(window_strain, compute_opts="", mid="", before="", after=""):
     """Pack, shear the variable `strain`, then a window of `window_strain` (split in two
     halves around `mid`, LIGGGHTS commands run between them, e.g. a step)."""
     keys = " ".join(k for _, k in WINDOW_KEYS)
@@ -46,6 +46,7 @@ include ${{inputs}}/shear_start.lmp
 run ${{nshear}}
 variable nwin equal ceil({window_strain}*f_walls[5]/(2*${{Vw}}*${{dt}}))
 variable nhalf equal floor(v_nwin/2)
+{before}
 compute diss flow dissipation wall walls every 1 start $(step+1) {compute_opts}
 compute ke flow ke
 compute rke flow erotate/sphere
@@ -62,13 +63,14 @@ run $(v_nwin-v_nhalf)
 thermo_style custom step {end}
 run 0
 print "window steps $(v_nwin)"
+{after}
 """
 
 
 class Window:
     """The measured window of one run (or its failure)."""
 
-    def __init__(self, res, variables):
+    def __init__(self, res, variables, extra_runs=0):
         self.res = res
         self.vars = variables
         self.ok = res.returncode == 0
@@ -78,7 +80,7 @@ class Window:
         if not self.ok:
             return
         tables = res.runs()
-        t0 = res.runs(["step"] + [n for n, _ in WINDOW_KEYS])[-4]
+        t0 = res.runs(["step"] + [n for n, _ in WINDOW_KEYS])[-4 - extra_runs]
         t1 = res.runs(["step"] + [n for n, _ in END_KEYS])[-1]
         start = {c: v[0] for c, v in t0.items()}
         start["elastic"] = t0["elastic"][1]  # the compute's first sample, one step in
@@ -120,12 +122,12 @@ class Window:
         return ", ".join(f"{k} {self.v[k]:.4g}" for k in keys)
 
 
-def measure(overrides, pre_strain, window_strain, np=1, **kw):
+def measure(overrides, pre_strain, window_strain, np=1, extra_runs=0, **kw):
     variables = dict(BASE, **overrides, strain=pre_strain)
     variables.setdefault("P", 1000)
     variables.setdefault("d", 1e-3)
     res = harness.run(script(window_strain, **kw), np=np, variables=variables, timeout=1500)
-    w = Window(res, variables)
+    w = Window(res, variables, extra_runs)
     print(f"{overrides}: {w.summary()}", flush=True)
     if w.warnings:
         print("  warnings:", w.warnings[:3])
@@ -157,12 +159,14 @@ def case_quasistatic(c):
 
 
 def case_rapid(c):
-    """I = 3: strong dilation. Either the run completes with the walls still
-    confining the grains (wall stress averaged over the window within 15 % of
-    P: the grain gas sloshes, so the tolerance is wide; finite values) or it
-    stops with an ERROR of fix pressure/wall or compute dissipation naming the
-    cause (a grain escaping through a wall, the wall reaching the box top)."""
-    w = measure(dict(I=3.0), 5.0, 40.0, compute_opts="")
+    """I = 3: strong dilation, a grain gas (phi ~ 0.2). Either the run
+    completes with the walls still confining the grains (wall stress averaged
+    over a window of 200 strain, ~65 t_P, within 15 % of P: the gas sloshes
+    between the walls over tens of t_P, so the window is long and the
+    tolerance wide; finite values) or it stops with an ERROR of fix
+    pressure/wall or compute dissipation naming the cause (a grain escaping
+    through a wall, the wall reaching the box top)."""
+    w = measure(dict(I=3.0), 20.0, 200.0, compute_opts="")
     if w.ok:
         sane(c, w, "I=3", wall_tol=0.15, balance_tol=0.02)
         c.check(w.v["phi"] < 0.5, f"I=3: dilated (phi {w.v['phi']:.3f} < 0.5)")
@@ -217,10 +221,10 @@ def case_timestep(c):
     energy): compute dissipation stops at setup with an ERROR naming the
     timestep. dt = 0.15 t_c: a WARNING (coarser than t_c/10), the run
     completes with finite output."""
-    w = measure(dict(I=0.1, dtfrac=0.5, np_pack=3000, np_dense=3000, tcomp=5), 0.2, 0.2)
+    w = measure(dict(I=0.1), 0.2, 0.2, before="timestep $(10*v_dt)")  # 10 x 0.05 t_c
     c.check(not w.ok and any("compute dissipation" in e and "timestep" in e and "stability" in e for e in w.errors),
             f"dt = 0.5 t_c: stopped with {w.errors[:1]}")
-    w = measure(dict(I=0.1, dtfrac=0.15), 0.5, 0.5)
+    w = measure(dict(I=0.1), 0.5, 0.5, before="timestep $(3*v_dt)")  # 0.15 t_c
     c.check(any("coarser than t_c/10" in x for x in w.warnings), f"dt = 0.15 t_c: warned ({w.warnings[:1]})")
     c.check(w.ok and w.finite(), f"dt = 0.15 t_c: completed with finite values ({w.summary()[:100]})")
 
@@ -251,31 +255,36 @@ def case_geometry(c):
 
 
 def case_steps(c):
-    """A pressure step (P -> 2P) and, separately, a wall-speed step (V -> 2V) in
-    the middle of the window: the run continues; after the pressure step the
-    top wall's stress averaged over the second half is 2P within 5 %; after the
-    speed step the layer's shear rate in the second half is about twice the
-    first half's (ratio 1.6 .. 2.4: it takes a few strain units to settle)."""
-    mid = ("variable Pstep equal 2*${P}\nunfix walls\n"
-           "fix walls all pressure/wall bottom bot top top pressure v_Pstep vx ${vwall}\n"
-           "fix sum2 all ave/time 1 1 1 f_walls[1] ave running\nthermo_style custom step f_sum2\n")
-    w = measure(dict(I=0.1), 1.0, 2.0, mid=mid)
+    """A pressure step (P -> 2P) and, in another run, a wall-speed step
+    (V -> 2V) in the middle of the window, through equal-style variables of
+    fix pressure/wall (as a user would script them). After 1/8 of the window
+    (~2.5 t_P) of transient: the top wall's stress averaged over the rest is
+    2P within 3 % (the servo's set point; the statistical error of such an
+    average is ~0.5 %); after the speed step the layer's velocity-profile shear
+    rate is 1.5 .. 2.5 times its value before (it is a flow response, not the
+    imposed wall speed) and the flow dilates (phi falls)."""
+    refix = "unfix walls\nfix walls all pressure/wall bottom bot top top pressure {p} vx {v}\n"
+    before = ("variable Pnow equal ${P}*(1+(step>=$(step+v_nhalf)))\n" + refix.format(p="v_Pnow", v="${vwall}"))
+    mid = ("run $(floor(v_nwin/8))\nfix sum2 all ave/time 1 1 1 f_walls[1] ave running\n")
+    after = 'print "pstep after $(f_sum2/v_P)"'
+    w = measure(dict(I=0.1), 1.0, 2.0, before=before, mid=mid, after=after, extra_runs=1)
     if c.check(w.ok, f"pressure step: completed ({w.errors[:1]})"):
-        t = w.res.runs()[-2]
-        s2 = [v for k, v in t.items() if k != "Step"][0][-1] / 1000.0
-        c.check(abs(s2 / 2 - 1) < 0.05, f"pressure step: <sigma_top> after the step {s2:.4f} P (target 2 P)")
-    mid = ("variable vstep equal 2*${vwall}\nunfix walls\n"
-           "fix walls all pressure/wall bottom bot top top pressure ${P} vx ${vstep}\n"
-           "compute d2 flow dissipation wall walls every 10 start $(step+1)\n"
-           f"thermo_style custom step c_d2[{D('gammadot')}] c_diss[{D('gammadot')}]\n")
-    w = measure(dict(I=0.1), 1.0, 2.0, mid=mid)
+        s2 = w.res.printed("pstep")["after"]
+        c.check(abs(s2 / 2 - 1) < 0.03, f"pressure step: <sigma_top> after the step {s2:.4f} P (target 2 P)")
+    G = D("gammadot_profile")
+    before = ("variable Vnow equal ${vwall}*(1+(step>=$(step+v_nhalf)))\n" + refix.format(p="${P}", v="v_Vnow") +
+              "compute d1 flow dissipation wall walls every 10 start $(step+1)\n")
+    mid = (f'print "vstep before $(c_d1[{G}]) phi_before $(c_d1[{D("phi")}])"\nuncompute d1\nrun $(floor(v_nwin/8))\n'
+           "compute d2 flow dissipation wall walls every 10 start $(step+1)\n")
+    after = f'print "vstep after $(c_d2[{G}]) phi_after $(c_d2[{D("phi")}])"'
+    w = measure(dict(I=0.1), 1.0, 2.0, before=before, mid=mid, after=after, extra_runs=1)
     if c.check(w.ok, f"speed step: completed ({w.errors[:1]})"):
-        t = w.res.runs()[-2]
-        cols = [k for k in t if k != "Step"]
-        after, whole = t[cols[0]][-1], t[cols[1]][-1]
-        before = 2 * whole - after  # the window mean is the mean of the two equal halves
-        c.check(1.6 < after / before < 2.4, f"speed step: shear rate {before:.4g} -> {after:.4g} /s "
-                                            f"(ratio {after / before:.3f})")
+        p = w.res.printed("vstep")
+        r = p.get("after", 0) / p.get("before", 1)
+        c.check(1.5 < r < 2.5, f"speed step: profile shear rate {p.get('before')} -> {p.get('after')} /s "
+                               f"(ratio {r:.3f})")
+        c.check(p.get("phi_after", 1) < p.get("phi_before", 0),
+                f"speed step: the flow dilates (phi {p.get('phi_before')} -> {p.get('phi_after')})")
 
 
 def case_long(c):
