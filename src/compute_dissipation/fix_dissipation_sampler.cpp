@@ -58,6 +58,9 @@ void FixDissipationSampler::post_force(int) {
 }
 
 void FixDissipationSampler::end_of_step() {
+  // the running means are current at every step: lets scripts read c_ID[n]
+  // between runs (print, variables) whether or not the last step was sampled
+  compute_->invoked_vector = update->ntimestep;
   if (!compute_->is_sample_step(update->ntimestep)) return;
   comm->forward_comm_fix(this);
   compute_->finish_sample();

@@ -224,6 +224,7 @@ def case_timestep(c):
     w = measure(dict(I=0.1), 0.2, 0.2, before="timestep $(10*v_dt)")  # 10 x 0.05 t_c
     c.check(not w.ok and any("compute dissipation" in e and "timestep" in e and "stability" in e for e in w.errors),
             f"dt = 0.5 t_c: stopped with {w.errors[:1]}")
+    # (the window's energy balance is not asserted here: it is computed with the scene's dt)
     w = measure(dict(I=0.1), 0.5, 0.5, before="timestep $(3*v_dt)")  # 0.15 t_c
     c.check(any("coarser than t_c/10" in x for x in w.warnings), f"dt = 0.15 t_c: warned ({w.warnings[:1]})")
     c.check(w.ok and w.finite(), f"dt = 0.15 t_c: completed with finite values ({w.summary()[:100]})")
@@ -306,7 +307,7 @@ thermo 250000
         body += f"""compute q{q} flow dissipation wall walls every 100 start $(step+1)
 thermo_style custom step c_q{q}[{D('mu7_of_means')}] c_q{q}[{D('phi')}] c_q{q}[{D('phi', True)}] c_q{q}[{D('mu7', True)}] c_q{q}[{D('samples')}]
 run 250000
-print "quarter {q} mu $(c_q{q}[{D('mu7_of_means')}]) phi $(c_q{q}[{D('phi')}]) phi_std $(c_q{q}[{D('phi', True)}]) mu_std $(c_q{q}[{D('mu7', True)}]) strain $(250000*v_dt*2*v_Vw/f_walls[5])"
+print "quarter{q} mu $(c_q{q}[{D('mu7_of_means')}]) phi $(c_q{q}[{D('phi')}]) phi_std $(c_q{q}[{D('phi', True)}]) mu_std $(c_q{q}[{D('mu7', True)}]) strain $(250000*v_dt*2*v_Vw/f_walls[5])"
 print "memory-mark {q}"
 uncompute q{q}
 """
@@ -344,7 +345,7 @@ uncompute q{q}
         return
     qs = []
     for q in range(4):
-        p = res.printed(f"quarter {q}")
+        p = res.printed(f"quarter{q}")
         qs.append(p)
     mus = [q["mu"] for q in qs]
     phis = [q["phi"] for q in qs]
