@@ -35,6 +35,7 @@ friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipatio
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
 friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
+friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 # Hard cases (label hard): each either completes sane or stops with a named ERROR.
 foreach(case quasistatic rapid friction elastic limitforce timestep stiffness geometry steps long)
   friction_liggghts_test(test_hard_${case} SCRIPT test_hard ARGS ${case} TIMEOUT 1800 LABELS "hard")

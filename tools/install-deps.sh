@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages this project needs, only those missing.
 set -euo pipefail
 pkgs=(cmake g++ make libgtest-dev liggghts libliggghts-dev openmpi-bin libopenmpi-dev
-      python3 python3-numpy python3-scipy python3-matplotlib)
+      python3 python3-numpy python3-scipy python3-matplotlib valgrind)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

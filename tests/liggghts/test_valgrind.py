@@ -1,0 +1,72 @@
+"""valgrind memcheck on a small run of both styles (1 rank, no mpirun): a
+lattice cell with fix pressure/wall and compute dissipation sampled every 5
+steps, a restart written and read back. Passes when no memcheck error or leak
+record has a frame in this package's code (LIGGGHTS and Open MPI have their
+own leaks and uninitialised reads, not ours to fix)."""
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+
+import harness
+
+OURS = re.compile(r"FixPressureWall|ComputeDissipation|FixDissipationSampler|register_styles|friction::")
+
+
+def main():
+    c = harness.Checks("test_valgrind")
+    if not shutil.which("valgrind"):
+        c.check(False, "valgrind is installed (tools/install-deps.sh installs it)")
+        c.done()
+    work = tempfile.mkdtemp(prefix="friction-valgrind-")
+    first = harness.lattice_script(
+        walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01",
+        extra="compute diss flow dissipation wall walls every 5 tangential_damping off\n"
+              "thermo_style custom step f_walls[1] f_walls[5] c_diss[1] c_diss[7] c_diss[63]")
+    first += "write_restart vg.restart\n"
+    second = """
+units si
+atom_style sphere
+atom_modify map array
+newton off
+communicate single vel yes
+read_restart vg.restart
+neighbor 0.0002 bin
+neigh_modify delay 0
+fix m1 all property/global kn peratomtypepair 1 1e9
+fix m2 all property/global kt peratomtypepair 1 5e8
+fix m3 all property/global gamman peratomtypepair 1 1e8
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
+pair_style gran model hertz/stiffness tangential history tangential_damping off
+pair_coeff * *
+timestep 2e-7
+fix integ flow nve/sphere
+fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01
+compute diss flow dissipation wall walls every 5 tangential_damping off
+thermo_style custom step f_walls[1] c_diss[1] c_diss[63]
+run 50
+"""
+    for name, text in (("in.first", first), ("in.second", second)):
+        with open(os.path.join(work, name), "w") as f:
+            f.write(text)
+        log = os.path.join(work, f"vg.{name}.log")
+        proc = subprocess.run(["valgrind", "--tool=memcheck", "--leak-check=full", "--num-callers=40",
+                               f"--log-file={log}", os.path.abspath(harness.EXE), "-in", name, "-log",
+                               f"log.{name}"], cwd=work, env=harness._ENV, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, timeout=1200)
+        text = open(log).read()
+        records = re.split(r"\n==\d+== \n", text)
+        ours = [r for r in records if OURS.search(r)]
+        summary = re.search(r"ERROR SUMMARY: (\d+) errors", text)
+        c.check(proc.returncode == 0, f"{name}: ran under valgrind (exit {proc.returncode})")
+        c.check(not ours, f"{name}: {len(ours)} memcheck records in our code "
+                          f"(all records: {summary.group(1) if summary else '?'}, LIGGGHTS/MPI)")
+        for r in ours[:3]:
+            print(r[:2000])
+    c.done()
+
+
+if __name__ == "__main__":
+    main()
