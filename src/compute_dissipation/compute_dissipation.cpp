@@ -112,6 +112,7 @@ ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** 
     fail(e.what());
   }
   vector_flag = 1;
+  update_on_run_end_ = true;  // LIGGGHTS: readable between runs (print, variables)
   size_vector = 2 * kNumCols + kNumExtras;
   extvector = 0;
   vector = new double[size_vector]();

@@ -31,7 +31,10 @@ void FixDissipationSampler::init() {
   }
 }
 
-void FixDissipationSampler::setup(int) { compute_->check_timestep(); }
+void FixDissipationSampler::setup(int) {
+  compute_->check_timestep();
+  compute_->invoked_vector = update->ntimestep;  // current after `run 0` too (init resets it)
+}
 
 void FixDissipationSampler::write_restart(FILE* fp) {
   const std::vector<double> data = compute_ ? compute_->statistics() : std::vector<double>();
