@@ -225,6 +225,9 @@ def fig7(data, out, report):
     plt.close(fig)
 
 
+INERTIAL_MIN_I = 0.05  # power laws fitted from here up (above the quasi-static, slope-1 part)
+
+
 def fig8(data, out, report):
     fig, ax = plt.subplots(figsize=(4.8, 3.8))
     for name, d in data.items():
@@ -233,13 +236,17 @@ def fig8(data, out, report):
         for col, mk, lab in (("gn_norm", "o", "n"), ("gs_norm", "s", "s")):
             ax.errorbar(d["I"][s], d[col][s], yerr=d[col + "_err"][s], fmt=mk, color=st["color"], ms=3,
                         mfc="none" if col == "gs_norm" else st["color"], label=rf"{st['label']} $\Gamma_{lab}$")
-            try:
-                f = fits.power_law(d["I"][s], d[col][s], d[col + "_err"][s])
-                report.append(fits.describe(f"{st['label']} <Gamma_{lab}>/Gamma~ = A I^alpha", f))
-                xs = np.logspace(math.log10(d["I"][s].min()), math.log10(d["I"][s].max()), 20)
-                ax.plot(xs, f["params"]["A"] * xs ** f["params"]["alpha"], color=st["color"], ls=st["ls"], lw=0.8)
-            except Exception as e:  # noqa: BLE001
-                report.append(f"{st['label']} power law of Gamma_{lab} failed: {e}")
+            for lo, draw in ((0.0, False), (INERTIAL_MIN_I, True)):
+                keep = s & (d["I"] >= lo)
+                try:
+                    f = fits.power_law(d["I"][keep], d[col][keep], d[col + "_err"][keep])
+                    report.append(fits.describe(f"{st['label']} <Gamma_{lab}>/Gamma~ = A I^alpha, I >= {lo:g}", f))
+                    if draw:
+                        xs = np.logspace(math.log10(d["I"][keep].min()), math.log10(d["I"][keep].max()), 20)
+                        ax.plot(xs, f["params"]["A"] * xs ** f["params"]["alpha"], color=st["color"], ls=st["ls"],
+                                lw=0.8)
+                except Exception as e:  # noqa: BLE001
+                    report.append(f"{st['label']} power law of Gamma_{lab} (I >= {lo:g}) failed: {e}")
     d = data["ds1"]
     s = d["steady"] == 1
     if np.any(s):  # slope-1 guide through the lowest-I sliding point (the quasi-static trend)
