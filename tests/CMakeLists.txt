@@ -17,7 +17,7 @@ gtest_discover_tests(core_tests PROPERTIES LABELS core)
 # scripts (Debian's /usr/bin/python3, which sees apt's numpy).
 set(FRICTION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with Debian's modules")
 function(friction_liggghts_test name)
-  cmake_parse_arguments(T "" "TIMEOUT;LABELS;SCRIPT" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
   if(NOT T_SCRIPT)
     set(T_SCRIPT ${name})
   endif()
