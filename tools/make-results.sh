@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Re-makes results/: DS1 and DS2 at the reduced preset (one rank each, side
+# by side on a 2-core machine), the paper-size points of DS1 given in
+# PAPER_POINTS (default 21,17,12: I = 0.33, 0.11, 0.028), then the figures,
+# the fits and the preset comparison. Resumable: rerun after an interruption.
+#   bash tools/make-results.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+bash tools/build.sh
+# the sweeps run from their own snapshot of build/ and inputs/ (tools/sweep.py)
+py=/usr/bin/python3
+$py tools/sweep.py run ds1 --preset reduced --np 1 --points "$(seq -s, 25 -1 0)" > runs-ds1-reduced.log 2>&1 &
+p1=$!
+$py tools/sweep.py run ds2 --preset reduced --np 1 --points "$(seq -s, 17 -1 0)" > runs-ds2-reduced.log 2>&1 &
+p2=$!
+tail -f runs-ds1-reduced.log runs-ds2-reduced.log --pid=$p2 &
+wait $p1 $p2
+$py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points "${PAPER_POINTS:-21,17,12}"
+$py tools/figures.py --ds1 results/ds1-reduced.csv --ds2 results/ds2-reduced.csv --out results/figures-reduced
+$py tools/compare_presets.py results/ds1-reduced.csv results/ds1-paper.csv --md results/preset-comparison.md
