@@ -10,11 +10,12 @@ bash tools/install-deps.sh
 bash tools/build.sh
 # the sweeps run from their own snapshot of build/ and inputs/ (tools/sweep.py)
 py=/usr/bin/python3
-$py tools/sweep.py run ds1 --preset reduced --np 1 --points "$(seq -s, 25 -1 0)" > runs-ds1-reduced.log 2>&1 &
+mkdir -p runs
+$py tools/sweep.py run ds1 --preset reduced --np 1 --points "$(seq -s, 25 -1 0)" > runs/ds1-reduced.out 2>&1 &
 p1=$!
-$py tools/sweep.py run ds2 --preset reduced --np 1 --points "$(seq -s, 17 -1 0)" > runs-ds2-reduced.log 2>&1 &
+$py tools/sweep.py run ds2 --preset reduced --np 1 --points "$(seq -s, 17 -1 0)" > runs/ds2-reduced.out 2>&1 &
 p2=$!
-tail -f runs-ds1-reduced.log runs-ds2-reduced.log --pid=$p2 &
+tail -f runs/ds1-reduced.out runs/ds2-reduced.out --pid=$p2 &
 wait $p1 $p2
 $py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points "${PAPER_POINTS:-21,17,12}"
 $py tools/figures.py --ds1 results/ds1-reduced.csv --ds2 results/ds2-reduced.csv --out results/figures-reduced
