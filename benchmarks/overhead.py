@@ -22,6 +22,7 @@ to `stock`, and the compute's own reported time share.
 import argparse
 import os
 import statistics
+import time
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "liggghts"))
@@ -48,6 +49,44 @@ thermo_style custom step ke {extra}
 thermo {steps}
 run {steps}
 """
+
+
+def offline_recompute(path):
+    """What a user does with the dump afterwards, at the least: per contact the
+    branch vector (minimum image in the periodic x and z), the normal and
+    tangential parts of force and relative velocity, sum of F_n v_n and of
+    |F_t||v_t| per sample. (Without spin, radii, overlap or the contact
+    history in the dump it cannot split the viscous force or tell sliding;
+    this is a lower bound of the user's offline cost.) Returns (seconds,
+    contact records, per-sample sums)."""
+    import numpy as np
+    t0 = time.time()
+    lines = open(path).read().splitlines()
+    sums, records, i, n, box = [], 0, 0, 0, None
+    while i < len(lines):
+        line = lines[i]
+        if line.startswith("ITEM: NUMBER OF ENTRIES"):
+            n = int(lines[i + 1])
+        elif line.startswith("ITEM: BOX BOUNDS"):
+            box = np.array([[float(v) for v in lines[i + 1 + k].split()[:2]] for k in range(3)])
+        elif line.startswith("ITEM: ENTRIES"):
+            d = np.array(" ".join(lines[i + 1:i + 1 + n]).split(), dtype=float).reshape(n, 18)
+            L = box[:, 1] - box[:, 0]
+            dx = d[:, 0:3] - d[:, 3:6]
+            for k in (0, 2):
+                dx[:, k] -= L[k] * np.round(dx[:, k] / L[k])
+            en = dx / np.linalg.norm(dx, axis=1)[:, None]
+            vr = d[:, 6:9] - d[:, 9:12]
+            f = d[:, 15:18]
+            vn = np.sum(vr * en, axis=1)
+            fn = np.sum(f * en, axis=1)
+            ft = f - fn[:, None] * en
+            vt = vr - vn[:, None] * en
+            sums.append((float(np.sum(fn * vn)), float(np.sum(np.linalg.norm(ft, axis=1) * np.linalg.norm(vt, axis=1)))))
+            records += n
+            i += n
+        i += 1
+    return time.time() - t0, records, sums
 
 
 def main():
@@ -81,6 +120,7 @@ def main():
     times = {k: [] for k in configs}
     extra = {}
     dump_bytes = 0
+    offline = []
     for r in range(a.rounds):
         for name, script in configs.items():
             res = harness.run(script, np=a.np, variables=cell, timeout=3600)
@@ -91,6 +131,7 @@ def main():
                 extra[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
             if name == "pgl100":
                 dump_bytes = os.path.getsize(os.path.join(res.workdir, "contacts.dump"))
+                offline.append(offline_recompute(os.path.join(res.workdir, "contacts.dump")))
         print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in times.items()), flush=True)
     print(f"\n{a.grains} grains, {a.steps} steps, {a.np} rank(s), {a.rounds} rounds; median of per-round ratios:")
     print(f"{'config':<10} {'time [s]':>9} {'ratio to stock':>15} {'compute share':>14}")
@@ -99,6 +140,15 @@ def main():
         share = f"{extra[name]:.4f}" if name in extra else ""
         print(f"{name:<10} {statistics.median(ts):>9.3f} {ratio:>15.4f} {share:>14}")
     print(f"pgl100 wrote {dump_bytes / 1e6:.2f} MB of per-contact data for {a.steps // 100} samples")
+    t_off = statistics.median(o[0] for o in offline)
+    print(f"offline recomputation of that dump (numpy: parse, minimum image, F_n.v_n and |F_t||v_t| without "
+          f"spin): {t_off:.3f} s for {offline[0][1]} contact records")
+    # costs beyond the dynamics: ours is the compute's own measured time; the
+    # users' is the pgl + dump run's excess over stock plus the offline pass
+    ours = extra["diss100"] * statistics.median(times["diss100"])
+    users = statistics.median(times["pgl100"]) - statistics.median(times["stock"]) + t_off
+    print(f"extra cost for {a.steps // 100} samples: compute dissipation {ours:.3f} s (its own time share), "
+          f"users' way {users:.3f} s (pgl + dump excess over stock + offline): ratio {users / ours:.1f}")
 
 
 if __name__ == "__main__":
