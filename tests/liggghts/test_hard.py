@@ -16,6 +16,7 @@ The assertions of each case are stated in its function.
 """
 import math
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -326,7 +327,8 @@ uncompute q{q}
                 out = subprocess.run(["pgrep", "-f", f"liggghts-friction -in in.test"], stdout=subprocess.PIPE,
                                      text=True).stdout.split()
                 log = os.path.join(workdir, "log.test")
-                marks = open(log).read().count("memory-mark") if os.path.exists(log) else 0
+                # output lines only (the log also echoes the print commands)
+                marks = len(re.findall(r"^memory-mark \d+$", open(log).read(), re.M)) if os.path.exists(log) else 0
                 for pid in out:
                     with open(f"/proc/{pid}/status") as f:
                         for line in f:
