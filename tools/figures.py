@@ -58,6 +58,21 @@ def errorbars(ax, d, y, name, steady_only=False, **kw):
                     color=st["color"], ms=4, capsize=2)
 
 
+def decorate(ax, ylabel, title, legend=7):
+    """Log I axis, labels, legend, title: every panel's finish."""
+    ax.set_xscale("log")
+    ax.set_xlabel("I")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=legend)
+    ax.set_title(title, fontsize=9)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + ".png"), dpi=150)
+    plt.close(fig)
+
+
 def steady(d, *keys):
     s = d["steady"] == 1
     return [d[k][s] for k in keys]
@@ -85,9 +100,7 @@ def fig3b(data, out):
     ax.set_ylim(0, 1)
     ax.legend(fontsize=6)
     ax.set_title("3b: restitution of a head-on collision", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig3b.png"), dpi=150)
-    plt.close(fig)
+    save(fig, out, "fig3b")
 
 
 def fig4(data, out, report):
@@ -103,11 +116,7 @@ def fig4(data, out, report):
         a.plot(xs, fits.jop_model(xs, *[f["params"][k] for k in ("mu1", "mu2", "I0")]), "k--", lw=1, label="Jop fit")
     except Exception as e:  # noqa: BLE001
         report.append(f"DS1 Jop fit failed: {e}")
-    a.set_xscale("log")
-    a.set_xlabel("I")
-    a.set_ylabel(r"$\mu = \sigma_{yx}/\sigma_{yy}$")
-    a.legend(fontsize=7)
-    a.set_title("4a: effective friction", fontsize=9)
+    decorate(a, r"$\mu = \sigma_{yx}/\sigma_{yy}$", "4a: effective friction")
     errorbars(b, d, "phi", "ds1")
     I, phi, err = steady(d, "I", "phi", "phi_err")
     try:
@@ -115,14 +124,8 @@ def fig4(data, out, report):
         b.plot(xs, fits.phi_model(xs, f["params"]["phi_max"], f["params"]["m"]), "k--", lw=1, label="Eq. 11 fit")
     except Exception:  # noqa: BLE001
         pass
-    b.set_xscale("log")
-    b.set_xlabel("I")
-    b.set_ylabel(r"$\phi$")
-    b.legend(fontsize=7)
-    b.set_title("4b: solid fraction", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig4.png"), dpi=150)
-    plt.close(fig)
+    decorate(b, r"$\phi$", "4b: solid fraction")
+    save(fig, out, "fig4")
 
 
 def fig5(data, out, report):
@@ -132,14 +135,8 @@ def fig5(data, out, report):
     s = d["steady"] == 1
     ax.plot(d["I"][s], d["mu6_of_means"][s], "k^", ms=4, mfc="none", label="Eq. 6, all contact work")
     ax.plot(d["I"][s], d["mu6_paper"][s], "gv", ms=4, mfc="none", label=r"Eq. 6, paper's $|F_t||v_t|$")
-    ax.set_xscale("log")
-    ax.set_xlabel("I")
-    ax.set_ylabel(r"$\mu$")
-    ax.legend(fontsize=7)
-    ax.set_title("5: energy balance (Eq. 6) vs stress (Eq. 7), DS1", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig5.png"), dpi=150)
-    plt.close(fig)
+    decorate(ax, r"$\mu$", "5: energy balance (Eq. 6) vs stress (Eq. 7), DS1")
+    save(fig, out, "fig5")
     if np.any(s):
         rel6 = d["mu6_of_means"][s] / d["mu7_of_means"][s] - 1
         relp = d["mu6_paper"][s] / d["mu7_of_means"][s] - 1
@@ -158,19 +155,9 @@ def fig6(data, out):
         a.plot(d["I"][s], d["mu_s"][s], color=st["color"], ls=st["ls"], marker="s", ms=3, mfc="none",
                label=rf"{st['label']} $\mu_s$")
         errorbars(b, d, "mu7_of_means", name)
-    a.set_xscale("log")
-    a.set_xlabel("I")
-    a.set_ylabel(r"$\mu_n$, $\mu_s$ (Eq. 9)")
-    a.legend(fontsize=7)
-    a.set_title("6a: viscous and sliding parts", fontsize=9)
-    b.set_xscale("log")
-    b.set_xlabel("I")
-    b.set_ylabel(r"$\mu$ (Eq. 7)")
-    b.legend(fontsize=7)
-    b.set_title("6b: total friction", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig6.png"), dpi=150)
-    plt.close(fig)
+    decorate(a, r"$\mu_n$, $\mu_s$ (Eq. 9)", "6a: viscous and sliding parts")
+    decorate(b, r"$\mu$ (Eq. 7)", "6b: total friction")
+    save(fig, out, "fig6")
 
 
 def fig7(data, out, report):
@@ -214,15 +201,9 @@ def fig7(data, out, report):
     for ax, lab, t in ((a, "Z", "7a: coordination number"), (b, r"$\phi$", "7b: solid fraction"),
                        (c, r"$\langle\Gamma\rangle/\tilde\Gamma$", "7c: dissipation rates"),
                        (dd, r"$Z\phi/I$", "7d: dilation term")):
-        ax.set_xscale("log")
-        ax.set_xlabel("I")
-        ax.set_ylabel(lab)
-        ax.set_title(t, fontsize=9)
-        ax.legend(fontsize=6)
+        decorate(ax, lab, t, legend=6)
     dd.set_yscale("log")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig7.png"), dpi=150)
-    plt.close(fig)
+    save(fig, out, "fig7")
 
 
 INERTIAL_MIN_I = 0.05  # power laws fitted from here up (above the quasi-static, slope-1 part)
@@ -253,15 +234,9 @@ def fig8(data, out, report):
         i0 = np.argmin(d["I"][s])
         xs = np.array([d["I"][s][i0], d["I"][s][i0] * 30])
         ax.plot(xs, d["gs_norm"][s][i0] * xs / xs[0], "k:", lw=1.2, label=r"$\propto I$")
-    ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("I")
-    ax.set_ylabel(r"$\langle\Gamma\rangle/\tilde\Gamma$")
-    ax.legend(fontsize=6)
-    ax.set_title("8: dissipation rates (log-log)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig8.png"), dpi=150)
-    plt.close(fig)
+    decorate(ax, r"$\langle\Gamma\rangle/\tilde\Gamma$", "8: dissipation rates (log-log)", legend=6)
+    save(fig, out, "fig8")
 
 
 def main(argv=None):

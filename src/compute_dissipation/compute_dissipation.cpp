@@ -361,6 +361,13 @@ void ComputeDissipation::finish_sample() {
   // ---- grains of the group: count, volume, velocity profile, kinetic energy
   double gl[gNumSums] = {}, gs[gNumSums];
   for (int i = 0; i < nlocal; ++i) {
+    // wall grains (all of them, touching or not): count, sums of y and vx
+    const int wall = (mask[i] & wall_top_bit_) ? gTopN : (mask[i] & wall_bottom_bit_) ? gBotN : -1;
+    if (wall >= 0) {
+      gl[wall] += 1.0;
+      gl[wall + 1] += x[i][1];
+      gl[wall + 2] += v[i][0];
+    }
     if (!(mask[i] & groupbit)) continue;
     const double r = radius[i], m = rmass[i], y = x[i][1];
     gl[gN] += 1.0;
@@ -372,15 +379,6 @@ void ComputeDissipation::finish_sample() {
     gl[gYVx] += y * v[i][0];
     gl[gKE] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) +
                0.5 * 0.4 * m * r * r * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
-  }
-  if (wall_top_bit_ | wall_bottom_bit_) {
-    for (int i = 0; i < nlocal; ++i) {
-      const int base = (mask[i] & wall_top_bit_) ? gTopN : (mask[i] & wall_bottom_bit_) ? gBotN : -1;
-      if (base < 0) continue;
-      gl[base] += 1.0;
-      gl[base + 1] += x[i][1];
-      gl[base + 2] += v[i][0];
-    }
   }
   MPI_Allreduce(gl, gs, gNumSums, MPI_DOUBLE, MPI_SUM, world);
   const double y_mid = gs[gY] / gs[gN];
@@ -398,24 +396,22 @@ void ComputeDissipation::finish_sample() {
     // of the touching grains seen last (the walls move rigidly), its speed the
     // wall's own; with no offset seen yet, the wall grains' mean height.
     if (!(gs[gTopN] > 0.0 && gs[gBotN] > 0.0)) fail("keyword 'wall': a wall group has no grains");
-    const double top_mean = gs[gTopY] / gs[gTopN], bot_mean = gs[gBotY] / gs[gBotN];
     const bool detached = !(cs[sTopF] > 0.0 && cs[sBotF] > 0.0);
-    if (cs[sTopF] > 0.0) {
-      y_hi = cs[sTopYF] / cs[sTopF];
-      v_top = cs[sTopVF] / cs[sTopF];
-      top_offset_ = y_hi - top_mean;
-    } else {
-      y_hi = top_mean + top_offset_;
-      v_top = gs[gTopVx] / gs[gTopN];
-    }
-    if (cs[sBotF] > 0.0) {
-      y_lo = cs[sBotYF] / cs[sBotF];
-      v_bot = cs[sBotVF] / cs[sBotF];
-      bot_offset_ = y_lo - bot_mean;
-    } else {
-      y_lo = bot_mean + bot_offset_;
-      v_bot = gs[gBotVx] / gs[gBotN];
-    }
+    // one wall: bound and speed from its touching grains (sums y_sum, vx_sum over
+    // `count` contacts), else from its rigid motion (its grains' sums from g_n on)
+    auto bound = [&](int y_sum, int vx_sum, int count, int g_n, double& offset, double& y, double& vx) {
+      const double mean = gs[g_n + 1] / gs[g_n];
+      if (cs[count] > 0.0) {
+        y = cs[y_sum] / cs[count];
+        vx = cs[vx_sum] / cs[count];
+        offset = y - mean;
+      } else {
+        y = mean + offset;
+        vx = gs[g_n + 2] / gs[g_n];
+      }
+    };
+    bound(sTopYF, sTopVF, sTopF, gTopN, top_offset_, y_hi, v_top);
+    bound(sBotYF, sBotVF, sBotF, gBotN, bot_offset_, y_lo, v_bot);
     detached_.add(detached ? 1.0 : 0.0);
     if (!(y_hi > y_lo)) fail("keyword 'wall': the top wall is not above the bottom wall");
   }

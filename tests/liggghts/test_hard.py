@@ -100,7 +100,6 @@ class Window:
         self.v["mu_wall"] = end["tau"] / end["sig_top"]
         gaps = [g for t in tables[-3:-1] for g in t.get("walls[5]", [])]
         self.v["gap_pp_over_d"] = (max(gaps) - min(gaps)) / self._var("d") if gaps else float("nan")
-        self.tables = tables
 
     def _dt(self):
         for line in self.res.output.splitlines():
@@ -214,7 +213,6 @@ def case_limitforce(c):
     if off.finite() and on.finite():
         print(f"limitForce off -> on: mu {off.v['mu7_of_means']:.4f} -> {on.v['mu7_of_means']:.4f}, "
               f"mu_n {off.v['mu_n']:.4f} -> {on.v['mu_n']:.4f}, phi {off.v['phi']:.4f} -> {on.v['phi']:.4f}")
-        c.check(True, "limitForce effect reported (above)")
 
 
 def case_timestep(c):
