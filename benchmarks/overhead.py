@@ -17,7 +17,9 @@ running the same number of steps:
     benchmarks/overhead.py [--grains N] [--steps S] [--rounds R] [--np P] [--hd H]
 
 Prints the time of each configuration (LIGGGHTS' "Loop time") and its ratio
-to `stock`, and the compute's own reported time share.
+to `stock`, the compute's own reported time share, and the cost of one sample
+in contact passes (diss1: compute time per sample over LIGGGHTS' Pair time per
+step, both from the same run).
 """
 import argparse
 import os
@@ -89,6 +91,14 @@ def offline_recompute(path):
     return time.time() - t0, records, sums
 
 
+def pair_time(res):
+    """LIGGGHTS' "Pair time" of the last run [s] (its force pass, all steps)."""
+    for line in reversed(res.output.splitlines()):
+        if line.startswith("Pair  time (%) ="):
+            return float(line.split()[4])
+    raise RuntimeError("no pair time:\n" + res.output[-2000:])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--grains", type=int, default=3000)
@@ -121,6 +131,7 @@ def main():
     extra = {}
     dump_bytes = 0
     offline = []
+    per_sample = []
     for r in range(a.rounds):
         for name, script in configs.items():
             res = harness.run(script, np=a.np, variables=cell, timeout=3600)
@@ -129,6 +140,8 @@ def main():
             times[name].append(harness.loop_time(res))
             if name.startswith("diss"):
                 extra[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
+            if name == "diss1":  # one sample against one contact pass, in the same run
+                per_sample.append(extra[name] * times[name][-1] / a.steps / (pair_time(res) / a.steps))
             if name == "pgl100":
                 dump_bytes = os.path.getsize(os.path.join(res.workdir, "contacts.dump"))
                 offline.append(offline_recompute(os.path.join(res.workdir, "contacts.dump")))
@@ -139,6 +152,8 @@ def main():
         ratio = statistics.median(t / s for t, s in zip(ts, times["stock"]))
         share = f"{extra[name]:.4f}" if name in extra else ""
         print(f"{name:<10} {statistics.median(ts):>9.3f} {ratio:>15.4f} {share:>14}")
+    print(f"one sample of compute dissipation (every step: its own time / samples) costs "
+          f"{statistics.median(per_sample):.3f} contact passes (LIGGGHTS' Pair time / steps of the same run)")
     print(f"pgl100 wrote {dump_bytes / 1e6:.2f} MB of per-contact data for {a.steps // 100} samples")
     t_off = statistics.median(o[0] for o in offline)
     print(f"offline recomputation of that dump (numpy: parse, minimum image, F_n.v_n and |F_t||v_t| without "

@@ -50,13 +50,12 @@ set_tests_properties(test_figures PROPERTIES
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
-add_test(NAME benchmark_overhead_smoke
-         COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/overhead.py --grains 400 --hd 6 --steps 200 --rounds 1)
-set_tests_properties(benchmark_overhead_smoke PROPERTIES
-  ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
-  TIMEOUT 600 LABELS "bench")
-add_test(NAME benchmark_scaling_smoke
-         COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/scaling.py --grains 400 --hd 6 --steps 200 --rounds 1)
-set_tests_properties(benchmark_scaling_smoke PROPERTIES
-  ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
-  TIMEOUT 600 LABELS "bench")
+function(friction_benchmark_smoke name)
+  add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
+  set_tests_properties(benchmark_${name}_smoke PROPERTIES
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600 LABELS "bench")
+endfunction()
+friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
+friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
+friction_benchmark_smoke(speed_error smoke)

@@ -282,55 +282,75 @@ void ComputeDissipation::sample_forces() {
   stored_.clear();
   double* cl = force_sums_;
   for (int k = 0; k < sNumSums; ++k) cl[k] = 0.0;
-  // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j)
+  // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
+  // Sums go to locals (cl may alias nothing, but the compiler cannot know).
   NeighList* list = pair_->list;
   NeighList* hist = pair_->listgranhistory;
   const int dnum = pair_->dnum();
+  double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
+  double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
+  friction::HertzContactInput in;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
     const double* allhist = hist ? hist->firstdouble[i] : nullptr;
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const bool in_i = mask[i] & groupbit;
+    const int tag_i = tag[i];
+    const friction::HertzHistoryParams* params_i = &params_[(type[i] - 1) * ntypes_];
+    for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      const bool in_i = mask[i] & groupbit, in_j = mask[j] & groupbit;
-      if (!in_i && !in_j) continue;
-      if (j >= nlocal && tag[j] < tag[i]) continue;
-      // most neighbours do not touch: test before building the kernel's input
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsum = radius[i] + radius[j];
+      // most neighbours do not touch: the overlap test comes first
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsum = radi + radius[j];
       if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
-      friction::HertzContactInput in;
+      const bool in_j = mask[j] & groupbit;
+      if (!in_i && !in_j) continue;
+      if (j >= nlocal && tag[j] < tag_i) continue;
+      in.delta[0] = dx;
+      in.delta[1] = dy;
+      in.delta[2] = dz;
       for (int k = 0; k < 3; ++k) {
-        in.delta[k] = x[i][k] - x[j][k];
         in.v_i[k] = v[i][k];
         in.v_j[k] = v[j][k];
         in.omega_i[k] = omega[i][k];
         in.omega_j[k] = omega[j][k];
         in.shear[k] = allhist ? allhist[dnum * jj + k] : 0.0;
       }
-      in.radi = radius[i];
+      in.radi = radi;
       in.radj = radius[j];
       in.mi = rmass[i];
       in.mj = rmass[j];
-      const friction::HertzContactResult c =
-          friction::evaluate_hertz_history_contact(in, params_[(type[i] - 1) * ntypes_ + (type[j] - 1)]);
+      const friction::HertzForcePass c = friction::hertz_history_force_pass(in, params_i[type[j] - 1]);
       if (!c.in_contact) continue;
-      cl[sNc] += 1.0;
-      cl[sSliding] += c.sliding ? 1.0 : 0.0;
-      stored_.push_back({i, j, friction::contact_forces(in, c), {in.delta[0], in.delta[1], in.delta[2]},
-                         {c.f_total[0], c.f_total[1], c.f_total[2]}});
+      n_contacts += 1.0;
+      n_sliding += c.sliding ? 1.0 : 0.0;
+      stored_.push_back({i, j, friction::contact_forces(in, c), {dx, dy, dz},
+                         {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
       // Hertz: U_n = integral of k_n sqrt(reff) s^{3/2} ds = 0.4 F_el deltan. (The
       // tangential spring's energy is not a potential; its work is kStickPower.)
-      cl[sElastic] += 0.4 * c.fn_elastic * c.deltan;
-      const int w = in_i ? j : i;  // the partner outside the group, if any
-      const bool top = (mask[w] & top_bit) && in_i != in_j, bottom = (mask[w] & bottom_bit) && in_i != in_j;
-      if (top || bottom) {  // a wall contact: where the wall meets the layer (each counts once)
-        cl[top ? sTopYF : sBotYF] += x[w][1];
-        cl[top ? sTopVF : sBotVF] += v[w][0];
-        cl[top ? sTopF : sBotF] += 1.0;
+      elastic += 0.4 * c.fn_elastic * c.deltan;
+      if (in_i != in_j) {
+        const int w = in_i ? j : i;  // the partner outside the group
+        const int side = (mask[w] & top_bit) ? 0 : (mask[w] & bottom_bit) ? 1 : -1;
+        if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
+          wall_y[side] += x[w][1];
+          wall_vx[side] += v[w][0];
+          wall_n[side] += 1.0;
+        }
       }
     }
   }
+  cl[sNc] = n_contacts;
+  cl[sSliding] = n_sliding;
+  cl[sElastic] = elastic;
+  cl[sTopYF] = wall_y[0];
+  cl[sTopVF] = wall_vx[0];
+  cl[sTopF] = wall_n[0];
+  cl[sBotYF] = wall_y[1];
+  cl[sBotVF] = wall_vx[1];
+  cl[sBotF] = wall_n[1];
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }
@@ -428,7 +448,7 @@ void ComputeDissipation::finish_sample() {
     s_lo = y_lo + d_grain;
     s_hi = y_hi - d_grain;
   }
-  double sl[9] = {}, ss[9];
+  double xx = 0, xy = 0, xz = 0, yx = 0, yy = 0, yz = 0, zx = 0, zy = 0, zz = 0;  // sum w l_a f_b
   for (const StoredContact& sc : stored_) {
     const double yi = x[sc.i][1], yj = yi - sc.delta[1];
     const double a = std::min(yi, yj), b = std::max(yi, yj);
@@ -439,9 +459,13 @@ void ComputeDissipation::finish_sample() {
       else
         w = (a >= s_lo && a <= s_hi) ? 1.0 : 0.0;
     }
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) sl[3 * p + q] += w * sc.delta[p] * sc.f[q];
+    const double l0 = w * sc.delta[0], l1 = w * sc.delta[1], l2 = w * sc.delta[2];
+    const double f0 = sc.f[0], f1 = sc.f[1], f2 = sc.f[2];
+    xx += l0 * f0, xy += l0 * f1, xz += l0 * f2;
+    yx += l1 * f0, yy += l1 * f1, yz += l1 * f2;
+    zx += l2 * f0, zy += l2 * f1, zz += l2 * f2;
   }
+  double sl[9] = {xx, xy, xz, yx, yy, yz, zx, zy, zz}, ss[9];
   MPI_Allreduce(sl, ss, 9, MPI_DOUBLE, MPI_SUM, world);
   // friction_law divides by the layer volume: scale the slab sums to it
   const double slab_to_layer = (y_hi - y_lo) / (s_hi - s_lo);

@@ -4,7 +4,7 @@
 
 namespace friction {
 
-ContactForces contact_forces(const HertzContactInput& in, const HertzContactResult& c) {
+ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& c) {
   ContactForces f;
   for (int k = 0; k < 3; ++k) {
     f.en[k] = c.en[k];

@@ -26,7 +26,7 @@ struct ContactForces {
   bool sliding = false;
 };
 
-ContactForces contact_forces(const HertzContactInput& in, const HertzContactResult& c);
+ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& c);
 
 struct ContactRates {
   double gamma_n = 0.0;         // -F_n^v . v_n [energy/time]

@@ -4,10 +4,9 @@
 
 namespace friction {
 
-HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
-                                                  const HertzHistoryParams& p,
-                                                  double sliding_eps) {
-  HertzContactResult out;
+HertzForcePass hertz_history_force_pass(const HertzContactInput& in, const HertzHistoryParams& p,
+                                        double sliding_eps) {
+  HertzForcePass out;
   // pair_gran_base.h
   const double delx = in.delta[0], dely = in.delta[1], delz = in.delta[2];
   const double rsq = delx * delx + dely * dely + delz * delz;
@@ -49,10 +48,8 @@ HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
   const double fn_damping = -gamman * vn;
   const double fn_contact = kn * deltan;
   double fn = fn_damping + fn_contact;
-  if (p.limit_force && fn < 0.0) {
-    fn = 0.0;
-    out.force_limited = true;
-  }
+  out.force_limited = p.limit_force && fn < 0.0;
+  if (out.force_limited) fn = 0.0;
 
   // tangential_model_history.h, on the stored (post-update) history
   const double* shear = in.shear;
@@ -82,19 +79,16 @@ HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
 
   // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
   // cancellation against the much larger elastic part of stiff grains.
-  const double fn_viscous = out.force_limited ? -fn_contact : fn_damping;
-  const double en[3] = {enx, eny, enz};
-  const double vtr[3] = {vtr1, vtr2, vtr3};
-  const double ft[3] = {ft1, ft2, ft3};
-  for (int k = 0; k < 3; ++k) {
-    out.en[k] = en[k];
-    out.f_n[k] = fn * en[k];
-    out.f_n_elastic[k] = fn_contact * en[k];
-    out.f_n_viscous[k] = fn_viscous * en[k];
-    out.vt[k] = vtr[k];
-    out.f_t[k] = ft[k];
-    out.f_total[k] = out.f_n[k] + ft[k];
-  }
+  out.fn_viscous = out.force_limited ? -fn_contact : fn_damping;
+  out.en[0] = enx;
+  out.en[1] = eny;
+  out.en[2] = enz;
+  out.vtr[0] = vtr1;
+  out.vtr[1] = vtr2;
+  out.vtr[2] = vtr3;
+  out.f_t[0] = ft1;
+  out.f_t[1] = ft2;
+  out.f_t[2] = ft3;
   out.deltan = deltan;
   out.vn = vn;
   out.kn = kn;
@@ -103,20 +97,49 @@ HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
   out.gammat = gammat;
   out.fn = fn;
   out.fn_elastic = fn_contact;
-  out.fn_viscous = fn_viscous;
-
-  // Dissipation rates [energy/time].
-  out.viscous_power = fn_viscous * vn;  // -gamman vn^2, or -kn deltan vn with vn > 0 if limited
-  out.gamma_n = -out.viscous_power;
-  const double ft_dot_vt = ft1 * vtr1 + ft2 * vtr2 + ft3 * vtr3;
-  const double vt_sq = vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3;
-  if (out.sliding) {
-    out.gamma_s_paper = std::sqrt(ft1 * ft1 + ft2 * ft2 + ft3 * ft3) * std::sqrt(vt_sq);
-    out.gamma_s_actual = -ft_dot_vt;
-  } else {
-    out.gamma_t_damp = gammat * vt_sq;
-  }
   return out;
 }
 
+HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
+                                                  const HertzHistoryParams& p,
+                                                  double sliding_eps) {
+  HertzContactResult out;
+  const HertzForcePass f = hertz_history_force_pass(in, p, sliding_eps);
+  if (!f.in_contact) return out;
+  out.in_contact = true;
+  out.sliding = f.sliding;
+  out.force_limited = f.force_limited;
+  for (int k = 0; k < 3; ++k) {
+    out.en[k] = f.en[k];
+    out.f_n[k] = f.fn * f.en[k];
+    out.f_n_elastic[k] = f.fn_elastic * f.en[k];
+    out.f_n_viscous[k] = f.fn_viscous * f.en[k];
+    out.vt[k] = f.vtr[k];
+    out.f_t[k] = f.f_t[k];
+    out.f_total[k] = out.f_n[k] + f.f_t[k];
+  }
+  out.deltan = f.deltan;
+  out.vn = f.vn;
+  out.kn = f.kn;
+  out.kt = f.kt;
+  out.gamman = f.gamman;
+  out.gammat = f.gammat;
+  out.fn = f.fn;
+  out.fn_elastic = f.fn_elastic;
+  out.fn_viscous = f.fn_viscous;
+  // Dissipation rates [energy/time].
+  out.viscous_power = f.fn_viscous * f.vn;  // -gamman vn^2, or -kn deltan vn with vn > 0 if limited
+  out.gamma_n = -out.viscous_power;
+  const double* ft = f.f_t;
+  const double* vt = f.vtr;
+  const double ft_dot_vt = ft[0] * vt[0] + ft[1] * vt[1] + ft[2] * vt[2];
+  const double vt_sq = vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2];
+  if (f.sliding) {
+    out.gamma_s_paper = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]) * std::sqrt(vt_sq);
+    out.gamma_s_actual = -ft_dot_vt;
+  } else {
+    out.gamma_t_damp = f.gammat * vt_sq;
+  }
+  return out;
+}
 }  // namespace friction

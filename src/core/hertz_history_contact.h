@@ -99,6 +99,26 @@ struct HertzContactResult {
 // both readings there; only the Gamma_s bookkeeping changes.
 constexpr double kSlidingEps = 1e-9;
 
+// The force pass alone: what the forces and the sliding state need, without
+// the force vectors and rates of HertzContactResult (compute dissipation calls
+// this once per contact and sample; evaluate_hertz_history_contact builds on it).
+struct HertzForcePass {
+  bool in_contact = false;
+  double en[3];             // unit normal, j -> i
+  double deltan;            // overlap [length]
+  double vn;                // (v_i - v_j) . en [length/time]
+  double vtr[3];            // contact-point tangential velocity [length/time]
+  double kn, kt;            // [force/length]
+  double gamman, gammat;    // [mass/time]
+  double fn, fn_elastic, fn_viscous;  // normal force and its parts along en [force]
+  bool force_limited;
+  double f_t[3];            // tangential force on i [force]
+  bool sliding;
+};
+// Leaves every field but in_contact uninitialised when there is no contact.
+HertzForcePass hertz_history_force_pass(const HertzContactInput& in, const HertzHistoryParams& p,
+                                        double sliding_eps = kSlidingEps);
+
 HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
                                                   const HertzHistoryParams& p,
                                                   double sliding_eps = kSlidingEps);

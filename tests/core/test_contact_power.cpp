@@ -36,7 +36,7 @@ TEST(ContactPower, SameVelocitiesGiveTheForcePassRates) {
     HertzContactInput in = sliding_pair();
     in.shear[1] = shear_y;
     const HertzContactResult c = evaluate_hertz_history_contact(in, params());
-    const ContactRates r = contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
+    const ContactRates r = contact_rates(contact_forces(in, hertz_history_force_pass(in, params())), in.v_i, in.v_j, in.omega_i, in.omega_j);
     EXPECT_NEAR(r.gamma_n, c.gamma_n, 1e-12 * std::fabs(c.gamma_n));
     EXPECT_NEAR(r.gamma_s_actual, c.gamma_s_actual, 1e-12 * std::fabs(c.gamma_s_actual) + 1e-300);
     EXPECT_NEAR(r.gamma_s_paper, c.gamma_s_paper, 1e-12 * std::fabs(c.gamma_s_paper) + 1e-300);
