@@ -283,7 +283,7 @@ void ComputeDissipation::sample_forces() {
   double* cl = force_sums_;
   for (int k = 0; k < sNumSums; ++k) cl[k] = 0.0;
   // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
-  // Sums go to locals (cl may alias nothing, but the compiler cannot know).
+  // Sums go to locals: stores through cl could alias x, v and force reloads.
   NeighList* list = pair_->list;
   NeighList* hist = pair_->listgranhistory;
   const int dnum = pair_->dnum();
