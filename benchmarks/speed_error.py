@@ -12,6 +12,7 @@ Knobs, one at a time, everything else as the reference:
   stiffness   (k_n/P)^(2/3) = 1e3, 1e2 (gamma_n re-chosen so that e(sqrt(P/rho))
               stays 0.5, as the sweeps do)
   grains      N = 3000, 1000 at the same h/d (a narrower cell)
+  combined    N = 1000 with dt = t_c/10
   strain      averaging strain: the reference's own blocks, the window cut to
               its first m blocks (no new runs)
   sampling    compute dissipation every 1, 4, 16, 64, 256, 1024 steps on the
@@ -26,8 +27,12 @@ point_done), so its cost is what a sweep at that setting pays.
 
 Output: results/speed-error/table.csv, results/speed-error/speed_error.png,
 results/speed-error/speed_error.md (pasted into benchmarks/RESULTS.md).
-Costs are core-seconds of LIGGGHTS (1 rank per run, two runs side by side on
-the 2-core machine) relative to the reference point's own cost.
+Cost is the work of a point, grain-steps (grains x steps run, transient
+included), relative to the reference point's: the runs were made at different
+times and machine loads, so wall times are not comparable between them; each
+run's measured rate (core-seconds per 10^6 grain-steps, 1 rank) is listed so
+that the proxy can be checked. Sampling: time per step relative to the
+reference's, from the computes' own time shares in one run.
 """
 import argparse
 import concurrent.futures
@@ -57,7 +62,9 @@ STUDIES = {
                             ("stiffness", "stiff1e3", dict(stiff=1e3), [12, 17, 21]),
                             ("stiffness", "stiff1e2", dict(stiff=1e2), [12, 17, 21]),
                             ("grains", "N3000", dict(N=3000), [12, 17, 21]),
-                            ("grains", "N1000", dict(N=1000), [12, 17, 21])],
+                            ("grains", "N1000", dict(N=1000), [12, 17, 21]),
+                            # two cheap knobs together: do their errors add?
+                            ("combined", "N1000dt10", dict(N=1000, dtfrac=0.1), [12, 17, 21])],
                   sampling_points=[17, 21], sampling_blocks={17: 2, 21: 4},
                   work=os.path.join(ROOT, "runs", "speed-error"),
                   ref_work=os.path.join(ROOT, "runs", "ds1-paper"),
@@ -194,7 +201,10 @@ def run_sampling(study, k):
     """Blocks of one reference segment each, continued from the reference
     point's last restart (a steady state): every block prints the six
     computes' averages."""
-    ref = reference_sweep(study, quiet=True)
+    # the reference's settings, with a snapshot of today's build (the
+    # reference's own snapshot may predate features the script uses)
+    ref = StudySweep(study["dataset"], study["reference"], 1, os.path.join(study["work"], "sampling"),
+                     os.path.join(study["out"], "points", "sampling.csv"), quiet=True)
     row = point_row(study["ref_work"], k)
     pdir = os.path.join(study["work"], "sampling", f"point_{k:02d}")
     os.makedirs(pdir, exist_ok=True)
@@ -233,10 +243,10 @@ def report(study):
     ref_rows = {k: point_row(study["ref_work"], k) for k in study["points"]}
     rows = []  # knob, setting, I, cost ratio, quantity errors (rel) and error bars
 
-    def add(knob, setting, k, var, cost):
+    def add(knob, setting, k, var, cost, rate=math.nan):
         r = ref_rows[k]
         out = dict(knob=knob, setting=setting, point=k, I_ref=r["I"], I=var.get("I", r["I"]), cost=cost,
-                   steady=var.get("steady", 1))
+                   rate=rate, steady=var.get("steady", 1))
         for q, _ in QUANTITIES:
             out[q + "_ref"] = r[q]
             out[q] = var[q]
@@ -246,8 +256,17 @@ def report(study):
             out[q + "_relerr_sigma"] = e / abs(r[q]) if r[q] else math.nan
         rows.append(out)
 
+    ref_N = cfg.PRESETS[study["reference"]]["N"]
+
+    def grain_steps(N, row, nseg=None):
+        return N * row["steps_per_segment"] * (row["n_segments"] if nseg is None else nseg)
+
+    def rate(N, row):  # measured core-seconds per million grain-steps
+        return row["wall_time"] / grain_steps(N, row) * 1e6
+
     for k, r in ref_rows.items():
-        add("reference", "paper", k, {**r, **{q + "_err": r[q + "_err"] for q, _ in QUANTITIES}}, 1.0)
+        add("reference", "paper", k, {**r, **{q + "_err": r[q + "_err"] for q, _ in QUANTITIES}}, 1.0,
+            rate(ref_N, r))
         for q, _ in QUANTITIES:  # the reference's own error bar is its row's
             rows[-1][q + "_relerr_sigma"] = r[q + "_err"] / abs(r[q])
     for knob, name, overrides, points in study["variants"]:
@@ -256,7 +275,8 @@ def report(study):
             v = point_row(os.path.join(study["work"], name), k)
             if v is None or v.get("status") != "ok":
                 continue
-            add(knob, name, k, v, v["wall_time"] / ref_rows[k]["wall_time"])
+            N = cfg.PRESETS[name]["N"]
+            add(knob, name, k, v, grain_steps(N, v) / grain_steps(ref_N, ref_rows[k]), rate(N, v))
     # averaging strain: the reference's window cut to its first m blocks
     for k, r in ref_rows.items():
         segs = sweep.Sweep.segments(None, os.path.join(study["ref_work"], f"point_{k:02d}"))
@@ -268,7 +288,7 @@ def report(study):
                 continue
             part = sweep.average(win[:m]) if m > 1 else dict(win[0])
             full = sweep.average(win)
-            cost = sum(s["wall_time"] for s in segs[:start + m]) / r["wall_time"]
+            cost = (start + m) / r["n_segments"]
             var = dict(part, I=part["I"], steady=1)
             for q, _ in QUANTITIES:
                 # a mean over m of the n blocks differs from the n-block mean by
@@ -287,7 +307,11 @@ def report(study):
         blocks = [sweep.read_json(os.path.join(pdir, f)) for f in files]
         if not blocks:
             continue
-        base_share = sweep.np.mean([b["1"]["time_share"] for b in blocks])
+        # time per step relative to the dynamics alone, 1 + s_e / (1 - sum of
+        # the six computes' shares); the reference's from its own time share
+        dyn = 1.0 - sum(sweep.np.mean([b[str(e)]["time_share"] for b in blocks]) for e in SAMPLING_EVERY)
+        ts_ref = ref_rows[k]["time_share"]
+        ref_rel = 1.0 / (1.0 - ts_ref)
         for e in SAMPLING_EVERY[1:]:
             var = dict(I=ref_rows[k]["I"], steady=1)
             out_err = {}
@@ -296,9 +320,8 @@ def report(study):
                 var[q] = ref_rows[k][q] * (1 + float(sweep.np.mean(d)))
                 out_err[q] = (float(sweep.np.sqrt(sweep.np.mean(sweep.np.square(d)))),
                               float(sweep.np.std(d, ddof=1) / math.sqrt(len(d))) if len(d) > 1 else math.nan)
-            # cost relative to sampling every step: (1 - share_1 + share_e) / 1
             share = sweep.np.mean([b[str(e)]["time_share"] for b in blocks])
-            add("sampling", f"every {e}", k, var, (1 - base_share + share))
+            add("sampling", f"every {e}", k, var, (1.0 + share / dyn) / ref_rel)
             for q, _ in QUANTITIES:  # RMS relative deviation from every step, and its error
                 rows[-1][q + "_relerr"] = out_err[q][0]
                 rows[-1][q + "_relerr_sigma"] = out_err[q][1]
@@ -308,23 +331,26 @@ def report(study):
 
 def write_outputs(study, rows):
     os.makedirs(study["out"], exist_ok=True)
-    cols = ["knob", "setting", "point", "I_ref", "I", "cost", "steady"] + [
+    cols = ["knob", "setting", "point", "I_ref", "I", "cost", "rate", "steady"] + [
         c for q, _ in QUANTITIES for c in (q + "_ref", q, q + "_relerr", q + "_relerr_sigma")]
     with open(os.path.join(study["out"], "table.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols)
         for r in rows:
             w.writerow([sweep.fmt_cell(r[c]) for c in cols])
-    md = ["| knob | setting | I | cost | " + " | ".join(label for _, label in QUANTITIES) + " |",
-          "|---|---|---|---|" + "---|" * len(QUANTITIES)]
+    md = ["| knob | setting | I | cost | rate | " + " | ".join(label for _, label in QUANTITIES) + " |",
+          "|---|---|---|---|---|" + "---|" * len(QUANTITIES)]
     for r in rows:
         cells = [f"{100 * r[q + '_relerr']:+.1f} ± {100 * r[q + '_relerr_sigma']:.1f}" for q, _ in QUANTITIES]
-        md.append(f"| {r['knob']} | {r['setting']} | {r['I_ref']:.3g} | {r['cost']:.3g} | " + " | ".join(cells)
+        rt = "" if math.isnan(r["rate"]) else f"{r['rate']:.3g}"
+        md.append(f"| {r['knob']} | {r['setting']} | {r['I_ref']:.3g} | {r['cost']:.3g} | {rt} | " + " | ".join(cells)
                   + (" |" if r["steady"] else " | (not steady)"))
     with open(os.path.join(study["out"], "speed_error.md"), "w") as f:
         f.write("Relative error in % (variant - reference) / reference, ± its statistical error (1 sigma);\n"
-                "cost: core-seconds relative to the reference point (sampling: per step, relative to every step;\n"
-                "strain: the reference's window cut short, compared with its full window).\n\n")
+                "cost: grain-steps relative to the reference point (sampling: time per step relative to the\n"
+                "reference's); rate: measured core-seconds per 10^6 grain-steps of that run (1 rank);\n"
+                "strain: the reference's window cut short, compared with its full window;\n"
+                "sampling: RMS deviation from sampling every step on the same trajectory.\n\n")
         f.write("\n".join(md) + "\n")
     plot(study, rows)
 
@@ -333,8 +359,8 @@ def plot(study, rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    knobs = [k for k in ("dt", "stiffness", "grains", "strain", "sampling") if any(r["knob"] == k for r in rows)]
-    colors = dict(dt="C0", stiffness="C1", grains="C2", strain="C3", sampling="C4")
+    knobs = [k for k in ("dt", "stiffness", "grains", "combined", "strain", "sampling") if any(r["knob"] == k for r in rows)]
+    colors = dict(dt="C0", stiffness="C1", grains="C2", combined="C5", strain="C3", sampling="C4")
     points = sorted({r["point"] for r in rows})
     markers = dict(zip(points, "osD^v"))
     fig, axes = plt.subplots(2, 3, figsize=(13, 8), sharex=True)
@@ -358,7 +384,7 @@ def plot(study, rows):
         ax.set_ylabel("|relative error| [%]")
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
-        ax.set_xlabel("cost / reference cost")
+        ax.set_xlabel("cost / reference cost (grain-steps)")
     handles, labels = axes.flat[0].get_legend_handles_labels()
     handles += [plt.Line2D([], [], color="k", marker=markers[p], ls="") for p in points]
     refs = {r["point"]: r["I_ref"] for r in rows if r["knob"] == "reference"}
