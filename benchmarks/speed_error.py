@@ -54,6 +54,7 @@ import sweep_config as cfg  # noqa: E402
 QUANTITIES = [("mu7", "mu (Eq. 7)"), ("mu6_of_means", "mu (Eq. 6)"), ("phi", "phi"), ("Z", "Z"),
               ("mu_n", "mu_n"), ("mu_s", "mu_s")]
 SAMPLING_EVERY = [1, 4, 16, 64, 256, 1024]
+FLOOR = 0.01  # [%] errors below are drawn at the floor of the log axis
 
 STUDIES = {
     "paper": dict(dataset="ds1", reference="paper", points=[12, 17, 21],
@@ -203,8 +204,10 @@ def run_sampling(study, k):
     computes' averages."""
     # the reference's settings, with a snapshot of today's build (the
     # reference's own snapshot may predate features the script uses)
-    ref = StudySweep(study["dataset"], study["reference"], 1, os.path.join(study["work"], "sampling"),
-                     os.path.join(study["out"], "points", "sampling.csv"), quiet=True)
+    with TABLE_LOCK:  # the sampling points share the work directory (its restitution.json)
+        ref = StudySweep(study["dataset"], study["reference"], 1, os.path.join(study["work"], "sampling"),
+                         os.path.join(study["out"], "points", "sampling.csv"), quiet=True)
+        ref.gstar()
     row = point_row(study["ref_work"], k)
     pdir = os.path.join(study["work"], "sampling", f"point_{k:02d}")
     os.makedirs(pdir, exist_ok=True)
@@ -243,14 +246,35 @@ def report(study):
     ref_rows = {k: point_row(study["ref_work"], k) for k in study["points"]}
     rows = []  # knob, setting, I, cost ratio, quantity errors (rel) and error bars
 
+    by_I = sorted(ref_rows, key=lambda k: ref_rows[k]["I"])
+
+    def log_slope(q, k):
+        """dq/dln I of the reference at point k: finite difference over its
+        neighbouring reference points (one-sided at the ends)."""
+        if len(by_I) < 2:
+            return 0.0
+        j = by_I.index(k)
+        a, b = by_I[max(0, j - 1)], by_I[min(len(by_I) - 1, j + 1)]
+        if a == b:
+            a, b = (by_I[0], by_I[1]) if j == 0 else (by_I[-2], by_I[-1])
+        ra, rb = ref_rows[a], ref_rows[b]
+        return (rb[q] - ra[q]) / math.log(rb["I"] / ra["I"])
+
     def add(knob, setting, k, var, cost, rate=math.nan):
         r = ref_rows[k]
         out = dict(knob=knob, setting=setting, point=k, I_ref=r["I"], I=var.get("I", r["I"]), cost=cost,
                    rate=rate, steady=var.get("steady", 1))
+        out["I_relerr"] = rel(out["I"], r["I"])
         for q, _ in QUANTITIES:
             out[q + "_ref"] = r[q]
             out[q] = var[q]
-            out[q + "_relerr"] = rel(var[q], r[q])
+            out[q + "_relerr_raw"] = rel(var[q], r[q])
+            # at the reference's I: a knob that shifts the measured I (softer
+            # grains, same wall speed) moves q along q(I) too; that part is
+            # taken out with the reference's local slope, leaving the error of
+            # the rheology q(I) itself
+            shift = log_slope(q, k) * math.log(out["I"] / r["I"])
+            out[q + "_relerr"] = rel(var[q] - shift, r[q])
             # statistical error of the difference (independent runs)
             e = math.hypot(var.get(q + "_err", 0.0), r.get(q + "_err", 0.0))
             out[q + "_relerr_sigma"] = e / abs(r[q]) if r[q] else math.nan
@@ -296,8 +320,9 @@ def report(study):
                 sd = float(sweep.np.std([b[q] for b in win], ddof=1))
                 var[q + "_err"] = sd * math.sqrt(max(0.0, 1.0 / m - 1.0 / n))
             add("strain", f"{sum(s['strain'] for s in win[:m]):.2f} of {full['strain'] * n:.2f}", k, var, cost)
+            rows[-1]["I_relerr"] = rel(part["I"], full["I"])
             for q, _ in QUANTITIES:  # compared with the full window itself: drop the reference's error
-                rows[-1][q + "_relerr"] = rel(part[q], full[q])
+                rows[-1][q + "_relerr"] = rows[-1][q + "_relerr_raw"] = rel(part[q], full[q])
                 rows[-1][q + "_relerr_sigma"] = var[q + "_err"] / abs(full[q])
     # sampling interval: against every step on the same trajectory
     for k in study["sampling_points"]:
@@ -323,7 +348,7 @@ def report(study):
             share = sweep.np.mean([b[str(e)]["time_share"] for b in blocks])
             add("sampling", f"every {e}", k, var, (1.0 + share / dyn) / ref_rel)
             for q, _ in QUANTITIES:  # RMS relative deviation from every step, and its error
-                rows[-1][q + "_relerr"] = out_err[q][0]
+                rows[-1][q + "_relerr"] = rows[-1][q + "_relerr_raw"] = out_err[q][0]
                 rows[-1][q + "_relerr_sigma"] = out_err[q][1]
     write_outputs(study, rows)
     return rows
@@ -331,22 +356,25 @@ def report(study):
 
 def write_outputs(study, rows):
     os.makedirs(study["out"], exist_ok=True)
-    cols = ["knob", "setting", "point", "I_ref", "I", "cost", "rate", "steady"] + [
-        c for q, _ in QUANTITIES for c in (q + "_ref", q, q + "_relerr", q + "_relerr_sigma")]
+    cols = ["knob", "setting", "point", "I_ref", "I", "I_relerr", "cost", "rate", "steady"] + [
+        c for q, _ in QUANTITIES for c in (q + "_ref", q, q + "_relerr_raw", q + "_relerr", q + "_relerr_sigma")]
     with open(os.path.join(study["out"], "table.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols)
         for r in rows:
             w.writerow([sweep.fmt_cell(r[c]) for c in cols])
-    md = ["| knob | setting | I | cost | rate | " + " | ".join(label for _, label in QUANTITIES) + " |",
-          "|---|---|---|---|---|" + "---|" * len(QUANTITIES)]
+    md = ["| knob | setting | I | cost | rate | I shift | " + " | ".join(label for _, label in QUANTITIES) + " |",
+          "|---|---|---|---|---|---|" + "---|" * len(QUANTITIES)]
     for r in rows:
         cells = [f"{100 * r[q + '_relerr']:+.1f} ± {100 * r[q + '_relerr_sigma']:.1f}" for q, _ in QUANTITIES]
         rt = "" if math.isnan(r["rate"]) else f"{r['rate']:.3g}"
-        md.append(f"| {r['knob']} | {r['setting']} | {r['I_ref']:.3g} | {r['cost']:.3g} | {rt} | " + " | ".join(cells)
+        md.append(f"| {r['knob']} | {r['setting']} | {r['I_ref']:.3g} | {r['cost']:.3g} | {rt} | "
+                  f"{100 * r['I_relerr']:+.1f} | " + " | ".join(cells)
                   + (" |" if r["steady"] else " | (not steady)"))
     with open(os.path.join(study["out"], "speed_error.md"), "w") as f:
-        f.write("Relative error in % (variant - reference) / reference, ± its statistical error (1 sigma);\n"
+        f.write("Relative error in % (variant - reference) / reference at the reference's I, ± its statistical\n"
+                "error (1 sigma); I shift: the variant's measured I against the reference's, in % (the\n"
+                "errors take out the part q(I) moves with it, from the reference's local log-slope);\n"
                 "cost: grain-steps relative to the reference point (sampling: time per step relative to the\n"
                 "reference's); rate: measured core-seconds per 10^6 grain-steps of that run (1 rank);\n"
                 "strain: the reference's window cut short, compared with its full window;\n"
@@ -366,22 +394,27 @@ def plot(study, rows):
     fig, axes = plt.subplots(2, 3, figsize=(13, 8), sharex=True)
     for ax, (q, label) in zip(axes.flat, QUANTITIES):
         for knob in knobs:
+            labelled = False
             for p in points:
                 rs = sorted((r for r in rows if r["knob"] == knob and r["point"] == p), key=lambda r: r["cost"])
                 if not rs:
                     continue
                 x = [r["cost"] for r in rs]
-                y = [100 * abs(r[q + "_relerr"]) for r in rs]
+                y = [max(FLOOR, 100 * abs(r[q + "_relerr"])) for r in rs]
                 e = [100 * r[q + "_relerr_sigma"] for r in rs]
-                ax.errorbar(x, y, yerr=e, color=colors[knob], marker=markers[p], ms=5, lw=1, capsize=2,
-                            label=f"{knob}" if p == points[0] else None)
-                for r in rs:
-                    ax.annotate(r["setting"].split(" of")[0], (r["cost"], 100 * abs(r[q + "_relerr"])),
-                                fontsize=6, xytext=(3, 3), textcoords="offset points")
+                lo = [min(ei, 0.9 * yi) for ei, yi in zip(e, y)]  # log axis: clip at the floor
+                ax.errorbar(x, y, yerr=[lo, e], color=colors[knob], marker=markers[p], ms=5, lw=1, capsize=2,
+                            label=None if labelled else knob)
+                labelled = True
+                if knob not in ("strain", "sampling"):
+                    for r, yi in zip(rs, y):
+                        ax.annotate(r["setting"], (r["cost"], yi), fontsize=6, xytext=(3, 3),
+                                    textcoords="offset points")
         ax.set_xscale("log")
-        ax.set_yscale("symlog", linthresh=0.1)
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=FLOOR * 0.8)
         ax.set_title(label)
-        ax.set_ylabel("|relative error| [%]")
+        ax.set_ylabel("|relative error| [%], 1-sigma bars")
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("cost / reference cost (grain-steps)")

@@ -31,10 +31,19 @@ PRESETS = {
     "paper": dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
                   max_segments=20, min_blocks=4, rel_err=0.01,
                   min_window_tP=40, max_tP=150, wall_tol=0.03, samples_per_segment=400),
-    # this 2-core machine: ~1,000 grains, h/d = 16, (k_n/P)^(2/3) = 1e3
+    # this 2-core machine: ~1,000 grains, h/d = 16, (k_n/P)^(2/3) = 1e3 (the
+    # committed results/*-reduced.csv); 0.025 of the paper preset's cost
     "reduced": dict(N=1000, hd=16, stiff=1e3, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
                     max_segments=12, min_blocks=4, rel_err=0.02,
                     min_window_tP=40, max_tP=150, wall_tol=0.05, samples_per_segment=400),
+    # the cheapest setting that stays within ~1 % of the paper preset in mu and
+    # phi (benchmarks/speed_error.py, benchmarks/RESULTS.md): the paper's
+    # stiffness and time step, a 1,000-grain cell at h/d 20; 0.1-0.23 of the
+    # paper preset's cost. (The stiffness, not the cell, is what `reduced` pays
+    # for: its Z is 22-82 % high.)
+    "fast": dict(N=1000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
+                 max_segments=12, min_blocks=4, rel_err=0.02,
+                 min_window_tP=40, max_tP=150, wall_tol=0.05, samples_per_segment=400),
     # CI: a few hundred grains, short segments
     "tiny": dict(N=300, hd=6, stiff=1e3, dtfrac=0.05, seg_strain=0.25, min_seg_time=0.5, min_segments=3,
                  max_segments=3, min_blocks=2, rel_err=1.0,
