@@ -2,7 +2,8 @@
 # Re-makes results/: DS1 and DS2 at the reduced preset (one rank each, side
 # by side on a 2-core machine), the paper-size points of DS1 given in
 # PAPER_POINTS (default 21,17,12: I = 0.33, 0.11, 0.028), then the figures,
-# the fits and the preset comparison. Resumable: rerun after an interruption.
+# the fits and the preset comparison, then the speed-against-error study
+# (benchmarks/speed_error.py). Resumable: rerun after an interruption.
 #   bash tools/make-results.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,3 +21,5 @@ wait $p1 $p2
 $py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points "${PAPER_POINTS:-21,17,12}"
 $py tools/figures.py --ds1 results/ds1-reduced.csv --ds2 results/ds2-reduced.csv --out results/figures-reduced
 $py tools/compare_presets.py results/ds1-reduced.csv results/ds1-paper.csv --md results/preset-comparison.md
+# speed against error: one knob at a time against the paper-size points (benchmarks/RESULTS.md)
+$py benchmarks/speed_error.py run --jobs "$(nproc)"
