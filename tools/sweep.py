@@ -32,6 +32,7 @@ import os
 import shutil
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -53,9 +54,15 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 STEADY_KEYS = ("mu7", "phi", "Z")
 
 
+def tmp_name(path):
+    """A temporary name next to path, own to this process and thread (parallel
+    Slurm tasks and threads write the same table and caches)."""
+    return f"{path}.{os.getpid()}.{threading.get_ident()}.tmp"
+
+
 def write_json(path, obj):
     """Atomic: a reader (or a resumed sweep) sees the old file or the new one."""
-    tmp = path + ".tmp"
+    tmp = tmp_name(path)
     with open(tmp, "w") as f:
         json.dump(obj, f, indent=1, sort_keys=True)
         f.flush()
@@ -331,7 +338,7 @@ class Sweep:
                         gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
                         seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
         os.makedirs(os.path.dirname(self.csv), exist_ok=True)
-        tmp = self.csv + ".tmp"
+        tmp = tmp_name(self.csv)
         with open(tmp, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(TABLE_COLUMNS)
