@@ -118,6 +118,19 @@ def block_mean_error(values, nblocks=10):
     return m, (var / nblocks) ** 0.5
 
 
+# The contact law and time step of lattice_script's cell (also used by tests
+# that continue its restart files).
+LATTICE_CONTACT_LAW = """fix m1 all property/global kn peratomtypepair 1 1e9
+fix m2 all property/global kt peratomtypepair 1 5e8
+fix m3 all property/global gamman peratomtypepair 1 1e8
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
+pair_style gran model hertz/stiffness tangential history tangential_damping off
+pair_coeff * *
+timestep 2e-7
+"""
+
+
 def lattice_script(boundary="p f p", walls_fix="", extra="", integrate_group="flow"):
     """A tiny deterministic cell (simple-cubic lattice of equal grains, walls =
     bottom and top rows) for argument and error tests; runs in a second."""
@@ -135,15 +148,7 @@ region fill block 0 0.0063 0 0.0085 0 0.0063 units box
 create_atoms 1 region fill
 set group all diameter 0.001
 set group all density 2500
-fix m1 all property/global kn peratomtypepair 1 1e9
-fix m2 all property/global kt peratomtypepair 1 5e8
-fix m3 all property/global gamman peratomtypepair 1 1e8
-fix m4 all property/global gammat peratomtypepair 1 0.0
-fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
-pair_style gran model hertz/stiffness tangential history tangential_damping off
-pair_coeff * *
-timestep 2e-7
-neighbor 0.0002 bin
+{LATTICE_CONTACT_LAW}neighbor 0.0002 bin
 neigh_modify delay 0
 region rb block INF INF INF 0.0012 INF INF units box
 region rt block INF INF 0.0072 INF INF INF units box

@@ -34,15 +34,7 @@ communicate single vel yes
 read_restart vg.restart
 neighbor 0.0002 bin
 neigh_modify delay 0
-fix m1 all property/global kn peratomtypepair 1 1e9
-fix m2 all property/global kt peratomtypepair 1 5e8
-fix m3 all property/global gamman peratomtypepair 1 1e8
-fix m4 all property/global gammat peratomtypepair 1 0.0
-fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
-pair_style gran model hertz/stiffness tangential history tangential_damping off
-pair_coeff * *
-timestep 2e-7
-fix integ flow nve/sphere
+""" + harness.LATTICE_CONTACT_LAW + """fix integ flow nve/sphere
 fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01
 compute diss flow dissipation wall walls every 5 tangential_damping off
 thermo_style custom step f_walls[1] c_diss[1] c_diss[63]
