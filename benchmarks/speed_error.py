@@ -22,7 +22,7 @@ Each variant point runs with the reference's averaging rule (tools/sweep.py
 point_done), so its cost is what a sweep at that setting pays.
 
     benchmarks/speed_error.py run      [--jobs 2]   # the runs (resumable)
-    benchmarks/speed_error.py report                # table + plot
+    benchmarks/speed_error.py report [--rebuild]    # table + plot (--rebuild: rows from segments)
     benchmarks/speed_error.py smoke    [--work DIR] # the whole chain on a tiny case
 
 Output: results/speed-error/table.csv, results/speed-error/speed_error.png,
@@ -242,6 +242,15 @@ def rel(a, b):
     return (a - b) / b if b else math.nan
 
 
+def rebuild(study):
+    """Every row again from its segments (tools/sweep.py rebuild_rows)."""
+    reference_sweep(study, quiet=True).rebuild_rows()
+    for knob, name, overrides, points in study["variants"]:
+        register(study, name, overrides)
+        if os.path.isdir(os.path.join(study["work"], name)):
+            variant_sweep(study, name, quiet=True).rebuild_rows()
+
+
 def report(study):
     ref_rows = {k: point_row(study["ref_work"], k) for k in study["points"]}
     rows = []  # knob, setting, I, cost ratio, quantity errors (rel) and error bars
@@ -303,7 +312,7 @@ def report(study):
             add(knob, name, k, v, grain_steps(N, v) / grain_steps(ref_N, ref_rows[k]), rate(N, v))
     # averaging strain: the reference's window cut to its first m blocks
     for k, r in ref_rows.items():
-        segs = sweep.Sweep.segments(None, os.path.join(study["ref_work"], f"point_{k:02d}"))
+        segs = sweep.decumulate(sweep.Sweep.segments(None, os.path.join(study["ref_work"], f"point_{k:02d}")))
         start = r["window_start"]
         win = segs[start:]
         n = len(win)
@@ -433,6 +442,7 @@ def main(argv=None):
     ap.add_argument("command", choices=["run", "report", "smoke"])
     ap.add_argument("--jobs", type=int, default=2, help="LIGGGHTS runs side by side (1 rank each)")
     ap.add_argument("--work", default=None, help="smoke: work directory (default: a temporary one)")
+    ap.add_argument("--rebuild", action="store_true", help="report: recompute every row from its segments first")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         raise SystemExit("speed_error.py: --jobs must be >= 1")
@@ -451,6 +461,8 @@ def main(argv=None):
     study = STUDIES["paper"]
     if args.command == "run":
         run(study, args.jobs)
+    if args.rebuild:
+        rebuild(study)
     report(study)
     print(open(os.path.join(study["out"], "speed_error.md")).read())
 

@@ -43,6 +43,9 @@ endforeach()
 add_test(NAME test_fits COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_fits.py)
 set_tests_properties(test_fits PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
                      TIMEOUT 300 LABELS "tools")
+add_test(NAME test_decumulate COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_decumulate.py)
+set_tests_properties(test_decumulate PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
+                     TIMEOUT 300 LABELS "tools;sweep")
 add_test(NAME test_sweep_files COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_files.py)
 set_tests_properties(test_sweep_files PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
                      TIMEOUT 300 LABELS "tools;sweep")

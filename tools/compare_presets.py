@@ -21,15 +21,48 @@ def rows(path):
         return {int(r["point"]): r for r in csv.DictReader(f) if r["status"] == "ok"}
 
 
+def plot(paths, out):
+    """The tables' mu (Eq. 7), phi, Z and mu_n against the measured I, with
+    block standard errors; one marker per table (labelled by its preset)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [("mu7_of_means", "mu (Eq. 7)"), ("phi", "phi"), ("Z", "Z"), ("mu_n", "mu_n")]
+    fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
+    for j, path in enumerate(paths):
+        t = sorted(rows(path).values(), key=lambda r: float(r["I"]))
+        if not t:
+            continue
+        label = f"{t[0]['dataset']} {t[0]['preset']} ({t[0]['grains']} grains, stiffness {float(t[0]['stiffness']):g})"
+        for ax, (q, name) in zip(axes, panels):
+            ax.errorbar([float(r["I"]) for r in t], [float(r[q]) for r in t],
+                        yerr=[float(r.get(q + "_err") or "nan") for r in t], marker="osD^v"[j % 5], ms=4,
+                        lw=0.8, capsize=2, label=label)
+            ax.set_xscale("log")
+            ax.set_xlabel("I")
+            ax.set_title(name)
+            ax.grid(alpha=0.3)
+    axes[2].set_yscale("log")
+    axes[3].set_yscale("log")
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cheap")
     ap.add_argument("reference")
     ap.add_argument("--md", default=None)
+    ap.add_argument("--plot", default=None, help="PNG: mu, phi, Z, mu_n against I of every table given")
+    ap.add_argument("--also", nargs="*", default=[], help="more tables to draw in --plot")
     args = ap.parse_args()
+    if args.plot:
+        plot([args.reference, args.cheap] + args.also, args.plot)
     a, b = rows(args.cheap), rows(args.reference)
     common = sorted(set(a) & set(b))
-    head = "| point | I (ref) | " + " | ".join(QUANTITIES) + " | cost ratio (wall time) |"
+    head = "| point | I (ref) | " + " | ".join(QUANTITIES) + " | cost ratio (wall time, at each run's own machine load) |"
     lines = [head, "|" + "---|" * (len(QUANTITIES) + 3)]
     for k in common:
         ra, rb = a[k], b[k]

@@ -6,6 +6,7 @@ a steady-state average of inputs/in.shear's cell, run with mpirun.
   /usr/bin/python3 tools/sweep.py run ds1 --preset paper --points 3,4   # some points only
   /usr/bin/python3 tools/sweep.py slurm ds1 --preset paper --np 32 > ds1.sbatch
   /usr/bin/python3 tools/sweep.py table ds1 --preset reduced             # rebuild the CSV
+  /usr/bin/python3 tools/sweep.py table ds1 --preset reduced --rebuild   # ... and each row from its segments
 
 Work goes to runs/<dataset>-<preset>/ (--work), the table to
 results/<dataset>-<preset>.csv (--csv). How a point runs:
@@ -274,8 +275,9 @@ class Sweep:
         sloshes between the walls with a period of tens of t_P."""
         pr = self.pr
         n = len(segs)
-        start, accepted = steady_window(segs, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
-        row = average(segs[start:])
+        blocks = decumulate(segs)
+        start, accepted = steady_window(blocks, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
+        row = average(blocks[start:])
         tP = self.num["tP"]
         window_tP = sum(s["steps"] for s in segs[start:]) * self.num["dt"] / tP
         total_tP = sum(s["steps"] for s in segs) * self.num["dt"] / tP
@@ -324,6 +326,28 @@ class Sweep:
                          f"({row['n_segments']} segments, {fmt_time(row['wall_time'])})")
         self.write_table()
         self.say(f"table: {self.csv}")
+
+    def rebuild_rows(self):
+        """Recomputes the row of every finished point from its segments with
+        the current rules (point_done): for tables made before decumulate()
+        existed, whose rows averaged cumulative means. The steady flag is
+        recomputed too; points are not extended."""
+        for k in range(len(self.ds["I"])):
+            pdir = os.path.join(self.work, f"point_{k:02d}")
+            path = os.path.join(pdir, "point.json")
+            if not os.path.exists(path):
+                continue
+            old = read_json(path)
+            segs = self.segments(pdir)
+            if old.get("status") != "ok" or not segs:
+                continue
+            _, row = self.point_done(segs)
+            row.update({key: old[key] for key in ("point", "I_target", "status", "vwall", "every",
+                                                  "steps_per_segment") if key in old})
+            write_json(path, row)
+            self.say(f"point {k}: row rebuilt from {len(segs)} segments (steady {row['steady']}, "
+                     f"window from {row['window_start']}): mu7 {old['mu7']:.4f} -> {row['mu7']:.4f}, "
+                     f"Z {old['Z']:.4f} -> {row['Z']:.4f}")
 
     def write_table(self):
         pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
@@ -403,6 +427,56 @@ def steady_window(blocks, keys, min_left=4, rel_tol=0.02):
     return max(1, n // 2) if n > 1 else 0, False
 
 
+def decumulate(segs):
+    """The blocks of a point from its segments' printed values.
+
+    compute dissipation keeps its running statistics in restart files (a
+    compute with the same ID continues them, README), and every segment
+    continues from the previous segment's restart with the compute `diss`:
+    the values segment n prints are means over the samples of segments
+    0..n, not of segment n alone. (`samples` counts them; test_sweep checks
+    that it grows by one segment's samples each time.) Each block is
+    recovered exactly from two consecutive cumulative values and their sample
+    counts: sample means and sums of squares are additive; the ratios of
+    means (mu7_of_means, mu6_of_means) are formed again from the block's own
+    means, with |gammadot| V per sample recovered from the cumulative
+    mu6_of_means. corr_lhs, corr_rhs stay cumulative (their per-sample
+    partners are not printed). Keys the sweep adds per segment (wall
+    columns, steps, strain, wall_time) are per segment already."""
+    blocks = []
+    prev = None
+    for s in segs:
+        b = dict(s)
+        n = float(s["samples"])
+        n0 = float(prev["samples"]) if prev is not None else 0.0
+        nb = n - n0
+        if prev is not None and nb > 0:
+            def split(mean_key, std_key=None):
+                mean = (n * s[mean_key] - n0 * prev[mean_key]) / nb
+                b[mean_key] = mean
+                if std_key:  # sums of squares: (count - 1) sd^2 + count mean^2
+                    ss = ((n - 1) * s[std_key] ** 2 + n * s[mean_key] ** 2
+                          - (n0 - 1) * prev[std_key] ** 2 - n0 * prev[mean_key] ** 2)
+                    b[std_key] = math.sqrt(max(0.0, (ss - nb * mean ** 2) / (nb - 1))) if nb > 1 else 0.0
+
+            for m in COMPUTE_MEANS:
+                split(m, m + "_std")
+            split("detached_fraction")
+
+            def gdot_v(x):  # mean |gammadot| V per sample, from mu6_of_means = work / (sigma_yy gdot_v)
+                den = x["mu6_of_means"] * x["sigma_yy"]
+                return (x["diss"] + x["stick_power"]) / den if den else 0.0
+
+            gv = (n * gdot_v(s) - n0 * gdot_v(prev)) / nb
+            work = b["diss"] + b["stick_power"]
+            b["mu6_of_means"] = work / (b["sigma_yy"] * gv) if b["sigma_yy"] * gv > 0 else 0.0
+            b["mu7_of_means"] = b["sigma_yx"] / b["sigma_yy"] if b["sigma_yy"] > 0 else 0.0
+            b["samples"] = nb
+        blocks.append(b)
+        prev = s
+    return blocks
+
+
 def average(blocks):
     """Mean of equal-strain blocks; *_err = standard error from their scatter
     (blocks of 0.25-0.5 strain are longer than the correlation time of the
@@ -479,6 +553,8 @@ def main(argv=None):
     ap.add_argument("--csv", default=None, help="table (default results/<dataset>-<preset>.csv)")
     ap.add_argument("--launcher", default="mpirun -np {np}", help="MPI launcher; {np} is replaced")
     ap.add_argument("--time", default="24:00:00", help="Slurm time limit per array task")
+    ap.add_argument("--rebuild", action="store_true",
+                    help="table: recompute every finished point's row from its segments first")
     args = ap.parse_args(argv)
     if args.np < 1:
         raise SystemExit("sweep.py: --np must be >= 1")
@@ -487,6 +563,8 @@ def main(argv=None):
         return
     sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, args.launcher)
     if args.command == "table":
+        if args.rebuild:
+            sw.rebuild_rows()
         sw.write_table()
         return
     points = None

@@ -59,6 +59,16 @@ def main():
                 and 0 < vals["Z"] < 6, f"point {r['point']}: I {vals['I']:.3g} (target {I_t}), mu7 {vals['mu7']:.3f}, "
                 f"phi {vals['phi']:.3f}, Z {vals['Z']:.2f} in the physical range")
         c.check(int(r["n_segments"]) == 3 and int(r["window_start"]) >= 1, f"point {r['point']}: segment 0 dropped")
+        # the premise of sweep.decumulate: the compute's statistics continue
+        # across the segments' restart files, so segment n prints means over
+        # n + 1 segments' samples
+        segs = [sweep.read_json(os.path.join(a, f"point_{int(r['point']):02d}", f"seg_{n:02d}.json")) for n in range(3)]
+        counts = [s["samples"] for s in segs]
+        c.check(counts[0] > 0 and all(abs(counts[n] - (n + 1) * counts[0]) <= n for n in range(3)),
+                f"point {r['point']}: printed sample counts {counts} are cumulative (decumulate's premise)")
+        blocks = sweep.decumulate(segs)
+        c.check(all(abs(blk["samples"] - counts[0]) <= 1 for blk in blocks),
+                f"point {r['point']}: decumulated blocks hold one segment's samples each")
 
     # ---- B: same sweep, killed with SIGKILL in the middle of point 1, then resumed
     b = os.path.join(tmp, "b")
