@@ -13,8 +13,9 @@ results/<dataset>-<preset>.csv (--csv). How a point runs:
   1. the data set's packing (inputs/sweep_pack.lmp) is made once and shared;
   2. the point shears it at the wall speed of its I in segments of seg_strain,
      each one LIGGGHTS run (inputs/sweep_segment.lmp) from the previous
-     segment's restart file with a fresh compute dissipation: one block average
-     per segment;
+     segment's restart file; compute dissipation's statistics continue through
+     the restart files, and decumulate() recovers one block average per
+     segment;
   3. after each segment the steady window is chosen (steady_window) and the
      point stops when the window holds at least min_segments - 1 blocks... see
      `point_done`; its row is the mean of the window's blocks, with standard

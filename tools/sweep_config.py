@@ -20,8 +20,9 @@ DATASETS = {
 }
 
 # Segment rule (all presets): a point is sheared in segments of `seg_strain`;
-# each segment is one LIGGGHTS run from the previous segment's restart file
-# with a fresh compute dissipation, so it is one block average. See sweep.py
+# each segment is one LIGGGHTS run from the previous segment's restart file;
+# its block average is recovered from the compute's cumulative values
+# (sweep.py decumulate). See sweep.py
 # (steady_window) for how the steady window is chosen from the blocks:
 # min_blocks drift-free blocks at least; rel_err is both the drift tolerance
 # and the target relative standard error of mu7; min_seg_time [t_P] is the
