@@ -44,6 +44,8 @@ import sys
 import threading
 import time
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
@@ -298,8 +300,7 @@ def report(study):
         return row["wall_time"] / grain_steps(N, row) * 1e6
 
     for k, r in ref_rows.items():
-        add("reference", "paper", k, {**r, **{q + "_err": r[q + "_err"] for q, _ in QUANTITIES}}, 1.0,
-            rate(ref_N, r))
+        add("reference", "paper", k, r, 1.0, rate(ref_N, r))
         for q, _ in QUANTITIES:  # the reference's own error bar is its row's
             rows[-1][q + "_relerr_sigma"] = r[q + "_err"] / abs(r[q])
     for knob, name, overrides, points in study["variants"]:
@@ -312,22 +313,22 @@ def report(study):
             add(knob, name, k, v, grain_steps(N, v) / grain_steps(ref_N, ref_rows[k]), rate(N, v))
     # averaging strain: the reference's window cut to its first m blocks
     for k, r in ref_rows.items():
-        segs = sweep.decumulate(sweep.Sweep.segments(None, os.path.join(study["ref_work"], f"point_{k:02d}")))
+        segs = sweep.decumulate(sweep.read_segments(os.path.join(study["ref_work"], f"point_{k:02d}")))
         start = r["window_start"]
         win = segs[start:]
         n = len(win)
+        full = sweep.average(win)
+        # a mean over m of the n blocks differs from the n-block mean by
+        # sd sqrt(1/m - 1/n) from noise alone (sd: the block scatter)
+        sd = {q: float(np.std([b[q] for b in win], ddof=1)) for q, _ in QUANTITIES}
         for m in sorted({1, 2, max(1, n // 4), max(1, n // 2)}):
             if m >= n:
                 continue
             part = sweep.average(win[:m]) if m > 1 else dict(win[0])
-            full = sweep.average(win)
             cost = (start + m) / r["n_segments"]
-            var = dict(part, I=part["I"], steady=1)
+            var = dict(part, steady=1)
             for q, _ in QUANTITIES:
-                # a mean over m of the n blocks differs from the n-block mean by
-                # std sqrt(1/m - 1/n) from noise alone (std: block scatter)
-                sd = float(sweep.np.std([b[q] for b in win], ddof=1))
-                var[q + "_err"] = sd * math.sqrt(max(0.0, 1.0 / m - 1.0 / n))
+                var[q + "_err"] = sd[q] * math.sqrt(1.0 / m - 1.0 / n)
             add("strain", f"{sum(s['strain'] for s in win[:m]):.2f} of {full['strain'] * n:.2f}", k, var, cost)
             rows[-1]["I_relerr"] = rel(part["I"], full["I"])
             for q, _ in QUANTITIES:  # compared with the full window itself: drop the reference's error
@@ -343,7 +344,7 @@ def report(study):
             continue
         # time per step relative to the dynamics alone, 1 + s_e / (1 - sum of
         # the six computes' shares); the reference's from its own time share
-        dyn = 1.0 - sum(sweep.np.mean([b[str(e)]["time_share"] for b in blocks]) for e in SAMPLING_EVERY)
+        dyn = 1.0 - sum(np.mean([b[str(e)]["time_share"] for b in blocks]) for e in SAMPLING_EVERY)
         ts_ref = ref_rows[k]["time_share"]
         ref_rel = 1.0 / (1.0 - ts_ref)
         for e in SAMPLING_EVERY[1:]:
@@ -351,10 +352,10 @@ def report(study):
             out_err = {}
             for q, _ in QUANTITIES:
                 d = [rel(b[str(e)][q], b["1"][q]) for b in blocks]
-                var[q] = ref_rows[k][q] * (1 + float(sweep.np.mean(d)))
-                out_err[q] = (float(sweep.np.sqrt(sweep.np.mean(sweep.np.square(d)))),
-                              float(sweep.np.std(d, ddof=1) / math.sqrt(len(d))) if len(d) > 1 else math.nan)
-            share = sweep.np.mean([b[str(e)]["time_share"] for b in blocks])
+                var[q] = ref_rows[k][q] * (1 + float(np.mean(d)))
+                out_err[q] = (float(np.sqrt(np.mean(np.square(d)))),
+                              float(np.std(d, ddof=1) / math.sqrt(len(d))) if len(d) > 1 else math.nan)
+            share = np.mean([b[str(e)]["time_share"] for b in blocks])
             add("sampling", f"every {e}", k, var, (1.0 + share / dyn) / ref_rel)
             for q, _ in QUANTITIES:  # RMS relative deviation from every step, and its error
                 rows[-1][q + "_relerr"] = rows[-1][q + "_relerr_raw"] = out_err[q][0]

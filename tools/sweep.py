@@ -77,6 +77,17 @@ def read_json(path):
         return json.load(f)
 
 
+def read_segments(pdir):
+    """Finished segments of a point (their printed, cumulative values), in
+    order; stops at the first gap."""
+    segs = []
+    while True:
+        j = os.path.join(pdir, f"seg_{len(segs):02d}.json")
+        if not os.path.exists(j):
+            return segs
+        segs.append(read_json(j))
+
+
 def parse_pairs(text, tag):
     out = {}
     for line in text.splitlines():
@@ -212,16 +223,6 @@ class Sweep:
         every = max(1, min(100, nseg // self.pr["samples_per_segment"]))
         return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d)
 
-    def segments(self, pdir):
-        """Finished segments of a point, in order (stops at the first gap)."""
-        segs = []
-        while True:
-            j = os.path.join(pdir, f"seg_{len(segs):02d}.json")
-            if not os.path.exists(j):
-                return segs
-            s = read_json(j)
-            segs.append(s)
-
     def run_point(self, k, pack, progress):
         pdir = os.path.join(self.work, f"point_{k:02d}")
         os.makedirs(pdir, exist_ok=True)
@@ -229,7 +230,7 @@ class Sweep:
         if os.path.exists(done_path):
             return read_json(done_path)
         plan = self.point_plan(k, pack)
-        segs = self.segments(pdir)
+        segs = read_segments(pdir)
         if segs:
             self.say(f"point {k} (I = {plan['I']:.4g}): resuming after segment {len(segs) - 1}")
         while True:
@@ -304,7 +305,7 @@ class Sweep:
             for j in todo:
                 if os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json")):
                     continue
-                done = nseg if j == k else len(self.segments(os.path.join(self.work, f"point_{j:02d}")))
+                done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
                 seg_tP = plans[j]["nseg"] * self.num["dt"] / self.num["tP"]
                 lo = max(self.pr["min_segments"], 1 + math.ceil(self.pr["min_window_tP"] / seg_tP))
                 hi = max(self.pr["max_segments"], math.ceil(self.pr["max_tP"] / seg_tP))
@@ -339,7 +340,7 @@ class Sweep:
             if not os.path.exists(path):
                 continue
             old = read_json(path)
-            segs = self.segments(pdir)
+            segs = read_segments(pdir)
             if old.get("status") != "ok" or not segs:
                 continue
             _, row = self.point_done(segs)

@@ -64,7 +64,8 @@ for k, b in enumerate(blocks):
         if err > 1e-9:
             failures.append(f"segment {k} {key}: {b[key]!r} != {w!r} (rel {err:.2e})")
 # the cumulative values themselves differ from the blocks (else the test proves nothing)
-assert abs(segs[3]["sigma_yy"] - blocks[3]["sigma_yy"]) > 0.1 * blocks[3]["sigma_yy"] * 0.01
+if not abs(segs[3]["sigma_yy"] - blocks[3]["sigma_yy"]) > 1e-3 * blocks[3]["sigma_yy"]:
+    failures.append("the cumulative and block values hardly differ: the data cannot tell them apart")
 print(f"{len(blocks)} blocks, {len(want)} values each: worst relative difference {worst:.2e}")
 for f in failures[:10]:
     print("FAIL", f)
