@@ -28,7 +28,12 @@ add_library(friction_core STATIC
   src/core/running_stats.cpp
   src/core/contact_power.cpp
   src/core/restitution.cpp
-  src/core/timestep_guard.cpp)
+  src/core/timestep_guard.cpp
+  src/core/layer_geometry.cpp
+  src/core/kinetic_stress.cpp
+  src/core/dissipation_sample.cpp
+  src/core/dissipation_profile.cpp
+  src/core/dissipation_statistics.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -37,6 +42,8 @@ set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(friction_styles SHARED
   src/fix_pressure_wall/fix_pressure_wall.cpp
   src/compute_dissipation/compute_dissipation.cpp
+  src/compute_dissipation/dissipation_sample_pass.cpp
+  src/compute_dissipation/dissipation_timestep.cpp
   src/compute_dissipation/fix_dissipation_sampler.cpp
   src/register_styles.cpp)
 target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)

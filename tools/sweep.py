@@ -43,6 +43,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import sweep_config as cfg  # noqa: E402
+import columns  # noqa: E402
 
 EXE = os.environ.get("FRICTION_EXE", os.path.join(ROOT, "build", "liggghts-friction"))
 RESTITUTION = os.environ.get("FRICTION_RESTITUTION", os.path.join(ROOT, "build", "friction-restitution"))
@@ -280,6 +281,8 @@ class Sweep:
         blocks = decumulate(segs)
         start, accepted = steady_window(blocks, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
         row = average(blocks[start:])
+        if "r_energy" in row:
+            row["r_energy_window"] = window_energy_residual(blocks[start:])
         tP = self.num["tP"]
         window_tP = sum(s["steps"] for s in segs[start:]) * self.num["dt"] / tP
         total_tP = sum(s["steps"] for s in segs) * self.num["dt"] / tP
@@ -388,7 +391,7 @@ def block_from_log(text):
     P = cfg.SCENE["P"]
     b.update(sigma_top_over_P=walls["sigma_top"] / P, sigma_bottom_over_P=walls["sigma_bottom"] / P,
              mu_wall=walls["shear"] / walls["sigma_top"], gap=walls["gap"], gammadot_wall_fix=walls["gammadot_wall"],
-             wall_power=walls["power"])
+             wall_power=walls["power"], dt=walls["dt"])
     # strain of the segment from the walls' speed difference and the mean gap
     vw = abs(walls["vx"])
     b["strain"] = 2 * vw * walls["steps"] * walls["dt"] / walls["gap"] if walls["gap"] > 0 else float("nan")
@@ -444,7 +447,8 @@ def decumulate(segs):
     means, with |gammadot| V per sample recovered from the cumulative
     mu6_of_means. corr_lhs, corr_rhs stay cumulative (their per-sample
     partners are not printed). Keys the sweep adds per segment (wall
-    columns, steps, strain, wall_time) are per segment already."""
+    columns, steps, strain, wall_time) are per segment already.
+    Each block also gets the balances of balances()."""
     blocks = []
     prev = None
     for s in segs:
@@ -473,10 +477,60 @@ def decumulate(segs):
             work = b["diss"] + b["stick_power"]
             b["mu6_of_means"] = work / (b["sigma_yy"] * gv) if b["sigma_yy"] * gv > 0 else 0.0
             b["mu7_of_means"] = b["sigma_yx"] / b["sigma_yy"] if b["sigma_yy"] > 0 else 0.0
+            if "sigma_yy_total" in b:
+                syy = b["sigma_yy_total"]
+                b["mu6_total_of_means"] = work / (syy * gv) if syy * gv > 0 else 0.0
+                b["mu_total_of_means"] = b["sigma_yx_total"] / syy if syy > 0 else 0.0
+                b["mu7_layer_of_means"] = b["sigma_yx_layer"] / b["sigma_yy_layer"] if b["sigma_yy_layer"] > 0 else 0.0
             b["samples"] = nb
         blocks.append(b)
         prev = s
+    balances(blocks)
     return blocks
+
+
+# The three balances of a block (README, docs/friction-measures.md):
+#   energy    r_energy = (W - D - dKE - dU) / W: wall work W = wall power x duration
+#             (fix pressure/wall, every step) against the sampled contact work
+#             D = (diss + stick_power) x duration and the change of the group's
+#             kinetic and elastic energy between the last samples of this segment
+#             and the previous one (NaN for the first block)
+#   momentum  r_momentum = mu_wall / mu_total_of_means - 1: the walls' traction
+#             ratio against the bulk (slab) total-stress ratio
+#   Eq. 6     r_eq6 = mu6_total_of_means / mu_total_of_means - 1: the energy
+#             balance's friction with the total sigma_yy against the total-stress mu
+BALANCES = ["r_energy", "r_momentum", "r_eq6"]
+
+
+def balances(blocks):
+    prev = None
+    for b in blocks:
+        if "mu_total_of_means" not in b:
+            return
+        duration = b.get("steps", float("nan")) * b.get("dt", float("nan"))
+        b["wall_work"] = b["wall_power"] * duration
+        b["contact_work"] = (b["diss"] + b["stick_power"]) * duration
+        if prev is not None:
+            b["d_kinetic"] = b["last_kinetic"] - prev["last_kinetic"]
+            b["d_elastic"] = b["last_elastic"] - prev["last_elastic"]
+        else:
+            b["d_kinetic"] = b["d_elastic"] = float("nan")
+        w = b["wall_work"]
+        b["r_energy"] = (w - b["contact_work"] - b["d_kinetic"] - b["d_elastic"]) / w if w else float("nan")
+        mt = b["mu_total_of_means"]
+        b["r_momentum"] = b["mu_wall"] / mt - 1 if mt else float("nan")
+        b["r_eq6"] = b["mu6_total_of_means"] / mt - 1 if mt else float("nan")
+        prev = b
+
+
+def window_energy_residual(blocks):
+    """(W - D - dKE - dU) / W summed over the blocks (dKE and dU telescope)."""
+    keys = ("wall_work", "contact_work", "d_kinetic", "d_elastic")
+    if not blocks or any(k not in blocks[0] for k in keys):
+        return float("nan")
+    tot = {k: sum(b[k] for b in blocks) for k in keys}
+    w = tot["wall_work"]
+    return (w - tot["contact_work"] - tot["d_kinetic"] - tot["d_elastic"]) / w if w else float("nan")
 
 
 def average(blocks):
@@ -508,17 +562,16 @@ def fmt_cell(v):
 
 
 # ---- the table's schema (tests/liggghts/test_sweep.py checks it)
-COMPUTE_MEANS = ["mu7", "mu6", "mu6_paper", "mu_n", "mu_s", "mu_s_actual", "Z", "phi", "I", "gammadot", "gn_norm",
-                 "gs_norm", "gamma_tilde", "zphi_over_i", "sliding_fraction", "sigma_yy", "sigma_yx", "diss",
-                 "gammadot_wall", "diss_paper", "gamma_t", "nc", "gn_sum", "gs_sum", "gs_act_sum", "layer_h",
-                 "kinetic", "elastic", "gammadot_profile", "stick_power"]
-COMPUTE_EXTRAS = ["corr_lhs", "corr_rhs", "samples", "time_share", "mu7_of_means", "mu6_of_means",
-                  "detached_fraction"]
+COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipation_columns.def)
+COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic")]
 WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix"]
+BALANCE_COLUMNS = [c for m in BALANCES for c in (m, m + "_err")] + ["r_energy_window", "wall_work", "contact_work",
+                                                                     "d_kinetic", "d_elastic"]
 TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  + [c for m in COMPUTE_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in COMPUTE_EXTRAS for c in (m, m + "_err")]
                  + [c for m in WALL for c in (m, m + "_err")]
+                 + BALANCE_COLUMNS
                  + ["grains", "hd", "stiffness", "dtfrac", "dt", "gstar", "e_ref", "mu_p", "np", "vwall", "every",
                     "steps_per_segment", "seg_strain", "n_segments", "window_start", "window_tP", "strain_window",
                     "strain_total",

@@ -1,7 +1,8 @@
 // compute dissipation: per-contact dissipation rates and the friction
-// decomposition of Hurley & Andrade (2015), Eqs. 6-9, in the run.
+// decomposition of Hurley & Andrade (2015), Eqs. 6-9, in the run, with the
+// kinetic stress and (keyword `profile`) a profile across the layer.
 //
-//   compute ID group-ID dissipation [wall FIX_ID] [start N] [every N]
+//   compute ID group-ID dissipation [wall FIX_ID] [start N] [every N] [profile N]
 //                                   [tangential_damping on|off] [limitForce on|off]
 //
 // group-ID is the flowing layer. On sample steps (start, start+every, ...) an
@@ -11,18 +12,24 @@
 // with at least one grain of the group is visited once, whatever the rank
 // count, and re-evaluated with the hertz/stiffness + tangential history law.
 // At end_of_step it calls finish_sample(): rates from those forces and the
-// full-step velocities, reductions, the friction law, running statistics.
-// Steps that are not sampled cost two integer tests. Output: global vector,
-// see README.md and enum Col / Extra in the .cpp.
+// full-step velocities, the kinetic stress, reductions, the columns
+// (src/core/dissipation_sample.h), running statistics. Steps that are not
+// sampled cost two integer tests. Columns: src/core/*_columns.def.
+//
+// Files: compute_dissipation.cpp (the style: arguments, checks, output,
+// restart data), dissipation_sample_pass.cpp (the sample), dissipation_timestep.cpp
+// (the time-step advice).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "compute.h"
-#include "core/dissipation_args.h"
 #include "core/contact_power.h"
+#include "core/dissipation_args.h"
+#include "core/dissipation_sample.h"
+#include "core/dissipation_statistics.h"
 #include "core/hertz_history_contact.h"
-#include "core/running_stats.h"
 
 namespace LAMMPS_NS {
 
@@ -32,6 +39,7 @@ class ComputeDissipation : public Compute {
   ~ComputeDissipation() override;
   void init() override;
   void compute_vector() override;
+  void compute_array() override;
 
   // Called by the sampler fix: the contact forces in post_force, the rates
   // (with full-step velocities) and the rest of the sample in end_of_step.
@@ -41,12 +49,14 @@ class ComputeDissipation : public Compute {
   void finish_sample();
   // Running statistics as a flat array, for the sampler fix's restart data.
   std::vector<double> statistics() const;
-  bool restore_statistics(const double* data, int n);
+  void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
 
  private:
   [[noreturn]] void fail(const std::string& msg) const;
   void read_contact_params();
   class Fix* find_wall_fix() const;
+  void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
+  void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
 
   friction::DissipationArgs args_;
   std::string sampler_id_;
@@ -63,19 +73,12 @@ class ComputeDissipation : public Compute {
     double f[3];      // total contact force on i [force]
   };
   std::vector<StoredContact> stored_;  // contacts of the pending sample
-  double force_sums_[32] = {};         // sums of the pending sample (local)
+  friction::SampleInput force_pass_;   // this rank's part of stage 1 from the force pass
   bool pending_ = false;
 
-  std::vector<friction::RunningStats> stats_;  // one per column
-  friction::RunningStats gdot_v_;   // |gammadot| V per sample
-  friction::RunningStats work_;     // all contact work per sample (numerator of kMu6)
-  friction::RunningCovariance corr_lhs_;       // gammadot and sigma_yx (Eq. 3 left side)
-  friction::RunningCovariance corr_rhs_;       // N_c and <Gamma_c> (Eq. 3 right side)
-  std::vector<double> last_;                   // columns of the last sample
-  double top_offset_ = 0.0, bot_offset_ = 0.0;  // touching wall grains' mean y minus the wall's [length]
-  friction::RunningStats detached_;            // 1 for a sample with a wall out of contact
-  double sample_time_ = 0.0;                   // wall time spent in sample() [s]
-  double first_sample_wall_ = -1.0;            // MPI_Wtime() at the first sample
+  friction::DissipationStatistics stats_;
+  double sample_time_ = 0.0;          // wall time spent in the sample [s]
+  double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample
 };
 
 }  // namespace LAMMPS_NS

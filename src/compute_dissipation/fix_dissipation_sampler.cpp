@@ -25,8 +25,7 @@ void FixDissipationSampler::init() {
   compute_ = k >= 0 ? dynamic_cast<ComputeDissipation*>(modify->compute[k]) : nullptr;
   if (!compute_) error->all(FLERR, "fix dissipation/sampler: its compute dissipation no longer exists");
   if (!pending_restart_.empty()) {
-    if (!compute_->restore_statistics(pending_restart_.data(), static_cast<int>(pending_restart_.size())))
-      error->all(FLERR, "compute dissipation: the running statistics in the restart file do not match this version");
+    compute_->restore_statistics(pending_restart_.data(), static_cast<int>(pending_restart_.size()));
     pending_restart_.clear();
   }
 }

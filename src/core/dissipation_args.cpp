@@ -29,6 +29,12 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args) {
       out.tangential_damping = parse_on_off(key, value_after(args, i));
     } else if (key == "limitForce") {
       out.limit_force = parse_on_off(key, value_after(args, i));
+    } else if (key == "profile") {
+      const long long n = parse_integer(key, value_after(args, i));
+      if (n < 1 || n > kMaxProfileBins)
+        throw ArgError(key, "the number of bins must be in 1.." + std::to_string(kMaxProfileBins) + ", got " +
+                                value_after(args, i));
+      out.profile_bins = static_cast<int>(n);
     } else {
       throw ArgError(key, "unknown keyword");
     }

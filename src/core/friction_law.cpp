@@ -2,21 +2,30 @@
 
 #include <cmath>
 
+#include "layer_geometry.h"
+
 namespace friction {
 
 namespace {
 bool sample_finite(const FrictionSample& s) {
   const double scalars[] = {s.n_grains, s.n_contacts, s.n_sliding, s.sum_gamma_n,
                             s.sum_gamma_s_paper, s.sum_gamma_s_actual, s.sum_gamma_t_damp,
-                            s.solid_volume, s.volume, s.shear_rate, s.density};
+                            s.solid_volume, s.volume, s.shear_rate, s.density, s.sum_stick_power};
   for (double x : scalars)
     if (!std::isfinite(x)) return false;
   for (const auto& row : s.branch_force)
     for (double x : row)
       if (!std::isfinite(x)) return false;
+  for (const auto& row : s.kinetic_stress)
+    for (double x : row)
+      if (!std::isfinite(x)) return false;
   return true;
 }
 }  // namespace
+
+double shear_in_flow_sense(const double sigma[3][3], double shear_rate) {
+  return -sigma[1][0] * (shear_rate < 0.0 ? -1.0 : 1.0);
+}
 
 FrictionQuantities friction_quantities(const FrictionSample& s) {
   FrictionQuantities q;
@@ -30,7 +39,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
 
   if (s.n_grains > 0.0) {
     q.z = 2.0 * s.n_contacts / s.n_grains;
-    if (s.solid_volume > 0.0) q.d = std::cbrt(6.0 * s.solid_volume / (M_PI * s.n_grains));
+    q.d = mean_diameter(s.solid_volume, s.n_grains);
   }
   if (s.volume > 0.0) {
     q.phi = s.solid_volume > 0.0 ? s.solid_volume / s.volume : 0.0;
@@ -60,7 +69,20 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
   if (p > 0.0) {
     const double sgn = s.shear_rate < 0.0 ? -1.0 : 1.0;
     q.mu_stress = -q.sigma[1][0] * sgn / p;
-    if (abs_rate > 0.0) q.mu_eq4 = q.total_dissipation / (p * abs_rate * s.volume);
+    q.shear_stress = q.mu_stress * p;
+    if (abs_rate > 0.0) {
+      q.mu_eq4 = q.total_dissipation / (p * abs_rate * s.volume);
+      q.mu_eq4_work = (q.total_dissipation + s.sum_stick_power) / (p * (abs_rate * s.volume));
+    }
+  }
+  q.pressure_kinetic = s.kinetic_stress[1][1];
+  q.shear_kinetic = shear_in_flow_sense(s.kinetic_stress, s.shear_rate);
+  q.pressure_total = p + q.pressure_kinetic;
+  q.shear_total = q.shear_stress + q.shear_kinetic;
+  if (q.pressure_total > 0.0) {
+    q.mu_total = q.shear_total / q.pressure_total;
+    if (abs_rate > 0.0 && s.volume > 0.0)
+      q.mu_eq4_total = (q.total_dissipation + s.sum_stick_power) / (q.pressure_total * (abs_rate * s.volume));
   }
   if (q.inertial_number > 0.0 && q.gamma_tilde > 0.0) {
     q.zphi_over_i = q.z * q.phi / q.inertial_number;

@@ -5,7 +5,7 @@
 //   Eq. 6  mu = (Z phi / I) <Gamma_c> / Gamma~,   Gamma~ = pi d^2 sigma_yy^1.5 / (3 sqrt(rho))
 //   Eq. 7  sigma_ij = (1/V) sum_c l_i f_j,  mu = sigma_yx / sigma_yy
 //   Eq. 9  mu_n = (Z phi / I) <Gamma_n> / Gamma~,  mu_s likewise
-// with Z = 2 N_c / N_p, phi = V_s / V, N_p (4/3) pi d^3 / 8 = V_s,
+// with Z = 2 N_c / N_p, phi = V_s / V, N_p (4/3) pi d^3 / 8 = V_s (mean_diameter),
 // I = gammadot d / sqrt(sigma_yy / rho). Eqs. 4 and 6 are algebraically equal.
 //
 // Averages <.> are over ALL N_c contacts (the sliding-only Gamma_s average of
@@ -63,6 +63,10 @@ struct FrictionSample {
   double branch_force[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum l_a f_b [force length]
   double shear_rate = 0.0;    // gammadot = du_x/dy [1/time], > 0 for top moving +x
   double density = 0.0;       // grain density rho [mass/length^3]
+  double sum_stick_power = 0.0;  // sticking-spring work rate -F_t^spring . v_t [energy/time]
+  // Kinetic stress sum m v' v' / V of the volume the stress averages over,
+  // compressive-positive (kinetic_stress.h) [force/area]; 0 if not measured.
+  double kinetic_stress[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
 };
 
 struct FrictionQuantities {
@@ -89,7 +93,21 @@ struct FrictionQuantities {
   double mu_eq6_all = 0.0;     // mu_n + mu_s_actual + mu_t_damp: all dissipation
   double mu_eq4 = 0.0;         // total_dissipation / (sigma_yy |gammadot| V) = mu_eq6_all
   double mu_stress = 0.0;      // Eq. 7, -sigma_yx sgn(gammadot) / sigma_yy
+  double shear_stress = 0.0;   // mu_stress sigma_yy: contact shear stress, > 0 in the sense of shearing
+  // Eq. 4 with all the work of the contact forces on the relative motion,
+  // total_dissipation + sum_stick_power (the energy balance of LIGGGHTS'
+  // non-conservative incremental spring), over sigma_yy |gammadot| V.
+  double mu_eq4_work = 0.0;
+  // Total stress = contact + kinetic (sigma + kinetic_stress).
+  double pressure_kinetic = 0.0, shear_kinetic = 0.0;  // kinetic sigma_yy, -sigma^k_yx sgn(gammadot)
+  double pressure_total = 0.0, shear_total = 0.0;
+  double mu_total = 0.0;      // shear_total / pressure_total (0 if pressure_total <= 0)
+  double mu_eq4_total = 0.0;  // the work of mu_eq4_work over pressure_total |gammadot| V
 };
+
+// -sigma_yx sgn(gammadot) (sgn(0) := +1): a compressive-positive stress
+// tensor's shear component, positive in the sense of shearing.
+double shear_in_flow_sense(const double sigma[3][3], double shear_rate);
 
 FrictionQuantities friction_quantities(const FrictionSample& s);
 

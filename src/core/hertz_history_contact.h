@@ -119,6 +119,11 @@ struct HertzForcePass {
 HertzForcePass hertz_history_force_pass(const HertzContactInput& in, const HertzHistoryParams& p,
                                         double sliding_eps = kSlidingEps);
 
+// Hertz normal elastic energy of a contact, U_n = integral of k_n sqrt(reff) s^{3/2} ds
+// = 0.4 F_el deltan [energy]. (The tangential spring's energy is not a
+// potential: its work is the sticking-spring power, contact_power.h.)
+inline double hertz_elastic_energy(const HertzForcePass& c) { return 0.4 * c.fn_elastic * c.deltan; }
+
 HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
                                                   const HertzHistoryParams& p,
                                                   double sliding_eps = kSlidingEps);

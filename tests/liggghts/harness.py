@@ -165,21 +165,18 @@ run 100
 """
 
 
-# Columns of compute dissipation's global vector (1-based, as c_ID[n]); the
-# order is the enum Col / Extra in src/compute_dissipation/compute_dissipation.cpp.
-DISS_MEANS = ["mu7", "mu6", "mu6_paper", "mu_n", "mu_s", "mu_s_actual", "Z", "phi", "I", "gammadot",
-              "gn_norm", "gs_norm", "gamma_tilde", "zphi_over_i", "sliding_fraction", "sigma_yy", "sigma_yx",
-              "diss", "gammadot_wall", "diss_paper", "gamma_t", "nc", "gn_sum", "gs_sum", "gs_act_sum", "layer_h",
-              "kinetic", "elastic", "gammadot_profile", "stick_power"]
-DISS_EXTRAS = ["corr_lhs", "corr_rhs", "samples", "time_share", "mu7_of_means", "mu6_of_means", "last_kinetic",
-               "last_elastic", "detached_fraction"]
+# Columns of compute dissipation's global vector (1-based, as c_ID[n]): from the
+# one list, src/core/dissipation_columns.def, through tools/columns.py.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import columns  # noqa: E402
+
+DISS_MEANS = columns.DISS_MEANS
+DISS_EXTRAS = columns.DISS_EXTRAS
 
 
 def diss(name, std=False):
     """c_ID index of a compute dissipation column: diss("nc") -> 22."""
-    if name in DISS_MEANS:
-        return DISS_MEANS.index(name) + 1 + (len(DISS_MEANS) if std else 0)
-    return 2 * len(DISS_MEANS) + DISS_EXTRAS.index(name) + 1
+    return columns.diss_index(name, std)
 
 
 # A sheared packing of inputs/in.shear written to base.restart (the starting

@@ -1,0 +1,307 @@
+// compute dissipation: one sample. Data movement only: the contact pass in
+// the force pass's state (post_force), then at the end of the step the grain
+// passes, the reductions over ranks and the core's sample functions
+// (src/core/dissipation_sample.h), whose formulas this file does not repeat.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "neigh_list.h"
+#include "pair_gran.h"
+#include "update.h"
+
+#include "compute_dissipation/compute_dissipation.h"
+#include "core/arg_error.h"
+#include "core/dissipation_profile.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Stage 1 as a flat array for one MPI reduction.
+constexpr int kGrainFields = 8, kWallFields = 3;
+constexpr int kStage1Size = kGrainFields + 4 * kWallFields + 3;
+
+void pack(const friction::SampleInput& in, double* out) {
+  const friction::GrainSums& g = in.grains;
+  const double grains[kGrainFields] = {g.n, g.solid_volume, g.mass, g.y, g.vx, g.yy, g.yvx, g.kinetic};
+  std::memcpy(out, grains, sizeof(grains));
+  double* w = out + kGrainFields;
+  for (const friction::WallSums* s : {&in.top_grains, &in.bottom_grains, &in.top_contacts, &in.bottom_contacts}) {
+    w[0] = s->count;
+    w[1] = s->y_sum;
+    w[2] = s->vx_sum;
+    w += kWallFields;
+  }
+  w[0] = in.n_contacts;
+  w[1] = in.n_sliding;
+  w[2] = in.elastic;
+}
+
+friction::SampleInput unpack(const double* in) {
+  friction::SampleInput s;
+  friction::GrainSums& g = s.grains;
+  g.n = in[0], g.solid_volume = in[1], g.mass = in[2], g.y = in[3], g.vx = in[4], g.yy = in[5], g.yvx = in[6];
+  g.kinetic = in[7];
+  const double* w = in + kGrainFields;
+  for (friction::WallSums* t : {&s.top_grains, &s.bottom_grains, &s.top_contacts, &s.bottom_contacts}) {
+    *t = {w[0], w[1], w[2]};
+    w += kWallFields;
+  }
+  s.n_contacts = w[0];
+  s.n_sliding = w[1];
+  s.elastic = w[2];
+  return s;
+}
+
+// Stage 2 layout: contact rates, the slab's and the layer's sum l f, the
+// kinetic bins (all grains, slab grains), the profile's raw sums.
+constexpr int kRates = 5, kTensor = 9;
+constexpr int kKinOffset = kRates + 2 * kTensor;
+constexpr int kMom = friction::MomentumSums::kSize;
+
+}  // namespace
+
+bool ComputeDissipation::is_sample_step(bigint step) const {
+  return step >= args_.start && (step - args_.start) % args_.every == 0;
+}
+
+void ComputeDissipation::sample_forces() {
+  const double t0 = MPI_Wtime();
+  if (first_sample_wall_ < 0) first_sample_wall_ = t0;
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* mask = atom->mask;
+  int* type = atom->type;
+  int* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int top_bit = wall_top_bit_, bottom_bit = wall_bottom_bit_;  // from init(), via Fix::extract
+  stored_.clear();
+  // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
+  // Sums go to locals: stores through members could alias x, v and force reloads.
+  NeighList* list = pair_->list;
+  NeighList* hist = pair_->listgranhistory;
+  const int dnum = pair_->dnum();
+  double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
+  double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
+  friction::HertzContactInput in;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const double* allhist = hist ? hist->firstdouble[i] : nullptr;
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const bool in_i = mask[i] & groupbit;
+    const int tag_i = tag[i];
+    const friction::HertzHistoryParams* params_i = &params_[(type[i] - 1) * ntypes_];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // most neighbours do not touch: the overlap test comes first
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsum = radi + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
+      const bool in_j = mask[j] & groupbit;
+      if (!in_i && !in_j) continue;
+      if (j >= nlocal && tag[j] < tag_i) continue;
+      in.delta[0] = dx;
+      in.delta[1] = dy;
+      in.delta[2] = dz;
+      for (int k = 0; k < 3; ++k) {
+        in.v_i[k] = v[i][k];
+        in.v_j[k] = v[j][k];
+        in.omega_i[k] = omega[i][k];
+        in.omega_j[k] = omega[j][k];
+        in.shear[k] = allhist ? allhist[dnum * jj + k] : 0.0;
+      }
+      in.radi = radi;
+      in.radj = radius[j];
+      in.mi = rmass[i];
+      in.mj = rmass[j];
+      const friction::HertzForcePass c = friction::hertz_history_force_pass(in, params_i[type[j] - 1]);
+      if (!c.in_contact) continue;
+      n_contacts += 1.0;
+      n_sliding += c.sliding ? 1.0 : 0.0;
+      stored_.push_back({i, j, friction::contact_forces(in, c), {dx, dy, dz},
+                         {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
+      elastic += friction::hertz_elastic_energy(c);
+      if (in_i != in_j) {
+        const int w = in_i ? j : i;  // the partner outside the group
+        const int side = (mask[w] & top_bit) ? 0 : (mask[w] & bottom_bit) ? 1 : -1;
+        if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
+          wall_y[side] += x[w][1];
+          wall_vx[side] += v[w][0];
+          wall_n[side] += 1.0;
+        }
+      }
+    }
+  }
+  force_pass_ = friction::SampleInput();
+  force_pass_.n_contacts = n_contacts;
+  force_pass_.n_sliding = n_sliding;
+  force_pass_.elastic = elastic;
+  force_pass_.top_contacts = {wall_n[0], wall_y[0], wall_vx[0]};
+  force_pass_.bottom_contacts = {wall_n[1], wall_y[1], wall_vx[1]};
+  sample_time_ += MPI_Wtime() - t0;
+  pending_ = true;
+}
+
+void ComputeDissipation::gather_grains(friction::SampleInput& in) const {
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  friction::GrainSums g;
+  friction::WallSums top, bottom;
+  for (int i = 0; i < nlocal; ++i) {
+    // wall grains (all of them, touching or not): count, sums of y and vx
+    friction::WallSums* wall = (mask[i] & wall_top_bit_) ? &top : (mask[i] & wall_bottom_bit_) ? &bottom : nullptr;
+    if (wall) {
+      wall->count += 1.0;
+      wall->y_sum += x[i][1];
+      wall->vx_sum += v[i][0];
+    }
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i], m = rmass[i], y = x[i][1];
+    g.n += 1.0;
+    g.solid_volume += friction::sphere_volume(r);
+    g.mass += m;
+    g.y += y;
+    g.vx += v[i][0];
+    g.yy += y * y;
+    g.yvx += y * v[i][0];
+    g.kinetic += friction::grain_kinetic_energy(m, r, v[i], omega[i]);
+  }
+  in.grains = g;
+  in.top_grains = top;
+  in.bottom_grains = bottom;
+}
+
+void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const {
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const bool walls = wall_ != nullptr;
+  const int nkin = g.kinetic_bins.n, nprof = args_.profile_bins;
+  const int prof_offset = kKinOffset + 2 * nkin * kMom;
+  buf.assign(prof_offset + nprof * friction::kNumRawFields, 0.0);
+  const friction::BinGrid prof_grid{g.layer.lo, g.layer.hi, nprof > 0 ? nprof : 1};
+  // ---- contacts: rates with the full-step velocities (the sampler fix has just
+  // sent v(t+dt), omega(t+dt) to the ghosts), stresses over the slab and the layer
+  double gn = 0.0, gs_paper = 0.0, gs_actual = 0.0, gt = 0.0, stick = 0.0;
+  double sl[kTensor] = {}, ly[kTensor] = {};  // sum w l_a f_b, row a, column b
+  for (const StoredContact& sc : stored_) {
+    const friction::ContactRates r = friction::contact_rates(sc.forces, v[sc.i], v[sc.j], omega[sc.i], omega[sc.j]);
+    gn += r.gamma_n;
+    gs_paper += r.gamma_s_paper;
+    gs_actual += r.gamma_s_actual;
+    gt += r.gamma_t_damp;
+    stick += r.sticking_spring_power;
+    const double yi = x[sc.i][1], yj = yi - sc.delta[1];
+    const friction::StressWeights w = friction::stress_weights(g, walls, yi, yj);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        sl[3 * a + b] += (w.slab * sc.delta[a]) * sc.f[b];
+        ly[3 * a + b] += (w.layer * sc.delta[a]) * sc.f[b];
+      }
+    if (nprof > 0) {
+      double* prof = buf.data() + prof_offset;
+      friction::contact_bin_weights(prof_grid, yi, yj, [&](int bin, double w_true, double w_norm) {
+        double* p = prof + bin * friction::kNumRawFields;
+        p[friction::kRawLfYY] += (w_true * sc.delta[1]) * sc.f[1];
+        p[friction::kRawLfYX] += (w_true * sc.delta[1]) * sc.f[0];
+        p[friction::kRawContacts] += w_norm;
+        p[friction::kRawGammaN] += w_norm * r.gamma_n;
+        p[friction::kRawGammaS] += w_norm * r.gamma_s_actual;
+        p[friction::kRawGammaT] += w_norm * r.gamma_t_damp;
+        p[friction::kRawStick] += w_norm * r.sticking_spring_power;
+      });
+    }
+  }
+  const double rates[kRates] = {gn, gs_paper, gs_actual, gt, stick};
+  std::memcpy(buf.data(), rates, sizeof(rates));
+  std::memcpy(buf.data() + kRates, sl, sizeof(sl));
+  std::memcpy(buf.data() + kRates + kTensor, ly, sizeof(ly));
+  // ---- the group's grains: momentum sums per kinetic bin (all, and the slab's)
+  std::vector<friction::MomentumSums> all(nkin), slab(nkin);
+  std::vector<friction::MomentumSums> prof_mom(nprof);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double y = x[i][1];
+    const int b = g.kinetic_bins.index(y);
+    all[b].add(rmass[i], v[i]);
+    if (y >= g.slab.lo && y <= g.slab.hi) slab[b].add(rmass[i], v[i]);
+    if (nprof > 0) {
+      const int pb = prof_grid.index(y);
+      double* p = buf.data() + prof_offset + pb * friction::kNumRawFields;
+      p[friction::kRawGrains] += 1.0;
+      p[friction::kRawSolidVolume] += friction::sphere_volume(radius[i]);
+      prof_mom[pb].add(rmass[i], v[i]);
+    }
+  }
+  (void)omega;
+  for (int b = 0; b < nkin; ++b) {
+    all[b].to_array(buf.data() + kKinOffset + b * kMom);
+    slab[b].to_array(buf.data() + kKinOffset + (nkin + b) * kMom);
+  }
+  for (int b = 0; b < nprof; ++b)
+    prof_mom[b].to_array(buf.data() + prof_offset + b * friction::kNumRawFields + friction::kRawMomentum);
+}
+
+void ComputeDissipation::finish_sample() {
+  if (!pending_) return;
+  pending_ = false;
+  const double t0 = MPI_Wtime();
+  // ---- stage 1: the force pass's sums and the grains, reduced
+  friction::SampleInput local = force_pass_;
+  gather_grains(local);
+  double l1[kStage1Size], g1[kStage1Size];
+  pack(local, l1);
+  MPI_Allreduce(l1, g1, kStage1Size, MPI_DOUBLE, MPI_SUM, world);
+  const friction::SampleInput in = unpack(g1);
+  friction::SampleGeometry geo;
+  try {
+    geo = friction::sample_geometry(in, wall_ != nullptr, {domain->boxlo[1], domain->boxhi[1]},
+                                    domain->xprd * domain->zprd, stats_.memory);
+  } catch (const friction::ArgError& e) {
+    fail(e.what());
+  }
+  // ---- stage 2: rates, stresses, kinetic and profile bins, reduced
+  std::vector<double> l2, g2;
+  gather_second_stage(geo, l2);
+  g2.resize(l2.size());
+  MPI_Allreduce(l2.data(), g2.data(), static_cast<int>(l2.size()), MPI_DOUBLE, MPI_SUM, world);
+  friction::ContactSums c;
+  c.gamma_n = g2[0], c.gamma_s_paper = g2[1], c.gamma_s_actual = g2[2], c.gamma_t = g2[3], c.stick = g2[4];
+  std::memcpy(c.slab_lf, g2.data() + kRates, sizeof(c.slab_lf));
+  std::memcpy(c.layer_lf, g2.data() + kRates + kTensor, sizeof(c.layer_lf));
+  const int nkin = geo.kinetic_bins.n;
+  std::vector<friction::MomentumSums> all(nkin), slab(nkin);
+  for (int b = 0; b < nkin; ++b) {
+    all[b] = friction::MomentumSums::from_array(g2.data() + kKinOffset + b * kMom);
+    slab[b] = friction::MomentumSums::from_array(g2.data() + kKinOffset + (nkin + b) * kMom);
+  }
+  const double gammadot_wall = wall_ ? wall_->compute_vector(friction::wall::kShearRate) : 0.0;
+  const friction::SampleValues values = friction::sample_values(in, geo, c, all, slab, gammadot_wall);
+  for (int k = 0; k < friction::diss::kNumSample; ++k)
+    if (!std::isfinite(values.column[k]))
+      fail("non-finite result in column " + std::to_string(k + 1) + " (" + friction::diss::kSampleInfo[k].key +
+           ") at step " + std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
+  stats_.add(values, geo.detached);
+  if (args_.profile_bins > 0) stats_.profile.add_sample(g2.data() + kKinOffset + 2 * nkin * kMom, geo);
+  sample_time_ += MPI_Wtime() - t0;
+}

@@ -1,0 +1,133 @@
+#include "dissipation_sample.h"
+
+#include <cmath>
+
+#include "arg_error.h"
+
+namespace friction {
+
+SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval& box_y, double area,
+                               LayerMemory& memory) {
+  SampleGeometry g;
+  g.area = area;
+  g.layer = box_y;
+  if (walls) {
+    if (!(in.top_grains.count > 0.0 && in.bottom_grains.count > 0.0))
+      throw ArgError("wall", "a wall group has no grains");
+    const WallBound top = wall_bound(in.top_contacts, in.top_grains, memory.top_offset);
+    const WallBound bottom = wall_bound(in.bottom_contacts, in.bottom_grains, memory.bottom_offset);
+    g.layer = {bottom.y, top.y};
+    g.v_top = top.vx;
+    g.v_bottom = bottom.vx;
+    g.detached = !(top.touched && bottom.touched);
+    if (!(g.layer.hi > g.layer.lo)) throw ArgError("wall", "the top wall is not above the bottom wall");
+  }
+  const double h = g.layer.length();
+  g.volume = area * h;
+  g.d = mean_diameter(in.grains.solid_volume, in.grains.n);
+  g.slab = inner_slab(g.layer, g.d, walls);
+  const GrainSums& s = in.grains;
+  if (s.n > 0.0) {
+    const double y_mid = s.y / s.n;
+    const double y_var = s.yy / s.n - y_mid * y_mid;
+    g.gammadot_profile = y_var > 0 ? (s.yvx / s.n - y_mid * s.vx / s.n) / y_var : 0.0;
+  }
+  g.shear_rate = walls ? (g.v_top - g.v_bottom) / h : g.gammadot_profile;
+  g.kinetic_bins = {g.layer.lo, g.layer.hi, bins_of_diameter(h, g.d)};
+  return g;
+}
+
+StressWeights stress_weights(const SampleGeometry& g, bool walls, double y_i, double y_j) {
+  StressWeights w;
+  if (walls) {
+    w.slab = branch_fraction(y_i, y_j, g.slab.lo, g.slab.hi);
+    w.layer = branch_fraction(y_i, y_j, g.layer.lo, g.layer.hi);
+  }
+  return w;
+}
+
+SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const ContactSums& c,
+                           const std::vector<MomentumSums>& kin_all, const std::vector<MomentumSums>& kin_slab,
+                           double gammadot_wall) {
+  using namespace diss;
+  FrictionSample fs;
+  fs.n_grains = in.grains.n;
+  fs.n_contacts = in.n_contacts;
+  fs.n_sliding = in.n_sliding;
+  fs.sum_gamma_n = c.gamma_n;
+  fs.sum_gamma_s_paper = c.gamma_s_paper;
+  fs.sum_gamma_s_actual = c.gamma_s_actual;
+  fs.sum_gamma_t_damp = c.gamma_t;
+  fs.sum_stick_power = c.stick;
+  fs.solid_volume = in.grains.solid_volume;
+  fs.volume = g.volume;
+  // friction_quantities divides by the layer volume: the slab's sums scaled to it
+  // (the slab average of the contact stress)
+  const double slab_to_layer = g.layer.length() / g.slab.length();
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) fs.branch_force[a][b] = c.slab_lf[a][b] * slab_to_layer;
+  fs.shear_rate = g.shear_rate;
+  fs.density = in.grains.mass / in.grains.solid_volume;
+  // kinetic stress of the slab's grains, relative to their bins' mean velocities
+  double fluct[kNumSym] = {0, 0, 0, 0, 0, 0}, slab_mass = 0.0;
+  for (std::size_t b = 0; b < kin_all.size() && b < kin_slab.size(); ++b) {
+    double part[kNumSym];
+    fluctuation_sums(kin_slab[b], kin_all[b], part);
+    for (int k = 0; k < kNumSym; ++k) fluct[k] += part[k];
+    slab_mass += kin_slab[b].m;
+  }
+  symmetric_tensor(fluct, g.area * g.slab.length(), fs.kinetic_stress);
+  const FrictionQuantities fq = friction_quantities(fs);
+
+  SampleValues out;
+  out.quantities = fq;
+  out.contact_work = fq.total_dissipation + c.stick;
+  out.gdot_v = std::fabs(fs.shear_rate) * g.volume;  // (v_top - v_bottom) A between walls
+  double* q = out.column;
+  q[kMu7] = fq.mu_stress;
+  q[kMu6] = fq.mu_eq4_work;
+  q[kMu6Paper] = fq.mu_eq6_paper;
+  q[kMuN] = fq.mu_n;
+  q[kMuS] = fq.mu_s_paper;
+  q[kMuSActual] = fq.mu_s_actual;
+  q[kZ] = fq.z;
+  q[kPhi] = fq.phi;
+  q[kI] = fq.inertial_number;
+  q[kGammadot] = fs.shear_rate;
+  q[kGnNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_n / fq.gamma_tilde : 0.0;
+  q[kGsNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_s_paper / fq.gamma_tilde : 0.0;
+  q[kGammaTilde] = fq.gamma_tilde;
+  q[kZphiOverI] = fq.zphi_over_i;
+  q[kSlidingFrac] = fq.sliding_fraction;
+  q[kSigmaYY] = fq.pressure;
+  q[kSigmaYX] = fq.shear_stress;
+  q[kDissTotal] = fq.total_dissipation;
+  q[kGammadotWall] = gammadot_wall;
+  q[kDissPaper] = fq.total_dissipation_paper;
+  q[kGammaT] = c.gamma_t;
+  q[kNc] = in.n_contacts;
+  q[kGammaNSum] = c.gamma_n;
+  q[kGammaSSum] = c.gamma_s_paper;
+  q[kGammaSActSum] = c.gamma_s_actual;
+  q[kLayerH] = g.layer.length();
+  q[kKinetic] = in.grains.kinetic;
+  q[kElastic] = in.elastic;
+  q[kGammadotProfile] = g.gammadot_profile;
+  q[kStickPower] = c.stick;
+  q[kSigmaYYKin] = fq.pressure_kinetic;
+  q[kSigmaYXKin] = fq.shear_kinetic;
+  q[kSigmaYYTotal] = fq.pressure_total;
+  q[kSigmaYXTotal] = fq.shear_total;
+  q[kMuTotal] = fq.mu_total;
+  q[kMu6Total] = fq.mu_eq4_total;
+  double layer_sigma[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) layer_sigma[a][b] = g.volume > 0 ? c.layer_lf[a][b] / g.volume : 0.0;
+  q[kSigmaYYLayer] = layer_sigma[1][1];
+  q[kSigmaYXLayer] = shear_in_flow_sense(layer_sigma, fs.shear_rate);
+  q[kMu7Layer] = layer_sigma[1][1] > 0 ? q[kSigmaYXLayer] / layer_sigma[1][1] : 0.0;
+  q[kTemperature] = slab_mass > 0 ? (fluct[kXX] + fluct[kYY] + fluct[kZZ]) / (3.0 * slab_mass) : 0.0;
+  return out;
+}
+
+}  // namespace friction

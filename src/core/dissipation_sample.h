@@ -1,0 +1,98 @@
+// One sample of compute dissipation, engine-independent: from the sums an
+// engine adapter gathers (and reduces over MPI ranks) to the values of the
+// per-sample columns (dissipation_columns.def). Two stages, because the
+// layer's bounds decide how the second stage's sums are weighted:
+//
+//   1. force pass + a pass over the grains  -> SampleInput
+//      sample_geometry(): the layer, the slab, the mean diameter, the shear
+//      rate, the bins of the kinetic stress's velocity profile
+//   2. a pass over the stored contacts (rates, stresses weighted by
+//      branch_fraction over the slab and over the layer) and one over the
+//      group's grains (MomentumSums per kinetic bin)  -> ContactSums, bins
+//      sample_values(): the columns, through friction_quantities().
+//
+// The adapter only moves data; every formula is here or in the modules it
+// calls (layer_geometry.h, kinetic_stress.h, friction_law.h).
+#pragma once
+
+#include <vector>
+
+#include "columns.h"
+#include "friction_law.h"
+#include "kinetic_stress.h"
+#include "layer_geometry.h"
+
+namespace friction {
+
+// Sums over the group's grains [SI-consistent units].
+struct GrainSums {
+  double n = 0.0;             // grains
+  double solid_volume = 0.0;  // sum 4/3 pi r^3
+  double mass = 0.0;
+  double y = 0.0, vx = 0.0, yy = 0.0, yvx = 0.0;  // sums of y, v_x, y^2, y v_x
+  double kinetic = 0.0;       // translational + rotational kinetic energy
+};
+
+// Stage 1: what the force pass and the first grain pass give (reduced).
+struct SampleInput {
+  GrainSums grains;
+  WallSums top_grains, bottom_grains;      // all grains of each wall (count, sum y, sum v_x)
+  WallSums top_contacts, bottom_contacts;  // per contact of the group with that wall's grains
+  double n_contacts = 0.0, n_sliding = 0.0;
+  double elastic = 0.0;  // Hertz elastic energy of the counted contacts [energy]
+};
+
+// Persists between samples (and through restart files): the offset of the
+// touching wall grains' mean height from each wall's mean (wall_bound()).
+struct LayerMemory {
+  double top_offset = 0.0, bottom_offset = 0.0;
+};
+
+struct SampleGeometry {
+  Interval layer;          // [y_lo, y_hi]: the walls' bounds, or the box without walls
+  Interval slab;           // inner_slab() of the layer
+  double area = 0.0;       // x z of the box [length^2]
+  double volume = 0.0;     // area h
+  double d = 0.0;          // mean_diameter() of the group
+  double v_top = 0.0, v_bottom = 0.0;  // walls' x velocities (0 without walls)
+  bool detached = false;   // a wall touched no grain of the group
+  double shear_rate = 0.0;        // (v_top - v_bottom) / h between walls, else the profile slope
+  double gammadot_profile = 0.0;  // least-squares slope of v_x(y) over the group's grains
+  BinGrid kinetic_bins;    // the velocity profile the kinetic stress subtracts
+};
+
+// Throws ArgError("wall", ...) when a wall group has no grains or the top
+// wall is not above the bottom wall. `box_y`: the box's y extent.
+SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval& box_y, double area,
+                               LayerMemory& memory);
+
+// Stage 2 sums over the stored contacts (rates with the full-step velocities).
+struct ContactSums {
+  double gamma_n = 0.0, gamma_s_paper = 0.0, gamma_s_actual = 0.0, gamma_t = 0.0, stick = 0.0;
+  double slab_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};   // sum w_slab l_a f_b
+  double layer_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum w_layer l_a f_b
+};
+
+// Weights of one contact whose branch vector runs from y_i to y_j: its
+// fraction inside the slab and inside the layer (1 and 1 without walls: the
+// whole box, where a periodic y would make fractions meaningless).
+struct StressWeights {
+  double slab = 1.0, layer = 1.0;
+};
+StressWeights stress_weights(const SampleGeometry& g, bool walls, double y_i, double y_j);
+
+struct SampleValues {
+  double column[diss::kNumSample] = {};
+  double contact_work = 0.0;  // all contact work: total dissipation + sticking-spring work
+  double gdot_v = 0.0;        // |gammadot| V
+  FrictionQuantities quantities;
+};
+
+// `kin_all[b]`, `kin_slab[b]`: MomentumSums of the group's grains in kinetic
+// bin b, all of them and those whose centre is in the slab.
+// `gammadot_wall`: fix pressure/wall's shear rate (0 without `wall`).
+SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const ContactSums& c,
+                           const std::vector<MomentumSums>& kin_all, const std::vector<MomentumSums>& kin_slab,
+                           double gammadot_wall);
+
+}  // namespace friction
