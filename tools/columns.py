@@ -98,7 +98,9 @@ def gen_sweep_print():
     out = [HEADER, "# Prints every column of compute diss and fix sum (inputs/sweep_segment.lmp)\n",
            "# as `key value` pairs for tools/sweep.py.\n",
            'print "sweep walls: sigma_top $(f_sum[1]) sigma_bottom $(f_sum[2]) shear $(f_sum[3]) gap $(f_sum[4]) '
-           'gammadot_wall $(f_sum[5]) power $(f_sum[6]) vx $(f_sum[7]) steps ${nseg} dt ${dt}"\n']
+           'gammadot_wall $(f_sum[5]) power $(f_sum[6]) vx $(f_sum[7]) shear_top $(f_sum[8]) shear_bottom $(f_sum[9]) '
+           'power_shear $(f_sum[10]) power_piston $(f_sum[11]) vy2 $(f_sum[12]) gap2 $(f_sum[13]) '
+           'steps ${nseg} dt ${dt}"\n']
     keys = diss_vector_keys()
     for start in range(0, len(keys), 10):
         part = " ".join(f"{k} $(c_diss[{i + 1}])" for i, k in enumerate(keys) if start <= i < start + 10)

@@ -392,6 +392,12 @@ def block_from_log(text):
     b.update(sigma_top_over_P=walls["sigma_top"] / P, sigma_bottom_over_P=walls["sigma_bottom"] / P,
              mu_wall=walls["shear"] / walls["sigma_top"], gap=walls["gap"], gammadot_wall_fix=walls["gammadot_wall"],
              wall_power=walls["power"], dt=walls["dt"])
+    if "shear_top" in walls:  # the walls one by one, and the piston's part of the power
+        b.update(mu_wall_top=walls["shear_top"] / walls["sigma_top"],
+                 mu_wall_bottom=walls["shear_bottom"] / walls["sigma_bottom"] if walls["sigma_bottom"] else float("nan"),
+                 wall_power_shear=walls["power_shear"], wall_power_piston=walls["power_piston"],
+                 piston_vy_rms=math.sqrt(max(0.0, walls["vy2"])),
+                 gap_std=math.sqrt(max(0.0, walls["gap2"] - walls["gap"] ** 2)))
     # strain of the segment from the walls' speed difference and the mean gap
     vw = abs(walls["vx"])
     b["strain"] = 2 * vw * walls["steps"] * walls["dt"] / walls["gap"] if walls["gap"] > 0 else float("nan")
@@ -564,7 +570,8 @@ def fmt_cell(v):
 # ---- the table's schema (tests/liggghts/test_sweep.py checks it)
 COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipation_columns.def)
 COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic")]
-WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix"]
+WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix",
+        "mu_wall_top", "mu_wall_bottom", "wall_power_shear", "wall_power_piston", "piston_vy_rms", "gap_std"]
 BALANCE_COLUMNS = [c for m in BALANCES for c in (m, m + "_err")] + ["r_energy_window", "wall_work", "contact_work",
                                                                      "d_kinetic", "d_elastic"]
 TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]

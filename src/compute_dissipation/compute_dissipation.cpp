@@ -23,6 +23,7 @@
 #include "update.h"
 
 #include "core/arg_error.h"
+#include "core/columns.h"
 
 using namespace LAMMPS_NS;
 
@@ -76,7 +77,7 @@ Fix* ComputeDissipation::find_wall_fix() const {
   const int k = modify->find_fix(args_.wall_fix.c_str());
   if (k < 0) fail("keyword 'wall': fix '" + args_.wall_fix + "' does not exist");
   Fix* f = modify->fix[k];
-  if (std::strcmp(f->style, "pressure/wall") != 0 || !f->vector_flag || f->size_vector < 10)
+  if (std::strcmp(f->style, "pressure/wall") != 0 || !f->vector_flag || f->size_vector < friction::wall::kNumColumns)
     fail("keyword 'wall': fix '" + args_.wall_fix + "' is not a fix pressure/wall");
   return f;
 }

@@ -302,6 +302,9 @@ void ComputeDissipation::finish_sample() {
       fail("non-finite result in column " + std::to_string(k + 1) + " (" + friction::diss::kSampleInfo[k].key +
            ") at step " + std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
   stats_.add(values, geo.detached);
-  if (args_.profile_bins > 0) stats_.profile.add_sample(g2.data() + kKinOffset + 2 * nkin * kMom, geo);
+  if (args_.profile_bins > 0) {
+    stats_.profile.add_sample(g2.data() + kKinOffset + 2 * nkin * kMom, geo);
+    stats_.profile.columns(array);  // current at every step (the sampler marks it so)
+  }
   sample_time_ += MPI_Wtime() - t0;
 }

@@ -14,6 +14,7 @@
 
 #include "compute_dissipation/compute_dissipation.h"
 #include "core/arg_error.h"
+#include "core/columns.h"
 #include "core/layer_geometry.h"
 #include "core/timestep_guard.h"
 
@@ -42,8 +43,8 @@ void ComputeDissipation::check_timestep() {
   // wall fix, twice the fastest grain of the group
   double v_p = 0.0, v_max = 2.0 * vmax_group;
   if (wall_) {
-    v_p = std::sqrt(std::max(0.0, wall_->compute_vector(1)) / g[1]);
-    v_max = std::max(v_p, 2.0 * std::fabs(wall_->compute_vector(8)));
+    v_p = std::sqrt(std::max(0.0, wall_->compute_vector(friction::wall::kTarget)) / g[1]);
+    v_max = std::max(v_p, 2.0 * std::fabs(wall_->compute_vector(friction::wall::kVxTop)));
   }
   if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) return;  // nothing moves yet: no velocity scale
   friction::TimestepAdvice a;

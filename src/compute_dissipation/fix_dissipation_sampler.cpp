@@ -33,6 +33,7 @@ void FixDissipationSampler::init() {
 void FixDissipationSampler::setup(int) {
   compute_->check_timestep();
   compute_->invoked_vector = update->ntimestep;  // current after `run 0` too (init resets it)
+  if (compute_->array_flag) compute_->compute_array();
 }
 
 void FixDissipationSampler::write_restart(FILE* fp) {
@@ -63,6 +64,7 @@ void FixDissipationSampler::end_of_step() {
   // the running means are current at every step: lets scripts read c_ID[n]
   // between runs (print, variables) whether or not the last step was sampled
   compute_->invoked_vector = update->ntimestep;
+  if (compute_->array_flag) compute_->invoked_array = update->ntimestep;  // filled at each sample
   if (!compute_->is_sample_step(update->ntimestep)) return;
   comm->forward_comm_fix(this);
   compute_->finish_sample();

@@ -19,26 +19,14 @@
 #include "variable.h"
 
 #include "core/arg_error.h"
+#include "core/columns.h"
 
 using namespace LAMMPS_NS;
 
 namespace {
 
-// Output columns (0-based here, f_ID[n] is n+1). Units are those of the
-// LIGGGHTS `units` in force.
-enum Column {
-  kSigmaTop = 0,  // [1] y force of the grains on the top (servo) wall / A, > 0 compressive
-  kTarget,        // [2] target pressure P
-  kSigmaBottom,   // [3] -y force of the grains on the bottom wall / A, > 0 compressive
-  kShear,         // [4] (Fx_bottom - Fx_top) / (2A), > 0 when the top wall moves +x
-  kGap,           // [5] distance in y between the wall centroids
-  kVy,            // [6] y velocity of the top wall (> 0 opens the gap)
-  kPower,         // [7] power of the walls on the grains, -(F_top.V_top + F_bottom.V_bottom)
-  kWork,          // [8] time integral of [7] since the fix was defined (trapezoid rule)
-  kVxTop,         // [9] x velocity of the top wall
-  kShearRate,     // [10] (vx_top - vx_bottom) / gap
-  kNumColumns
-};
+// Output columns: src/core/pressure_wall_columns.def (0-based here, f_ID[n] is n+1).
+using namespace friction::wall;
 constexpr int kRestartVersion = 1;
 
 std::string format_number(double v) {
@@ -330,6 +318,10 @@ void FixPressureWall::measure(bool accumulate) {
   out_[kGap] = gap;
   out_[kVy] = vy;
   const double power = -(s.top_force[0] * vx_top_ + s.top_force[1] * vy + s.bottom_force[0] * vx_bottom_);
+  out_[kShearTop] = -s.top_force[0] / area;
+  out_[kShearBottom] = s.bottom_force[0] / area;
+  out_[kPowerShear] = -(s.top_force[0] * vx_top_ + s.bottom_force[0] * vx_bottom_);
+  out_[kPowerPiston] = -s.top_force[1] * vy;
   if (accumulate && have_power_) work_ += 0.5 * update->dt * (power + last_power_);
   last_power_ = power;
   have_power_ = true;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "fix.h"
+#include "core/columns.h"
 #include "core/pressure_servo.h"
 #include "core/pressure_wall_args.h"
 
@@ -76,7 +77,7 @@ class FixPressureWall : public Fix {
   double pressure_ = 0.0;  // target of this step [force/area]
 
   // Output, refreshed after each force pass (see compute_vector).
-  double out_[10] = {};
+  double out_[friction::wall::kNumColumns] = {};
   double work_ = 0.0;        // accumulated work of the walls on the grains [energy]
   double last_power_ = 0.0;  // power of the previous step, for the trapezoid rule
   bool have_power_ = false;
