@@ -8,7 +8,10 @@ add_executable(core_tests
   core/test_friction_law.cpp
   core/test_running_stats.cpp
   core/test_restitution.cpp
-  core/test_timestep_guard.cpp)
+  core/test_timestep_guard.cpp
+  core/test_layer_geometry.cpp
+  core/test_kinetic_stress.cpp
+  core/test_dissipation_sample.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS core)
@@ -66,3 +69,5 @@ endfunction()
 friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(speed_error smoke)
+add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_columns.py)
+set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")

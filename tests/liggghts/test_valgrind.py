@@ -14,6 +14,9 @@ import harness
 OURS = re.compile(r"FixPressureWall|ComputeDissipation|FixDissipationSampler|register_styles|friction::")
 
 
+D = harness.diss
+
+
 def main():
     c = harness.Checks("test_valgrind")
     if not shutil.which("valgrind"):
@@ -23,7 +26,8 @@ def main():
     first = harness.lattice_script(
         walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01",
         extra="compute diss flow dissipation wall walls every 5 tangential_damping off\n"
-              "thermo_style custom step f_walls[1] f_walls[5] c_diss[1] c_diss[7] c_diss[63]")
+              f"thermo_style custom step f_walls[1] f_walls[5] c_diss[{D('mu7')}] c_diss[{D('Z')}] "
+              f"c_diss[{D('samples')}]")
     first += "write_restart vg.restart\n"
     second = """
 units si
@@ -37,9 +41,9 @@ neigh_modify delay 0
 """ + harness.LATTICE_CONTACT_LAW + """fix integ flow nve/sphere
 fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01
 compute diss flow dissipation wall walls every 5 tangential_damping off
-thermo_style custom step f_walls[1] c_diss[1] c_diss[63]
+thermo_style custom step f_walls[1] c_diss[%d] c_diss[%d]
 run 50
-"""
+""" % (D("mu7"), D("samples"))
     for name, text in (("in.first", first), ("in.second", second)):
         with open(os.path.join(work, name), "w") as f:
             f.write(text)
