@@ -65,6 +65,16 @@ constexpr int kRates = 5, kTensor = 9;
 constexpr int kKinOffset = kRates + 2 * kTensor;
 constexpr int kMom = friction::MomentumSums::kSize;
 
+// The per-atom arrays a sample reads (one place that knows LIGGGHTS' names).
+struct AtomView {
+  double **x, **v, **omega, *radius, *rmass;
+  int *mask, *type, *tag;
+  int nlocal;
+  explicit AtomView(const Atom* a)
+      : x(a->x), v(a->v), omega(a->omega), radius(a->radius), rmass(a->rmass), mask(a->mask), type(a->type),
+        tag(a->tag), nlocal(a->nlocal) {}
+};
+
 }  // namespace
 
 bool ComputeDissipation::is_sample_step(bigint step) const {
@@ -74,15 +84,10 @@ bool ComputeDissipation::is_sample_step(bigint step) const {
 void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
-  double** x = atom->x;
-  double** v = atom->v;
-  double** omega = atom->omega;
-  double* radius = atom->radius;
-  double* rmass = atom->rmass;
-  int* mask = atom->mask;
-  int* type = atom->type;
-  int* tag = atom->tag;
-  const int nlocal = atom->nlocal;
+  const AtomView a(atom);
+  double **x = a.x, **v = a.v, **omega = a.omega, *radius = a.radius, *rmass = a.rmass;
+  int *mask = a.mask, *type = a.type, *tag = a.tag;
+  const int nlocal = a.nlocal;
   const int top_bit = wall_top_bit_, bottom_bit = wall_bottom_bit_;  // from init(), via Fix::extract
   stored_.clear();
   // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
@@ -154,13 +159,10 @@ void ComputeDissipation::sample_forces() {
 }
 
 void ComputeDissipation::gather_grains(friction::SampleInput& in) const {
-  double** x = atom->x;
-  double** v = atom->v;
-  double** omega = atom->omega;
-  double* radius = atom->radius;
-  double* rmass = atom->rmass;
-  int* mask = atom->mask;
-  const int nlocal = atom->nlocal;
+  const AtomView a(atom);
+  double **x = a.x, **v = a.v, **omega = a.omega, *radius = a.radius, *rmass = a.rmass;
+  int* mask = a.mask;
+  const int nlocal = a.nlocal;
   friction::GrainSums g;
   friction::WallSums top, bottom;
   for (int i = 0; i < nlocal; ++i) {
@@ -188,13 +190,10 @@ void ComputeDissipation::gather_grains(friction::SampleInput& in) const {
 }
 
 void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const {
-  double** x = atom->x;
-  double** v = atom->v;
-  double** omega = atom->omega;
-  double* radius = atom->radius;
-  double* rmass = atom->rmass;
-  int* mask = atom->mask;
-  const int nlocal = atom->nlocal;
+  const AtomView a(atom);
+  double **x = a.x, **v = a.v, **omega = a.omega, *radius = a.radius, *rmass = a.rmass;
+  int* mask = a.mask;
+  const int nlocal = a.nlocal;
   const bool walls = wall_ != nullptr;
   const int nkin = g.kinetic_bins.n, nprof = args_.profile_bins;
   const int prof_offset = kKinOffset + 2 * nkin * kMom;
@@ -253,7 +252,6 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
       prof_mom[pb].add(rmass[i], v[i]);
     }
   }
-  (void)omega;
   for (int b = 0; b < nkin; ++b) {
     all[b].to_array(buf.data() + kKinOffset + b * kMom);
     slab[b].to_array(buf.data() + kKinOffset + (nkin + b) * kMom);
