@@ -23,6 +23,7 @@
 #include "update.h"
 
 #include "core/arg_error.h"
+#include "style_error.h"
 #include "core/columns.h"
 
 using namespace LAMMPS_NS;
@@ -42,6 +43,8 @@ ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** 
   extvector = 0;
   vector = new double[size_vector]();
   stats_ = friction::DissipationStatistics(args_.profile_bins);
+  stats_.label = "group '" + group_name_of(igroup) + "'" +
+                 (args_.wall_fix.empty() ? std::string(" without wall") : ", wall " + args_.wall_fix);
   array = nullptr;  // not initialised by LIGGGHTS' Compute
   if (args_.profile_bins > 0) {
     array_flag = 1;
@@ -54,7 +57,7 @@ ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** 
 
   // The sampler fix: post_force of sample steps calls sample().
   sampler_id_ = std::string(id) + "_SAMPLER";
-  std::string group_name = group->names[igroup];
+  std::string group_name = group_name_of(igroup);
   const char* fixarg[4] = {sampler_id_.c_str(), group_name.c_str(), "dissipation/sampler", id};
   modify->add_fix(4, const_cast<char**>(fixarg));
 }
@@ -65,11 +68,12 @@ ComputeDissipation::~ComputeDissipation() {
   if (array) memory->destroy(array);
 }
 
-void ComputeDissipation::fail(const std::string& msg) const {
-  static std::string message;  // outlives this frame: LIGGGHTS may print it while exiting
-  message = "compute dissipation: " + msg;
-  error->all(FLERR, message.c_str());
-  throw;  // not reached
+std::string ComputeDissipation::group_name_of(int igroup_index) const { return group->names[igroup_index]; }
+
+void ComputeDissipation::fail(const std::string& msg) const { friction::style_error(error, "compute dissipation", msg); }
+
+void ComputeDissipation::warn(const std::string& msg) const {
+  if (comm->me == 0) friction::style_warning(error, "compute dissipation", msg);
 }
 
 Fix* ComputeDissipation::find_wall_fix() const {
@@ -127,6 +131,9 @@ void ComputeDissipation::init() {
     fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
   if (modify->find_fix(sampler_id_.c_str()) < 0)
     fail("its internal fix " + sampler_id_ + " was removed (unfix); re-create the compute");
+  if (domain->triclinic)
+    fail("does not support triclinic boxes (LIGGGHTS 3.8 loses grains in a triclinic granular box; the layer, the "
+         "slab and the profile are defined in an orthogonal box)");
   read_contact_params();
   // the wall fix and its groups, once per run (fixes cannot change during a run)
   wall_ = find_wall_fix();
@@ -135,7 +142,51 @@ void ComputeDissipation::init() {
     int dim = 0;
     wall_top_bit_ = *static_cast<int*>(wall_->extract("top_groupbit", dim));
     wall_bottom_bit_ = *static_cast<int*>(wall_->extract("bottom_groupbit", dim));
+    check_group_without_walls();
   }
+  warn_uncounted_walls();
+  run_samples_ = run_top_touched_ = run_bottom_touched_ = 0;
+}
+
+void ComputeDissipation::check_group_without_walls() const {
+  int local = 0, total = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && (atom->mask[i] & (wall_top_bit_ | wall_bottom_bit_))) ++local;
+  MPI_Allreduce(&local, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total > 0)
+    fail("group '" + std::string(group->names[igroup]) + "' contains " + std::to_string(total) +
+         " grains of the walls of fix " + args_.wall_fix + " (keyword 'wall'): the group must be the flowing grains "
+         "only (phi, Z and the stresses are those of the layer between the walls), e.g. "
+         "`group flow subtract all BOTTOM TOP`");
+}
+
+void ComputeDissipation::warn_uncounted_walls() {
+  if (warned_walls_) return;
+  for (int k = 0; k < modify->nfix; ++k) {
+    const Fix* f = modify->fix[k];
+    if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
+    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
+         ") are not counted: their dissipation, forces and contacts are missing from every column, and the energy "
+         "balance of the group does not close while grains touch them");
+    warned_walls_ = true;
+  }
+}
+
+void ComputeDissipation::end_of_run() {
+  if (run_samples_ == 0) {
+    warn("no sample was taken in this run (start " + std::to_string(args_.start) + ", every " +
+         std::to_string(args_.every) + ", last step " + std::to_string(update->ntimestep) +
+         (stats_.samples() > 0 ? "): the columns still hold the earlier runs' statistics"
+                               : "): its columns are NaN until the first sample"));
+    return;
+  }
+  if (!wall_) return;
+  for (const auto& side : {std::make_pair("top", run_top_touched_), std::make_pair("bottom", run_bottom_touched_)})
+    if (side.second == 0)
+      warn("in the " + std::to_string(static_cast<long>(run_samples_)) + " samples of this run no grain of group '" +
+           group->names[igroup] + "' touched the " + side.first + " wall of fix " + args_.wall_fix +
+           ": that bound of the layer is the wall's mean height, and phi, Z, the stresses and every mu are not "
+           "those of a layer sheared between the walls (is the group the whole flowing layer?)");
 }
 
 void ComputeDissipation::compute_vector() {

@@ -44,15 +44,22 @@ class ComputeDissipation : public Compute {
   // Called by the sampler fix: the contact forces in post_force, the rates
   // (with full-step velocities) and the rest of the sample in end_of_step.
   bool is_sample_step(bigint step) const;
-  void check_timestep();  // prints the recommended dt; WARNING if coarse, ERROR if unstable
+  // Prints the recommended dt; WARNING if coarse, ERROR if unstable. False (nothing
+  // done) while the wall fix has not set up yet.
+  bool check_timestep();
   void sample_forces();
   void finish_sample();
+  void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
   // Running statistics as a flat array, for the sampler fix's restart data.
   std::vector<double> statistics() const;
   void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
 
  private:
   [[noreturn]] void fail(const std::string& msg) const;
+  void warn(const std::string& msg) const;
+  std::string group_name_of(int igroup_index) const;
+  void check_group_without_walls() const;
+  void warn_uncounted_walls();
   void read_contact_params();
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
@@ -77,6 +84,8 @@ class ComputeDissipation : public Compute {
   bool pending_ = false;
 
   friction::DissipationStatistics stats_;
+  double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
+  bool warned_walls_ = false;
   double sample_time_ = 0.0;          // wall time spent in the sample [s]
   double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample
 };

@@ -300,6 +300,9 @@ void ComputeDissipation::finish_sample() {
       fail("non-finite result in column " + std::to_string(k + 1) + " (" + friction::diss::kSampleInfo[k].key +
            ") at step " + std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
   stats_.add(values, geo.detached);
+  run_samples_ += 1;
+  run_top_touched_ += geo.top_touched ? 1 : 0;
+  run_bottom_touched_ += geo.bottom_touched ? 1 : 0;
   if (args_.profile_bins > 0) {
     stats_.profile.add_sample(g2.data() + kKinOffset + 2 * nkin * kMom, geo);
     stats_.profile.columns(array);  // current at every step (the sampler marks it so)

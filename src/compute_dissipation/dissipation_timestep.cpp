@@ -20,7 +20,9 @@
 
 using namespace LAMMPS_NS;
 
-void ComputeDissipation::check_timestep() {
+bool ComputeDissipation::check_timestep() {
+  // the wall fix's target pressure is set in its setup(): not yet if it comes after the sampler
+  if (wall_ && !(wall_->compute_vector(friction::wall::kTarget) > 0.0)) return false;
   // smallest grains, lowest density (shortest contacts), stiffest type pair
   double lo[2] = {1e300, 1e300}, vmax_local = 0.0;
   const int nlocal = atom->nlocal;
@@ -46,12 +48,12 @@ void ComputeDissipation::check_timestep() {
     v_p = std::sqrt(std::max(0.0, wall_->compute_vector(friction::wall::kTarget)) / g[1]);
     v_max = std::max(v_p, 2.0 * std::fabs(wall_->compute_vector(friction::wall::kVxTop)));
   }
-  if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) return;  // nothing moves yet: no velocity scale
+  if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) return true;  // nothing moves yet: no velocity scale
   friction::TimestepAdvice a;
   try {
     a = friction::timestep_advice(2.0 * g[0], g[1], kn, v_p, v_max, update->dt);
   } catch (const friction::ArgError& e) {
-    return;  // degenerate state (e.g. dt = 0): nothing to advise
+    return true;  // degenerate state (e.g. dt = 0): nothing to advise
   }
   char buf[512];
   std::snprintf(buf, sizeof(buf),
@@ -76,4 +78,5 @@ void ComputeDissipation::check_timestep() {
                   update->dt, a.accuracy_dt);
     error->warning(FLERR, buf);
   }
+  return true;
 }

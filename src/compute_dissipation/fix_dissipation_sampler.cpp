@@ -20,6 +20,10 @@ FixDissipationSampler::FixDissipationSampler(LAMMPS* lmp, int narg, char** arg) 
 
 int FixDissipationSampler::setmask() { return FixConst::POST_FORCE | FixConst::END_OF_STEP; }
 
+void FixDissipationSampler::post_run() {
+  if (compute_) compute_->end_of_run();
+}
+
 void FixDissipationSampler::init() {
   const int k = modify->find_compute(compute_id_.c_str());
   compute_ = k >= 0 ? dynamic_cast<ComputeDissipation*>(modify->compute[k]) : nullptr;
@@ -31,7 +35,9 @@ void FixDissipationSampler::init() {
 }
 
 void FixDissipationSampler::setup(int) {
-  compute_->check_timestep();
+  // the advice needs the wall fix's pressure: if that fix sets up after this
+  // one (the compute was defined first), check at the end of the first step
+  timestep_check_pending_ = !compute_->check_timestep();
   compute_->invoked_vector = update->ntimestep;  // current after `run 0` too (init resets it)
   if (compute_->array_flag) compute_->compute_array();
 }
@@ -65,6 +71,10 @@ void FixDissipationSampler::end_of_step() {
   // between runs (print, variables) whether or not the last step was sampled
   compute_->invoked_vector = update->ntimestep;
   if (compute_->array_flag) compute_->invoked_array = update->ntimestep;  // filled at each sample
+  if (timestep_check_pending_) {
+    compute_->check_timestep();
+    timestep_check_pending_ = false;
+  }
   if (!compute_->is_sample_step(update->ntimestep)) return;
   comm->forward_comm_fix(this);
   compute_->finish_sample();

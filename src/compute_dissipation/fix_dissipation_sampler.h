@@ -21,6 +21,7 @@ class FixDissipationSampler : public Fix {
   void setup(int vflag) override;  // the time-step guard, once per run
   void post_force(int vflag) override;
   void end_of_step() override;
+  void post_run() override;  // WARNINGs about the run (no sample, an untouched wall)
   int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
   // The compute's running statistics go into restart files with this fix;
   // a compute of the same ID defined after read_restart continues them.
@@ -32,6 +33,7 @@ class FixDissipationSampler : public Fix {
   std::string compute_id_;
   class ComputeDissipation* compute_ = nullptr;
   std::vector<double> pending_restart_;  // statistics read before the compute was found
+  bool timestep_check_pending_ = false;  // setup ran before the wall fix had set up
 };
 
 }  // namespace LAMMPS_NS

@@ -42,8 +42,11 @@ void ProfileAccumulator::columns(double** out) const {
   using namespace profile;
   for (int b = 0; b < n_; ++b)
     for (int k = 0; k < kNumColumns; ++k) out[b][k] = 0.0;
-  if (!(samples_ > 0.0)) {
-    for (int b = 0; b < n_; ++b) out[b][kY] = (b + 0.5) / n_;
+  if (!(samples_ > 0.0)) {  // no sample yet: nothing measured
+    for (int b = 0; b < n_; ++b) {
+      for (int k = 0; k < kNumColumns; ++k) out[b][k] = std::nan("");
+      out[b][kY] = (b + 0.5) / n_;
+    }
     return;
   }
   auto mean = [&](int b, int m) { return sums_[b * kNumMeans + m] / samples_; };

@@ -20,6 +20,8 @@ SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval
     g.v_top = top.vx;
     g.v_bottom = bottom.vx;
     g.detached = !(top.touched && bottom.touched);
+    g.top_touched = top.touched;
+    g.bottom_touched = bottom.touched;
     if (!(g.layer.hi > g.layer.lo)) throw ArgError("wall", "the top wall is not above the bottom wall");
   }
   const double h = g.layer.length();

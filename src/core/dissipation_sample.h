@@ -56,6 +56,7 @@ struct SampleGeometry {
   double d = 0.0;          // mean_diameter() of the group
   double v_top = 0.0, v_bottom = 0.0;  // walls' x velocities (0 without walls)
   bool detached = false;   // a wall touched no grain of the group
+  bool top_touched = false, bottom_touched = false;
   double shear_rate = 0.0;        // (v_top - v_bottom) / h between walls, else the profile slope
   double gammadot_profile = 0.0;  // least-squares slope of v_x(y) over the group's grains
   BinGrid kinetic_bins;    // the velocity profile the kinetic stress subtracts

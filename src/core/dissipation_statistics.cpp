@@ -1,12 +1,13 @@
 #include "dissipation_statistics.h"
 
+#include <cmath>
 #include <string>
 
 namespace friction {
 
 namespace {
-constexpr double kLayoutVersion = 2;  // 2: the header; columns of dissipation_columns.def
-constexpr int kHeader = 4;
+constexpr double kLayoutVersion = 3;  // 3: the header with the label; columns of dissipation_columns.def
+constexpr int kHeader = 5;  // + the label's characters
 }  // namespace
 
 DissipationStatistics::DissipationStatistics(int profile_bins) : profile(profile_bins) {}
@@ -27,6 +28,12 @@ void DissipationStatistics::add(const SampleValues& v, bool detached) {
 
 void DissipationStatistics::vector(double* out) const {
   using namespace diss;
+  if (samples() == 0) {
+    for (int k = 0; k < kVectorSize; ++k) out[k] = std::nan("");
+    out[2 * kNumSample + kSamples] = 0.0;
+    out[2 * kNumSample + kTimeShare] = 0.0;
+    return;
+  }
   for (int k = 0; k < kNumSample; ++k) {
     out[k] = stats_[k].mean();
     out[kNumSample + k] = stats_[k].stddev();
@@ -55,7 +62,9 @@ void DissipationStatistics::vector(double* out) const {
 
 std::vector<double> DissipationStatistics::to_array() const {
   std::vector<double> out = {kLayoutVersion, static_cast<double>(diss::kNumSample),
-                             static_cast<double>(diss::kNumExtra), static_cast<double>(profile.bins())};
+                             static_cast<double>(diss::kNumExtra), static_cast<double>(profile.bins()),
+                             static_cast<double>(label.size())};
+  for (char c : label) out.push_back(static_cast<unsigned char>(c));
   double buf[RunningCovariance::kArraySize];
   auto put = [&](const double* p, std::size_t n) { out.insert(out.end(), p, p + n); };
   for (const RunningStats& st : stats_) {
@@ -82,14 +91,22 @@ std::string DissipationStatistics::from_array(const double* in, int n) {
   using namespace diss;
   if (n < kHeader || in[0] != kLayoutVersion || in[1] != kNumSample || in[2] != kNumExtra)
     return "they were written by another version of compute dissipation (other columns)";
+  const int nlabel = n > kHeader - 1 ? static_cast<int>(in[4]) : -1;
+  if (nlabel < 0 || nlabel > 4096 || n < kHeader + nlabel) return "they are truncated";
+  std::string stored;
+  for (int k = 0; k < nlabel; ++k) stored.push_back(static_cast<char>(static_cast<int>(in[kHeader + k])));
+  if (stored != label)
+    return "they are the statistics of a compute on " + stored + ", this one is on " + label;
   if (in[3] != profile.bins())
     return "they hold a profile of " + std::to_string(static_cast<long>(in[3])) + " bins, this compute has " +
            std::to_string(profile.bins()) + " (keyword 'profile')";
   constexpr int ks = RunningStats::kArraySize, kc = RunningCovariance::kArraySize;
-  const int fixed = kHeader + (kNumSample + 3) * ks + 2 * kc + kNumSample + 2;
+  const int head = kHeader + nlabel;
+  const int fixed = head + (kNumSample + 3) * ks + 2 * kc + kNumSample + 2;
   if (n < fixed) return "they are truncated";
   DissipationStatistics next(profile.bins());
-  const double* p = in + kHeader;
+  next.label = label;
+  const double* p = in + head;
   for (RunningStats& st : next.stats_) {
     if (!RunningStats::from_array(p, &st)) return "they are corrupt";
     p += ks;

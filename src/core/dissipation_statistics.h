@@ -24,13 +24,18 @@ class DissipationStatistics {
   const double* last() const { return last_; }  // columns of the last sample (0 before any)
 
   // The kVectorSize values of the vector; kTimeShare is left 0 (the adapter's).
+  // Before the first sample every value but `samples` is NaN: no number is
+  // reported that no sample measured.
   void vector(double* out) const;
 
   LayerMemory memory;         // carried between samples
   ProfileAccumulator profile;
+  // What the statistics are of (the adapter's words, e.g. "group flow, wall walls"):
+  // stored in restart data, and a restart of other statistics is refused.
+  std::string label;
 
-  // Restart data: a header {layout version, kNumSample, kNumExtra, profile bins}
-  // and the statistics. from_array() returns "" on success, else why not.
+  // Restart data: a header {layout version, kNumSample, kNumExtra, profile bins,
+  // label length, label characters} and the statistics. from_array() returns "" on success, else why not.
   std::vector<double> to_array() const;
   std::string from_array(const double* in, int n);
 

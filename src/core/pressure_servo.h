@@ -52,6 +52,7 @@ class PistonServo {
   const ServoParams& params() const { return params_; }
   void set_state(const ServoState& s) { state_ = s; }
   void set_damping(double c) { params_.damping = c; }
+  void set_area(double a) { params_.area = a; }  // the box changed (fix deform in x or z)
 
  private:
   ServoParams params_;

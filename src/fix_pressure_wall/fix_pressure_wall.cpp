@@ -132,6 +132,9 @@ void FixPressureWall::init() {
   const int it = group->find(args_.top_group.c_str());
   if (ib < 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' no longer exists");
   if (it < 0) fail("keyword 'top': group '" + args_.top_group + "' no longer exists");
+  // groups by name at every run: a group deleted and created again may have another bit
+  bottom_bit_ = group->bitmask[ib];
+  top_bit_ = group->bitmask[it];
   bottom_count_ = static_cast<double>(group->count(ib));
   top_count_ = static_cast<double>(group->count(it));
   if (bottom_count_ == 0) fail("keyword 'bottom': group '" + args_.bottom_group + "' has no atoms");
@@ -294,7 +297,9 @@ void FixPressureWall::post_force(int) {
     if (!std::isfinite(sums_.top_force[k]) || !std::isfinite(sums_.bottom_force[k]))
       fail("non-finite force on the walls at step " + std::to_string(update->ntimestep) +
            ": numerical blow-up; reduce the timestep");
-  // the dashpot follows the target pressure (a variable may change it)
+  // the area follows the box (fix deform in x or z), the dashpot the area and
+  // the target pressure (a variable may change it)
+  servo_.set_area(domain->xprd * domain->zprd);
   servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
   servo_.kick(update->dt, sums_.top_force[1], pressure_);
 }

@@ -224,3 +224,30 @@ TEST(DissipationStatistics, VectorAndRestart) {
   EXPECT_NE(back.from_array(old.data(), static_cast<int>(old.size())).find("version"), std::string::npos);
   EXPECT_NE(back.from_array(a.data(), 10).find("truncated"), std::string::npos);
 }
+
+TEST(DissipationStatistics, NothingBeforeTheFirstSampleAndLabels) {
+  DissipationStatistics st(3);
+  std::vector<double> vec(diss::kVectorSize);
+  st.vector(vec.data());
+  for (int k = 0; k < diss::kVectorSize; ++k) {
+    if (k == 2 * diss::kNumSample + diss::kSamples || k == 2 * diss::kNumSample + diss::kTimeShare)
+      EXPECT_EQ(vec[k], 0.0);
+    else
+      EXPECT_TRUE(std::isnan(vec[k])) << "column " << k + 1;
+  }
+  std::vector<double> store(3 * profile::kNumColumns);
+  double* rows[3] = {&store[0], &store[profile::kNumColumns], &store[2 * profile::kNumColumns]};
+  st.profile.columns(rows);
+  EXPECT_DOUBLE_EQ(rows[1][profile::kY], 0.5);
+  EXPECT_TRUE(std::isnan(rows[1][profile::kPhi]));
+  // statistics of one group are not continued by a compute on another
+  st.label = "group 'flow', wall walls";
+  const std::vector<double> a = st.to_array();
+  DissipationStatistics same(3), other(3);
+  same.label = st.label;
+  other.label = "group 'all', wall walls";
+  EXPECT_EQ(same.from_array(a.data(), static_cast<int>(a.size())), "");
+  const std::string why = other.from_array(a.data(), static_cast<int>(a.size()));
+  EXPECT_NE(why.find("group 'flow'"), std::string::npos) << why;
+  EXPECT_NE(why.find("group 'all'"), std::string::npos) << why;
+}

@@ -1,0 +1,139 @@
+"""Misuse that used to give plausible-looking wrong numbers without a message
+(issue 13): each case now stops with an ERROR naming the style and cause,
+warns, or gives the correct number. Every check here failed on the code
+before the fix (noted per case). Tiny lattice cells (harness.lattice_script).
+
+    test_misuse.py
+"""
+import math
+import os
+
+import harness
+
+WALLS = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01"
+D = harness.diss
+checks = harness.Checks("test_misuse")
+
+
+def run(extra="", walls=WALLS, **kw):
+    return harness.run(harness.lattice_script(walls_fix=walls, extra=extra, **kw), timeout=300)
+
+
+def has(res, kind, *parts):
+    lines = [l for l in res.output.splitlines() if l.startswith(kind)]
+    return any(all(p in l for p in parts) for l in lines), lines[:2]
+
+
+# 1. the time-step guard does not depend on the order of compute and fix
+# (before: the compute defined first read P = 0 and printed nothing)
+unstable = "timestep 1.2e-5"  # 0.5 t_c of the lattice cell's grains at sqrt(P/rho)
+for order, walls, extra in (("wall fix first", WALLS, f"compute d flow dissipation wall walls\n{unstable}"),
+                            ("compute first", "", f"compute d flow dissipation wall walls\n{WALLS}\n{unstable}")):
+    r = run(extra, walls=walls)
+    ok, lines = has(r, "ERROR", "compute dissipation", "beyond the stability")
+    checks.check(r.returncode != 0 and ok, f"dt = 0.5 t_c, {order}: stability ERROR ({lines})")
+r = run(f"compute d flow dissipation wall walls\n{WALLS}", walls="")
+checks.check(r.returncode == 0 and "compute dissipation: dt " in r.output,
+             "compute defined before the wall fix: the time-step advice is printed")
+
+# 2. a group with wall grains is refused (before: phi 0.715, Z 1.71 reported)
+for grp in ("all", "bot"):
+    r = run(f"compute d {grp} dissipation wall walls")
+    ok, lines = has(r, "ERROR", "compute dissipation", f"group '{grp}' contains", "walls of fix walls")
+    checks.check(r.returncode != 0 and ok, f"group {grp} with wall grains: ERROR ({lines})")
+
+# 3. a group that never touches one wall: WARNING at the end of the run (before: rc 0, phi 0.22, silent).
+# On a sheared packing (the lattice cell has no contacts yet).
+CELL = dict(N=300, hd=6, nthermo=100000, np_pack=15000, np_dense=15000, tcomp=15, trelax=3, stiff=1e3, I=0.1,
+            strain=0.5)
+prep, pv, base = harness.prepare(CELL, np=1, timeout=900)
+if checks.check(prep.returncode == 0, f"prepare a sheared packing ({prep.errors()[:1]})"):
+    head = harness.CONTINUE_HEAD.format(restart=base, vw=repr(pv["Vw"]))
+    low = ("variable ymid equal (bound(flow,ymin)+bound(flow,ymax))/2\n"
+           "region lower block INF INF INF ${ymid} INF INF units box\ngroup low region lower\n"
+           "group lowflow intersect low flow\n")
+    r = harness.run(head + low + "compute d lowflow dissipation wall walls every 10\nrun 100\n", variables=CELL)
+    ok, lines = has(r, "WARNING", "compute dissipation", "touched the top wall")
+    checks.check(r.returncode == 0 and ok and "touched the bottom wall" not in r.output,
+                 f"group touching only the bottom wall: WARNING about the top wall ({lines})")
+    r = harness.run(head + "compute d flow dissipation wall walls every 10\nrun 100\n", variables=CELL)
+    checks.check(r.returncode == 0 and "touched the" not in r.output and "no sample" not in r.output,
+                 f"the whole flowing group: no such warning ({r.errors()[:1]})")
+
+# 4. fix pressure/wall follows its groups by name (before: after `group top delete`,
+# a new group took the old bit: one set of grains moved, another counted)
+probe = "thermo_style custom step f_walls[5] f_walls[1]\nthermo_modify format float %.17g\n"
+ref = run(probe)
+dance = probe + ("run 0\ngroup top delete\nregion far block INF INF 0.004 0.005 INF INF units box\n"
+                 "group other region far\ngroup top region rt\n")
+r = run(dance)
+if checks.check(ref.returncode == 0 and r.returncode == 0, f"group dance runs ({r.errors()[:1]})"):
+    a, b = ref.runs()[-1], r.runs()[-1]
+    checks.check(a["walls[5]"][-1] == b["walls[5]"][-1] and a["walls[1]"][-1] == b["walls[1]"][-1],
+                 f"after group delete/re-create the gap and stress are those of the intact run "
+                 f"({b['walls[5]'][-1]!r} vs {a['walls[5]'][-1]!r})")
+
+# 5. the wall area follows the box (before: 751 Pa reported against a true F/A of 626), on the sheared packing
+if prep.returncode == 0:
+    # fix deform changes the box at the end of a step: the forces of step n act in the box of step n-1
+    deform = ("compute fy top reduce sum fy\n"
+              "fix def all deform 1 x scale 1.1 remap x\n"
+              "thermo_style custom step f_walls[1] c_fy lx lz\nthermo_modify format float %.17g\nthermo 1\n"
+              "run 200\n")
+    r = harness.run(head + deform, variables=CELL)
+    if checks.check(r.returncode == 0, f"fix deform in x runs ({r.errors()[:1]})"):
+        t = t0 = r.runs(["step", "walls1", "fy", "lx", "lz"])[-1]
+        got, true = t["walls1"][-1], t["fy"][-1] / (t["lx"][-2] * t["lz"][-2])
+        checks.check(abs(got - true) <= 1e-12 * abs(true) and true > 100 and t["lx"][-1] > t0["lx"][0] * 1.05,
+                     f"sigma_top {got:.9g} = F_y/(lx lz) {true:.9g} (box of the force pass) while lx grew "
+                     f"{t['lx'][-1] / t0['lx'][0]:.3f}x")
+
+# 6. walls of fix wall/gran are named in a WARNING (before: 0 contacts, 0 dissipation, silent)
+wg = "fix wg all wall/gran model hertz/stiffness tangential history primitive type 1 yplane -0.0009\n"
+r = run(wg + "compute d flow dissipation wall walls")
+ok, lines = has(r, "WARNING", "compute dissipation", "fix wg (wall/gran", "not counted")
+checks.check(r.returncode == 0 and ok, f"fix wall/gran: WARNING naming it ({lines})")
+
+# 7. no sample yet: NaN and a WARNING, not zeros (before: mu, Z, phi read 0 and
+# variables built on them died with "Divide by 0")
+r = run("compute d flow dissipation wall walls start 100000\n"
+        f"variable ratio equal c_d[{D('Z')}]/c_d[{D('phi')}]\n"
+        f"thermo_style custom step c_d[{D('mu7')}] c_d[{D('samples')}] v_ratio")
+ok, lines = has(r, "WARNING", "compute dissipation", "no sample was taken")
+t = r.runs()[-1] if r.returncode == 0 and r.runs() else {}
+vals = list(t.values())[1:] if t else []
+checks.check(r.returncode == 0 and ok and vals and math.isnan(vals[0][-1]) and vals[1][-1] == 0 and
+             math.isnan(vals[2][-1]), f"start beyond the run: NaN columns, samples 0, a WARNING ({lines})")
+
+# 8. the same compute ID on another group after read_restart is refused
+# (before: it silently continued the old group's statistics)
+first = run("compute d flow dissipation wall walls every 10\nrun 50\nwrite_restart mis.restart")
+if checks.check(first.returncode == 0, f"restart written ({first.errors()[:1]})"):
+    second = f"""
+units si
+atom_style sphere
+atom_modify map array
+newton off
+communicate single vel yes
+read_restart {os.path.join(first.workdir, 'mis.restart')}
+neighbor 0.0002 bin
+neigh_modify delay 0
+{harness.LATTICE_CONTACT_LAW}fix integ flow nve/sphere
+{WALLS}
+group sub id <> 1 400
+group subflow intersect sub flow
+compute d subflow dissipation wall walls every 10
+thermo_style custom step c_d[{D('mu7')}]
+run 20
+"""
+    r = harness.run(second, timeout=300)
+    ok, lines = has(r, "ERROR", "compute dissipation", "group 'flow'", "group 'subflow'")
+    checks.check(r.returncode != 0 and ok, f"same ID, other group after read_restart: ERROR ({lines})")
+
+# 14. triclinic boxes are refused by the compute (LIGGGHTS 3.8 itself loses grains in them)
+r = harness.run(harness.lattice_script(walls_fix="", extra="change_box all triclinic\n"
+                                       "compute d flow dissipation\nthermo_style custom step c_d[1]"),
+                timeout=300)
+ok, lines = has(r, "ERROR", "compute dissipation", "triclinic")
+checks.check(r.returncode != 0 and ok, f"triclinic box: ERROR ({lines})")
+checks.done()
