@@ -34,6 +34,7 @@ friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
+friction_liggghts_test(test_restitution_bad_input SCRIPT test_restitution ARGS bad_input TIMEOUT 300 LABELS "restitution;input")
 friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
 friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 # Hard cases (label hard): each either completes sane or stops with a named ERROR.

@@ -43,7 +43,7 @@ CollisionResult head_on_collision(const CollisionSetup& s, double v) {
   CollisionResult out;
   bool touched = false;
   const double dt = s.dt;
-  for (long step = 0; step < 10000000; ++step) {
+  for (long step = 0; step < kMaxCollisionSteps; ++step) {
     vi += 0.5 * dt * fi / in.mi;
     vj -= 0.5 * dt * fi / in.mj;
     xi += dt * vi;
@@ -94,16 +94,20 @@ double gamma_n_for_restitution(CollisionSetup s, double v, double e_target) {
   return 0.5 * (lo + hi);
 }
 
-double hertz_contact_time(const CollisionSetup& s, double v) {
+double hertz_max_overlap(const CollisionSetup& s, double v) {
   const double ri = 0.5 * s.d_i, rj = 0.5 * s.d_j;
   const double reff = ri * rj / (ri + rj);
   const double mi = s.rho * kPi / 6.0 * s.d_i * s.d_i * s.d_i;
   const double mj = s.rho * kPi / 6.0 * s.d_j * s.d_j * s.d_j;
   const double meff = mi * mj / (mi + mj);
-  // meff x'' = -K x^(3/2): x_max = (5 meff v^2 / (4 K))^(2/5) and
-  // t = 2 (x_max / v) int_0^1 du / sqrt(1 - u^(5/2)) = 2 (x_max / v) (2/5) B(2/5, 1/2).
+  // meff x'' = -K x^(3/2) with K = k_n sqrt(reff)
   const double K = s.k_n * std::sqrt(reff);
-  const double x_max = std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
+  return std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
+}
+
+double hertz_contact_time(const CollisionSetup& s, double v) {
+  // t = 2 (x_max / v) int_0^1 du / sqrt(1 - u^(5/2)) = 2 (x_max / v) (2/5) B(2/5, 1/2).
+  const double x_max = hertz_max_overlap(s, v);
   const double beta = std::tgamma(0.4) * std::sqrt(kPi) / std::tgamma(0.9);
   return 2.0 * (x_max / v) * 0.4 * beta;
 }

@@ -30,9 +30,13 @@ struct CollisionResult {
   double max_overlap = 0.0;   // [length]
 };
 
+// Most steps head_on_collision integrates before it gives up.
+constexpr long kMaxCollisionSteps = 10000000;
+
 // Throws ArgError (keyword = field name) for non-positive d, rho, k_n, dt, v,
 // negative gamma_n or gap, and when the grains have not separated after
-// 1e7 steps (a dt far too small or a damping that captures them).
+// kMaxCollisionSteps steps (a dt far too small, a large gap, or a damping
+// that captures them).
 CollisionResult head_on_collision(const CollisionSetup& s, double v);
 
 // gamma_n giving restitution e_target at impact speed v (bisection on the
@@ -46,5 +50,8 @@ double gamma_n_for_restitution(CollisionSetup s, double v, double e_target);
 // function; for equal spheres of diameter d
 // this is 2.48 d sqrt(rho/k_n) (v sqrt(rho/k_n))^(-1/5)).
 double hertz_contact_time(const CollisionSetup& s, double v);
+
+// Maximum overlap of the same elastic collision, (5 meff v^2 / (4 K))^(2/5).
+double hertz_max_overlap(const CollisionSetup& s, double v);
 
 }  // namespace friction

@@ -43,6 +43,7 @@ TEST(Restitution, MaxOverlapIsHertz) {
   const double meff = s.rho * pi / 6 * 1e-9 / 2, K = s.k_n * std::sqrt(0.25e-3);
   const double dmax = std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
   EXPECT_NEAR(friction::head_on_collision(s, v).max_overlap / dmax, 1.0, 1e-4);
+  EXPECT_NEAR(friction::hertz_max_overlap(s, v) / dmax, 1.0, 1e-12);
 }
 
 TEST(Restitution, WeakDampingScalesAsVelocityToOneFifth) {

@@ -3,9 +3,17 @@ two grains (same kn, gamma_n, dt, initial gap) run in LIGGGHTS at three impact
 speeds; the restitution coefficients must agree within 0.2 % (the issue's
 bound; both integrate the same law with the same scheme, so the expected
 difference is round-off, and a mismatch of the law or the Verlet order shows
-up at O(dt/t_c) ~ 1e-2)."""
+up at O(dt/t_c) ~ 1e-2).
+
+`test_restitution.py bad_input` (CTest test_restitution_bad_input, no
+LIGGGHTS run): every misuse of the tool's options stops with one
+`ERROR: friction-restitution:` line that names the option as the user typed
+it, with exit status 1 and no table on stdout; a time step too coarse for a
+velocity is refused or warned about in the time-step guard's terms instead of
+printing e > 1."""
 import os
 import subprocess
+import sys
 
 import harness
 
@@ -52,7 +60,95 @@ def tool(*args):
     return out.stdout.splitlines()
 
 
+# Two 1 mm glass-like grains at the scene's softer stiffness; dt = t_c/20 at 0.632 m/s.
+BASE = ["--kn", KN, "--rho", RHO, "--d", D]
+OK_DT = ["--dt", 3e-6]
+
+# (what, arguments, strings the ERROR line must contain). Each must exit 1 and print no table.
+BAD = [
+    ("dt 0.48 t_c (e = 1.99 before)", BASE + ["--dt", 3e-5, "--gamman", 0, "--v", 0.632],
+     ["keyword '--dt'", "0.4817 t_c at --v 0.632", "stability", "3.114e-06"]),
+    ("dt 3 t_c (e = 945 before)", BASE + ["--dt", 3e-4, "--gamman", 0, "--v", 0.632], ["keyword '--dt'", "t_c"]),
+    ("dt coarse at one --curve point", BASE + ["--dt", 2.5e-5, "--gamman", 0, "--curve", 0.05, 5, 4],
+     ["keyword '--dt'", "--curve velocity"]),
+    ("dt coarse at --v-ref", BASE + ["--dt", 3e-5, "--e", 0.5, "--v-ref", 0.632, "--v", 0.05],
+     ["keyword '--dt'", "--v-ref 0.632"]),
+    ("damping too strong for dt (e = 64 before)", BASE + OK_DT + ["--gamman", 1e12, "--v", 0.632],
+     ["created energy", "--gamman 1e+12", "smaller --dt"]),
+    ("absurd speed (blamed on --dt before)", BASE + OK_DT + ["--gamman", 0, "--v", 1e6],
+     ["keyword '--v'", "--v 1e+06", "overlap"]),
+    ("dt far too fine", BASE + ["--dt", 1e-12, "--gamman", 0, "--v", 0.632], ["keyword '--dt'", "too fine"]),
+    ("gap too large", BASE + OK_DT + ["--gamman", 0, "--v", 0.632, "--gap", 100], ["keyword '--gap'"]),
+    ("negative --e (said 'give exactly one' before)", BASE + OK_DT + ["--e", -0.5, "--v-ref", 0.632],
+     ["keyword '--e'", "(0, 1)", "-0.5"]),
+    ("--e 0", BASE + OK_DT + ["--e", 0, "--v-ref", 0.632], ["keyword '--e'", "(0, 1)"]),
+    ("--e 1.5", BASE + OK_DT + ["--e", 1.5, "--v-ref", 0.632], ["keyword '--e'", "(0, 1)"]),
+    ("--e without --v-ref", BASE + OK_DT + ["--e", 0.5], ["keyword '--v-ref'", "missing"]),
+    ("--v-ref 0", BASE + OK_DT + ["--e", 0.5, "--v-ref", 0], ["keyword '--v-ref'", "> 0"]),
+    ("--v-ref with --gamman", BASE + OK_DT + ["--gamman", 0, "--v-ref", 1, "--v", 1], ["keyword '--v-ref'"]),
+    ("--gamman and --e", BASE + OK_DT + ["--gamman", 0, "--e", 0.5, "--v-ref", 1], ["'--gamman' and '--e'"]),
+    ("neither --gamman nor --e", BASE + OK_DT + ["--v", 1], ["'--gamman' or '--e'", "missing"]),
+    ("--d2 0 (taken as --d before)", BASE + ["--d2", 0] + OK_DT + ["--gamman", 0, "--v", 0.6],
+     ["keyword '--d2'", "> 0"]),
+    ("--kn -1 (named '--k_n' before)", ["--kn", -1, "--rho", RHO, "--d", D] + OK_DT + ["--gamman", 0, "--v", 0.6],
+     ["keyword '--kn'", "> 0"]),
+    ("--d -1 (named '--d_i' before)", ["--kn", KN, "--rho", RHO, "--d", -1] + OK_DT + ["--gamman", 0, "--v", 0.6],
+     ["keyword '--d'", "> 0"]),
+    ("--rho 0", ["--kn", KN, "--rho", 0, "--d", D] + OK_DT + ["--gamman", 0, "--v", 0.6], ["keyword '--rho'"]),
+    ("--dt 0", BASE + ["--dt", 0, "--gamman", 0, "--v", 0.6], ["keyword '--dt'", "> 0"]),
+    ("--gamman -1 (named '--gamma_n' before)", BASE + OK_DT + ["--gamman", -1, "--v", 0.6],
+     ["keyword '--gamman'", ">= 0"]),
+    ("--gap -1", BASE + OK_DT + ["--gamman", 0, "--v", 0.6, "--gap", -1], ["keyword '--gap'", ">= 0"]),
+    ("--v 0", BASE + OK_DT + ["--gamman", 0, "--v", 0], ["keyword '--v'", "> 0"]),
+    ("--v -1", BASE + OK_DT + ["--gamman", 0, "--v", -1], ["keyword '--v'", "> 0"]),
+    ("--v nan", BASE + OK_DT + ["--gamman", 0, "--v", "nan"], ["keyword '--v'", "finite number"]),
+    ("--v 1e400", BASE + OK_DT + ["--gamman", 0, "--v", "1e400"], ["keyword '--v'", "finite number"]),
+    ("--v abc", BASE + OK_DT + ["--gamman", 0, "--v", "abc"], ["keyword '--v'", "'abc'"]),
+    ("--v without value", BASE + OK_DT + ["--gamman", 0, "--v"], ["keyword '--v'", "missing value"]),
+    ("no velocity (empty table before)", BASE + OK_DT + ["--gamman", 0], ["'--v' or '--curve'"]),
+    ("--kn missing", ["--rho", RHO, "--d", D] + OK_DT + ["--gamman", 0, "--v", 1], ["keyword '--kn'", "missing"]),
+    ("--dt missing", BASE + ["--gamman", 0, "--v", 1], ["keyword '--dt'", "missing"]),
+    ("--kn twice", BASE + ["--kn", 5] + OK_DT + ["--gamman", 0, "--v", 1], ["keyword '--kn'", "twice"]),
+    ("--curve VMAX < VMIN", BASE + OK_DT + ["--gamman", 0, "--curve", 1, 0.1, 5], ["keyword '--curve'"]),
+    ("--curve N 2.5", BASE + OK_DT + ["--gamman", 0, "--curve", 0.1, 1, 2.5], ["keyword '--curve'"]),
+    ("unknown keyword", BASE + OK_DT + ["--gamman", 0, "--v", 1, "--vv", 1], ["unknown keyword '--vv'"]),
+]
+
+
+def run_tool(args):
+    return subprocess.run([TOOL, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def bad_input():
+    checks = harness.Checks("test_restitution_bad_input")
+    for what, args, needles in BAD:
+        out = run_tool(args)
+        lines = [l for l in out.stderr.splitlines() if l.startswith("ERROR: friction-restitution: ")]
+        ok = (out.returncode == 1 and len(lines) == 1 and all(n in lines[0] for n in needles)
+              and out.stdout == "")
+        checks.check(ok, f"{what}: rc {out.returncode}, {lines[0] if lines else repr(out.stderr[-300:])}")
+    # no internal field names leak (the core's d_i, d_j, k_n, gamma_n)
+    leaked = [what for what, args, _ in BAD
+              if any(f"'--{f}'" in run_tool(args).stderr for f in ("k_n", "d_i", "d_j", "gamma_n"))]
+    checks.check(not leaked, f"no internal field names in the messages ({leaked})")
+    # dt coarser than t_c/10 (0.29 t_c at 0.05 m/s) but stable: a WARNING in the guard's terms, e within 0.01 of 1
+    out = run_tool(BASE + ["--dt", 3e-5, "--gamman", 0, "--v", 0.05])
+    warn = [l for l in out.stderr.splitlines() if l.startswith("WARNING: friction-restitution: ")]
+    rows = out.stdout.splitlines()[2:]
+    checks.check(out.returncode == 0 and len(warn) == 1 and "coarser than t_c/10" in warn[0] and "t_c/20" in warn[0]
+                 and len(rows) == 1 and abs(float(rows[0].split(",")[2]) - 1) < 0.01,
+                 f"dt 0.29 t_c: warning '{warn[0] if warn else out.stderr}' and e {rows[0] if rows else None}")
+    # the scene's resolution: no warning, e of an elastic collision within 1e-3 of 1
+    out = run_tool(BASE + OK_DT + ["--gamman", 0, "--v", 0.632, "--d2", 1.2e-3])
+    rows = out.stdout.splitlines()[2:]
+    checks.check(out.returncode == 0 and out.stderr == "" and len(rows) == 1 and abs(float(rows[0].split(",")[2]) - 1) < 1e-3,
+                 f"dt t_c/20: no warning ({out.stderr!r}), elastic e {rows[0] if rows else None}")
+    checks.done()
+
+
 def main():
+    if sys.argv[1:] == ["bad_input"]:
+        bad_input()
     checks = harness.Checks("test_restitution")
     dt = 3e-6  # t_c / 20 at 0.6 m/s: the scene's resolution
     gn = float(tool("--kn", KN, "--rho", RHO, "--d", D, "--dt", dt, "--e", 0.5, "--v-ref", 0.632)[0].split()[1])
