@@ -33,6 +33,7 @@ friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIM
 friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
+friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
 friction_liggghts_test(test_restitution_bad_input SCRIPT test_restitution ARGS bad_input TIMEOUT 300 LABELS "restitution;input")
 friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
