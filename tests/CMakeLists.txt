@@ -51,6 +51,9 @@ set_tests_properties(test_decumulate PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CM
 add_test(NAME test_sweep_files COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_files.py)
 set_tests_properties(test_sweep_files PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
                      TIMEOUT 300 LABELS "tools;sweep")
+add_test(NAME test_sweep_input COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_input.py)
+set_tests_properties(test_sweep_input PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
+                     TIMEOUT 600 LABELS "tools;sweep;input")
 add_test(NAME test_figures COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_figures.py)
 set_tests_properties(test_figures PROPERTIES
   ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"

@@ -23,7 +23,9 @@ results/<dataset>-<preset>.csv (--csv). How a point runs:
 Resuming: every finished segment leaves seg_KK.json (written atomically after
 LIGGGHTS exits) and seg_KK.restart; a rerun of the same command skips finished
 points and continues an unfinished one from its last finished segment, so a
-sweep killed even with SIGKILL loses at most the segment in progress.
+sweep killed even with SIGKILL loses at most the segment in progress. Failed
+points are retried the same way; the run exits 1 while any point did not
+finish. Restart files are checked (restart_problem) before they are relied on.
 """
 import argparse
 import csv
@@ -34,6 +36,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -72,20 +75,136 @@ def write_json(path, obj):
     os.replace(tmp, path)
 
 
+class BadFile(ValueError):
+    """A work file that cannot be used; str() names the file and what is wrong."""
+
+    def __init__(self, path, reason):
+        super().__init__(f"{path}: {reason}")
+        self.path, self.reason = path, reason
+
+
+class PointSkipped(Exception):
+    """A point that cannot be run or tabled now; str() says why and how to fix it."""
+
+
 def read_json(path):
-    with open(path) as f:
-        return json.load(f)
+    """The JSON object in path; BadFile (naming the file) when it is unreadable,
+    empty, not JSON or not an object."""
+    try:
+        with open(path) as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        raise BadFile(path, f"cannot be read ({getattr(e, 'strerror', None) or e})") from None
+    if not text.strip():
+        raise BadFile(path, "is empty")
+    try:
+        obj = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise BadFile(path, f"is not valid JSON ({e.msg}, line {e.lineno} column {e.colno})") from None
+    if not isinstance(obj, dict):
+        raise BadFile(path, f"holds a JSON {type(obj).__name__}, not an object")
+    return obj
+
+
+# keys every segment file must have (point_done, decumulate)
+SEGMENT_KEYS = ("samples", "steps", "strain", "wall_time", "mu7", "phi", "Z", "sigma_top_over_P",
+                "sigma_bottom_over_P", "mu_wall")
 
 
 def read_segments(pdir):
     """Finished segments of a point (their printed, cumulative values), in
-    order; stops at the first gap."""
+    order; stops at the first gap. BadFile for a corrupt one."""
     segs = []
     while True:
         j = os.path.join(pdir, f"seg_{len(segs):02d}.json")
         if not os.path.exists(j):
             return segs
-        segs.append(read_json(j))
+        seg = read_json(j)
+        missing = [k for k in SEGMENT_KEYS if not isinstance(seg.get(k), (int, float))]
+        if missing:
+            raise BadFile(j, f"lacks the numbers {', '.join(missing)}")
+        segs.append(seg)
+
+
+def restart_problem(path, natoms=None):
+    """None when path is a complete LIGGGHTS restart file (with natoms atoms,
+    when given), else what is wrong with it. LIGGGHTS 3.8 writes the atoms
+    last, one chunk per rank (an int n, then n doubles tiling into per-atom
+    records whose first value is the record's length), and exits 0 even when
+    the disk filled up under write_restart: such a file ends inside its atom
+    data. The chunks are found backwards from the end of the file."""
+    if not os.path.exists(path):
+        return "does not exist"
+    try:
+        raw = np.fromfile(path, dtype=np.uint8)
+    except OSError as e:
+        return f"cannot be read ({e.strerror})"
+    size = raw.size
+    if size == 0:
+        return "is empty"
+    cands = []  # (byte offset, int there, end of a chunk starting there) at the 4 alignments
+    for a in range(4):
+        k = (size - a) // 4
+        if k > 0:
+            ints = np.frombuffer(raw[a:a + 4 * k].tobytes(), "<i4").astype(np.int64)
+            offs = a + 4 * np.arange(k, dtype=np.int64)
+            cands.append((offs, ints, offs + 4 + 8 * ints))
+
+    def records(start, n):  # atom records tiling the n doubles at start, or -1
+        buf = np.frombuffer(raw[start:start + 8 * n].tobytes(), "<f8")
+        pos = count = 0
+        while pos < n:
+            m = buf[pos]
+            if not (2 <= m <= 1e6 and m == int(m)) or pos + int(m) > n:
+                return -1
+            pos += int(m)
+            count += 1
+        return count
+
+    end, atoms, chunks = size, 0, 0
+    while natoms is None or atoms < natoms:
+        found = None
+        for offs, ints, ends in cands:
+            for i in np.nonzero((ends == end) & (ints > 0))[0][::-1]:
+                c = records(int(offs[i]) + 4, int(ints[i]))
+                if c > 0:
+                    found = (int(offs[i]), c)
+                    break
+            if found:
+                break
+        if not found:
+            break
+        end, atoms, chunks = found[0], atoms + found[1], chunks + 1
+    if chunks == 0:
+        return "does not end with complete atom data (truncated, e.g. written on a full disk)"
+    if natoms is not None and atoms != natoms:
+        return (f"holds {atoms} atoms in its last {chunks} chunk(s), not {natoms} (truncated, e.g. written "
+                f"on a full disk)")
+    return None
+
+
+def pack_atoms(pack):
+    """Grain count of a packing (pack.json), or None if it does not say."""
+    try:
+        return int(pack["walls_bottom"] + pack["walls_top"] + pack["flowing"])
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def probe_writable(directory, what, fix):
+    """SystemExit naming directory when a file cannot be created in it."""
+    parent = directory
+    while parent and not os.path.exists(parent):
+        parent = os.path.dirname(parent)
+    if parent and not os.path.isdir(parent):
+        raise SystemExit(f"sweep.py: cannot write in {what} {directory}: {parent} is a file, not a directory: {fix}")
+    try:
+        os.makedirs(directory, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=".sweep-probe-", dir=directory)
+        os.close(fd)
+        os.remove(probe)
+    except OSError as e:
+        raise SystemExit(f"sweep.py: cannot write in {what} {directory} ({e.strerror or e}): {fix}") from None
 
 
 def parse_pairs(text, tag):
@@ -114,7 +233,8 @@ class Sweep:
         self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", f"{dataset}-{preset}.csv"))
         self.launcher = launcher
         self.quiet = quiet
-        os.makedirs(self.work, exist_ok=True)
+        self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
+        probe_writable(self.work, "the work directory", "choose another with --work")
         self.snapshot()
         self.t0 = time.time()
         self.cost_steps = 0      # grain-steps run by this process (for the ETA)
@@ -132,6 +252,9 @@ class Sweep:
         with open(os.path.join(self.work, "pack.lock"), "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             if not os.path.exists(os.path.join(snap, "done")):
+                if not os.path.isdir(INPUTS):
+                    raise SystemExit(f"sweep.py: the input scripts' directory {INPUTS} does not exist "
+                                     "(FRICTION_INPUTS)")
                 shutil.rmtree(snap, ignore_errors=True)
                 shutil.copytree(INPUTS, os.path.join(snap, "inputs"))
                 os.makedirs(os.path.join(snap, "bin"))
@@ -144,6 +267,33 @@ class Sweep:
         self.restitution = os.path.join(snap, "bin", os.path.basename(RESTITUTION))
         # the executable's RUNPATH points at its build directory; LD_LIBRARY_PATH comes first
         self.env = dict(ENV, LD_LIBRARY_PATH=os.path.join(snap, "bin") + os.pathsep + ENV.get("LD_LIBRARY_PATH", ""))
+
+    def check_executable(self, path, env_name, built):
+        """SystemExit when a program of the snapshot is missing (it was absent when the snapshot was made)."""
+        if not os.access(path, os.X_OK):
+            raise SystemExit(f"sweep.py: {path} is missing: {built} was not there ({env_name}) when this work "
+                             f"directory's snapshot was made; build it (tools/build.sh), then delete "
+                             f"{os.path.dirname(os.path.dirname(path))} to take the current files")
+
+    def check_run(self):
+        """Before computing: the launcher and LIGGGHTS can be started and the table can be written."""
+        try:
+            words = self.launcher.format(np=self.np).split()
+        except (KeyError, IndexError, ValueError) as e:
+            raise SystemExit(f"sweep.py: --launcher '{self.launcher}': only {{np}} may stand in braces ({e})") from None
+        if words and shutil.which(words[0]) is None:
+            raise SystemExit(f"sweep.py: --launcher '{self.launcher}': '{words[0]}' is not a program on PATH")
+        self.check_executable(self.exe, "FRICTION_EXE", EXE)
+        self.check_table()
+
+    def check_table(self):
+        """Before computing: the table's directory takes files and the table is not read-only."""
+        if os.path.isdir(self.csv):
+            raise SystemExit(f"sweep.py: --csv {self.csv} is a directory: give a file name")
+        if os.path.exists(self.csv) and not os.stat(self.csv).st_mode & 0o222:
+            raise SystemExit(f"sweep.py: --csv {self.csv} is read-only: make it writable (chmod u+w) or choose "
+                             "another --csv")
+        probe_writable(os.path.dirname(self.csv), "the table's directory", "choose another --csv")
 
     # ---- running LIGGGHTS
     def say(self, msg):
@@ -159,16 +309,31 @@ class Sweep:
         """gamma* of the data set at this preset: e(v_ref) = e_ref (friction-restitution)."""
         if not hasattr(self, "_gstar"):
             cache = os.path.join(self.work, "restitution.json")
+            n = self.num
+            want = dict(e_ref=self.ds["e_ref"], v_ref=n["vref"], kn=n["kn"], dt=n["dt"])
             if os.path.exists(cache):
-                self._gstar = read_json(cache)["gstar"]
-            else:
-                n = self.num
+                try:
+                    got = read_json(cache)
+                    self._gstar = float(got["gstar"])
+                except (BadFile, KeyError, TypeError, ValueError) as e:
+                    self.say(f"{cache} is unusable ({e}): computing gamma* again")
+                else:
+                    bad = [f"{k} {got.get(k)} (this sweep: {v:.10g})" for k, v in want.items()
+                           if not (isinstance(got.get(k), (int, float)) and abs(got[k] - v) <= 1e-9 * abs(v))]
+                    if bad:
+                        raise SystemExit(f"sweep.py: {cache} was made for another data set or preset ("
+                                         f"{', '.join(bad)}): this work directory is not {self.dataset} at "
+                                         f"{self.preset}; use its own --work")
+            if not hasattr(self, "_gstar"):
                 d, rho = cfg.SCENE["d"], cfg.SCENE["rho"]
+                self.check_executable(self.restitution, "FRICTION_RESTITUTION", RESTITUTION)
                 out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
                                       repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
-                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
                 if out.returncode != 0:
-                    raise SystemExit(out.stdout)
+                    raise SystemExit(f"sweep.py: {self.restitution} failed: {out.stderr.strip() or out.stdout}")
+                for line in out.stderr.splitlines():  # warnings (time-step guard): shown, not parsed
+                    self.say(line)
                 first = out.stdout.split()
                 self._gstar = float(first[3])
                 write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
@@ -197,14 +362,35 @@ class Sweep:
         path = os.path.join(self.work, "pack.json")
         with open(os.path.join(self.work, "pack.lock"), "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)  # Slurm array tasks share one packing
+            restart = os.path.join(self.work, "pack.restart")
             if os.path.exists(path):
-                return read_json(path)
+                try:
+                    info = read_json(path)
+                    if not isinstance(info.get("gap"), (int, float)):
+                        raise BadFile(path, "has no number 'gap'")
+                except BadFile as e:
+                    raise SystemExit(f"sweep.py: {e}: delete it and pack.restart to pack again (and the "
+                                     "point_KK/ directories made from that packing)") from None
+                problem = restart_problem(restart, pack_atoms(info))
+                if problem:
+                    raise SystemExit(f"sweep.py: {restart} {problem}: delete it and pack.json to pack again "
+                                     "(and the point_KK/ directories made from that packing)")
+                return info
             self.say(f"packing {self.pr['N']} grains (stiffness {self.pr['stiff']:g}, gamma* {self.gstar():.4g})")
             rc, text, elapsed = self.liggghts("sweep_pack.lmp", self.work, dict(restart_out="pack.restart"),
                                               "log.pack")
             if rc != 0:
                 raise SystemExit("sweep.py: the packing failed:\n" + "\n".join(errors(text) or text.splitlines()[-20:]))
             info = parse_pairs(text, "sweep pack:")
+            if "gap" not in info:
+                raise SystemExit(f"sweep.py: the packing exited 0 but printed no 'sweep pack:' line (see "
+                                 f"{os.path.join(self.work, 'log.pack')})")
+            problem = restart_problem(restart, pack_atoms(info))
+            if problem:  # pack.json is not written: the next run packs again
+                if os.path.exists(restart):
+                    os.remove(restart)
+                raise SystemExit(f"sweep.py: the packing exited 0 but {restart} {problem}; it was removed: "
+                                 "free disk space and rerun")
             info.update(wall_time=elapsed, restart="pack.restart")
             write_json(path, info)
             self.say(f"packed in {elapsed:.0f} s: gap {info['gap']:.4g} m, {info['flowing']:.0f} flowing grains")
@@ -224,14 +410,56 @@ class Sweep:
         return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d)
 
     def run_point(self, k, pack, progress):
+        """Runs point k to its end (or resumes it) and returns its row. A point
+        that failed before is retried from its last finished segment. Each
+        segment's restart file is checked before its seg_KK.json is written
+        and the previous restart deleted, so a truncated one (full disk)
+        fails the segment and the next run repeats it. PointSkipped when the
+        point's files are corrupt beyond that (the message says what to delete)."""
         pdir = os.path.join(self.work, f"point_{k:02d}")
         os.makedirs(pdir, exist_ok=True)
         done_path = os.path.join(pdir, "point.json")
-        if os.path.exists(done_path):
-            return read_json(done_path)
         plan = self.point_plan(k, pack)
-        segs = read_segments(pdir)
+        if os.path.exists(done_path):
+            try:
+                row = read_json(done_path)
+            except BadFile as e:
+                self.say(f"point {k}: {e}: made again from its segments")
+                os.remove(done_path)
+            else:
+                status = str(row.get("status", ""))
+                if status == "ok":
+                    return row
+                self.say(f"point {k}: retrying it (before: {status or 'no status'})")
+                os.remove(done_path)
+        try:
+            segs = read_segments(pdir)
+        except BadFile as e:
+            raise PointSkipped(f"{e}: delete {pdir} to compute the point again") from None
+        natoms = pack_atoms(pack)
+
+        def failed(n, msg):
+            row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
+            write_json(done_path, row)
+            self.say(f"point {k} FAILED in segment {n}: {msg}")
+            return row
+
         if segs:
+            last = os.path.join(pdir, f"seg_{len(segs) - 1:02d}.restart")
+            problem = restart_problem(last, natoms)
+            try:
+                finished, row = self.point_done(segs)
+            except (KeyError, TypeError, ValueError, ZeroDivisionError) as e:
+                raise PointSkipped(f"{pdir}: its seg_KK.json files do not fit together ({type(e).__name__}: "
+                                   f"{e}): delete {pdir} to compute the point again") from None
+            if finished:  # killed after its last segment, before point.json
+                row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
+                           steps_per_segment=plan["nseg"])
+                write_json(done_path, row)
+                return row
+            if problem:
+                raise PointSkipped(f"{last} {problem}; no earlier restart file is kept: delete {pdir} to compute "
+                                   "the point again")
             self.say(f"point {k} (I = {plan['I']:.4g}): resuming after segment {len(segs) - 1}")
         while True:
             n = len(segs)
@@ -241,12 +469,19 @@ class Sweep:
                 restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
                 restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}")
             if rc != 0:
-                msg = " | ".join(errors(text)[:2]) or f"LIGGGHTS exited with {rc}"
-                row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
-                write_json(done_path, row)
-                self.say(f"point {k} FAILED in segment {n}: {msg}")
-                return row
-            seg = block_from_log(text)
+                return failed(n, " | ".join(errors(text)[:2]) or f"LIGGGHTS exited with {rc}")
+            try:
+                seg = block_from_log(text)
+            except (KeyError, ValueError, ZeroDivisionError) as e:
+                return failed(n, f"LIGGGHTS exited 0 but log.seg_{n:02d} lacks the sweep's printed values "
+                                 f"({type(e).__name__} {e})")
+            problem = restart_problem(os.path.join(pdir, out), natoms)
+            if problem:  # e.g. a full disk: LIGGGHTS still exits 0
+                if os.path.exists(os.path.join(pdir, out)):
+                    os.remove(os.path.join(pdir, out))
+                    problem += "; it was removed"
+                return failed(n, f"LIGGGHTS exited 0 but {out} {problem}: free disk space and rerun (the point "
+                                 f"resumes before segment {n})")
             seg.update(wall_time=elapsed, steps=plan["nseg"])
             write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
             if n >= 1:  # the previous restart is no longer needed
@@ -296,6 +531,17 @@ class Sweep:
 
     # ---- the whole data set
     def run(self, points=None):
+        """Runs (or resumes) the points; returns [(point, why)] of those that
+        did not finish (failed or skipped). Each is said when it happens.
+        SystemExit naming the file when one cannot be written (full disk)."""
+        try:
+            return self._run(points)
+        except OSError as e:
+            where = e.filename or self.work
+            raise SystemExit(f"sweep.py: cannot write {where} ({e.strerror or e}): free disk space (or fix the "
+                             "permissions) and rerun the same command; finished segments are kept") from None
+
+    def _run(self, points):
         pack = self.pack()
         todo = list(points if points is not None else range(len(self.ds["I"])))
         plans = {k: self.point_plan(k, pack) for k in todo}
@@ -305,7 +551,10 @@ class Sweep:
             for j in todo:
                 if os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json")):
                     continue
-                done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
+                try:
+                    done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
+                except BadFile:
+                    done = 0
                 seg_tP = plans[j]["nseg"] * self.num["dt"] / self.num["tP"]
                 lo = max(self.pr["min_segments"], 1 + math.ceil(self.pr["min_window_tP"] / seg_tP))
                 hi = max(self.pr["max_segments"], math.ceil(self.pr["max_tP"] / seg_tP))
@@ -319,31 +568,49 @@ class Sweep:
                      f"{sum(os.path.exists(os.path.join(self.work, f'point_{j:02d}', 'point.json')) for j in todo)}"
                      f"/{len(todo)} points done, elapsed {fmt_time(time.time() - self.t0)}, {eta}")
 
+        unfinished = []
         for k in todo:
-            row = self.run_point(k, pack, progress)
+            try:
+                row = self.run_point(k, pack, progress)
+            except PointSkipped as e:
+                self.say(f"point {k} SKIPPED: {e}")
+                unfinished.append((k, f"skipped: {e}"))
+                continue
             self.write_table()
             if row.get("status") == "ok":
                 self.say(f"point {k} done: I {row['I']:.4g} mu_wall {row['mu_wall']:.4f} mu7 {row['mu7']:.4f} "
                          f"mu6 {row['mu6_of_means']:.4f} phi {row['phi']:.4f} Z {row['Z']:.3f} "
                          f"({row['n_segments']} segments, {fmt_time(row['wall_time'])})")
+            else:
+                unfinished.append((k, row.get("status", "failed")))
         self.write_table()
         self.say(f"table: {self.csv}")
+        return unfinished
 
     def rebuild_rows(self):
         """Recomputes the row of every finished point from its segments with
         the current rules (point_done): for tables made before decumulate()
         existed, whose rows averaged cumulative means. The steady flag is
-        recomputed too; points are not extended."""
+        recomputed too; points are not extended. Returns [(point, why)] of
+        the points skipped for corrupt files (each is said)."""
+        skipped = []
         for k in range(len(self.ds["I"])):
             pdir = os.path.join(self.work, f"point_{k:02d}")
             path = os.path.join(pdir, "point.json")
             if not os.path.exists(path):
                 continue
-            old = read_json(path)
-            segs = read_segments(pdir)
-            if old.get("status") != "ok" or not segs:
+            try:
+                old = read_json(path)
+                segs = read_segments(pdir) if old.get("status") == "ok" else []
+                if not segs:
+                    continue
+                _, row = self.point_done(segs)
+            except (BadFile, KeyError, TypeError, ValueError, ZeroDivisionError) as e:
+                why = f"{e}" if isinstance(e, BadFile) else f"{pdir}: {type(e).__name__} {e}"
+                self.say(f"point {k} SKIPPED (row not rebuilt): {why}; `sweep.py run` with the same arguments "
+                         "makes it again, or delete the file")
+                skipped.append((k, why))
                 continue
-            _, row = self.point_done(segs)
             row.update({key: old[key] for key in ("point", "I_target", "status", "vwall", "every",
                                                   "steps_per_segment") if key in old})
             write_json(path, row)
@@ -352,26 +619,45 @@ class Sweep:
                      f"Z {old['Z']:.4f} -> {row['Z']:.4f}")
 
     def write_table(self):
-        pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
-            os.path.join(self.work, "pack.json")) else {}
-        rows = []
+        """Writes the CSV from every point.json; a corrupt one is skipped (said
+        once) and the others are written. Returns [(point, why)] of the skipped."""
+        try:
+            pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
+                os.path.join(self.work, "pack.json")) else {}
+        except BadFile:
+            pack = {}
+        rows, skipped = [], []
         for k in range(len(self.ds["I"])):
             p = os.path.join(self.work, f"point_{k:02d}", "point.json")
             if os.path.exists(p):
-                rows.append(read_json(p))
+                try:
+                    rows.append(read_json(p))
+                except BadFile as e:
+                    skipped.append((k, str(e)))
+                    if k not in self.bad_rows:
+                        self.bad_rows.add(k)
+                        print(f"sweep.py: table: point {k} left out: {e}; `sweep.py run` with the same "
+                              "arguments makes it again from its segments", file=sys.stderr, flush=True)
         settings = dict(dataset=self.dataset, preset=self.preset, grains=self.pr["N"], hd=self.pr["hd"],
                         stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
                         gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
                         seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
-        os.makedirs(os.path.dirname(self.csv), exist_ok=True)
         tmp = tmp_name(self.csv)
-        with open(tmp, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(TABLE_COLUMNS)
-            for row in rows:
-                full = {**settings, **row}
-                w.writerow([fmt_cell(full.get(c, "")) for c in TABLE_COLUMNS])
-        os.replace(tmp, self.csv)
+        try:
+            os.makedirs(os.path.dirname(self.csv), exist_ok=True)
+            with open(tmp, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(TABLE_COLUMNS)
+                for row in rows:
+                    full = {**settings, **row}
+                    w.writerow([fmt_cell(full.get(c, "")) for c in TABLE_COLUMNS])
+            os.replace(tmp, self.csv)
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise SystemExit(f"sweep.py: cannot write the table {self.csv} ({e.strerror or e}): make room or "
+                             "choose another --csv, then `sweep.py table` with the same arguments") from None
+        return skipped
 
 
 # ---- blocks, steady window, averages
@@ -560,23 +846,50 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.np < 1:
         raise SystemExit("sweep.py: --np must be >= 1")
+    points = None
+    if args.points is not None and args.dataset in cfg.DATASETS:
+        points = parse_points(args.points, len(cfg.DATASETS[args.dataset]["I"]))
     if args.command == "slurm":
         sys.stdout.write(slurm_script(args))
         return
     sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, args.launcher)
     if args.command == "table":
-        if args.rebuild:
-            sw.rebuild_rows()
-        sw.write_table()
+        sw.check_table()
+        skipped = sw.rebuild_rows() if args.rebuild else []
+        skipped += [s for s in sw.write_table() if s[0] not in dict(skipped)]
+        if skipped:
+            raise SystemExit(f"sweep.py: table {sw.csv} written without {len(skipped)} point(s): "
+                             + "; ".join(f"point {k}: {why}" for k, why in skipped))
         return
-    points = None
-    if args.points:
-        points = [int(p) for p in args.points.split(",")]
-        bad = [p for p in points if not 0 <= p < len(sw.ds["I"])]
-        if bad:
-            raise SystemExit(f"sweep.py: --points {bad} outside 0..{len(sw.ds['I']) - 1}")
-    sw.run(points)
+    sw.check_run()
+    unfinished = sw.run(points)
+    if unfinished:
+        raise SystemExit(f"sweep.py: {len(unfinished)} of {len(points) if points else len(sw.ds['I'])} points "
+                         "did not finish (" + "; ".join(f"point {k}: {why}" for k, why in unfinished)
+                         + "). Rerun the same command to retry the failed ones: each resumes from its last finished "
+                         "segment" + ("; a skipped one needs the file named above repaired or deleted first"
+                                      if any(why.startswith("skipped") for _, why in unfinished) else ""))
+
+
+def parse_points(text, n):
+    """--points: comma-separated indices in 0..n-1, in order, without repeats; SystemExit otherwise."""
+    try:
+        points = [int(p) for p in text.split(",")]
+    except ValueError:
+        raise SystemExit(f"sweep.py: --points '{text}': expected comma-separated point indices, "
+                         f"integers in 0..{n - 1} (e.g. --points 3,4)") from None
+    bad = [p for p in points if not 0 <= p < n]
+    if bad:
+        raise SystemExit(f"sweep.py: --points {bad} outside 0..{n - 1}")
+    return list(dict.fromkeys(points))
+
+
+def entry():
+    try:
+        main()
+    except KeyboardInterrupt:
+        raise SystemExit("sweep.py: interrupted; rerun the same command to resume (finished segments are kept)")
 
 
 if __name__ == "__main__":
-    main()
+    entry()

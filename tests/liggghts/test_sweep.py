@@ -70,6 +70,27 @@ def main():
         c.check(all(abs(blk["samples"] - counts[0]) <= 1 for blk in blocks),
                 f"point {r['point']}: decumulated blocks hold one segment's samples each")
 
+    # ---- sweep.restart_problem on LIGGGHTS' own restart files (1 rank here, 2 ranks below) and truncations
+    natoms = sweep.pack_atoms(sweep.read_json(os.path.join(a, "pack.json")))
+    files = [os.path.join(a, "pack.restart")] + [os.path.join(a, f"point_{k:02d}", "seg_02.restart") for k in range(3)]
+    c.check(natoms and all(sweep.restart_problem(f, natoms) is None for f in files),
+            f"restart_problem accepts the sweep's {len(files)} restart files ({natoms} atoms)")
+    two = harness.run(harness.lattice_script() + "write_restart two.restart\n", np=2)
+    two_path = os.path.join(two.workdir, "two.restart")
+    c.check(two.returncode == 0 and sweep.restart_problem(two_path, 324) is None
+            and sweep.restart_problem(two_path, 323) is not None,
+            "restart_problem accepts a 2-rank restart file with its 324 atoms, not with 323")
+    missed = []
+    for f in files[:2] + [two_path]:
+        data = open(f, "rb").read()
+        for cut in (len(data) // 3, len(data) // 2, len(data) - 8, len(data) - 1):
+            cut_path = os.path.join(tmp, "cut.restart")
+            with open(cut_path, "wb") as out:
+                out.write(data[:cut])
+            if sweep.restart_problem(cut_path, natoms if f != two_path else 324) is None:
+                missed.append((os.path.basename(f), cut))
+    c.check(not missed, f"restart_problem finds every truncation of them (missed {missed})")
+
     # ---- B: same sweep, killed with SIGKILL in the middle of point 1, then resumed
     b = os.path.join(tmp, "b")
     os.makedirs(b)
