@@ -37,8 +37,9 @@ BAD = [
     ("mu_p", "-0.1", [">= 0"]), ("gstar", "-1", [">= 0"]),
     ("zwidth", "-1", [">= 0"]), ("zwidth", "1", ["cell would be"]),
     ("strain", "0", ["> 0"]), ("strain", "-1", ["> 0"]),
-    ("seed", "100", ["prime"]), ("seed", "20000", ["prime", "divisible by 2"]),
-    ("seed", "12345", ["prime", "divisible by 3"]), ("seed", "32452845", ["divisible by 3"]),
+    ("seed", "100", ["prime"]), ("seed", "20000", ["prime", "it is even"]),
+    ("seed", "12345", ["prime", "divisor in [3, 33]"]), ("seed", "32452845", ["divisor in [3, 33]"]),
+    ("seed", "100140049", ["divisor in [9987, 10017]"]),  # 10007^2: the divisor is the square root
     ("seed", "1e7", ["plain integer"]), ("seed", "3000000019", ["2^31"]),
     ("dtfrac", "0", ["(0, 0.3]"]), ("dtfrac", "0.5", ["(0, 0.3]"]), ("dtfrac", "0.28", ["0.24"]),
     ("tcomp", "0", ["> 0"]), ("trelax", "-1", [">= 0"]),
@@ -51,7 +52,7 @@ BAD = [
 NOT_NUMBERS = [("I", "abc"), ("P", "PI"), ("strain", "2*3"), ("N", "nan"), ("d", "1mm"), ("gstar", "")]
 
 # settings in use: defaults, the sweep presets (at their extreme I), the hard cases' cells
-GOOD = [dict()]
+GOOD = [dict(), dict(seed=15485863), dict(seed=2147483629)]
 for name, p in cfg.PRESETS.items():
     for I in (1e-3, 1.0):
         GOOD.append(dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], I=I))
