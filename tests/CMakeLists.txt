@@ -37,7 +37,9 @@ friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
+friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
+friction_liggghts_test(test_restitution_bad_input SCRIPT test_restitution ARGS bad_input TIMEOUT 300 LABELS "restitution;input")
 friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
 friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 # Hard cases (label hard): each either completes sane or stops with a named ERROR.
@@ -53,6 +55,9 @@ set_tests_properties(test_decumulate PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CM
 add_test(NAME test_sweep_files COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_files.py)
 set_tests_properties(test_sweep_files PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
                      TIMEOUT 300 LABELS "tools;sweep")
+add_test(NAME test_sweep_input COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_input.py)
+set_tests_properties(test_sweep_input PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
+                     TIMEOUT 600 LABELS "tools;sweep;input")
 add_test(NAME test_figures COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_figures.py)
 set_tests_properties(test_figures PROPERTIES
   ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
