@@ -794,10 +794,15 @@ def decumulate(segs):
 BALANCES = ["r_energy", "r_momentum", "r_eq6"]
 
 
+BALANCE_INPUTS = ("mu_total_of_means", "mu6_total_of_means", "mu_wall", "wall_power", "diss", "stick_power",
+                  "last_kinetic", "last_elastic", "steps", "dt")
+
+
 def balances(blocks):
+    """Adds the balances to each block (tables of older versions lack their inputs: then nothing)."""
     prev = None
     for b in blocks:
-        if "mu_total_of_means" not in b:
+        if any(k not in b for k in BALANCE_INPUTS):
             return
         duration = b.get("steps", float("nan")) * b.get("dt", float("nan"))
         b["wall_work"] = b["wall_power"] * duration

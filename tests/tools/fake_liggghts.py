@@ -58,10 +58,11 @@ def main():
         nseg = int(var["nseg"])
         diss = {m: 1.0 for m in sweep.COMPUTE_MEANS}
         diss.update({m + "_std": 0.01 for m in sweep.COMPUTE_MEANS})
-        diss.update({m: 0.001 for m in sweep.COMPUTE_EXTRAS})
+        diss.update({m: 0.001 for m in sweep.columns.DISS_EXTRAS})  # every column the real script prints
         diss.update(samples=50.0 * (seg + 1), mu7_of_means=1.0, mu6_of_means=1.0, detached_fraction=0.0)
         lines = [f"sweep walls: sigma_top 1000 sigma_bottom 1000 shear 400 gap 0.01 gammadot_wall 10 power 1 "
-                 f"vx 0.05 steps {nseg} dt 3e-06",
+                 f"vx 0.05 shear_top 400 shear_bottom 400 power_shear 1 power_piston 0 vy2 0 gap2 1e-4 "
+                 f"steps {nseg} dt 3e-06",
                  "sweep diss: " + " ".join(f"{k} {v!r}" for k, v in diss.items())]
     mode = rule(kind, point, seg)
     if mode == "error":
