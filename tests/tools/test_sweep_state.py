@@ -1,0 +1,65 @@
+"""tools/sweep_state.py: save keeps what resume needs (jsons, the packing, the
+last restart of an unfinished point) and nothing stale; restore fills a new
+work directory without overwriting what is there."""
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOL = os.path.join(ROOT, "tools", "sweep_state.py")
+failed = 0
+
+
+def check(ok, what):
+    global failed
+    failed += not ok
+    print(("PASS " if ok else "FAIL ") + what)
+
+
+def put(path, text="x"):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def files(d):
+    return sorted(os.path.relpath(os.path.join(p, f), d) for p, _, fs in os.walk(d) for f in fs)
+
+
+def tool(*args):
+    return subprocess.run([sys.executable, TOOL, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+tmp = tempfile.mkdtemp(prefix="friction-state-")
+work, state, fresh = (os.path.join(tmp, n) for n in ("work", "state", "fresh"))
+for f in ("pack.json", "restitution.json", "pack.restart", "log.pack", "snapshot/bin/liggghts-friction"):
+    put(os.path.join(work, f))
+for k in range(3):  # point 0 finished, point 1 in progress
+    put(os.path.join(work, "point_00", f"seg_{k:02d}.json"))
+put(os.path.join(work, "point_00", "seg_02.restart"))
+put(os.path.join(work, "point_00", "point.json"))
+for k in range(2):
+    put(os.path.join(work, "point_01", f"seg_{k:02d}.json"))
+put(os.path.join(work, "point_01", "seg_01.restart"))
+put(os.path.join(work, "point_01", "log.seg_01"))
+r = tool("save", "ds1", "--work", work, "--state", state)
+expect = ["pack.json", "pack.restart", "point_00/point.json", "point_00/seg_00.json", "point_00/seg_01.json",
+          "point_00/seg_02.json", "point_01/seg_00.json", "point_01/seg_01.json", "point_01/seg_01.restart",
+          "restitution.json"]
+check(r.returncode == 0 and files(state) == expect, f"save: {files(state)}")
+# point 1 runs one more segment: its old restart leaves the state
+os.remove(os.path.join(work, "point_01", "seg_01.restart"))
+put(os.path.join(work, "point_01", "seg_02.json"))
+put(os.path.join(work, "point_01", "seg_02.restart"))
+r = tool("save", "ds1", "--work", work, "--state", state)
+check(r.returncode == 0 and "point_01/seg_02.restart" in files(state) and
+      "point_01/seg_01.restart" not in files(state), "save again: only the newest restart of the point is kept")
+put(os.path.join(fresh, "pack.json"), "mine")
+r = tool("restore", "ds1", "--work", fresh, "--state", state)
+check(r.returncode == 0 and files(fresh) == files(state) and open(os.path.join(fresh, "pack.json")).read() == "mine",
+      "restore: every saved file, nothing overwritten")
+r = tool("restore", "ds1", "--work", fresh, "--state", os.path.join(tmp, "nosuch"))
+check(r.returncode != 0 and "no saved state" in r.stdout, f"restore without state: {r.stdout.strip()}")
+print("test_sweep_state:", "FAIL" if failed else "ok")
+sys.exit(1 if failed else 0)

@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Carry a sweep's progress between machines (sessions, a cluster and a laptop)
+in the repository: `save` copies what tools/sweep.py needs to resume from
+runs/<dataset>-<preset>/ to results/sweep-state/<dataset>-<preset>/, `restore`
+copies it back into an empty or missing work directory.
+
+  /usr/bin/python3 tools/sweep_state.py save ds1 --preset fast
+  /usr/bin/python3 tools/sweep_state.py restore ds1 --preset fast
+  /usr/bin/python3 tools/sweep.py run ds1 --preset fast --np 1     # continues
+
+Saved: pack.json, restitution.json, pack.restart (the shared packing), every
+point's seg_KK.json and point.json, and for a point that is not finished its
+last segment's restart file (what the next segment starts from). Not saved:
+logs and the snapshot of inputs and executables (sweep.py makes a new one from
+the current build). A resumed point continues compute dissipation's
+statistics from its restart file, so it needs the same version of the compute
+(a different one stops with an ERROR that says so; delete that point's
+directory to run it again from the packing).
+"""
+import argparse
+import os
+import re
+import shutil
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def wanted(work):
+    """Relative paths under `work` that resume needs."""
+    out = [f for f in ("pack.json", "restitution.json", "pack.restart") if os.path.exists(os.path.join(work, f))]
+    for d in sorted(os.listdir(work)):
+        pdir = os.path.join(work, d)
+        if not (d.startswith("point_") and os.path.isdir(pdir)):
+            continue
+        files = sorted(os.listdir(pdir))
+        segs = [f for f in files if re.fullmatch(r"seg_\d\d\.json", f)]
+        out += [os.path.join(d, f) for f in segs]
+        finished = "point.json" in files
+        if finished:
+            out.append(os.path.join(d, "point.json"))
+        elif segs:
+            last = segs[-1].replace(".json", ".restart")
+            if last in files:
+                out.append(os.path.join(d, last))
+    return out
+
+
+def copy(src, dst, rels, only_missing):
+    n = 0
+    for rel in rels:
+        a, b = os.path.join(src, rel), os.path.join(dst, rel)
+        if only_missing and os.path.exists(b):
+            continue
+        os.makedirs(os.path.dirname(b), exist_ok=True)
+        shutil.copy2(a, b + ".part")
+        os.replace(b + ".part", b)
+        n += 1
+    return n
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("command", choices=["save", "restore"])
+    ap.add_argument("dataset")
+    ap.add_argument("--preset", default="fast")
+    ap.add_argument("--work", default=None, help="work directory (default runs/<dataset>-<preset>)")
+    ap.add_argument("--state", default=None, help="state directory (default results/sweep-state/<dataset>-<preset>)")
+    a = ap.parse_args(argv)
+    name = f"{a.dataset}-{a.preset}"
+    work = os.path.abspath(a.work or os.path.join(ROOT, "runs", name))
+    state = os.path.abspath(a.state or os.path.join(ROOT, "results", "sweep-state", name))
+    if a.command == "save":
+        if not os.path.isdir(work):
+            sys.exit(f"sweep_state.py: no work directory {work}")
+        rels = wanted(work)
+        n = copy(work, state, rels, only_missing=False)
+        # a point's older restart files are stale once a later segment is saved (or it finished)
+        for dirpath, _, files in os.walk(state):
+            for f in files:
+                rel = os.path.relpath(os.path.join(dirpath, f), state)
+                if f.endswith(".restart") and rel not in rels:
+                    os.remove(os.path.join(state, rel))
+        print(f"sweep_state.py: saved {n} files of {name} to {os.path.relpath(state, ROOT)}")
+    else:
+        if not os.path.isdir(state):
+            sys.exit(f"sweep_state.py: no saved state {state}")
+        n = copy(state, work, wanted(state), only_missing=True)
+        print(f"sweep_state.py: restored {n} files of {name} to {os.path.relpath(work, ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
