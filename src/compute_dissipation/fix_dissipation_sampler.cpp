@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "modify.h"
 #include "update.h"
@@ -80,11 +81,25 @@ void FixDissipationSampler::end_of_step() {
   compute_->finish_sample();
 }
 
-int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int, int*) {
+int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) {
+  // An image across a periodic boundary that `fix deform ... remap v` deforms
+  // moves with the boundary: its velocity is the atom's plus the box's rate of
+  // change across that boundary (pbc[k] = -1, 0, 1 images per direction;
+  // h_rate = d/dt of the box lengths x y z and tilts yz xz xy), the velocity
+  // LIGGGHTS' own ghost communication gives the pair style.
+  double dv[3] = {0.0, 0.0, 0.0};
+  const bool shift = pbc_flag && domain->deform_vremap;
+  if (shift) {
+    const double* h = domain->h_rate;
+    dv[0] = pbc[0] * h[0] + pbc[5] * h[5] + pbc[4] * h[4];
+    dv[1] = pbc[1] * h[1] + pbc[3] * h[3];
+    dv[2] = pbc[2] * h[2];
+  }
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
-    for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d];
+    const bool moves = shift && (atom->mask[i] & domain->deform_groupbit);
+    for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d] + (moves ? dv[d] : 0.0);
     for (int d = 0; d < 3; ++d) buf[m++] = atom->omega[i][d];
   }
   return 6;  // LIGGGHTS' Comm::forward_comm_fix expects the values per atom
