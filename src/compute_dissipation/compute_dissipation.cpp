@@ -43,8 +43,13 @@ ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** 
   extvector = 0;
   vector = new double[size_vector]();
   stats_ = friction::DissipationStatistics(args_.profile_bins);
+  char bounds[96];
+  std::snprintf(bounds, sizeof bounds, ", layer %.17g %.17g", args_.layer_lo, args_.layer_hi);
   stats_.label = "group '" + group_name_of(igroup) + "'" +
-                 (args_.wall_fix.empty() ? std::string(" without wall") : ", wall " + args_.wall_fix);
+                 (!args_.wall_fix.empty()      ? ", wall " + args_.wall_fix
+                  : !args_.wall_bottom.empty() ? ", wall_groups " + args_.wall_bottom + " " + args_.wall_top
+                  : args_.fixed_layer          ? std::string(bounds)
+                                               : std::string(" in the whole box"));
   array = nullptr;  // not initialised by LIGGGHTS' Compute
   if (args_.profile_bins > 0) {
     array_flag = 1;
@@ -138,14 +143,36 @@ void ComputeDissipation::init() {
   // the wall fix and its groups, once per run (fixes cannot change during a run)
   wall_ = find_wall_fix();
   wall_top_bit_ = wall_bottom_bit_ = 0;
+  layer_ = friction::LayerSpec();
   if (wall_) {
     int dim = 0;
     wall_top_bit_ = *static_cast<int*>(wall_->extract("top_groupbit", dim));
     wall_bottom_bit_ = *static_cast<int*>(wall_->extract("bottom_groupbit", dim));
+    walls_name_ = "fix " + args_.wall_fix + " (keyword 'wall')";
+  } else if (!args_.wall_bottom.empty()) {  // groups by name at every run (a group may be re-created)
+    wall_bottom_bit_ = find_wall_group(args_.wall_bottom);
+    wall_top_bit_ = find_wall_group(args_.wall_top);
+    walls_name_ = "groups '" + args_.wall_bottom + "', '" + args_.wall_top + "' (keyword 'wall_groups')";
+  }
+  if (args_.has_walls()) {
+    layer_.kind = friction::LayerKind::kWalls;
     check_group_without_walls();
+  } else if (args_.fixed_layer) {
+    layer_.kind = friction::LayerKind::kFixed;
+    layer_.fixed = {args_.layer_lo, args_.layer_hi};
+    if (!(args_.layer_lo >= domain->boxlo[1] && args_.layer_hi <= domain->boxhi[1]))
+      fail("keyword 'layer': the bounds must lie inside the box in y (" + std::to_string(domain->boxlo[1]) + " .. " +
+           std::to_string(domain->boxhi[1]) + ")");
   }
   warn_uncounted_walls();
-  run_samples_ = run_top_touched_ = run_bottom_touched_ = 0;
+  run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
+}
+
+int ComputeDissipation::find_wall_group(const std::string& name) const {
+  const int k = group->find(name.c_str());
+  if (k < 0) fail("keyword 'wall_groups': group '" + name + "' does not exist");
+  if (group->count(k) == 0) fail("keyword 'wall_groups': group '" + name + "' has no atoms");
+  return group->bitmask[k];
 }
 
 void ComputeDissipation::check_group_without_walls() const {
@@ -155,7 +182,7 @@ void ComputeDissipation::check_group_without_walls() const {
   MPI_Allreduce(&local, &total, 1, MPI_INT, MPI_SUM, world);
   if (total > 0)
     fail("group '" + std::string(group->names[igroup]) + "' contains " + std::to_string(total) +
-         " grains of the walls of fix " + args_.wall_fix + " (keyword 'wall'): the group must be the flowing grains "
+         " grains of the walls, " + walls_name_ + ": the group must be the flowing grains "
          "only (phi, Z and the stresses are those of the layer between the walls), e.g. "
          "`group flow subtract all BOTTOM TOP`");
 }
@@ -180,11 +207,19 @@ void ComputeDissipation::end_of_run() {
                                : "): its columns are NaN until the first sample"));
     return;
   }
-  if (!wall_) return;
+  if (layer_.kind == friction::LayerKind::kBox) {
+    const double phi = run_phi_sum_ / run_samples_;
+    if (phi < 0.1)
+      warn("group '" + std::string(group->names[igroup]) + "' fills a solid fraction of only " +
+           std::to_string(phi) + " of the box: without keyword wall, wall_groups or layer the volume V is the whole "
+           "box, so phi, I, Gamma~ and every mu are those of the box, not of the flowing layer");
+    return;
+  }
+  if (layer_.kind != friction::LayerKind::kWalls) return;
   for (const auto& side : {std::make_pair("top", run_top_touched_), std::make_pair("bottom", run_bottom_touched_)})
     if (side.second == 0)
       warn("in the " + std::to_string(static_cast<long>(run_samples_)) + " samples of this run no grain of group '" +
-           group->names[igroup] + "' touched the " + side.first + " wall of fix " + args_.wall_fix +
+           group->names[igroup] + "' touched the " + side.first + " wall, " + walls_name_ +
            ": that bound of the layer is the wall's mean height, and phi, Z, the stresses and every mu are not "
            "those of a layer sheared between the walls (is the group the whole flowing layer?)");
 }

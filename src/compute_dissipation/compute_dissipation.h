@@ -58,6 +58,7 @@ class ComputeDissipation : public Compute {
   [[noreturn]] void fail(const std::string& msg) const;
   void warn(const std::string& msg) const;
   std::string group_name_of(int igroup_index) const;
+  double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
   void check_group_without_walls() const;
   void warn_uncounted_walls();
   void read_contact_params();
@@ -69,7 +70,8 @@ class ComputeDissipation : public Compute {
   std::string sampler_id_;
   class PairGran* pair_ = nullptr;
   class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
-  int wall_top_bit_ = 0, wall_bottom_bit_ = 0;
+  int wall_top_bit_ = 0, wall_bottom_bit_ = 0;  // `wall`'s groups or `wall_groups`, 0 without walls
+  int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
   int ntypes_ = 0;
   std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
 
@@ -85,6 +87,9 @@ class ComputeDissipation : public Compute {
 
   friction::DissipationStatistics stats_;
   double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
+  double run_phi_sum_ = 0;
+  friction::LayerSpec layer_;  // where the layer comes from (init)
+  std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
   bool warned_walls_ = false;
   double sample_time_ = 0.0;          // wall time spent in the sample [s]
   double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample

@@ -194,7 +194,6 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
   double **x = a.x, **v = a.v, **omega = a.omega, *radius = a.radius, *rmass = a.rmass;
   int* mask = a.mask;
   const int nlocal = a.nlocal;
-  const bool walls = wall_ != nullptr;
   const int nkin = g.kinetic_bins.n, nprof = args_.profile_bins;
   const int prof_offset = kKinOffset + 2 * nkin * kMom;
   buf.assign(prof_offset + nprof * friction::kNumRawFields, 0.0);
@@ -211,7 +210,7 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
     gt += r.gamma_t_damp;
     stick += r.sticking_spring_power;
     const double yi = x[sc.i][1], yj = yi - sc.delta[1];
-    const friction::StressWeights w = friction::stress_weights(g, walls, yi, yj);
+    const friction::StressWeights w = friction::stress_weights(g, layer_, yi, yj);
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
         sl[3 * a + b] += (w.slab * sc.delta[a]) * sc.f[b];
@@ -273,7 +272,7 @@ void ComputeDissipation::finish_sample() {
   const friction::SampleInput in = unpack(g1);
   friction::SampleGeometry geo;
   try {
-    geo = friction::sample_geometry(in, wall_ != nullptr, {domain->boxlo[1], domain->boxhi[1]},
+    geo = friction::sample_geometry(in, layer_, {domain->boxlo[1], domain->boxhi[1]},
                                     domain->xprd * domain->zprd, stats_.memory);
   } catch (const friction::ArgError& e) {
     fail(e.what());
@@ -301,6 +300,7 @@ void ComputeDissipation::finish_sample() {
            ") at step " + std::to_string(update->ntimestep) + ": numerical blow-up (check the timestep)");
   stats_.add(values, geo.detached);
   run_samples_ += 1;
+  run_phi_sum_ += values.column[friction::diss::kPhi];
   run_top_touched_ += geo.top_touched ? 1 : 0;
   run_bottom_touched_ += geo.bottom_touched ? 1 : 0;
   if (args_.profile_bins > 0) {

@@ -5,11 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string>
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_gravity.h"
+#include "modify.h"
 #include "update.h"
 
 #include "compute_dissipation/compute_dissipation.h"
@@ -40,15 +44,39 @@ bool ComputeDissipation::check_timestep() {
   MPI_Allreduce(&vmax_local, &vmax_group, 1, MPI_DOUBLE, MPI_MAX, world);
   double kn = 0.0;
   for (const friction::HertzHistoryParams& p : params_) kn = std::max(kn, p.k_n / p.nktv2p);
-  // impact speeds: sqrt(P/rho) (the wall's set pressure) and the walls' relative
-  // speed 2|vx|, an upper bound of relative grain speeds in the layer; without a
-  // wall fix, twice the fastest grain of the group
+  // The impact speed scale, in this order: keyword impact_velocity; the wall
+  // fix's pressure velocity sqrt(P/rho) and the walls' relative speed 2|vx|
+  // (an upper bound of relative grain speeds in the layer); under gravity
+  // sqrt(g d), the speed of a fall over one grain diameter (it does not vanish
+  // for a scene at rest); else twice the fastest grain of the group (0 at rest:
+  // then no advice).
   double v_p = 0.0, v_max = 2.0 * vmax_group;
-  if (wall_) {
+  std::string source = "twice the fastest grain of the group";
+  const double g_mag = gravity_magnitude();
+  if (args_.impact_velocity > 0.0) {
+    v_p = v_max = args_.impact_velocity;
+    source = "keyword impact_velocity";
+  } else if (wall_) {
     v_p = std::sqrt(std::max(0.0, wall_->compute_vector(friction::wall::kTarget)) / g[1]);
-    v_max = std::max(v_p, 2.0 * std::fabs(wall_->compute_vector(friction::wall::kVxTop)));
+    const double v_walls = 2.0 * std::fabs(wall_->compute_vector(friction::wall::kVxTop));
+    v_max = std::max(v_p, v_walls);
+    source = v_walls > v_p ? "the walls' relative speed 2|vx|" : "the pressure velocity sqrt(P/rho)";
+  } else if (g_mag > 0.0) {
+    v_p = std::sqrt(g_mag * 2.0 * g[0]);
+    if (v_p >= v_max) {
+      v_max = v_p;
+      source = "sqrt(g d) under gravity";
+    }
   }
-  if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) return true;  // nothing moves yet: no velocity scale
+  if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) {  // nothing moves yet: no velocity scale
+    if (comm->me == 0 && kn > 0.0) {
+      const char* line = "compute dissipation: no time-step advice: the grains are at rest and there is no wall "
+                         "fix and no gravity to give an impact speed (keyword impact_velocity gives one)";
+      if (screen) std::fprintf(screen, "%s\n", line);
+      if (logfile) std::fprintf(logfile, "%s\n", line);
+    }
+    return true;
+  }
   friction::TimestepAdvice a;
   try {
     a = friction::timestep_advice(2.0 * g[0], g[1], kn, v_p, v_max, update->dt);
@@ -58,8 +86,9 @@ bool ComputeDissipation::check_timestep() {
   char buf[512];
   std::snprintf(buf, sizeof(buf),
                 "compute dissipation: dt %.4g = t_c/%.1f, t_c %.4g the Hertz collision time of the smallest grains "
-                "(d %.4g, k_n %.4g) at the fastest expected impact %.4g; recommended dt <= %.4g (t_c/20)",
-                update->dt, a.t_c_fast / update->dt, a.t_c_fast, 2.0 * g[0], kn, v_max, a.recommended_dt);
+                "(d %.4g, k_n %.4g) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
+                update->dt, a.t_c_fast / update->dt, a.t_c_fast, 2.0 * g[0], kn, v_max, source.c_str(),
+                a.recommended_dt);
   if (comm->me == 0) {
     if (screen) std::fprintf(screen, "%s\n", buf);
     if (logfile) std::fprintf(logfile, "%s\n", buf);
@@ -67,16 +96,29 @@ bool ComputeDissipation::check_timestep() {
   if (a.unstable) {
     std::snprintf(buf, sizeof(buf),
                   "the timestep (command 'timestep') %.4g is beyond the stability of velocity Verlet for this "
-                  "contact law: above 0.3 t_c = %.4g at the pressure velocity %.4g collisions create energy; use "
+                  "contact law: above 0.3 t_c = %.4g at the slowest expected impact %.4g collisions create energy; use "
                   "dt <= %.4g", update->dt, a.stability_dt, v_p, a.recommended_dt);
     fail(buf);
   }
   if (a.coarse) {
     std::snprintf(buf, sizeof(buf),
                   "compute dissipation: the timestep %.4g is coarser than t_c/10 = %.4g at the fastest expected "
-                  "impact: binary-collision restitution is off by more than 0.01 (README, time-step guard)",
+                  "impact: binary-collision restitution is off by more than 0.01 (docs/timestep-guard.md)",
                   update->dt, a.accuracy_dt);
     error->warning(FLERR, buf);
   }
   return true;
+}
+
+double ComputeDissipation::gravity_magnitude() const {
+  double largest = 0.0;
+  for (int k = 0; k < modify->nfix; ++k) {
+    if (std::strcmp(modify->fix[k]->style, "gravity") != 0) continue;
+    FixGravity* fg = dynamic_cast<FixGravity*>(modify->fix[k]);
+    if (!fg) continue;
+    double gv[3] = {0.0, 0.0, 0.0};
+    fg->get_gravity(gv);
+    largest = std::max(largest, std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]));
+  }
+  return largest;
 }

@@ -11,14 +11,44 @@ bool parse_on_off(const std::string& key, const std::string& v) {
   if (v == "off" || v == "no") return false;
   throw ArgError(key, "expected 'on' or 'off', got '" + v + "'");
 }
+
+// the n-th value after keyword args[i] (n = 1, 2)
+const std::string& nth_value(const std::vector<std::string>& args, std::size_t i, std::size_t n) {
+  if (i + n >= args.size())
+    throw ArgError(args[i], n == 1 ? "missing value" : "expects " + std::to_string(n) + " values");
+  return args[i + n];
+}
 }  // namespace
 
 DissipationArgs parse_dissipation_args(const std::vector<std::string>& args) {
   DissipationArgs out;
-  for (std::size_t i = 0; i < args.size(); i += 2) {
+  std::string layer_keyword;  // the keyword that set the layer, for conflicts
+  auto set_layer = [&](const std::string& key) {
+    if (!layer_keyword.empty() && layer_keyword != key)
+      throw ArgError(key, "cannot be combined with '" + layer_keyword +
+                              "': the layer comes from one of wall, wall_groups, layer");
+    layer_keyword = key;
+  };
+  for (std::size_t i = 0; i < args.size();) {
     const std::string& key = args[i];
+    std::size_t used = 2;
     if (key == "wall") {
+      set_layer(key);
       out.wall_fix = value_after(args, i);
+    } else if (key == "wall_groups") {
+      set_layer(key);
+      out.wall_bottom = nth_value(args, i, 1);
+      out.wall_top = nth_value(args, i, 2);
+      if (out.wall_bottom == out.wall_top) throw ArgError(key, "the bottom and top groups must differ");
+      used = 3;
+    } else if (key == "layer") {
+      set_layer(key);
+      out.layer_lo = parse_number(key, nth_value(args, i, 1));
+      out.layer_hi = parse_number(key, nth_value(args, i, 2));
+      if (!(out.layer_hi > out.layer_lo))
+        throw ArgError(key, "YHI must be above YLO, got " + args[i + 1] + " " + args[i + 2]);
+      out.fixed_layer = true;
+      used = 3;
     } else if (key == "start") {
       out.start = parse_integer(key, value_after(args, i));
       if (out.start < 0) throw ArgError(key, "must be >= 0, got " + value_after(args, i));
@@ -35,9 +65,13 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args) {
         throw ArgError(key, "the number of bins must be in 1.." + std::to_string(kMaxProfileBins) + ", got " +
                                 value_after(args, i));
       out.profile_bins = static_cast<int>(n);
+    } else if (key == "impact_velocity") {
+      out.impact_velocity = parse_number(key, value_after(args, i));
+      if (!(out.impact_velocity > 0.0)) throw ArgError(key, "must be > 0, got " + value_after(args, i));
     } else {
       throw ArgError(key, "unknown keyword");
     }
+    i += used;
   }
   return out;
 }

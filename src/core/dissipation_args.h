@@ -1,7 +1,7 @@
 // Arguments of `compute ID group dissipation ...`, parsed without LIGGGHTS
-// (unit-tested, fuzzable). Syntax (README has the table):
-//   [wall FIX_ID] [start N] [every N] [tangential_damping on|off] [limitForce on|off]
-//   [profile N]
+// (unit-tested, fuzzable). Syntax (docs/compute-dissipation.md has the table):
+//   [wall FIX_ID | wall_groups BOTTOM TOP | layer YLO YHI] [start N] [every N]
+//   [profile N] [impact_velocity V] [tangential_damping on|off] [limitForce on|off]
 #pragma once
 #include <string>
 #include <vector>
@@ -9,12 +9,18 @@
 namespace friction {
 
 struct DissipationArgs {
-  std::string wall_fix;        // ID of a fix pressure/wall; empty: no walls (V = box volume)
+  // The layer: at most one of the three.
+  std::string wall_fix;        // ID of a fix pressure/wall; empty: none
+  std::string wall_bottom, wall_top;  // wall_groups: groups of grains driven as walls (e.g. fix move)
+  bool fixed_layer = false;    // layer YLO YHI: fixed bounds in y [length]
+  double layer_lo = 0.0, layer_hi = 0.0;
   long long start = 0;         // first step that is sampled (steady state), >= 0
   long long every = 100;       // sampling interval [steps], >= 1
   bool tangential_damping = true;  // must match the pair style's setting (LIGGGHTS default on)
   bool limit_force = false;        // must match the pair style's limitForce (LIGGGHTS default off)
   int profile_bins = 0;            // bins of the profile array across the layer; 0: no array
+  double impact_velocity = 0.0;    // the time-step guard's impact speed [length/time]; 0: from the scene
+  bool has_walls() const { return !wall_fix.empty() || !wall_bottom.empty(); }
 };
 inline constexpr int kMaxProfileBins = 10000;
 

@@ -6,11 +6,12 @@
 
 namespace friction {
 
-SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval& box_y, double area,
+SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, const Interval& box_y, double area,
                                LayerMemory& memory) {
   SampleGeometry g;
   g.area = area;
-  g.layer = box_y;
+  g.layer = spec.kind == LayerKind::kFixed ? spec.fixed : box_y;
+  const bool walls = spec.kind == LayerKind::kWalls;
   if (walls) {
     if (!(in.top_grains.count > 0.0 && in.bottom_grains.count > 0.0))
       throw ArgError("wall", "a wall group has no grains");
@@ -39,9 +40,9 @@ SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval
   return g;
 }
 
-StressWeights stress_weights(const SampleGeometry& g, bool walls, double y_i, double y_j) {
+StressWeights stress_weights(const SampleGeometry& g, const LayerSpec& spec, double y_i, double y_j) {
   StressWeights w;
-  if (walls) {
+  if (spec.kind != LayerKind::kBox) {
     w.slab = branch_fraction(y_i, y_j, g.slab.lo, g.slab.hi);
     w.layer = branch_fraction(y_i, y_j, g.layer.lo, g.layer.hi);
   }

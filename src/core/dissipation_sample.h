@@ -62,9 +62,20 @@ struct SampleGeometry {
   BinGrid kinetic_bins;    // the velocity profile the kinetic stress subtracts
 };
 
+// Where the layer comes from: the box (no keyword; V is the whole box), fixed
+// bounds (keyword `layer`: no wall grains, so the slab is the layer and the
+// shear rate is the profile's slope), or walls of grains (`wall`,
+// `wall_groups`: bounds where the group touches them, the inner slab, the
+// walls' velocity difference over h).
+enum class LayerKind { kBox, kFixed, kWalls };
+struct LayerSpec {
+  LayerKind kind = LayerKind::kBox;
+  Interval fixed;  // kFixed
+};
+
 // Throws ArgError("wall", ...) when a wall group has no grains or the top
 // wall is not above the bottom wall. `box_y`: the box's y extent.
-SampleGeometry sample_geometry(const SampleInput& in, bool walls, const Interval& box_y, double area,
+SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, const Interval& box_y, double area,
                                LayerMemory& memory);
 
 // Stage 2 sums over the stored contacts (rates with the full-step velocities).
@@ -75,12 +86,12 @@ struct ContactSums {
 };
 
 // Weights of one contact whose branch vector runs from y_i to y_j: its
-// fraction inside the slab and inside the layer (1 and 1 without walls: the
-// whole box, where a periodic y would make fractions meaningless).
+// fraction inside the slab and inside the layer (1 and 1 for the box, where a
+// periodic y would make fractions meaningless).
 struct StressWeights {
   double slab = 1.0, layer = 1.0;
 };
-StressWeights stress_weights(const SampleGeometry& g, bool walls, double y_i, double y_j);
+StressWeights stress_weights(const SampleGeometry& g, const LayerSpec& spec, double y_i, double y_j);
 
 struct SampleValues {
   double column[diss::kNumSample] = {};

@@ -48,3 +48,29 @@ TEST(DissipationArgs, ErrorsNameTheKeyword) {
   EXPECT_EQ(error_keyword({"limitForce"}), "limitForce");
   EXPECT_EQ(error_keyword({"sample", "3"}), "sample");
 }
+
+TEST(DissipationArgs, LayerKeywordsAndImpactVelocity) {
+  const auto g = parse_dissipation_args({"wall_groups", "bot", "top", "every", "5"});
+  EXPECT_EQ(g.wall_bottom, "bot");
+  EXPECT_EQ(g.wall_top, "top");
+  EXPECT_TRUE(g.has_walls());
+  EXPECT_EQ(g.every, 5);
+  const auto l = parse_dissipation_args({"layer", "0.001", "0.02", "impact_velocity", "0.5", "profile", "10"});
+  EXPECT_TRUE(l.fixed_layer);
+  EXPECT_DOUBLE_EQ(l.layer_lo, 0.001);
+  EXPECT_DOUBLE_EQ(l.layer_hi, 0.02);
+  EXPECT_FALSE(l.has_walls());
+  EXPECT_DOUBLE_EQ(l.impact_velocity, 0.5);
+  EXPECT_EQ(l.profile_bins, 10);
+  EXPECT_EQ(error_keyword({"layer", "0.02", "0.01"}), "layer");
+  EXPECT_EQ(error_keyword({"layer", "0.02"}), "layer");
+  EXPECT_EQ(error_keyword({"layer", "a", "1"}), "layer");
+  EXPECT_EQ(error_keyword({"wall_groups", "bot"}), "wall_groups");
+  EXPECT_EQ(error_keyword({"wall_groups", "bot", "bot"}), "wall_groups");
+  EXPECT_EQ(error_keyword({"wall", "walls", "layer", "0", "1"}), "layer");
+  EXPECT_EQ(error_keyword({"layer", "0", "1", "wall_groups", "a", "b"}), "wall_groups");
+  EXPECT_EQ(error_keyword({"impact_velocity", "0"}), "impact_velocity");
+  EXPECT_EQ(error_keyword({"impact_velocity", "-1"}), "impact_velocity");
+  EXPECT_EQ(error_keyword({"profile", "0"}), "profile");
+  EXPECT_EQ(error_keyword({"profile", "10001"}), "profile");
+}

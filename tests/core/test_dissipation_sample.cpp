@@ -14,6 +14,7 @@
 using namespace friction;
 
 namespace {
+const LayerSpec kWalls{LayerKind::kWalls, {}}, kBox{};
 // 1000 grains of d = 1e-3 between walls at y = 0 and 0.02, both walls touched,
 // walls moving at -1 and +1: gammadot = 100.
 SampleInput cell() {
@@ -33,7 +34,7 @@ SampleInput cell() {
 
 TEST(DissipationSample, GeometryBetweenWalls) {
   LayerMemory mem;
-  const SampleGeometry g = sample_geometry(cell(), true, {-0.01, 0.05}, 1e-4, mem);
+  const SampleGeometry g = sample_geometry(cell(), kWalls, {-0.01, 0.05}, 1e-4, mem);
   EXPECT_NEAR(g.layer.lo, 0.0, 1e-15);
   EXPECT_NEAR(g.layer.hi, 0.02, 1e-15);
   EXPECT_NEAR(g.d, 1e-3, 1e-15);
@@ -48,31 +49,48 @@ TEST(DissipationSample, GeometryBetweenWalls) {
   SampleInput in = cell();
   in.grains.y = 1000 * 0.01, in.grains.yy = 1000 * (0.01 * 0.01 + 1e-6);  // var y = 1e-6
   in.grains.vx = 0, in.grains.yvx = 1000 * 30 * 1e-6;                      // cov(y, vx) = 30e-6
-  const SampleGeometry b = sample_geometry(in, false, {-0.01, 0.05}, 1e-4, mem);
+  const SampleGeometry b = sample_geometry(in, kBox, {-0.01, 0.05}, 1e-4, mem);
   EXPECT_DOUBLE_EQ(b.layer.length(), 0.06);
   EXPECT_DOUBLE_EQ(b.slab.length(), 0.06);
   EXPECT_NEAR(b.shear_rate, 30.0, 1e-9);
   EXPECT_NEAR(b.gammadot_profile, 30.0, 1e-9);
 }
 
+TEST(DissipationSample, GeometryOfAFixedLayer) {
+  LayerMemory mem;
+  SampleInput in = cell();
+  const LayerSpec fixed{LayerKind::kFixed, {0.002, 0.012}};
+  in.grains.y = 1000 * 0.007, in.grains.yy = 1000 * (0.007 * 0.007 + 1e-6);
+  in.grains.vx = 0, in.grains.yvx = 1000 * 20 * 1e-6;
+  const SampleGeometry g = sample_geometry(in, fixed, {-0.01, 0.05}, 1e-4, mem);
+  EXPECT_DOUBLE_EQ(g.layer.lo, 0.002);
+  EXPECT_DOUBLE_EQ(g.layer.hi, 0.012);
+  EXPECT_DOUBLE_EQ(g.slab.length(), 0.01);    // no wall grains: the slab is the layer
+  EXPECT_NEAR(g.volume, 1e-6, 1e-20);
+  EXPECT_NEAR(g.shear_rate, 20.0, 1e-9);      // the profile's slope
+  const StressWeights w = stress_weights(g, fixed, 0.0115, 0.0125);
+  EXPECT_NEAR(w.layer, 0.5, 1e-12);           // half of it above the layer
+  EXPECT_NEAR(w.slab, 0.5, 1e-12);
+}
+
 TEST(DissipationSample, GeometryRefusesBadWalls) {
   LayerMemory mem;
   SampleInput in = cell();
   in.top_grains.count = 0;
-  EXPECT_THROW(sample_geometry(in, true, {0, 1}, 1, mem), ArgError);
+  EXPECT_THROW(sample_geometry(in, kWalls, {0, 1}, 1, mem), ArgError);
   in = cell();
   in.top_contacts = {10, 10 * -0.01, 10};  // top bound below the bottom
-  EXPECT_THROW(sample_geometry(in, true, {0, 1}, 1, mem), ArgError);
+  EXPECT_THROW(sample_geometry(in, kWalls, {0, 1}, 1, mem), ArgError);
 }
 
 TEST(DissipationSample, StressWeights) {
   LayerMemory mem;
-  const SampleGeometry g = sample_geometry(cell(), true, {-0.01, 0.05}, 1e-4, mem);
+  const SampleGeometry g = sample_geometry(cell(), kWalls, {-0.01, 0.05}, 1e-4, mem);
   // a wall contact from y = 0.0195 (inside) to 0.0205 (beyond the top bound 0.02)
-  const StressWeights w = stress_weights(g, true, 0.0195, 0.0205);
+  const StressWeights w = stress_weights(g, kWalls, 0.0195, 0.0205);
   EXPECT_NEAR(w.layer, 0.5, 1e-12);
   EXPECT_NEAR(w.slab, 0.0, 1e-12);  // the slab ends at 0.019
-  const StressWeights n = stress_weights(g, false, 0.0195, 0.0205);
+  const StressWeights n = stress_weights(g, kBox, 0.0195, 0.0205);
   EXPECT_EQ(n.layer, 1.0);
   EXPECT_EQ(n.slab, 1.0);
 }
@@ -80,7 +98,7 @@ TEST(DissipationSample, StressWeights) {
 TEST(DissipationSample, ValuesTotalStressAndLayer) {
   LayerMemory mem;
   const SampleInput in = cell();
-  const SampleGeometry g = sample_geometry(in, true, {-0.01, 0.05}, 1e-4, mem);
+  const SampleGeometry g = sample_geometry(in, kWalls, {-0.01, 0.05}, 1e-4, mem);
   ContactSums c;
   const double v_slab = 1e-4 * 0.018, v_layer = 2e-6;
   c.slab_lf[1][1] = 900.0 * v_slab;    // contact sigma_yy 900 over the slab
@@ -195,7 +213,7 @@ TEST(DissipationProfile, ColumnsOfAUniformShear) {
 TEST(DissipationStatistics, VectorAndRestart) {
   LayerMemory mem;
   const SampleInput in = cell();
-  const SampleGeometry g = sample_geometry(in, true, {-0.01, 0.05}, 1e-4, mem);
+  const SampleGeometry g = sample_geometry(in, kWalls, {-0.01, 0.05}, 1e-4, mem);
   ContactSums c;
   c.slab_lf[1][1] = 900.0 * 1e-4 * 0.018;
   c.slab_lf[1][0] = -360.0 * 1e-4 * 0.018;

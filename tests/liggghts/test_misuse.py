@@ -39,7 +39,7 @@ checks.check(r.returncode == 0 and "compute dissipation: dt " in r.output,
 # 2. a group with wall grains is refused (before: phi 0.715, Z 1.71 reported)
 for grp in ("all", "bot"):
     r = run(f"compute d {grp} dissipation wall walls")
-    ok, lines = has(r, "ERROR", "compute dissipation", f"group '{grp}' contains", "walls of fix walls")
+    ok, lines = has(r, "ERROR", "compute dissipation", f"group '{grp}' contains", "grains of the walls, fix walls")
     checks.check(r.returncode != 0 and ok, f"group {grp} with wall grains: ERROR ({lines})")
 
 # 3. a group that never touches one wall: WARNING at the end of the run (before: rc 0, phi 0.22, silent).
@@ -136,4 +136,51 @@ r = harness.run(harness.lattice_script(walls_fix="", extra="change_box all tricl
                 timeout=300)
 ok, lines = has(r, "ERROR", "compute dissipation", "triclinic")
 checks.check(r.returncode != 0 and ok, f"triclinic box: ERROR ({lines})")
+
+# 15. time-step advice from a scene at rest: a velocity scale that does not vanish
+nowall = dict(walls="")
+r = run("fix grav all gravity 9.81 vector 0 -1 0\ncompute d flow dissipation", **nowall)
+adv = [l for l in r.output.splitlines() if l.startswith("compute dissipation: dt ")]
+checks.check(r.returncode == 0 and adv and "(sqrt(g d) under gravity)" in adv[0] and
+             f"impact {math.sqrt(9.81 * 1e-3):.4g} " in adv[0], f"at rest under gravity: sqrt(g d) ({adv[:1]})")
+r = run("compute d flow dissipation", **nowall)
+checks.check(r.returncode == 0 and "no time-step advice: the grains are at rest" in r.output,
+             "at rest without wall or gravity: says why there is no advice")
+r = run("compute d flow dissipation impact_velocity 0.5", **nowall)
+adv = [l for l in r.output.splitlines() if l.startswith("compute dissipation: dt ")]
+checks.check(r.returncode == 0 and adv and "impact 0.5 (keyword impact_velocity)" in adv[0],
+             f"keyword impact_velocity: used and named ({adv[:1]})")
+
+# 16. a layer without fix pressure/wall: fixed bounds, or wall groups moved by other fixes
+Y0, Y1 = 0.0012, 0.0072
+r = run(f"compute d flow dissipation layer {Y0} {Y1} every 100\nvariable n equal count(flow)\n"
+        f"variable A equal lx*lz\nthermo_style custom step c_d[{D('phi')}] c_d[{D('layer_h')}] v_n v_A\n"
+        "thermo_modify format float %.17g", **nowall)
+if checks.check(r.returncode == 0, f"keyword layer runs ({r.errors()[:1]})"):
+    t = r.runs(["step", "phi", "h", "n", "A"])[-1]
+    want = t["n"][-1] * math.pi * 1e-9 / 6 / (t["A"][-1] * (Y1 - Y0))
+    checks.check(abs(t["phi"][-1] / want - 1) < 1e-12 and abs(t["h"][-1] - (Y1 - Y0)) < 1e-15,
+                 f"layer {Y0} {Y1}: phi {t['phi'][-1]:.12g} = N pi d^3 / 6 / (A h) {want:.12g}")
+both = (f"compute a flow dissipation wall walls every 10\ncompute b flow dissipation wall_groups bot top every 10\n"
+        "thermo_style custom step " + " ".join(f"c_a[{k + 1}] c_b[{k + 1}]" for k in range(len(harness.DISS_MEANS)))
+        + "\nthermo_modify format float %.17g")
+r = run(both)
+if checks.check(r.returncode == 0, f"wall and wall_groups side by side ({r.errors()[:1]})"):
+    t = r.runs()[-1]
+    cols = list(t)[1:]
+    diff = [harness.DISS_MEANS[k] for k in range(len(harness.DISS_MEANS))
+            if harness.DISS_MEANS[k] != "gammadot_wall" and t[cols[2 * k]][-1] != t[cols[2 * k + 1]][-1]]
+    checks.check(not diff, f"wall_groups bot top = wall walls in every column but gammadot_wall (differ: {diff})")
+r = run("group few id <> 200 215\ngroup fewflow intersect few flow\ncompute d fewflow dissipation every 10", **nowall)
+ok, lines = has(r, "WARNING", "compute dissipation", "fills a solid fraction of only")
+checks.check(r.returncode == 0 and ok, f"a group filling little of the box, no layer keyword: WARNING ({lines})")
+for args, expect in (("layer 0.002 0.001", "keyword 'layer': YHI must be above YLO"),
+                     ("layer -1 0.005", "keyword 'layer': the bounds must lie inside the box"),
+                     ("wall_groups bot nosuch", "keyword 'wall_groups': group 'nosuch' does not exist"),
+                     ("wall_groups bot empty", "keyword 'wall_groups': group 'empty' has no atoms"),
+                     ("wall walls layer 0 0.005", "keyword 'layer': cannot be combined with 'wall'"),
+                     ("impact_velocity 0", "keyword 'impact_velocity': must be > 0")):
+    r = run(f"compute d flow dissipation {args}")
+    ok, lines = has(r, "ERROR", "compute dissipation", expect)
+    checks.check(r.returncode != 0 and ok, f"{args}: ERROR ({lines})")
 checks.done()
