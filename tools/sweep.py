@@ -711,7 +711,7 @@ def drift_ok(y, rel_tol):
 def steady_window(blocks, keys, min_left=4, rel_tol=0.02):
     """(start, accepted): the steady window is blocks[start:].
 
-    Rule (stated in README): segment 0 starts from rest and is always
+    Rule (stated in docs/sweeps.md): segment 0 starts from rest and is always
     dropped. The window starts at the earliest block s >= 1 such that the
     blocks s..n-1 (at least min_left of them) show no drift (drift_ok) in any
     of `keys`; if there is none, the point is not steady yet (the window is the
@@ -728,7 +728,7 @@ def decumulate(segs):
     """The blocks of a point from its segments' printed values.
 
     compute dissipation keeps its running statistics in restart files (a
-    compute with the same ID continues them, README), and every segment
+    compute with the same ID continues them, docs/compute-dissipation.md), and every segment
     continues from the previous segment's restart with the compute `diss`:
     the values segment n prints are means over the samples of segments
     0..n, not of segment n alone. (`samples` counts them; test_sweep checks
@@ -781,7 +781,7 @@ def decumulate(segs):
     return blocks
 
 
-# The three balances of a block (README, docs/friction-measures.md):
+# The three balances of a block (docs/sweeps.md, docs/friction-measures.md):
 #   energy    r_energy = (W - D - dKE - dU) / W: wall work W = wall power x duration
 #             (fix pressure/wall, every step) against the sampled contact work
 #             D = (diss + stick_power) x duration and the change of the group's

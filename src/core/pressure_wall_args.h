@@ -1,5 +1,5 @@
 // Arguments of `fix ID group pressure/wall ...`, parsed without LIGGGHTS so the
-// parser can be unit-tested and fuzzed. Syntax (README has the full table):
+// parser can be unit-tested and fuzzed. Syntax (docs/fix-pressure-wall.md has the full table):
 //   bottom G  top G  pressure P|v_name  [vx V|v_name] [shear both|top]
 //   [mass M] [zeta Z]
 // Units follow the LIGGGHTS `units` in force (pressure = force/area,

@@ -1,7 +1,7 @@
 """tools/figures.py on the committed sweep tables (results/*.csv): every
 figure and the fits file are written, and the fits file reports the fits
 (keeps the plotting working on a fresh machine; the figures' content is
-reviewed by eye in README)."""
+reviewed by eye in docs/results.md)."""
 import os
 import subprocess
 import sys
