@@ -516,8 +516,7 @@ class Sweep:
         blocks = decumulate(segs)
         start, accepted = steady_window(blocks, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
         row = average(blocks[start:])
-        if "r_energy" in row:
-            row["r_energy_window"] = window_energy_residual(blocks[start:])
+        row.update(window_balances(blocks[start:]))
         tP = self.num["tP"]
         window_tP = sum(s["steps"] for s in segs[start:]) * self.num["dt"] / tP
         total_tP = sum(s["steps"] for s in segs) * self.num["dt"] / tP
@@ -781,53 +780,86 @@ def decumulate(segs):
     return blocks
 
 
-# The three balances of a block (docs/sweeps.md, docs/friction-measures.md):
-#   energy    r_energy = (W - D - dKE - dU) / W: wall work W = wall power x duration
-#             (fix pressure/wall, every step) against the sampled contact work
-#             D = (diss + stick_power) x duration and the change of the group's
-#             kinetic and elastic energy between the last samples of this segment
-#             and the previous one (NaN for the first block)
-#   momentum  r_momentum = mu_wall / mu_total_of_means - 1: the walls' traction
-#             ratio against the bulk (slab) total-stress ratio
-#   Eq. 6     r_eq6 = mu6_total_of_means / mu_total_of_means - 1: the energy
+# The balances of a point (docs/sweeps.md, docs/friction-measures.md), over
+# the steady window's blocks, as ratios of window means (a block's ratio is
+# noisy where its denominator is: the walls' normal stress of a sloshing grain
+# gas), each with a jackknife standard error over the blocks:
+#   energy    r_energy = (W - D - dKE - dU) / W: wall work W = wall power x
+#             duration (fix pressure/wall, every step) against the sampled contact
+#             work D = (diss + stick_power) x duration and the change of the
+#             group's kinetic and elastic energy from the last sample before the
+#             window to its last sample
+#   momentum  r_momentum = mu_wall_of_means / mu_total_window - 1: the walls'
+#             traction ratio (mean shear over the mean normal stress of both
+#             walls) against the bulk (slab) total-stress ratio of means; and its
+#             two parts r_shear (wall shear against the total shear stress) and
+#             r_normal (walls' normal stress against the total sigma_yy)
+#   Eq. 6     r_eq6 = mu6_total_window / mu_total_window - 1: the energy
 #             balance's friction with the total sigma_yy against the total-stress mu
-BALANCES = ["r_energy", "r_momentum", "r_eq6"]
-
-
-BALANCE_INPUTS = ("mu_total_of_means", "mu6_total_of_means", "mu_wall", "wall_power", "diss", "stick_power",
-                  "last_kinetic", "last_elastic", "steps", "dt")
+BALANCES = ["r_energy", "r_momentum", "r_shear", "r_normal", "r_eq6", "mu_wall_of_means", "mu_total_window",
+            "mu6_total_window", "mu7_window"]
+BALANCE_INPUTS = ("sigma_yy_total", "sigma_yx_total", "mu6_total_of_means", "wall_power", "diss", "stick_power",
+                  "last_kinetic", "last_elastic", "steps", "dt", "sigma_top_over_P", "sigma_bottom_over_P",
+                  "mu_wall", "sigma_yy", "sigma_yx")
 
 
 def balances(blocks):
-    """Adds the balances to each block (tables of older versions lack their inputs: then nothing)."""
+    """Per block, the additive pieces of the window balances (tables of older
+    versions lack their inputs: then nothing)."""
     prev = None
+    P = cfg.SCENE["P"]
     for b in blocks:
         if any(k not in b for k in BALANCE_INPUTS):
             return
-        duration = b.get("steps", float("nan")) * b.get("dt", float("nan"))
+        duration = b["steps"] * b["dt"]
         b["wall_work"] = b["wall_power"] * duration
         b["contact_work"] = (b["diss"] + b["stick_power"]) * duration
-        if prev is not None:
-            b["d_kinetic"] = b["last_kinetic"] - prev["last_kinetic"]
-            b["d_elastic"] = b["last_elastic"] - prev["last_elastic"]
-        else:
-            b["d_kinetic"] = b["d_elastic"] = float("nan")
-        w = b["wall_work"]
-        b["r_energy"] = (w - b["contact_work"] - b["d_kinetic"] - b["d_elastic"]) / w if w else float("nan")
-        mt = b["mu_total_of_means"]
-        b["r_momentum"] = b["mu_wall"] / mt - 1 if mt else float("nan")
-        b["r_eq6"] = b["mu6_total_of_means"] / mt - 1 if mt else float("nan")
+        nan = float("nan")
+        b["d_kinetic"] = b["last_kinetic"] - prev["last_kinetic"] if prev is not None else nan
+        b["d_elastic"] = b["last_elastic"] - prev["last_elastic"] if prev is not None else nan
+        b["wall_sigma"] = 0.5 * (b["sigma_top_over_P"] + b["sigma_bottom_over_P"]) * P  # both walls' mean
+        b["wall_shear"] = b["mu_wall"] * b["sigma_top_over_P"] * P  # the fix's mean shear stress
+        syy = b["sigma_yy_total"]
+        b["gdot_v"] = (b["diss"] + b["stick_power"]) / (b["mu6_total_of_means"] * syy) \
+            if b["mu6_total_of_means"] * syy else nan
         prev = b
 
 
-def window_energy_residual(blocks):
-    """(W - D - dKE - dU) / W summed over the blocks (dKE and dU telescope)."""
-    keys = ("wall_work", "contact_work", "d_kinetic", "d_elastic")
-    if not blocks or any(k not in blocks[0] for k in keys):
-        return float("nan")
-    tot = {k: sum(b[k] for b in blocks) for k in keys}
-    w = tot["wall_work"]
-    return (w - tot["contact_work"] - tot["d_kinetic"] - tot["d_elastic"]) / w if w else float("nan")
+def _window_values(m):
+    """The window balances from (block-averaged) means m."""
+    nan = float("nan")
+    div = (lambda a, c: a / c if c else nan)
+    w = m["wall_work"]
+    mu_wall = div(m["wall_shear"], m["wall_sigma"])
+    mu_tot = div(m["sigma_yx_total"], m["sigma_yy_total"])
+    mu6 = div(m["diss"] + m["stick_power"], m["sigma_yy_total"] * m["gdot_v"])
+    return dict(r_energy=div(w - m["contact_work"] - m["d_kinetic"] - m["d_elastic"], w),
+                r_momentum=div(mu_wall, mu_tot) - 1, r_shear=div(m["wall_shear"], m["sigma_yx_total"]) - 1,
+                r_normal=div(m["wall_sigma"], m["sigma_yy_total"]) - 1, r_eq6=div(mu6, mu_tot) - 1,
+                mu_wall_of_means=mu_wall, mu_total_window=mu_tot, mu6_total_window=mu6,
+                mu7_window=div(m["sigma_yx"], m["sigma_yy"]))
+
+
+def window_balances(blocks):
+    """BALANCES over the blocks (equal durations: a plain mean is the time mean), each
+    with a jackknife standard error `_err` over the blocks; {} without inputs."""
+    keys = ("wall_work", "contact_work", "d_kinetic", "d_elastic", "wall_shear", "wall_sigma", "sigma_yx_total",
+            "sigma_yy_total", "diss", "stick_power", "gdot_v", "sigma_yx", "sigma_yy")
+    if not blocks or any(k not in b for b in blocks for k in keys):
+        return {}
+    arr = {k: np.array([b[k] for b in blocks], float) for k in keys}
+    full = _window_values({k: float(np.mean(v)) for k, v in arr.items()})
+    n = len(blocks)
+    out = dict(full)
+    for k in BALANCES:
+        out[k + "_err"] = float("nan")
+    if n > 2:
+        loo = [_window_values({k: float((v.sum() - v[i]) / (n - 1)) for k, v in arr.items()}) for i in range(n)]
+        for k in BALANCES:
+            th = np.array([x[k] for x in loo])
+            out[k + "_err"] = float(math.sqrt((n - 1) / n * np.sum((th - th.mean()) ** 2)))
+    out.update({k: float(np.sum(arr[k])) for k in ("wall_work", "contact_work", "d_kinetic", "d_elastic")})
+    return out
 
 
 def average(blocks):
@@ -863,8 +895,8 @@ COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipatio
 COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic")]
 WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix",
         "mu_wall_top", "mu_wall_bottom", "wall_power_shear", "wall_power_piston", "piston_vy_rms", "gap_std"]
-BALANCE_COLUMNS = [c for m in BALANCES for c in (m, m + "_err")] + ["r_energy_window", "wall_work", "contact_work",
-                                                                     "d_kinetic", "d_elastic"]
+BALANCE_COLUMNS = [c for m in BALANCES for c in (m, m + "_err")] + ["wall_work", "contact_work", "d_kinetic",
+                                                                     "d_elastic"]
 TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  + [c for m in COMPUTE_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in COMPUTE_EXTRAS for c in (m, m + "_err")]

@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""Profiles across the gap of a steady sweep point (compute dissipation's
+`profile` array): velocity, shear rate, solid fraction, granular temperature,
+contact / kinetic / total stresses, dissipation density and the local Eq. 4.
+
+  /usr/bin/python3 tools/profiles.py run ds1 17 --preset fast --bins 20 --strain 2
+  /usr/bin/python3 tools/profiles.py plot results/profiles/ds1-fast-p13.csv ... --out results/profiles/profiles.png
+
+`run` continues point 17's last segment restart (runs/<dataset>-<preset>/point_17,
+left by tools/sweep.py) for `--strain` more strain with a new compute of 20
+bins, and writes results/profiles/<dataset>-<preset>-p17.csv: one row per
+bin, the columns of src/core/profile_columns.def, plus the point's I, the
+run's vector totals (layer_h, mu_total_of_means, ...) as comment lines.
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import columns  # noqa: E402
+import sweep  # noqa: E402
+import sweep_config as cfg  # noqa: E402
+
+VECTOR_KEYS = ["I", "mu7_of_means", "mu6_of_means", "mu_total_of_means", "mu6_total_of_means", "mu7_layer_of_means",
+               "layer_h", "phi", "Z", "samples", "gammadot", "gammadot_profile", "diss", "stick_power"]
+
+
+def last_restart(pdir):
+    rs = sorted(f for f in os.listdir(pdir) if f.startswith("seg_") and f.endswith(".restart"))
+    if not rs:
+        raise SystemExit(f"profiles.py: no segment restart in {pdir} (run the sweep point first)")
+    return os.path.join(pdir, rs[-1])
+
+
+def run(args):
+    sw = sweep.Sweep(args.dataset, args.preset, 1, quiet=True)
+    pdir = os.path.join(sw.work, f"point_{args.point:02d}")
+    point = sweep.read_json(os.path.join(pdir, "point.json"))
+    pack = sweep.read_json(os.path.join(sw.work, "pack.json"))
+    plan = sw.point_plan(args.point, pack)
+    nseg = int(plan["nseg"] * args.strain / sw.pr["seg_strain"])
+    every = max(1, min(100, nseg // 2000))
+    nb = args.bins
+    ncol = len(columns.PROFILE_KEYS)
+    prof_cols = " ".join(f"c_prof[{k + 1}]" for k in range(ncol))
+    vec = " ".join(f"{k} $(c_prof[{columns.diss_index(k)}])" for k in VECTOR_KEYS)
+    script = f"""
+include ${{inputs}}/shear_params.lmp
+include ${{inputs}}/columns.lmp
+variable restart_file index {last_restart(pdir)}
+variable vwall equal {plan['vwall']!r}
+include ${{inputs}}/shear_restart.lmp
+compute prof flow dissipation wall walls start $(step+1) every {every} profile {nb}
+fix out all ave/time 1 1 {nseg} {prof_cols} mode vector file profile.txt
+thermo_style custom step f_walls[1] c_prof[${{col_mu7_of_means}}] c_prof[${{col_phi}}]
+thermo {max(1, nseg // 5)}
+run {nseg}
+print "profile vector: {vec}"
+"""
+    with tempfile.TemporaryDirectory(prefix="friction-profile-") as tmp:
+        with open(os.path.join(tmp, "in.profile"), "w") as f:
+            f.write(script)
+        cmd = sw.launcher.format(np=args.np).split() + [sw.exe, "-in", "in.profile", "-log", "log.profile",
+                                                       "-var", "inputs", sw.inputs]
+        for k, v in sw.variables().items():
+            cmd += ["-var", k, str(v)]
+        print(f"profiles.py: point {args.point} (I = {plan['I']:.4g}): {nseg} steps, {nb} bins", flush=True)
+        r = subprocess.run(cmd, cwd=tmp, env=sw.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if r.returncode != 0:
+            raise SystemExit("profiles.py: LIGGGHTS failed:\n" + "\n".join(sweep.errors(r.stdout) or
+                                                                           r.stdout.splitlines()[-20:]))
+        rows = [line.split() for line in open(os.path.join(tmp, "profile.txt")) if line.strip() and line[0] != "#"]
+        rows = [row[1:] for row in rows if len(row) == ncol + 1][-nb:]
+        vector = sweep.parse_pairs(r.stdout, "profile vector:")
+    out = args.out or os.path.join(ROOT, "results", "profiles", f"{args.dataset}-{args.preset}-p{args.point:02d}.csv")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out, "w", newline="") as f:
+        f.write(f"# tools/profiles.py run {args.dataset} {args.point} --preset {args.preset} --bins {nb} "
+                f"--strain {args.strain}; I_target {plan['I']:.6g}; sweep row mu7 {point.get('mu7', float('nan')):.6g}\n")
+        f.write("# vector: " + " ".join(f"{k} {vector.get(k, float('nan')):.10g}" for k in VECTOR_KEYS) + "\n")
+        w = csv.writer(f)
+        w.writerow(columns.PROFILE_KEYS)
+        w.writerows(rows)
+    print(f"profiles.py: wrote {os.path.relpath(out, ROOT)}")
+
+
+def read(path):
+    meta = {}
+    with open(path) as f:
+        lines = f.readlines()
+    for line in lines:
+        if line.startswith("# vector:"):
+            parts = line.split()[2:]
+            meta = {parts[k]: float(parts[k + 1]) for k in range(0, len(parts) - 1, 2)}
+    body = [line for line in lines if not line.startswith("#")]
+    rows = list(csv.DictReader(body))
+    data = {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return meta, data
+
+
+def plot(args):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    sets = [(p, *read(p)) for p in args.files]
+    panels = [("vx", "v_x [m/s]"), ("gammadot", "local shear rate [1/s]"), ("phi", "phi"),
+              ("temperature", "T [m^2/s^2]"), ("stress", "stress / P"), ("diss", "work density / (P gammadot)"),
+              ("mu", "friction")]
+    fig, axes = plt.subplots(len(sets), len(panels), figsize=(3.0 * len(panels), 2.6 * len(sets)), squeeze=False)
+    P = cfg.SCENE["P"]
+    for row, (path, meta, d) in enumerate(sets):
+        y = d["y_over_h"]
+        gd = meta.get("gammadot", 1.0)
+        for col, (key, label) in enumerate(panels):
+            ax = axes[row][col]
+            if key == "stress":
+                ax.plot(y, [v / P for v in d["sigma_yy_contact"]], "b-", label="sigma_yy contact")
+                ax.plot(y, [v / P for v in d["sigma_yy_total"]], "b--", label="sigma_yy total")
+                ax.plot(y, [v / P for v in d["sigma_yx_contact"]], "r-", label="shear contact")
+                ax.plot(y, [v / P for v in d["sigma_yx_total"]], "r--", label="shear total")
+                ax.plot(y, [v / P for v in d["sigma_yy_kin"]], "b:", label="sigma_yy kinetic")
+                ax.plot(y, [v / P for v in d["sigma_yx_kin"]], "r:", label="shear kinetic")
+            elif key == "diss":
+                for k, style in (("diss_n", "g-"), ("diss_s", "m-"), ("stick", "k:"), ("work", "k-")):
+                    ax.plot(y, [v / (P * gd) for v in d[k]], style, label=k)
+            elif key == "mu":
+                ax.plot(y, d["mu_total"], "r-", label="mu total stress")
+                ax.plot(y, d["mu6_local"], "k--", label="local Eq. 4")
+                ax.axhline(meta.get("mu_total_of_means", float("nan")), color="gray", lw=0.8, label="bulk (slab)")
+                ax.set_ylim(0, 1.2)
+            else:
+                ax.plot(y, d[key], "k.-")
+            if row == 0:
+                ax.set_title(label, fontsize=9)
+            if col == 0:
+                ax.set_ylabel(f"I = {meta.get('I', float('nan')):.3g}\n{os.path.basename(path)}", fontsize=8)
+            if row == len(sets) - 1:
+                ax.set_xlabel("y / h")
+            if key in ("stress", "diss", "mu") and row == 0:
+                ax.legend(fontsize=6)
+            ax.tick_params(labelsize=7)
+    fig.suptitle("Profiles across the gap (compute dissipation profile; bins h/N, bin 1 at the bottom wall)", fontsize=10)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    fig.savefig(args.out, dpi=110)
+    print(f"profiles.py: wrote {args.out}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("dataset")
+    r.add_argument("point", type=int)
+    r.add_argument("--preset", default="fast")
+    r.add_argument("--bins", type=int, default=20)
+    r.add_argument("--strain", type=float, default=2.0)
+    r.add_argument("--np", type=int, default=1)
+    r.add_argument("--out", default=None)
+    p = sub.add_parser("plot")
+    p.add_argument("files", nargs="+")
+    p.add_argument("--out", default=os.path.join(ROOT, "results", "profiles", "profiles.png"))
+    a = ap.parse_args(argv)
+    run(a) if a.command == "run" else plot(a)
+
+
+if __name__ == "__main__":
+    main()
