@@ -45,4 +45,9 @@ struct ContactRates {
 ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],
                            const double omega_i[3], const double omega_j[3]);
 
+// The rates at the velocities the force pass saw (in's):
+// contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
+// all 0 when the grains do not touch.
+ContactRates rates_at_force_pass(const HertzContactInput& in, const HertzForcePass& c);
+
 }  // namespace friction

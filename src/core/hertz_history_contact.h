@@ -1,7 +1,8 @@
 // One sphere-sphere contact of LIGGGHTS 3.8
 //   pair_style gran model hertz/stiffness tangential history
-// re-evaluated after the force pass, engine-independent, with the per-contact
-// dissipation rates of Hurley & Andrade (2015), Eqs. 8-9.
+// re-evaluated after the force pass, engine-independent. Its per-contact
+// dissipation rates (Hurley & Andrade 2015, Eqs. 8-9) are contact_rates of
+// contact_power.h.
 //
 // Formulas and their order follow surface_model_default.h,
 // normal_model_hertz_stiffness.h, tangential_model_history.h and
@@ -61,35 +62,6 @@ struct HertzContactInput {
   double shear[3] = {0, 0, 0};  // stored history of pair (i,j) [length]; (j,i) holds -shear
 };
 
-struct HertzContactResult {
-  bool in_contact = false;  // rsq < radsum^2; if false every other field is 0
-  double en[3] = {0, 0, 0};  // unit normal, j -> i
-  double deltan = 0.0;       // overlap [length], > 0
-  double vn = 0.0;           // (v_i - v_j) . en [length/time], < 0 approaching
-  double kn = 0.0, kt = 0.0;          // [force/length]
-  double gamman = 0.0, gammat = 0.0;  // [mass/time]
-  // Normal force on i along en [force]: fn = fn_elastic + fn_viscous.
-  // fn_elastic = kn deltan; fn_viscous = -gamman vn, or -kn deltan when
-  // limitForce clipped fn to 0 (force_limited): the part that is not elastic.
-  // Dissipation is -(fn - fn_elastic) vn: the rate of loss of kinetic plus
-  // Hertz elastic energy (kn deltan = dU/d(deltan), d(deltan)/dt = -vn).
-  double fn = 0.0, fn_elastic = 0.0, fn_viscous = 0.0;
-  bool force_limited = false;
-  double f_n[3] = {0, 0, 0}, f_n_elastic[3] = {0, 0, 0}, f_n_viscous[3] = {0, 0, 0};
-  double vt[3] = {0, 0, 0};   // LIGGGHTS' vtr: contact-point tangential velocity [length/time]
-  double f_t[3] = {0, 0, 0};  // tangential force on i [force]
-  bool sliding = false;
-  double f_total[3] = {0, 0, 0};  // f_n + f_t on i; -f_total on j
-  // Rates [energy/time]. Power of a pair force F (on i, -F on j) on the
-  // relative motion is F . (relative velocity); dissipation is minus that.
-  double viscous_power = 0.0;  // f_n_viscous . (vn en) = fn_viscous vn, <= 0
-  double gamma_n = 0.0;        // -viscous_power = the normal dissipation, >= 0
-                               // (= |F_n^v . v_n|, the paper's Gamma_n)
-  double gamma_s_paper = 0.0;   // sliding: |f_t| |vt| (paper, Eq. 8); else 0
-  double gamma_s_actual = 0.0;  // sliding: -f_t . vt, the power friction dissipates; else 0
-  double gamma_t_damp = 0.0;    // sticking: gammat |vt|^2 = -(-gammat vt) . vt; else 0
-};
-
 // Relative tolerance of the after-the-fact sliding test. A rescaled history
 // sits at kt|shear| / (mu|Fn|) = 1 within a few ulp (~1e-16), far inside the
 // band. A sticking contact has kt|shear| <= mu|Fn|; it is misread as sliding
@@ -99,18 +71,24 @@ struct HertzContactResult {
 // both readings there; only the Gamma_s bookkeeping changes.
 constexpr double kSlidingEps = 1e-9;
 
-// The force pass alone: what the forces and the sliding state need, without
-// the force vectors and rates of HertzContactResult (compute dissipation calls
-// this once per contact and sample; evaluate_hertz_history_contact builds on it).
+// The force pass: the forces, the sliding state and the contact geometry
+// (compute dissipation calls this once per contact and sample; the rates are
+// contact_rates of contact_power.h, at the force pass's own velocities
+// rates_at_force_pass there).
 struct HertzForcePass {
-  bool in_contact = false;
+  bool in_contact = false;  // rsq < radsum^2
   double en[3];             // unit normal, j -> i
-  double deltan;            // overlap [length]
-  double vn;                // (v_i - v_j) . en [length/time]
+  double deltan;            // overlap [length], > 0
+  double vn;                // (v_i - v_j) . en [length/time], < 0 approaching
   double vtr[3];            // contact-point tangential velocity [length/time]
   double kn, kt;            // [force/length]
   double gamman, gammat;    // [mass/time]
-  double fn, fn_elastic, fn_viscous;  // normal force and its parts along en [force]
+  // Normal force on i along en [force]: fn = fn_elastic + fn_viscous.
+  // fn_elastic = kn deltan; fn_viscous = -gamman vn, or -kn deltan when
+  // limitForce clipped fn to 0 (force_limited): the part that is not elastic.
+  // Dissipation is -fn_viscous vn: the rate of loss of kinetic plus Hertz
+  // elastic energy (kn deltan = dU/d(deltan), d(deltan)/dt = -vn).
+  double fn, fn_elastic, fn_viscous;
   bool force_limited;
   double f_t[3];            // tangential force on i [force]
   bool sliding;
@@ -124,8 +102,10 @@ HertzForcePass hertz_history_force_pass(const HertzContactInput& in, const Hertz
 // potential: its work is the sticking-spring power, contact_power.h.)
 inline double hertz_elastic_energy(const HertzForcePass& c) { return 0.4 * c.fn_elastic * c.deltan; }
 
-HertzContactResult evaluate_hertz_history_contact(const HertzContactInput& in,
-                                                  const HertzHistoryParams& p,
-                                                  double sliding_eps = kSlidingEps);
+// Total force of the contact on i, fn en + f_t [force]; -out on j. 0 when
+// the grains do not touch.
+inline void total_force(const HertzForcePass& c, double out[3]) {
+  for (int k = 0; k < 3; ++k) out[k] = c.in_contact ? c.fn * c.en[k] + c.f_t[k] : 0.0;
+}
 
 }  // namespace friction

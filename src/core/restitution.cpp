@@ -51,8 +51,10 @@ CollisionResult head_on_collision(const CollisionSetup& s, double v) {
     in.delta[0] = xi - xj;
     in.v_i[0] = vi;
     in.v_j[0] = vj;
-    const HertzContactResult c = evaluate_hertz_history_contact(in, p);
-    fi = c.in_contact ? c.f_total[0] : 0.0;
+    const HertzForcePass c = hertz_history_force_pass(in, p);
+    double f[3];
+    total_force(c, f);  // 0 out of contact
+    fi = f[0];
     if (c.in_contact) {
       touched = true;
       ++out.contact_steps;

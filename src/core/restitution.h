@@ -2,7 +2,7 @@
 // hertz/stiffness normal law, integrated exactly as LIGGGHTS integrates it:
 // velocity Verlet of fix nve/sphere (half kick, drift, force at the new
 // positions with the half-step velocities, half kick), the force from
-// evaluate_hertz_history_contact (the same kernel compute dissipation uses).
+// hertz_history_force_pass (the same kernel compute dissipation uses).
 //
 // Two spheres on the x axis, i on the left moving right at +v/2, j on the
 // right moving left at -v/2 (relative impact speed v), starting `gap` apart

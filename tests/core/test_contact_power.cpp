@@ -1,5 +1,5 @@
-// Full-step contact rates: with unchanged velocities they equal the force-pass
-// rates of the kernel; a sliding contact by hand.
+// Full-step contact rates: at the force pass's own velocities against the
+// closed forms of a sliding and a sticking pair; a sliding contact by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,15 +32,39 @@ HertzHistoryParams params() {
 }  // namespace
 
 TEST(ContactPower, SameVelocitiesGiveTheForcePassRates) {
+  // The pair by hand: overlap 1e-5 along en = +x, vr = (-0.1, 0.3, 0), vn = -0.1;
+  // j spins about z: the contact point's slip is vr_y - crj omega_z, crj = r - overlap/2.
+  const double overlap = 1e-5, reff = 0.25e-3, meff = 0.65e-6, vn = -0.1;
+  const double vt = 0.3 - (0.5e-3 - 0.5 * overlap) * 50.0;  // 0.27525 along +y
+  const double pk = std::sqrt(reff * overlap);                // polyhertz
+  const double kt = pk * params().k_t, gamman = pk * meff * params().gamma_n, gammat = pk * meff * params().gamma_t;
+  const double fn = pk * params().k_n * overlap - gamman * vn;
   for (double shear_y : {1e-3, 1e-9}) {  // sliding, sticking (with tangential damping)
     HertzContactInput in = sliding_pair();
     in.shear[1] = shear_y;
-    const HertzContactResult c = evaluate_hertz_history_contact(in, params());
-    const ContactRates r = contact_rates(contact_forces(in, hertz_history_force_pass(in, params())), in.v_i, in.v_j, in.omega_i, in.omega_j);
-    EXPECT_NEAR(r.gamma_n, c.gamma_n, 1e-12 * std::fabs(c.gamma_n));
-    EXPECT_NEAR(r.gamma_s_actual, c.gamma_s_actual, 1e-12 * std::fabs(c.gamma_s_actual) + 1e-300);
-    EXPECT_NEAR(r.gamma_s_paper, c.gamma_s_paper, 1e-12 * std::fabs(c.gamma_s_paper) + 1e-300);
-    EXPECT_NEAR(r.gamma_t_damp, c.gamma_t_damp, 1e-12 * std::fabs(c.gamma_t_damp) + 1e-300);
+    const bool sliding = kt * shear_y > params().mu * fn;
+    EXPECT_EQ(sliding, shear_y == 1e-3);
+    const HertzForcePass c = hertz_history_force_pass(in, params());
+    const ContactRates r = contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
+    // gamman vn^2; sliding: F_t = -mu fn y^ (capped), so -F_t . v_t = |F_t| |v_t| = mu fn vt;
+    // sticking: F_t^damp = -gammat vt y^, -F_t^damp . v_t = gammat vt^2, and the
+    // spring's -(-kt shear) . v_t = kt shear_y vt.
+    const double gamma_n = gamman * vn * vn;
+    const double gamma_s = sliding ? params().mu * fn * vt : 0.0;
+    const double gamma_t_damp = sliding ? 0.0 : gammat * vt * vt;
+    const double spring = sliding ? 0.0 : kt * shear_y * vt;
+    EXPECT_NEAR(r.gamma_n, gamma_n, 1e-12 * std::fabs(gamma_n));
+    EXPECT_NEAR(r.gamma_s_actual, gamma_s, 1e-12 * std::fabs(gamma_s) + 1e-300);
+    EXPECT_NEAR(r.gamma_s_paper, gamma_s, 1e-12 * std::fabs(gamma_s) + 1e-300);
+    EXPECT_NEAR(r.gamma_t_damp, gamma_t_damp, 1e-12 * std::fabs(gamma_t_damp) + 1e-300);
+    EXPECT_NEAR(r.sticking_spring_power, spring, 1e-12 * std::fabs(spring) + 1e-300);
+    // rates_at_force_pass is this same call
+    const ContactRates q = rates_at_force_pass(in, c);
+    EXPECT_EQ(q.gamma_n, r.gamma_n);
+    EXPECT_EQ(q.gamma_s_actual, r.gamma_s_actual);
+    EXPECT_EQ(q.gamma_s_paper, r.gamma_s_paper);
+    EXPECT_EQ(q.gamma_t_damp, r.gamma_t_damp);
+    EXPECT_EQ(q.sticking_spring_power, r.sticking_spring_power);
   }
 }
 

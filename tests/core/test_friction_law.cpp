@@ -114,11 +114,13 @@ TEST(FrictionLaw, StressSignFromAContactOfTheKernel) {
   p.k_n = 1e5;
   p.k_t = 5e4;
   p.mu = 0.3;
-  const friction::HertzContactResult c = friction::evaluate_hertz_history_contact(in, p);
+  const friction::HertzForcePass c = friction::hertz_history_force_pass(in, p);
   ASSERT_TRUE(c.sliding);
+  double f[3];
+  friction::total_force(c, f);
   FrictionSample s = sample();
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) s.branch_force[a][b] = in.delta[a] * c.f_total[b];
+    for (int b = 0; b < 3; ++b) s.branch_force[a][b] = in.delta[a] * f[b];
   const FrictionQuantities q = friction_quantities(s);
   EXPECT_GT(q.sigma[1][1], 0.0);  // compression positive
   EXPECT_LT(q.sigma[1][0], 0.0);  // l_y f_x < 0 for gammadot = du_x/dy > 0
