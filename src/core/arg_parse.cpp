@@ -48,4 +48,8 @@ const std::string& value_after(const std::vector<std::string>& args, std::size_t
   return args[i + 1];
 }
 
+void require_positive(double x, const char* name) {
+  if (!(x > 0.0) || !std::isfinite(x)) throw ArgError(name, "must be positive, got " + std::to_string(x));
+}
+
 }  // namespace friction

@@ -24,5 +24,7 @@ NumberOrVariable parse_number_or_variable(const std::string& keyword, const std:
 // The value following keyword args[i]; throws ArgError(keyword, "missing value")
 // when the argument list ends.
 const std::string& value_after(const std::vector<std::string>& args, std::size_t i);
+// Throws ArgError(name, "must be positive, got x") unless x is finite and > 0.
+void require_positive(double x, const char* name);
 
 }  // namespace friction

@@ -64,7 +64,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
   const double abs_rate = std::fabs(s.shear_rate);
   if (p > 0.0 && s.density > 0.0) {
     q.inertial_number = abs_rate * q.d / std::sqrt(p / s.density);
-    q.gamma_tilde = M_PI * q.d * q.d * std::pow(p, 1.5) / (3.0 * std::sqrt(s.density));
+    q.gamma_tilde = kPi * q.d * q.d * std::pow(p, 1.5) / (3.0 * std::sqrt(s.density));
   }
   if (p > 0.0) {
     const double sgn = s.shear_rate < 0.0 ? -1.0 : 1.0;

@@ -4,16 +4,16 @@
 #include <string>
 
 #include "arg_error.h"
+#include "arg_parse.h"
 #include "hertz_history_contact.h"
+#include "layer_geometry.h"
 
 namespace friction {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-void require_positive(double x, const char* name) {
-  if (!(x > 0.0) || !std::isfinite(x)) throw ArgError(name, "must be positive, got " + std::to_string(x));
-}
+// Mass of a sphere of diameter d, rho pi d^3 / 6, in this order of operations
+// (rho sphere_volume(d / 2) rounds differently; the results stay as they were).
+double sphere_mass(double rho, double d) { return rho * kPi / 6.0 * d * d * d; }
 }  // namespace
 
 CollisionResult head_on_collision(const CollisionSetup& s, double v) {
@@ -33,8 +33,8 @@ CollisionResult head_on_collision(const CollisionSetup& s, double v) {
   HertzContactInput in;
   in.radi = 0.5 * s.d_i;
   in.radj = 0.5 * s.d_j;
-  in.mi = s.rho * kPi / 6.0 * s.d_i * s.d_i * s.d_i;
-  in.mj = s.rho * kPi / 6.0 * s.d_j * s.d_j * s.d_j;
+  in.mi = sphere_mass(s.rho, s.d_i);
+  in.mj = sphere_mass(s.rho, s.d_j);
 
   // Centre of mass at rest; i at x_i < x_j. Force on i along en = (x_i - x_j)/r = -x.
   double xi = -(in.radi + 0.5 * s.gap), xj = in.radj + 0.5 * s.gap;
@@ -99,8 +99,8 @@ double gamma_n_for_restitution(CollisionSetup s, double v, double e_target) {
 double hertz_max_overlap(const CollisionSetup& s, double v) {
   const double ri = 0.5 * s.d_i, rj = 0.5 * s.d_j;
   const double reff = ri * rj / (ri + rj);
-  const double mi = s.rho * kPi / 6.0 * s.d_i * s.d_i * s.d_i;
-  const double mj = s.rho * kPi / 6.0 * s.d_j * s.d_j * s.d_j;
+  const double mi = sphere_mass(s.rho, s.d_i);
+  const double mj = sphere_mass(s.rho, s.d_j);
   const double meff = mi * mj / (mi + mj);
   // meff x'' = -K x^(3/2) with K = k_n sqrt(reff)
   const double K = s.k_n * std::sqrt(reff);

@@ -2,22 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
-#include "arg_error.h"
+#include "arg_parse.h"
 #include "restitution.h"
 
 namespace friction {
 
 TimestepAdvice timestep_advice(double d_min, double rho_min, double k_n_max, double v_p, double v_max, double dt) {
-  auto positive = [](double x, const char* name) {
-    if (!(x > 0.0) || !std::isfinite(x)) throw ArgError(name, "must be positive, got " + std::to_string(x));
-  };
-  positive(d_min, "d_min");
-  positive(rho_min, "rho_min");
-  positive(k_n_max, "k_n_max");
-  positive(v_max, "v_max");
-  positive(dt, "dt");
+  require_positive(d_min, "d_min");
+  require_positive(rho_min, "rho_min");
+  require_positive(k_n_max, "k_n_max");
+  require_positive(v_max, "v_max");
+  require_positive(dt, "dt");
   CollisionSetup s;
   s.d_i = s.d_j = d_min;
   s.rho = rho_min;

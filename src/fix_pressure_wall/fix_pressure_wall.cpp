@@ -20,6 +20,7 @@
 
 #include "core/arg_error.h"
 #include "core/columns.h"
+#include "core/layer_geometry.h"
 
 using namespace LAMMPS_NS;
 
@@ -28,6 +29,12 @@ namespace {
 // Output columns: src/core/pressure_wall_columns.def (0-based here, f_ID[n] is n+1).
 using namespace friction::wall;
 constexpr int kRestartVersion = 1;
+
+// Grain volume 4/3 pi r^3 as the fix has always summed it for the mean density
+// (the servo's dashpot): with pow(r, 3), which differs in the last bit from
+// friction::sphere_volume (r * r * r) for many radii; kept so that the
+// density, hence the wall motion, stays the same to the bit.
+double grain_volume(double r) { return 4.0 / 3.0 * friction::kPi * std::pow(r, 3); }
 
 std::string format_number(double v) {
   char buf[32];
@@ -150,7 +157,7 @@ void FixPressureWall::init() {
     if (m & top_bit_) local[0] += atom->x[i][1];
     if (m & bottom_bit_) local[1] += atom->x[i][1];
     local[2] += atom->rmass[i];
-    local[3] += 4.0 / 3.0 * M_PI * std::pow(atom->radius[i], 3);
+    local[3] += grain_volume(atom->radius[i]);
     if (atom->radius[i] < local_min_r) local_min_r = atom->radius[i];
   }
   int overlap = 0;
@@ -181,7 +188,7 @@ void FixPressureWall::init() {
   pressure_var_ = find_variable(args_.pressure, "pressure");
   vx_var_ = find_variable(args_.vx, "vx");
   density_ = global[2] / global[3];
-  mean_diameter_ = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * M_PI));
+  mean_diameter_ = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * friction::kPi));
 }
 
 void FixPressureWall::setup_servo() {
