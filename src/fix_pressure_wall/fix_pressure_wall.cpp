@@ -36,6 +36,31 @@ constexpr int kRestartVersion = 1;
 // density, hence the wall motion, stays the same to the bit.
 double grain_volume(double r) { return 4.0 / 3.0 * friction::kPi * std::pow(r, 3); }
 
+// What init() sums over all grains: the walls' centroids and the mean density.
+struct GrainTotals {
+  double top_y = 0.0, bottom_y = 0.0;  // sums of y of the top and the bottom wall grains
+  double mass = 0.0, volume = 0.0;     // of all grains
+  static constexpr int kSize = 4;      // doubles, for the MPI reduction
+};
+static_assert(sizeof(GrainTotals) == GrainTotals::kSize * sizeof(double), "GrainTotals::kSize");
+
+// How far the walls reach from their centroids (maxima over all ranks).
+struct WallReach {
+  double top_extent = -1e300;    // highest point of the top wall above its centroid
+  double top_reach = -1e300;     // highest grain centre of the top wall above its centroid
+  double bottom_reach = -1e300;  // lowest grain centre of the bottom wall below its centroid
+  static constexpr int kSize = 3;
+};
+static_assert(sizeof(WallReach) == WallReach::kSize * sizeof(double), "WallReach::kSize");
+
+// The fix's state in a restart file: kSize doubles in this order, the
+// version first (the layout depends on it).
+struct RestartRecord {
+  double version, velocity, acceleration, work, last_power, have_power;
+  static constexpr int kSize = 6;
+};
+static_assert(sizeof(RestartRecord) == RestartRecord::kSize * sizeof(double), "RestartRecord::kSize");
+
 std::string format_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -149,46 +174,51 @@ void FixPressureWall::init() {
 
   // Overlap of the walls, their extent about their centroids, smallest grain, density.
   int local_overlap = 0;
-  double local[4] = {0.0, 0.0, 0.0, 0.0};  // sum of top y, bottom y, mass, volume
+  GrainTotals local;
   double local_min_r = 1e300;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int m = atom->mask[i];
     if ((m & top_bit_) && (m & bottom_bit_)) ++local_overlap;
-    if (m & top_bit_) local[0] += atom->x[i][1];
-    if (m & bottom_bit_) local[1] += atom->x[i][1];
-    local[2] += atom->rmass[i];
-    local[3] += grain_volume(atom->radius[i]);
+    if (m & top_bit_) local.top_y += atom->x[i][1];
+    if (m & bottom_bit_) local.bottom_y += atom->x[i][1];
+    local.mass += atom->rmass[i];
+    local.volume += grain_volume(atom->radius[i]);
     if (atom->radius[i] < local_min_r) local_min_r = atom->radius[i];
   }
   int overlap = 0;
-  double global[4];
+  const double totals_local[GrainTotals::kSize] = {local.top_y, local.bottom_y, local.mass, local.volume};
+  double g[GrainTotals::kSize];
   MPI_Allreduce(&local_overlap, &overlap, 1, MPI_INT, MPI_SUM, world);
-  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(totals_local, g, GrainTotals::kSize, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local_min_r, &min_radius_, 1, MPI_DOUBLE, MPI_MIN, world);
+  const GrainTotals totals{g[0], g[1], g[2], g[3]};
   if (overlap > 0) fail(std::to_string(overlap) + " grains belong to both the top and the bottom wall");
-  top_centroid_ = global[0] / top_count_;
-  bottom_centroid_ = global[1] / bottom_count_;
-  double ext_local[3] = {-1e300, -1e300, -1e300}, ext[3];
+  top_centroid_ = totals.top_y / top_count_;
+  bottom_centroid_ = totals.bottom_y / bottom_count_;
+  WallReach reach_local;
   for (int i = 0; i < atom->nlocal; ++i) {
     const double y = atom->x[i][1];
     if (atom->mask[i] & top_bit_) {
-      ext_local[0] = std::fmax(ext_local[0], y + atom->radius[i] - top_centroid_);
-      ext_local[1] = std::fmax(ext_local[1], y - top_centroid_);
+      reach_local.top_extent = std::fmax(reach_local.top_extent, y + atom->radius[i] - top_centroid_);
+      reach_local.top_reach = std::fmax(reach_local.top_reach, y - top_centroid_);
     } else if (atom->mask[i] & bottom_bit_) {
-      ext_local[2] = std::fmax(ext_local[2], bottom_centroid_ - y);
+      reach_local.bottom_reach = std::fmax(reach_local.bottom_reach, bottom_centroid_ - y);
     }
   }
-  MPI_Allreduce(ext_local, ext, 3, MPI_DOUBLE, MPI_MAX, world);
-  top_extent_ = ext[0];
-  top_reach_ = ext[1];
-  bottom_reach_ = ext[2];
+  const double reach_array[WallReach::kSize] = {reach_local.top_extent, reach_local.top_reach, reach_local.bottom_reach};
+  double r[WallReach::kSize];
+  MPI_Allreduce(reach_array, r, WallReach::kSize, MPI_DOUBLE, MPI_MAX, world);
+  const WallReach reach{r[0], r[1], r[2]};
+  top_extent_ = reach.top_extent;
+  top_reach_ = reach.top_reach;
+  bottom_reach_ = reach.bottom_reach;
   if (top_centroid_ <= bottom_centroid_) fail("keyword 'top': the top wall must lie above the bottom wall (in y)");
 
   check_other_integrators();
   pressure_var_ = find_variable(args_.pressure, "pressure");
   vx_var_ = find_variable(args_.vx, "vx");
-  density_ = global[2] / global[3];
-  mean_diameter_ = 2.0 * std::cbrt(global[3] / atom->natoms * 3.0 / (4.0 * friction::kPi));
+  density_ = totals.mass / totals.volume;
+  mean_diameter_ = 2.0 * std::cbrt(totals.volume / atom->natoms * 3.0 / (4.0 * friction::kPi));
 }
 
 void FixPressureWall::setup_servo() {
@@ -219,8 +249,23 @@ void FixPressureWall::set_wall_velocities() {
   pressure_ = evaluate(args_.pressure, "pressure");
 }
 
+void FixPressureWall::WallSums::to_array(double* out) const {
+  static_assert(sizeof(WallSums) == kSize * sizeof(double), "WallSums::kSize");
+  for (int k = 0; k < 3; ++k) {
+    out[k] = top_force[k];
+    out[3 + k] = bottom_force[k];
+  }
+  out[6] = top_y;
+  out[7] = bottom_y;
+  out[8] = escaped;
+}
+
+FixPressureWall::WallSums FixPressureWall::WallSums::from_array(const double* in) {
+  return {{in[0], in[1], in[2]}, {in[3], in[4], in[5]}, in[6], in[7], in[8]};
+}
+
 FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
-  double local[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  WallSums local;
   double** f = atom->f;
   double** x = atom->x;
   // Grain centres beyond the walls' outermost centres have passed through.
@@ -228,30 +273,19 @@ FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
   for (int i = 0; i < atom->nlocal; ++i) {
     const int m = atom->mask[i];
     if (!(m & (top_bit_ | bottom_bit_))) {
-      if (x[i][1] > y_max || x[i][1] < y_min) local[8] += 1.0;
+      if (x[i][1] > y_max || x[i][1] < y_min) local.escaped += 1.0;
     } else if (m & top_bit_) {
-      local[0] += f[i][0];
-      local[1] += f[i][1];
-      local[2] += f[i][2];
-      local[6] += x[i][1];
+      for (int k = 0; k < 3; ++k) local.top_force[k] += f[i][k];
+      local.top_y += x[i][1];
     } else if (m & bottom_bit_) {
-      local[3] += f[i][0];
-      local[4] += f[i][1];
-      local[5] += f[i][2];
-      local[7] += x[i][1];
+      for (int k = 0; k < 3; ++k) local.bottom_force[k] += f[i][k];
+      local.bottom_y += x[i][1];
     }
   }
-  double g[9];
-  MPI_Allreduce(local, g, 9, MPI_DOUBLE, MPI_SUM, world);
-  WallSums s;
-  for (int k = 0; k < 3; ++k) {
-    s.top_force[k] = g[k];
-    s.bottom_force[k] = g[3 + k];
-  }
-  s.top_y = g[6];
-  s.bottom_y = g[7];
-  s.escaped = g[8];
-  return s;
+  double l[WallSums::kSize], g[WallSums::kSize];
+  local.to_array(l);
+  MPI_Allreduce(l, g, WallSums::kSize, MPI_DOUBLE, MPI_SUM, world);
+  return WallSums::from_array(g);
 }
 
 void FixPressureWall::setup(int) {
@@ -355,28 +389,31 @@ double FixPressureWall::compute_vector(int n) { return out_[n]; }
 
 void FixPressureWall::write_restart(FILE* fp) {
   const friction::ServoState& st = servo_.state();
-  double list[6] = {static_cast<double>(kRestartVersion), st.velocity, st.acceleration, work_, last_power_,
-                    have_power_ ? 1.0 : 0.0};
+  const RestartRecord rec{static_cast<double>(kRestartVersion), st.velocity, st.acceleration, work_, last_power_,
+                          have_power_ ? 1.0 : 0.0};
+  const double list[RestartRecord::kSize] = {rec.version, rec.velocity, rec.acceleration, rec.work, rec.last_power,
+                                     rec.have_power};
   if (comm->me == 0) {
     int size = sizeof(list);
     std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(list, sizeof(double), 6, fp);
+    std::fwrite(list, sizeof(double), RestartRecord::kSize, fp);
   }
 }
 
 void FixPressureWall::restart(char* buf) {
-  double list[6];
+  double list[RestartRecord::kSize];
   std::memcpy(list, buf, sizeof(double));  // the version first: the layout depends on it
   if (static_cast<int>(list[0]) != kRestartVersion)
     fail("restart file holds state of an unknown version " + format_number(list[0]));
   std::memcpy(list, buf, sizeof(list));
+  const RestartRecord rec{list[0], list[1], list[2], list[3], list[4], list[5]};
   friction::ServoState st;
-  st.velocity = list[1];
-  st.acceleration = list[2];
+  st.velocity = rec.velocity;
+  st.acceleration = rec.acceleration;
   servo_.set_state(st);
-  work_ = list[3];
-  last_power_ = list[4];
-  have_power_ = list[5] != 0.0;
+  work_ = rec.work;
+  last_power_ = rec.last_power;
+  have_power_ = rec.have_power != 0.0;
 }
 
 void* FixPressureWall::extract(const char* name, int& dim) {

@@ -41,11 +41,14 @@ class FixPressureWall : public Fix {
  private:
   // Sums over the wall grains of this rank, reduced over all ranks.
   struct WallSums {
-    double top_force[3];     // force of everything else on the top wall grains
-    double bottom_force[3];  // same for the bottom wall
-    double top_y;            // sum of y of top wall grains
-    double bottom_y;
-    double escaped;          // other grains above the top wall or below the bottom wall
+    double top_force[3] = {0, 0, 0};     // force of everything else on the top wall grains
+    double bottom_force[3] = {0, 0, 0};  // same for the bottom wall
+    double top_y = 0.0;                  // sum of y of top wall grains
+    double bottom_y = 0.0;
+    double escaped = 0.0;  // other grains above the top wall or below the bottom wall
+    static constexpr int kSize = 9;  // doubles, for the MPI reduction
+    void to_array(double* out) const;  // kSize doubles
+    static WallSums from_array(const double* in);
   };
   WallSums reduce_wall_sums() const;
   double evaluate(const friction::NumberOrVariable& v, const char* keyword) const;
