@@ -27,9 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import fits  # noqa: E402
 import sweep_config as cfg  # noqa: E402
-
-RESTITUTION = os.environ.get("FRICTION_RESTITUTION", os.path.join(os.path.dirname(HERE), "build",
-                                                                  "friction-restitution"))
+from friction_env import RESTITUTION  # noqa: E402
 STYLE = {"ds1": dict(color="C0", marker="o", ls="--", label="DS1"),
          "ds2": dict(color="C3", marker="s", ls="-", label="DS2")}
 

@@ -47,12 +47,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import sweep_config as cfg  # noqa: E402
 import columns  # noqa: E402
-
-EXE = os.environ.get("FRICTION_EXE", os.path.join(ROOT, "build", "liggghts-friction"))
-RESTITUTION = os.environ.get("FRICTION_RESTITUTION", os.path.join(ROOT, "build", "friction-restitution"))
-INPUTS = os.environ.get("FRICTION_INPUTS", os.path.join(ROOT, "inputs"))
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+from friction_env import ENV, EXE, INPUTS, RESTITUTION  # noqa: E402
 
 # Quantities whose block series decide the steady window (MSER on each).
 # mu_wall (wall force ratio) is left out: a few dozen wall contacts make its

@@ -2,18 +2,21 @@
 
 Used by the integration tests (each test is a script that CTest runs with
 /usr/bin/python3). Environment: FRICTION_EXE (the executable), FRICTION_INPUTS
-(the inputs/ directory); both are set by tests/CMakeLists.txt.
+(the inputs/ directory); both are set by tests/CMakeLists.txt (defaults and
+mpirun's environment: tools/friction_env.py).
 """
 import os
 import subprocess
 import sys
 import tempfile
 
-EXE = os.environ.get("FRICTION_EXE", "build/liggghts-friction")
-INPUTS = os.environ.get("FRICTION_INPUTS", os.path.join(os.path.dirname(__file__), "..", "..", "inputs"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import columns  # noqa: E402
+import friction_env  # noqa: E402
 
-_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-            OMPI_MCA_rmaps_base_oversubscribe="1")
+EXE = friction_env.EXE
+INPUTS = friction_env.INPUTS
+_ENV = friction_env.ENV
 
 
 class Result:
@@ -167,9 +170,6 @@ run 100
 
 # Columns of compute dissipation's global vector (1-based, as c_ID[n]): from the
 # one list, src/core/dissipation_columns.def, through tools/columns.py.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-import columns  # noqa: E402
-
 DISS_MEANS = columns.DISS_MEANS
 DISS_EXTRAS = columns.DISS_EXTRAS
 

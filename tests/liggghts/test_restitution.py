@@ -11,13 +11,13 @@ LIGGGHTS run): every misuse of the tool's options stops with one
 it, with exit status 1 and no table on stdout; a time step too coarse for a
 velocity is refused or warned about in the time-step guard's terms instead of
 printing e > 1."""
-import os
 import subprocess
 import sys
 
 import harness
+import friction_env  # tools/, on sys.path through harness
 
-TOOL = os.environ.get("FRICTION_RESTITUTION", "build/friction-restitution")
+TOOL = friction_env.RESTITUTION
 KN, RHO, D, GAP = 3.16e7, 2500.0, 1e-3, 2e-6
 
 SCRIPT = """
