@@ -4,12 +4,14 @@
 // v(t+dt/2) -> v(t+dt) -> v(t+3dt/2); the kinetic energy they change is
 // F . v(t+dt) dt exactly (v(t+dt) is the mean of the two half-step
 // velocities). Rates built from the force pass's half-step velocity differ
-// from that by a first-order term (measured: 0.6 % of a sliding collision at
-// dt = t_c/180, ~5 % of the dissipation in dense shear at dt = t_c/20). So
-// the forces, the sliding state and the contact geometry are taken from the
-// force pass (hertz_history_contact.h) and the rates are F . v at the full
-// step:  Gamma_n = -F_n^v . v_n,  Gamma_s = -F_t . v_t (actual) or
-// |F_t| |v_t| (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t.
+// from that by a term of first order in dt. So the forces, the sliding state
+// and the contact geometry are taken from the force pass
+// (hertz_history_contact.h) and the rates are F . v at the full step:
+// Gamma_n = -F_n^v . v_n,  Gamma_s = -F_t . v_t (actual) or |F_t| |v_t|
+// (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t. How well they
+// close the energy balance is measured by tests/liggghts/
+// test_dissipation_collision.py (sliding and head-on collisions) and
+// test_dissipation_shear.py (dense shear).
 #pragma once
 
 #include "hertz_history_contact.h"

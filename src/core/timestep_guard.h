@@ -1,17 +1,14 @@
 // Time-step guard for the paper's contact law: from the grains, the pressure
 // and the fastest expected impact, the recommended dt and two bounds, whose
 // values come from binary collisions integrated as LIGGGHTS does
-// (friction-restitution; tests/core/test_timestep_guard.cpp re-measures them):
-//
-//   dt / t_c(v)   error of e, |e(dt) - e(t_c/500)|, e = 0.33 .. 1, v* = 2e-4 .. 1e-2
-//   1/20          <= 0.004
-//   1/10          <= 0.006
-//   0.2           0.01 .. 0.04
-//   0.45          e grows by 0.5 .. 2.9: the integration creates energy
-//
-// so: accuracy bound dt <= t_c(v_max) / 10 (restitution within 0.01),
-// recommended dt = t_c(v_max) / 20, and "unstable" when dt > 0.3 t_c(v_p) at
-// the *slowest* relevant impact v_p = sqrt(P/rho) (the longest contact): then
+// (friction-restitution): the error of the restitution e against a converged
+// dt grows with dt / t_c(v), and at coarse steps the integration creates
+// energy. tests/core/test_timestep_guard.cpp measures e at the bounds against
+// e at t_c/500 (the errors at t_c/10 and t_c/20, and the break-down beyond
+// the stability bound). The guard takes the accuracy bound
+// dt <= t_c(v_max) / 10 (restitution within 0.01), recommended
+// dt = t_c(v_max) / 20, and "unstable" when dt > 0.3 t_c(v_p) at the
+// *slowest* relevant impact v_p = sqrt(P/rho) (the longest contact): then
 // even the gentlest collisions are not resolved.
 // t_c is hertz_contact_time (src/core/restitution.h) for two of the smallest
 // grains (shortest contacts) with the lowest density and the largest k_n.

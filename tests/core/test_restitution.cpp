@@ -30,7 +30,11 @@ TEST(Restitution, ElasticContactTimeIsHertz) {
 }
 
 TEST(Restitution, EqualSpheresContactTimeFormula) {
-  // t_c = 2.48 d sqrt(rho/kn) v*^(-1/5) for equal spheres (ENGINE-NOTES, Hertz).
+  // t_c = 2.48 d sqrt(rho/kn) v*^(-1/5) for equal spheres: Hertz's collision time
+  // t_c = 2.94 x_max / v, x_max = (5 meff v^2 / (4 K))^(2/5) (Landau & Lifshitz,
+  // Theory of Elasticity, Sect. 9; the viscoelastic law: Brilliantov et al.,
+  // Phys. Rev. E 53, 5382 (1996)), with meff = rho pi d^3 / 12, K = kn sqrt(d/4):
+  // 2.94 (5/4)^(2/5) (pi/6)^(2/5) = 2.48.
   friction::CollisionSetup s = glass_like();
   const double v = 0.3, root = std::sqrt(s.rho / s.k_n);
   EXPECT_NEAR(friction::hertz_contact_time(s, v) / (2.48 * s.d_i * root * std::pow(v * root, -0.2)), 1.0, 2.1e-3);  // 2.48 has 3 digits: +-0.005/2.48
