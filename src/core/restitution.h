@@ -46,7 +46,7 @@ double gamma_n_for_restitution(CollisionSetup s, double v, double e_target);
 
 // Elastic Hertz collision time of the two spheres at impact speed v: for the
 // LIGGGHTS force K delta^(3/2), K = k_n sqrt(reff), the closed form is
-// t = 3.2145 (meff / K)^(2/5) v^(-1/5) (Hertz, evaluated with Euler's Beta
+// t = 3.218 (meff / K)^(2/5) v^(-1/5) (Hertz, evaluated with Euler's Beta
 // function; for equal spheres of diameter d
 // this is 2.48 d sqrt(rho/k_n) (v sqrt(rho/k_n))^(-1/5)).
 double hertz_contact_time(const CollisionSetup& s, double v);
