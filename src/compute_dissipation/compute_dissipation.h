@@ -83,6 +83,9 @@ class ComputeDissipation : public Compute {
   };
   std::vector<StoredContact> stored_;  // contacts of the pending sample
   friction::SampleInput force_pass_;   // this rank's part of stage 1 from the force pass
+  // buffers of the sample, kept between samples (no allocation per sample)
+  mutable std::vector<friction::MomentumSums> kin_all_, kin_edge_, prof_mom_;
+  std::vector<double> stage2_local_, stage2_global_;
   bool pending_ = false;
 
   friction::DissipationStatistics stats_;

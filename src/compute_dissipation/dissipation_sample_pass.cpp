@@ -201,7 +201,10 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
   // ---- contacts: rates with the full-step velocities (the sampler fix has just
   // sent v(t+dt), omega(t+dt) to the ghosts), stresses over the slab and the layer
   double gn = 0.0, gs_paper = 0.0, gs_actual = 0.0, gt = 0.0, stick = 0.0;
-  double sl[kTensor] = {}, ly[kTensor] = {};  // sum w l_a f_b, row a, column b
+  // sum w l_a f_b (row a, column b) over the slab, and what the layer adds near
+  // the walls (most contacts lie inside the slab, where both weights are 1)
+  double sl[kTensor] = {}, ly_extra[kTensor] = {};
+  const bool fractions = layer_.kind != friction::LayerKind::kBox;
   for (const StoredContact& sc : stored_) {
     const friction::ContactRates r = friction::contact_rates(sc.forces, v[sc.i], v[sc.j], omega[sc.i], omega[sc.j]);
     gn += r.gamma_n;
@@ -210,12 +213,16 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
     gt += r.gamma_t_damp;
     stick += r.sticking_spring_power;
     const double yi = x[sc.i][1], yj = yi - sc.delta[1];
-    const friction::StressWeights w = friction::stress_weights(g, layer_, yi, yj);
+    // most contacts lie wholly inside the slab (weight 1, as branch_fraction gives)
+    const bool inside = yi >= g.slab.lo && yi <= g.slab.hi && yj >= g.slab.lo && yj <= g.slab.hi;
+    const double ws = (fractions && !inside) ? friction::branch_fraction(yi, yj, g.slab.lo, g.slab.hi) : 1.0;
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        sl[3 * a + b] += (w.slab * sc.delta[a]) * sc.f[b];
-        ly[3 * a + b] += (w.layer * sc.delta[a]) * sc.f[b];
-      }
+      for (int b = 0; b < 3; ++b) sl[3 * a + b] += (ws * sc.delta[a]) * sc.f[b];
+    if (ws != 1.0) {  // near a wall: the layer's weight differs
+      const double dw = friction::branch_fraction(yi, yj, g.layer.lo, g.layer.hi) - ws;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) ly_extra[3 * a + b] += (dw * sc.delta[a]) * sc.f[b];
+    }
     if (nprof > 0) {
       double* prof = buf.data() + prof_offset;
       friction::contact_bin_weights(prof_grid, yi, yj, [&](int bin, double w_true, double w_norm) {
@@ -233,16 +240,22 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
   const double rates[kRates] = {gn, gs_paper, gs_actual, gt, stick};
   std::memcpy(buf.data(), rates, sizeof(rates));
   std::memcpy(buf.data() + kRates, sl, sizeof(sl));
-  std::memcpy(buf.data() + kRates + kTensor, ly, sizeof(ly));
-  // ---- the group's grains: momentum sums per kinetic bin (all, and the slab's)
-  std::vector<friction::MomentumSums> all(nkin), slab(nkin);
-  std::vector<friction::MomentumSums> prof_mom(nprof);
+  for (int k = 0; k < kTensor; ++k) buf[kRates + kTensor + k] = sl[k] + ly_extra[k];
+  // ---- the group's grains: momentum sums per kinetic bin (all, and the slab's:
+  // all but the few near the walls)
+  std::vector<friction::MomentumSums>& all = kin_all_;
+  std::vector<friction::MomentumSums>& edge = kin_edge_;
+  std::vector<friction::MomentumSums>& prof_mom = prof_mom_;
+  all.assign(nkin, friction::MomentumSums());
+  edge.assign(nkin, friction::MomentumSums());
+  prof_mom.assign(nprof, friction::MomentumSums());
+  const friction::BinIndex kin_index(g.kinetic_bins);
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double y = x[i][1];
-    const int b = g.kinetic_bins.index(y);
+    const int b = kin_index(y);
     all[b].add(rmass[i], v[i]);
-    if (y >= g.slab.lo && y <= g.slab.hi) slab[b].add(rmass[i], v[i]);
+    if (!(y >= g.slab.lo && y <= g.slab.hi)) edge[b].add(rmass[i], v[i]);
     if (nprof > 0) {
       const int pb = prof_grid.index(y);
       double* p = buf.data() + prof_offset + pb * friction::kNumRawFields;
@@ -253,7 +266,9 @@ void ComputeDissipation::gather_second_stage(const friction::SampleGeometry& g, 
   }
   for (int b = 0; b < nkin; ++b) {
     all[b].to_array(buf.data() + kKinOffset + b * kMom);
-    slab[b].to_array(buf.data() + kKinOffset + (nkin + b) * kMom);
+    friction::MomentumSums slab = all[b];
+    slab.subtract(edge[b]);
+    slab.to_array(buf.data() + kKinOffset + (nkin + b) * kMom);
   }
   for (int b = 0; b < nprof; ++b)
     prof_mom[b].to_array(buf.data() + prof_offset + b * friction::kNumRawFields + friction::kRawMomentum);
@@ -278,7 +293,8 @@ void ComputeDissipation::finish_sample() {
     fail(e.what());
   }
   // ---- stage 2: rates, stresses, kinetic and profile bins, reduced
-  std::vector<double> l2, g2;
+  std::vector<double>& l2 = stage2_local_;
+  std::vector<double>& g2 = stage2_global_;
   gather_second_stage(geo, l2);
   g2.resize(l2.size());
   MPI_Allreduce(l2.data(), g2.data(), static_cast<int>(l2.size()), MPI_DOUBLE, MPI_SUM, world);

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "vec3.h"
-
 namespace friction {
 
 ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& c) {
@@ -24,24 +22,25 @@ ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& 
 ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],
                            const double omega_i[3], const double omega_j[3]) {
   const double* en = f.en;
-  double vr[3], w[3], w_x_en[3];
+  double vr[3], w[3];
   for (int k = 0; k < 3; ++k) {
     vr[k] = v_i[k] - v_j[k];
     w[k] = f.cri * omega_i[k] + f.crj * omega_j[k];
   }
-  const double vn = dot3(vr, en);
+  const double vn = vr[0] * en[0] + vr[1] * en[1] + vr[2] * en[2];
   // contact-point tangential velocity: vt - (cri w_i + crj w_j) x en
-  cross3(w, en, w_x_en);
-  double vt[3];
-  for (int k = 0; k < 3; ++k) vt[k] = vr[k] - vn * en[k] - w_x_en[k];
+  const double vt[3] = {vr[0] - vn * en[0] - (w[1] * en[2] - w[2] * en[1]),
+                        vr[1] - vn * en[1] - (w[2] * en[0] - w[0] * en[2]),
+                        vr[2] - vn * en[2] - (w[0] * en[1] - w[1] * en[0])};
   ContactRates r;
   r.gamma_n = -f.fn_viscous * vn;
-  const double ft_vt = dot3(f.f_t, vt);
+  const double ft_vt = f.f_t[0] * vt[0] + f.f_t[1] * vt[1] + f.f_t[2] * vt[2];
   if (f.sliding) {
     r.gamma_s_actual = -ft_vt;
-    r.gamma_s_paper = std::sqrt(dot3(f.f_t, f.f_t)) * std::sqrt(dot3(vt, vt));
+    r.gamma_s_paper = std::sqrt(f.f_t[0] * f.f_t[0] + f.f_t[1] * f.f_t[1] + f.f_t[2] * f.f_t[2]) *
+                      std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
   } else {
-    r.gamma_t_damp = -dot3(f.f_t_damp, vt);
+    r.gamma_t_damp = -(f.f_t_damp[0] * vt[0] + f.f_t_damp[1] * vt[1] + f.f_t_damp[2] * vt[2]);
     r.sticking_spring_power = -ft_vt - r.gamma_t_damp;
   }
   return r;

@@ -2,17 +2,6 @@
 
 namespace friction {
 
-void MomentumSums::add(double mass, const double v[3]) {
-  m += mass;
-  for (int a = 0; a < 3; ++a) p[a] += mass * v[a];
-  s[kXX] += mass * v[0] * v[0];
-  s[kYY] += mass * v[1] * v[1];
-  s[kZZ] += mass * v[2] * v[2];
-  s[kXY] += mass * v[0] * v[1];
-  s[kXZ] += mass * v[0] * v[2];
-  s[kYZ] += mass * v[1] * v[2];
-}
-
 void MomentumSums::to_array(double* out) const {
   out[0] = m;
   for (int a = 0; a < 3; ++a) out[1 + a] = p[a];

@@ -29,7 +29,24 @@ struct MomentumSums {
   double s[kNumSym] = {0, 0, 0, 0, 0, 0};  // sum m v_a v_b [energy]
   static constexpr int kSize = 1 + 3 + kNumSym;  // doubles, for MPI reductions
 
-  void add(double mass, const double v[3]);
+  void add(double mass, const double v[3]) {
+    m += mass;
+    const double px = mass * v[0], py = mass * v[1], pz = mass * v[2];
+    p[0] += px;
+    p[1] += py;
+    p[2] += pz;
+    s[kXX] += px * v[0];
+    s[kYY] += py * v[1];
+    s[kZZ] += pz * v[2];
+    s[kXY] += px * v[1];
+    s[kXZ] += px * v[2];
+    s[kYZ] += py * v[2];
+  }
+  void subtract(const MomentumSums& o) {  // the sums of the grains of *this not in o (o a subset)
+    m -= o.m;
+    for (int a = 0; a < 3; ++a) p[a] -= o.p[a];
+    for (int k = 0; k < kNumSym; ++k) s[k] -= o.s[k];
+  }
   void to_array(double* out) const;  // kSize doubles
   static MomentumSums from_array(const double* in);
 };

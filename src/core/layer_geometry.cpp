@@ -10,12 +10,6 @@ double mean_diameter(double solid_volume, double n_grains) {
   return std::cbrt(6.0 * solid_volume / (kPi * n_grains));
 }
 
-double branch_fraction(double ya, double yb, double lo, double hi) {
-  const double a = std::min(ya, yb), b = std::max(ya, yb);
-  if (b > a) return std::max(0.0, std::min(b, hi) - std::max(a, lo)) / (b - a);
-  return (a >= lo && a <= hi) ? 1.0 : 0.0;
-}
-
 Interval inner_slab(const Interval& layer, double d, bool walls) {
   if (walls && layer.length() > 3.0 * d) return {layer.lo + d, layer.hi - d};
   return layer;
@@ -34,14 +28,6 @@ WallBound wall_bound(const WallSums& contacts, const WallSums& grains, double& o
     w.vx = grains.count > 0.0 ? grains.vx_sum / grains.count : 0.0;
   }
   return w;
-}
-
-int BinGrid::index(double y) const {
-  const double w = width();
-  if (!(w > 0.0)) return 0;
-  const double k = std::floor((y - lo) / w);
-  if (!(k >= 0.0)) return 0;  // below, or NaN
-  return k >= n ? n - 1 : static_cast<int>(k);
 }
 
 int bins_of_diameter(double height, double d) {

@@ -5,6 +5,8 @@
 // direction (bottom wall at low y).
 #pragma once
 
+#include <cmath>
+
 namespace friction {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -18,7 +20,14 @@ double mean_diameter(double solid_volume, double n_grains);
 // Fraction of the y extent of the segment between ya and yb that lies in
 // [lo, hi]. A segment of no y extent (ya == yb, a horizontal branch vector)
 // counts wholly where it lies: 1 if lo <= ya <= hi, else 0.
-double branch_fraction(double ya, double yb, double lo, double hi);
+inline double branch_fraction(double ya, double yb, double lo, double hi) {
+  const double a = ya < yb ? ya : yb, b = ya < yb ? yb : ya;
+  if (b > a) {
+    const double top = b < hi ? b : hi, bottom = a > lo ? a : lo;
+    return top > bottom ? (top - bottom) / (b - a) : 0.0;
+  }
+  return (a >= lo && a <= hi) ? 1.0 : 0.0;
+}
 
 struct Interval {
   double lo = 0.0, hi = 0.0;
@@ -53,8 +62,26 @@ struct BinGrid {
   double lo = 0.0, hi = 0.0;
   int n = 1;
   double width() const { return (hi - lo) / n; }
-  int index(double y) const;
+  int index(double y) const {
+    const double w = width();
+    if (!(w > 0.0)) return 0;
+    const double k = std::floor((y - lo) / w);
+    if (!(k >= 0.0)) return 0;  // below, or NaN
+    return k >= n ? n - 1 : static_cast<int>(k);
+  }
   double centre(int b) const { return lo + (b + 0.5) * width(); }
+};
+
+// BinGrid::index with the bin height's inverse kept (one multiplication per call).
+struct BinIndex {
+  double lo, inv_width;
+  int n;
+  explicit BinIndex(const BinGrid& g) : lo(g.lo), inv_width(g.width() > 0.0 ? 1.0 / g.width() : 0.0), n(g.n) {}
+  int operator()(double y) const {
+    const double k = std::floor((y - lo) * inv_width);
+    if (!(k >= 0.0)) return 0;  // below, or NaN
+    return k >= n ? n - 1 : static_cast<int>(k);
+  }
 };
 
 // Number of bins of the profile that the kinetic stress subtracts: bins about
