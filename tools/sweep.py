@@ -230,6 +230,7 @@ class Sweep:
         self.launcher = launcher
         self.quiet = quiet
         self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
+        self.recheck = False   # run --recheck: finished points judged again by today's rule
         probe_writable(self.work, "the work directory", "choose another with --work")
         self.snapshot()
         self.t0 = time.time()
@@ -424,10 +425,14 @@ class Sweep:
                 os.remove(done_path)
             else:
                 status = str(row.get("status", ""))
-                if status == "ok":
+                if status == "ok" and not self.recheck:
                     return row
-                self.say(f"point {k}: retrying it (before: {status or 'no status'})")
-                os.remove(done_path)
+                if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
+                    os.remove(done_path)
+                    status = ""
+                if status:
+                    self.say(f"point {k}: retrying it (before: {status})")
+                    os.remove(done_path)
         try:
             segs = read_segments(pdir)
         except BadFile as e:
@@ -511,14 +516,20 @@ class Sweep:
         blocks = decumulate(segs)
         start, accepted = steady_window(blocks, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
         row = average(blocks[start:])
-        row.update(window_balances(blocks[start:]))
         tP = self.num["tP"]
+        block_tP = segs[-1]["steps"] * self.num["dt"] / tP if segs else 1.0
+        row.update(window_balances(blocks[start:], math.ceil(pr.get("balance_block_tP", 0) / block_tP)))
         window_tP = sum(s["steps"] for s in segs[start:]) * self.num["dt"] / tP
         total_tP = sum(s["steps"] for s in segs) * self.num["dt"] / tP
         walls_ok = all(abs(row[k] - 1.0) <= max(3 * row[k + "_err"], pr["wall_tol"])
                        for k in ("sigma_top_over_P", "sigma_bottom_over_P"))
         rel = row["mu7_err"] / abs(row["mu7"]) if row["mu7"] else math.inf
-        steady = accepted and walls_ok and window_tP >= pr["min_window_tP"]
+        # momentum balance in x: the walls' shear stress against the bulk's total
+        # (within momentum_tol or 2 standard errors); tables without it: not tested
+        tol = pr.get("momentum_tol")
+        shear_ok = tol is None or "r_shear" not in row or not math.isfinite(row["r_shear"]) or \
+            abs(row["r_shear"]) <= max(tol, 2 * row["r_shear_err"])
+        steady = accepted and walls_ok and shear_ok and window_tP >= pr["min_window_tP"]
         row.update(steady=int(steady), window_start=start, n_segments=n, window_tP=window_tP,
                    strain_window=sum(s["strain"] for s in segs[start:]),
                    strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
@@ -835,13 +846,23 @@ def _window_values(m):
                 mu7_window=div(m["sigma_yx"], m["sigma_yy"]))
 
 
-def window_balances(blocks):
+def window_balances(blocks, min_block=1):
     """BALANCES over the blocks (equal durations: a plain mean is the time mean), each
-    with a jackknife standard error `_err` over the blocks; {} without inputs."""
+    with a jackknife standard error `_err` over super-blocks of `min_block`
+    consecutive blocks (at high I the walls' stresses stay correlated over
+    ~10 t_P, longer than a block: smaller super-blocks would understate the
+    error); {} without inputs."""
     keys = ("wall_work", "contact_work", "d_kinetic", "d_elastic", "wall_shear", "wall_sigma", "sigma_yx_total",
             "sigma_yy_total", "diss", "stick_power", "gdot_v", "sigma_yx", "sigma_yy")
     if not blocks or any(k not in b for b in blocks for k in keys):
         return {}
+    g = max(1, int(min_block))
+    if len(blocks) // g >= 3:  # super-blocks (a few trailing blocks left out of the error only)
+        sup = [{k: float(np.mean([b[k] for b in blocks[i * g:(i + 1) * g]])) for k in keys}
+               for i in range(len(blocks) // g)]
+        errs = window_balances(sup) if g > 1 else None
+    else:
+        errs = None
     arr = {k: np.array([b[k] for b in blocks], float) for k in keys}
     full = _window_values({k: float(np.mean(v)) for k, v in arr.items()})
     n = len(blocks)
@@ -853,6 +874,9 @@ def window_balances(blocks):
         for k in BALANCES:
             th = np.array([x[k] for x in loo])
             out[k + "_err"] = float(math.sqrt((n - 1) / n * np.sum((th - th.mean()) ** 2)))
+    if errs:
+        out.update({k + "_err": errs[k + "_err"] for k in BALANCES})
+    out["balance_blocks"] = len(blocks) // g if errs or g == 1 else len(blocks)
     out.update({k: float(np.sum(arr[k])) for k in ("wall_work", "contact_work", "d_kinetic", "d_elastic")})
     return out
 
@@ -935,6 +959,9 @@ def main(argv=None):
     ap.add_argument("--time", default="24:00:00", help="Slurm time limit per array task")
     ap.add_argument("--rebuild", action="store_true",
                     help="table: recompute every finished point's row from its segments first")
+    ap.add_argument("--recheck", action="store_true",
+                    help="run: judge finished points again by today's steady rule and extend those it does not "
+                         "accept from their last segment")
     args = ap.parse_args(argv)
     if args.np < 1:
         raise SystemExit("sweep.py: --np must be >= 1")
@@ -954,6 +981,7 @@ def main(argv=None):
                              + "; ".join(f"point {k}: {why}" for k, why in skipped))
         return
     sw.check_run()
+    sw.recheck = args.recheck
     unfinished = sw.run(points)
     if unfinished:
         raise SystemExit(f"sweep.py: {len(unfinished)} of {len(points) if points else len(sw.ds['I'])} points "
