@@ -64,6 +64,7 @@ set_tests_properties(test_figures PROPERTIES
   ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
   TIMEOUT 300 LABELS "tools")
 friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile")
+friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical")
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
