@@ -974,7 +974,7 @@ def main(argv=None):
     sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, args.launcher)
     if args.command == "table":
         sw.check_table()
-        skipped = sw.rebuild_rows() if args.rebuild else []
+        skipped = (sw.rebuild_rows() or []) if args.rebuild else []
         skipped += [s for s in sw.write_table() if s[0] not in dict(skipped)]
         if skipped:
             raise SystemExit(f"sweep.py: table {sw.csv} written without {len(skipped)} point(s): "
