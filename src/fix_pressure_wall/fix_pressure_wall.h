@@ -10,7 +10,8 @@
 // (top) and -V (bottom) or, with `shear top`, +V and 0. Wall grains keep
 // their arrangement (rigid translation), have zero spin and zero z velocity,
 // and must not be integrated by any other fix. group-ID is not used (give
-// `all`). Output: a global vector, columns in README.md and in the .cpp.
+// `all`). Output: a global vector, columns in src/core/pressure_wall_columns.def
+// (docs/fix-pressure-wall.md).
 #pragma once
 
 #include "fix.h"
