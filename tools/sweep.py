@@ -53,6 +53,11 @@ from friction_env import ENV, EXE, INPUTS, RESTITUTION  # noqa: E402
 # mu_wall (wall force ratio) is left out: a few dozen wall contacts make its
 # block means 5-10 times noisier than the volume-averaged mu7.
 STEADY_KEYS = ("mu7", "phi", "Z")
+# ... and, where the momentum rule applies (preset momentum_tol) and the blocks
+# have it, the walls' shear stress over the bulk's total shear stress: at high I
+# it relaxes to 1 over ~100-200 t_P while mu7, phi and Z no longer drift
+# measurably (docs/friction-measures.md); its drift keeps those blocks out.
+BALANCE_STEADY_KEY = "shear_balance"
 
 
 def tmp_name(path):
@@ -514,7 +519,10 @@ class Sweep:
         pr = self.pr
         n = len(segs)
         blocks = decumulate(segs)
-        start, accepted = steady_window(blocks, STEADY_KEYS, pr["min_blocks"], pr["rel_err"])
+        keys = STEADY_KEYS
+        if pr.get("momentum_tol") is not None and blocks and all(BALANCE_STEADY_KEY in b for b in blocks[1:]):
+            keys = STEADY_KEYS + (BALANCE_STEADY_KEY,)
+        start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"])
         row = average(blocks[start:])
         tP = self.num["tP"]
         block_tP = segs[-1]["steps"] * self.num["dt"] / tP if segs else 1.0
@@ -825,6 +833,7 @@ def balances(blocks):
         b["d_elastic"] = b["last_elastic"] - prev["last_elastic"] if prev is not None else nan
         b["wall_sigma"] = 0.5 * (b["sigma_top_over_P"] + b["sigma_bottom_over_P"]) * P  # both walls' mean
         b["wall_shear"] = b["mu_wall"] * b["sigma_top_over_P"] * P  # the fix's mean shear stress
+        b[BALANCE_STEADY_KEY] = b["wall_shear"] / b["sigma_yx_total"] if b["sigma_yx_total"] else nan
         syy = b["sigma_yy_total"]
         b["gdot_v"] = (b["diss"] + b["stick_power"]) / (b["mu6_total_of_means"] * syy) \
             if b["mu6_total_of_means"] * syy else nan
