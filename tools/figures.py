@@ -65,10 +65,32 @@ def decorate(ax, ylabel, title, legend=7):
     ax.set_title(title, fontsize=9)
 
 
+CAPTION = [""]  # the caption line every figure carries (main() sets it from the tables)
+
+
 def save(fig, out, name):
-    fig.tight_layout()
+    if CAPTION[0]:
+        fig.text(0.01, 0.005, CAPTION[0], fontsize=6, color="0.3", va="bottom")
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(os.path.join(out, name + ".png"), dpi=150)
     plt.close(fig)
+
+
+INERTIAL_MIN_I = 0.05  # power laws fitted from here up (above the quasi-static, slope-1 part)
+
+
+def ax_inset(ax):
+    return ax.inset_axes([0.1, 0.47, 0.45, 0.42])
+
+
+def caption(data):
+    """Which preset made each table and how many of its points are steady (hollow: not steady)."""
+    parts = []
+    for name, d in data.items():
+        preset = d["preset"][0] if "preset" in d and len(d["preset"]) else "?"
+        parts.append(f"{STYLE[name]['label']}: {preset} preset, {int(np.sum(d['steady'] == 1))} of "
+                     f"{len(d['steady'])} points steady")
+    return "\n".join(parts) + " (hollow: not steady)"
 
 
 def steady(d, *keys):
@@ -133,6 +155,10 @@ def fig5(data, out, report):
     s = d["steady"] == 1
     ax.plot(d["I"][s], d["mu6_of_means"][s], "k^", ms=4, mfc="none", label="Eq. 6, all contact work")
     ax.plot(d["I"][s], d["mu6_paper"][s], "gv", ms=4, mfc="none", label=r"Eq. 6, paper's $|F_t||v_t|$")
+    if "mu_total_of_means" in d:  # tables with the kinetic stress
+        tot = d["mu_total_window"] if "mu_total_window" in d and np.all(np.isfinite(d["mu_total_window"])) \
+            else d["mu_total_of_means"]
+        ax.plot(d["I"][s], tot[s], "r-", lw=1, label="total stress (contact + kinetic)")
     decorate(ax, r"$\mu$", "5: energy balance (Eq. 6) vs stress (Eq. 7), DS1")
     save(fig, out, "fig5")
     if np.any(s):
@@ -161,6 +187,7 @@ def fig6(data, out):
 def fig7(data, out, report):
     fig, axes = plt.subplots(2, 2, figsize=(8, 6.5))
     (a, b), (c, dd) = axes
+    inset = ax_inset(c)
     for name, d in data.items():
         st = STYLE[name]
         xs = np.logspace(math.log10(d["I"].min()), math.log10(d["I"].max()), 100)
@@ -186,6 +213,19 @@ def fig7(data, out, report):
             s = d["steady"] == 1
             c.plot(d["I"][s], d[col][s], color=st["color"], marker=mk, ls="none", ms=3,
                    label=f"{st['label']} {lab}")
+            # the paper's inset: log-log, with the power law fitted over I >= INERTIAL_MIN_I
+            inset.plot(d["I"][s], d[col][s], color=st["color"], marker=mk, ls="none", ms=2,
+                       mfc="none" if col == "gs_norm" else st["color"])
+            keep = s & (d["I"] >= INERTIAL_MIN_I)
+            try:
+                f = fits.power_law(d["I"][keep], d[col][keep], d[col + "_err"][keep])
+                xs2 = np.logspace(math.log10(d["I"][keep].min()), math.log10(d["I"][keep].max()), 20)
+                inset.plot(xs2, f["params"]["A"] * xs2 ** f["params"]["alpha"], color=st["color"], ls=st["ls"],
+                           lw=0.8)
+                inset.text(xs2[0], f["params"]["A"] * xs2[0] ** f["params"]["alpha"] * (3 if col == "gs_norm" else 0.3),
+                           f"{f['params']['alpha']:.2f}", color=st["color"], fontsize=5)
+            except Exception:  # noqa: BLE001 (the fit is reported by fig8)
+                pass
         errorbars(dd, d, "zphi_over_i", name)
         I, y, err = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
         try:
@@ -196,15 +236,19 @@ def fig7(data, out, report):
                     color=st["color"], ls=st["ls"], lw=1)
         except Exception as e:  # noqa: BLE001
             report.append(f"{st['label']} Z phi / I fit failed: {e}")
+    inset.set_xscale("log")
+    inset.set_yscale("log")
+    inset.tick_params(labelsize=5)
+    inset.set_title(f"log-log, fits I >= {INERTIAL_MIN_I:g}", fontsize=5)
     for ax, lab, t in ((a, "Z", "7a: coordination number"), (b, r"$\phi$", "7b: solid fraction"),
                        (c, r"$\langle\Gamma\rangle/\tilde\Gamma$", "7c: dissipation rates"),
                        (dd, r"$Z\phi/I$", "7d: dilation term")):
         decorate(ax, lab, t, legend=6)
     dd.set_yscale("log")
+    c.legend(fontsize=6, loc="center right")
     save(fig, out, "fig7")
 
 
-INERTIAL_MIN_I = 0.05  # power laws fitted from here up (above the quasi-static, slope-1 part)
 
 
 def fig8(data, out, report):
@@ -248,6 +292,7 @@ def main(argv=None):
         if not len(d.get("I", [])):
             raise SystemExit(f"figures.py: no finished points in the {name} table")
     os.makedirs(args.out, exist_ok=True)
+    CAPTION[0] = caption(data)
     report = []
     fig3b(data, args.out)
     fig4(data, args.out, report)
