@@ -70,6 +70,21 @@ def main():
         c.check(all(abs(blk["samples"] - counts[0]) <= 1 for blk in blocks),
                 f"point {r['point']}: decumulated blocks hold one segment's samples each")
 
+    # ---- the figures, the paper comparison and the friction measures from this tiny table, in one command each
+    tools = os.path.dirname(os.path.abspath(sweep.__file__))
+    figs = os.path.join(tmp, "figs")
+    for args, what in (([os.path.join(tools, "figures.py"), "--ds1", a + ".csv", "--ds2", a + ".csv", "--out", figs],
+                        "figures.py"),
+                       ([os.path.join(tools, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv"],
+                        "paper_table.py"),
+                       ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py")):
+        proc = subprocess.run([sys.executable] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              env=dict(os.environ, MPLBACKEND="Agg"))
+        made = what != "figures.py" or all(os.path.exists(os.path.join(figs, f"fig{n}.png"))
+                                           for n in ("3b", "4", "5", "6", "7", "8"))
+        c.check(proc.returncode == 0 and made and "|" in proc.stdout + "|",
+                f"{what} on the tiny table ({proc.stdout.strip().splitlines()[-1][:100] if proc.stdout.strip() else ''})")
+
     # ---- sweep.restart_problem on LIGGGHTS' own restart files (1 rank here, 2 ranks below) and truncations
     natoms = sweep.pack_atoms(sweep.read_json(os.path.join(a, "pack.json")))
     files = [os.path.join(a, "pack.restart")] + [os.path.join(a, f"point_{k:02d}", "seg_02.restart") for k in range(3)]

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""Every number the paper states, against ours from two sweep tables, with
+one-sigma errors (tools/fits.py; steady points only).
+
+  /usr/bin/python3 tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv [--md out.md]
+
+Rows: quasi-static phi (phi_max of Eq. 11) and Z (the lowest-I points and
+Z1 + Z2/b of Eq. 10); the exponents of <Gamma_n>/Gamma~ and <Gamma_s>/Gamma~
+over I >= 0.05 and over the paper's whole range; the two slopes of Z phi / I
+and their crossing; the Jop fit against Jop et al.'s glass beads; the I below
+which DS1 and DS2 agree in mu; Eq. 10 and 11 parameters (the paper gives
+none). The verdict column is left to the reader of the numbers
+(docs/results.md gives it with the reasons).
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import fits  # noqa: E402
+from figures import load  # noqa: E402
+
+INERTIAL_MIN_I = 0.05
+
+
+def steady(d, *keys):
+    s = d["steady"] == 1
+    return [d[k][s] for k in keys]
+
+
+def pm(v, e, spec=".3f"):
+    return f"{v:{spec}} ± {e:{spec}}" if math.isfinite(e) else f"{v:{spec}}"
+
+
+def fit_or_none(f, *a):
+    try:
+        return f(*a)
+    except Exception:  # noqa: BLE001
+        return None
+
+
+def agreement_limit(d1, d2, key="mu7_of_means"):
+    """The largest DS1 I below which DS2's mu (log-interpolated to it) agrees
+    with DS1's within 2 combined standard errors and 2 %, for every DS1 point."""
+    I1, m1, e1 = steady(d1, "I", key, key + "_err")
+    I2, m2, e2 = steady(d2, "I", key, key + "_err")
+    if len(I2) < 2:
+        return float("nan")
+    limit = float("nan")
+    for I, m, e in sorted(zip(I1, m1, e1)):
+        if not I2.min() <= I <= I2.max():
+            continue
+        mi = np.interp(np.log(I), np.log(I2), m2)
+        ei = np.interp(np.log(I), np.log(I2), e2)
+        if abs(m - mi) <= max(2 * math.hypot(e, ei), 0.02 * abs(m)):
+            limit = I
+        else:
+            break
+    return limit
+
+
+def rows(d1, d2):
+    out = []
+    for name, d in (("DS1", d1), ("DS2", d2)):
+        I, phi, pe, Z, ze = steady(d, "I", "phi", "phi_err", "Z", "Z_err")
+        if not len(I):
+            continue
+        lo = np.argmin(I)
+        f = fit_or_none(fits.solid_fraction, I, phi, pe)
+        out.append((f"quasi-static phi ({name})", "~0.59", (pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f")
+                    if f else "-") + f"; phi at I = {I[lo]:.2g}: {phi[lo]:.4f}"))
+        f = fit_or_none(fits.coordination, I, Z, ze)
+        zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if f else "-"
+        out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}"))
+        for col, paper in (("gn_norm", "2.4"), ("gs_norm", "1.87")):
+            Ic, y, ye = steady(d, "I", col, col + "_err")
+            parts = []
+            for lo_I, label in ((INERTIAL_MIN_I, f"I >= {INERTIAL_MIN_I:g}"), (0.0, "all I (the paper's range)")):
+                k = Ic >= lo_I
+                f = fit_or_none(fits.power_law, Ic[k], y[k], ye[k])
+                if f:
+                    parts.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
+            out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-"))
+        I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
+        f = fit_or_none(fits.two_slopes, I3, y3, e3)
+        if f:
+            p, e = f["params"], f["errors"]
+            out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
+                        f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
+                        f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-"))
+        Ij, mj, ej = steady(d, "I", "mu7_of_means", "mu7_of_means_err")
+        f = fit_or_none(fits.jop, Ij, mj, ej)
+        if f:
+            p, e = f["params"], f["errors"]
+            out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
+                        f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}"))
+        f = fit_or_none(fits.coordination, I, Z, ze)
+        if f:
+            p, e = f["params"], f["errors"]
+            out.append((f"Eq. 10 Z1, Z2, b ({name})", "not given",
+                        f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}"))
+        f = fit_or_none(fits.solid_fraction, I, phi, pe)
+        if f:
+            p, e = f["params"], f["errors"]
+            out.append((f"Eq. 11 phi_max, m ({name})", "not given",
+                        f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}"))
+    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{agreement_limit(d1, d2):.3g}"))
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ds1", required=True)
+    ap.add_argument("--ds2", required=True)
+    ap.add_argument("--md", default=None)
+    a = ap.parse_args(argv)
+    d1, d2 = load(a.ds1), load(a.ds2)
+    text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
+            "scaled by the reduced chi-square):\n\n| quantity | paper | ours |\n|---|---|---|\n")
+    text += "".join(f"| {q} | {p} | {o} |\n" for q, p, o in rows(d1, d2))
+    sys.stdout.write(text)
+    if a.md:
+        with open(a.md, "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main()
