@@ -91,25 +91,104 @@ Fix* ComputeDissipation::find_wall_fix() const {
   return f;
 }
 
+namespace {
+
+// The LIGGGHTS 3.8 model names of each kind (the *_MODEL(...) lines of its
+// normal_model_*.h, tangential_model_*.h, cohesion_model_*.h,
+// rolling_model_*.h, surface_model_*.h headers), to name the one a pair style uses.
+struct ModelKind {
+  const char* kind;  // PairGran::contact_match's model type
+  const char* keyword;  // pair_style keyword
+  int shift;            // bit offset of its id in the style's hashcode (contact_models.h)
+  std::vector<const char*> names;
+};
+const ModelKind kKinds[] = {
+    {"normal", "model", 0,
+     {"hertz/stiffness", "hertz", "hooke", "hooke/stiffness", "hooke/hysteresis", "edinburgh", "edinburgh/stiffness",
+      "luding", "thornton_ning", "off"}},
+    {"tangential", "tangential", 6, {"history", "no_history", "tan_luding", "off"}},
+    {"cohesion", "cohesion", 12, {"off", "sjkr", "sjkr2", "easo/capillary/viscous", "washino/capillary/viscous"}},
+    {"rolling_friction", "rolling_friction", 18, {"off", "cdt", "epsd", "epsd2", "epsd3", "luding"}},
+    {"surface", "surface", 24, {"default", "multicontact", "superquadric"}},
+};
+const char* kSupportedLaws =
+    "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | "
+    "no_history, without cohesion and rolling_friction, surface default";
+
+std::string model_of(PairGran* pair, const ModelKind& k) {
+  for (const char* name : k.names)
+    if (pair->contact_match(k.kind, name)) return name;
+  return "with id " + std::to_string(static_cast<int>((pair->hashcode() >> k.shift) & 63));
+}
+
+}  // namespace
+
+void ComputeDissipation::read_law() {
+  std::string found, bad;
+  std::string names[5];
+  for (int k = 0; k < 5; ++k) {
+    names[k] = model_of(pair_, kKinds[k]);
+    found += std::string(k ? " " : "") + kKinds[k].keyword + " " + names[k];
+  }
+  law_ = friction::ContactLaw();
+  if (!friction::normal_law_from_name(names[0].c_str(), &law_.normal)) bad += ", model " + names[0];
+  if (!friction::tangential_law_from_name(names[1].c_str(), &law_.tangential)) bad += ", tangential " + names[1];
+  for (int k = 2; k < 5; ++k)
+    if (names[k] != kKinds[k].names[0]) bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
+  if (!bad.empty())
+    fail("the pair style's contact law is not supported: " + bad.substr(2) + " (pair_style gran " + found + "); " +
+         kSupportedLaws);
+  shear_history_ = law_.tangential == friction::TangentialLaw::kHistory;
+  const int expected = shear_history_ ? 3 : 0;
+  if (pair_->dnum_pair() != expected)
+    fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) + " values per contact, expected " +
+         std::to_string(expected) + " of tangential " + names[1] +
+         "): options such as computeElasticPotential are not supported");
+}
+
 void ComputeDissipation::read_contact_params() {
   ntypes_ = atom->ntypes;
-  params_.assign(ntypes_ * ntypes_, friction::HertzHistoryParams{});
-  const char* names[5] = {"kn", "kt", "gamman", "gammat", "coefficientFriction"};
-  FixPropertyGlobal* props[5];
-  for (int k = 0; k < 5; ++k) {
-    Fix* f = modify->find_fix_property(names[k], "property/global", "peratomtypepair", ntypes_, ntypes_,
-                                       "compute dissipation", false);
-    if (!f) fail(std::string("no fix property/global ") + names[k] + " peratomtypepair (needed by the contact law)");
-    props[k] = static_cast<FixPropertyGlobal*>(f);
+  params_.assign(ntypes_ * ntypes_, law_);
+  const bool stiffness =
+      law_.normal == friction::NormalLaw::kHertzStiffness || law_.normal == friction::NormalLaw::kHookeStiffness;
+  const std::string model = std::string("model ") + friction::normal_law_name(law_.normal);
+  auto find = [&](const char* name, const char* kind, int n1, int n2) {
+    Fix* f = modify->find_fix_property(name, "property/global", kind, n1, n2, "compute dissipation", false);
+    if (!f) fail(std::string("no fix property/global ") + name + " " + kind + " (needed by the contact law, " + model + ")");
+    return static_cast<FixPropertyGlobal*>(f);
+  };
+  FixPropertyGlobal* mu = find("coefficientFriction", "peratomtypepair", ntypes_, ntypes_);
+  FixPropertyGlobal* pair_props[4] = {nullptr, nullptr, nullptr, nullptr};  // kn kt gamman gammat
+  FixPropertyGlobal *youngs = nullptr, *poisson = nullptr, *restitution = nullptr;
+  double char_vel = 0.0;
+  if (stiffness) {
+    const char* names[4] = {"kn", "kt", "gamman", "gammat"};
+    for (int k = 0; k < 4; ++k) pair_props[k] = find(names[k], "peratomtypepair", ntypes_, ntypes_);
+  } else {
+    youngs = find("youngsModulus", "peratomtype", ntypes_, 0);
+    poisson = find("poissonsRatio", "peratomtype", ntypes_, 0);
+    restitution = find("coefficientRestitution", "peratomtypepair", ntypes_, ntypes_);
+    if (law_.normal == friction::NormalLaw::kHooke) char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
   }
   for (int a = 0; a < ntypes_; ++a)
     for (int b = 0; b < ntypes_; ++b) {
-      friction::HertzHistoryParams& p = params_[a * ntypes_ + b];
-      p.k_n = props[0]->compute_array(a, b);
-      p.k_t = props[1]->compute_array(a, b);
-      p.gamma_n = props[2]->compute_array(a, b);
-      p.gamma_t = props[3]->compute_array(a, b);
-      p.mu = props[4]->compute_array(a, b);
+      friction::ContactLaw& p = params_[a * ntypes_ + b];
+      p.mu = mu->compute_array(a, b);
+      if (stiffness) {
+        p.k_n = pair_props[0]->compute_array(a, b);
+        p.k_t = pair_props[1]->compute_array(a, b);
+        p.gamma_n = pair_props[2]->compute_array(a, b);
+        p.gamma_t = pair_props[3]->compute_array(a, b);
+      } else {
+        const double ya = youngs->compute_vector(a), yb = youngs->compute_vector(b);
+        const double na = poisson->compute_vector(a), nb = poisson->compute_vector(b);
+        const double e = restitution->compute_array(a, b);
+        p.y_eff = friction::effective_youngs_modulus(ya, na, yb, nb);
+        p.g_eff = friction::effective_shear_modulus(ya, na, yb, nb);
+        p.beta = friction::restitution_beta(e);
+        p.log_e = std::log(e);
+        p.char_vel = char_vel;
+      }
       p.tangential_damping = args_.tangential_damping;
       p.limit_force = args_.limit_force;
       p.nktv2p = force->nktv2p;
@@ -118,19 +197,11 @@ void ComputeDissipation::read_contact_params() {
 
 void ComputeDissipation::init() {
   if (group->count(igroup) == 0) fail("group '" + std::string(group->names[igroup]) + "' has no atoms");
-  if (!force->pair) fail("no pair style is defined; needs pair_style gran model hertz/stiffness tangential history");
+  if (!force->pair) fail(std::string("no pair style is defined; ") + kSupportedLaws);
   pair_ = dynamic_cast<PairGran*>(force->pair);
   if (!pair_ || std::strcmp(force->pair_style, "gran") != 0)
-    fail(std::string("pair style '") + force->pair_style +
-         "' is not supported; needs pair_style gran model hertz/stiffness tangential history");
-  if (!pair_->contact_match("normal", "hertz/stiffness") || !pair_->contact_match("tangential", "history") ||
-      !pair_->contact_match("cohesion", "off") || !pair_->contact_match("rolling_friction", "off") ||
-      !pair_->contact_match("surface", "default"))
-    fail("the pair style's contact law is not supported; needs pair_style gran model hertz/stiffness "
-         "tangential history (no cohesion, no rolling friction, default surface)");
-  if (pair_->dnum_pair() != 3)
-    fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) +
-         " values per contact, expected the 3 of tangential history)");
+    fail(std::string("pair style '") + force->pair_style + "' is not supported; " + kSupportedLaws);
+  read_law();
   if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
   if (pair_->freeze_group_bit() || pair_->fr_pair())
     fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");

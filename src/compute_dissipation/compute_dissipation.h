@@ -10,7 +10,7 @@
 // sample_forces() from post_force, in the exact state of that step's force
 // pass (x(t+dt), v(t+dt/2), tangential history just updated): every contact
 // with at least one grain of the group is visited once, whatever the rank
-// count, and re-evaluated with the hertz/stiffness + tangential history law.
+// count, and re-evaluated with the pair style's law (src/core/contact_law.h).
 // At end_of_step it calls finish_sample(): rates from those forces and the
 // full-step velocities, the kinetic stress, reductions, the columns
 // (src/core/dissipation_sample.h), running statistics. Steps that are not
@@ -29,7 +29,7 @@
 #include "core/dissipation_args.h"
 #include "core/dissipation_sample.h"
 #include "core/dissipation_statistics.h"
-#include "core/hertz_history_contact.h"
+#include "core/contact_law.h"
 
 namespace LAMMPS_NS {
 
@@ -61,7 +61,8 @@ class ComputeDissipation : public Compute {
   double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
   void check_group_without_walls() const;
   void warn_uncounted_walls();
-  void read_contact_params();
+  void read_law();             // the pair style's models; ERROR naming an unsupported one
+  void read_contact_params();  // the law's coefficients per type pair
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
   void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
@@ -73,7 +74,9 @@ class ComputeDissipation : public Compute {
   int wall_top_bit_ = 0, wall_bottom_bit_ = 0;  // `wall`'s groups or `wall_groups`, 0 without walls
   int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
   int ntypes_ = 0;
-  std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
+  std::vector<friction::ContactLaw> params_;  // per type pair, (i-1)*ntypes + (j-1)
+  friction::ContactLaw law_;    // the pair style's models (read_law), coefficients unset
+  bool shear_history_ = true;   // tangential history: read the stored shear
 
   struct StoredContact {
     int i, j;  // local / ghost indices, valid until the end of the step

@@ -97,16 +97,16 @@ void ComputeDissipation::sample_forces() {
   const int dnum = pair_->dnum();
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
   double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
-  friction::HertzContactInput in;
+  friction::ContactInput in;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    const double* allhist = hist ? hist->firstdouble[i] : nullptr;
+    const double* allhist = hist && shear_history_ ? hist->firstdouble[i] : nullptr;  // none: no_history
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
     const bool in_i = mask[i] & groupbit;
     const int tag_i = tag[i];
-    const friction::HertzHistoryParams* params_i = &params_[(type[i] - 1) * ntypes_];
+    const friction::ContactLaw* params_i = &params_[(type[i] - 1) * ntypes_];
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       // most neighbours do not touch: the overlap test comes first
@@ -128,15 +128,16 @@ void ComputeDissipation::sample_forces() {
       }
       in.radi = radi;
       in.radj = radius[j];
+      const friction::ContactLaw& law = params_i[type[j] - 1];
       in.mi = rmass[i];
       in.mj = rmass[j];
-      const friction::HertzForcePass c = friction::hertz_history_force_pass(in, params_i[type[j] - 1]);
+      const friction::ContactForcePass c = friction::contact_force_pass(in, law);
       if (!c.in_contact) continue;
       n_contacts += 1.0;
       n_sliding += c.sliding ? 1.0 : 0.0;
       stored_.push_back({i, j, friction::contact_forces(in, c), {dx, dy, dz},
                          {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
-      elastic += friction::hertz_elastic_energy(c);
+      elastic += friction::elastic_energy(law.normal, c);
       if (in_i != in_j) {
         const int w = in_i ? j : i;  // the partner outside the group
         const int side = (mask[w] & top_bit) ? 0 : (mask[w] & bottom_bit) ? 1 : -1;

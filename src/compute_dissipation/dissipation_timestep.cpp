@@ -42,8 +42,16 @@ bool ComputeDissipation::check_timestep() {
   double g[2], vmax_group = 0.0;
   MPI_Allreduce(lo, g, 2, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&vmax_local, &vmax_group, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the stiffest type pair: largest k_n (stiffness laws) or Y* (hertz, hooke)
+  friction::CollisionSetup grains;
+  grains.law = law_.normal;
+  const bool stiffness_law = friction::stiffness_law(law_.normal);
   double kn = 0.0;
-  for (const friction::HertzHistoryParams& p : params_) kn = std::max(kn, p.k_n / p.nktv2p);
+  for (const friction::ContactLaw& p : params_) {
+    kn = std::max(kn, (stiffness_law ? p.k_n : p.y_eff) / p.nktv2p);
+    grains.char_vel = p.char_vel;
+  }
+  (stiffness_law ? grains.k_n : grains.y_eff) = kn;
   // The impact speed scale, in this order: keyword impact_velocity; the wall
   // fix's pressure velocity sqrt(P/rho) and the walls' relative speed 2|vx|
   // (an upper bound of relative grain speeds in the layer); under gravity
@@ -79,16 +87,19 @@ bool ComputeDissipation::check_timestep() {
   }
   friction::TimestepAdvice a;
   try {
-    a = friction::timestep_advice(2.0 * g[0], g[1], kn, v_p, v_max, update->dt);
+    grains.d_i = grains.d_j = 2.0 * g[0];
+    grains.rho = g[1];
+    a = friction::timestep_advice(grains, v_p, v_max, update->dt);
   } catch (const friction::ArgError& e) {
     return true;  // degenerate state (e.g. dt = 0): nothing to advise
   }
   char buf[512];
   std::snprintf(buf, sizeof(buf),
-                "compute dissipation: dt %.4g = t_c/%.1f, t_c %.4g the Hertz collision time of the smallest grains "
-                "(d %.4g, k_n %.4g) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
-                update->dt, a.t_c_fast / update->dt, a.t_c_fast, 2.0 * g[0], kn, v_max, source.c_str(),
-                a.recommended_dt);
+                "compute dissipation: dt %.4g = t_c/%.1f, t_c %.4g the %s collision time of the smallest grains "
+                "(d %.4g, %s %.4g, model %s) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
+                update->dt, a.t_c_fast / update->dt, a.t_c_fast, friction::collision_time_name(law_.normal),
+                2.0 * g[0], stiffness_law ? "k_n" : "Y*", kn, friction::normal_law_name(law_.normal), v_max,
+                source.c_str(), a.recommended_dt);
   if (comm->me == 0) {
     if (screen) std::fprintf(screen, "%s\n", buf);
     if (logfile) std::fprintf(logfile, "%s\n", buf);

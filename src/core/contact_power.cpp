@@ -4,7 +4,7 @@
 
 namespace friction {
 
-ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& c) {
+ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c) {
   ContactForces f;
   for (int k = 0; k < 3; ++k) {
     f.en[k] = c.en[k];
@@ -46,7 +46,7 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
   return r;
 }
 
-ContactRates rates_at_force_pass(const HertzContactInput& in, const HertzForcePass& c) {
+ContactRates rates_at_force_pass(const ContactInput& in, const ContactForcePass& c) {
   if (!c.in_contact) return ContactRates();
   return contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
 }

@@ -6,7 +6,7 @@
 // velocities). Rates built from the force pass's half-step velocity differ
 // from that by a term of first order in dt. So the forces, the sliding state
 // and the contact geometry are taken from the force pass
-// (hertz_history_contact.h) and the rates are F . v at the full step:
+// (contact_law.h) and the rates are F . v at the full step:
 // Gamma_n = -F_n^v . v_n,  Gamma_s = -F_t . v_t (actual) or |F_t| |v_t|
 // (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t. How well they
 // close the energy balance is measured by tests/liggghts/
@@ -14,7 +14,7 @@
 // test_dissipation_shear.py (dense shear).
 #pragma once
 
-#include "hertz_history_contact.h"
+#include "contact_law.h"
 
 namespace friction {
 
@@ -28,7 +28,7 @@ struct ContactForces {
   bool sliding = false;
 };
 
-ContactForces contact_forces(const HertzContactInput& in, const HertzForcePass& c);
+ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
 
 struct ContactRates {
   double gamma_n = 0.0;         // -F_n^v . v_n [energy/time]
@@ -50,6 +50,6 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
 // The rates at the velocities the force pass saw (in's):
 // contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
 // all 0 when the grains do not touch.
-ContactRates rates_at_force_pass(const HertzContactInput& in, const HertzForcePass& c);
+ContactRates rates_at_force_pass(const ContactInput& in, const ContactForcePass& c);
 
 }  // namespace friction

@@ -10,9 +10,12 @@
 // dt = t_c(v_max) / 20, and "unstable" when dt > 0.3 t_c(v_p) at the
 // *slowest* relevant impact v_p = sqrt(P/rho) (the longest contact): then
 // even the gentlest collisions are not resolved.
-// t_c is hertz_contact_time (src/core/restitution.h) for two of the smallest
-// grains (shortest contacts) with the lowest density and the largest k_n.
+// t_c is collision_time (src/core/restitution.h) of the contact law for two
+// of the smallest grains (shortest contacts) with the lowest density and the
+// stiffest type pair (largest k_n or Y*).
 #pragma once
+
+#include "restitution.h"
 
 namespace friction {
 
@@ -34,5 +37,8 @@ constexpr double kStabilityDtFraction = 0.3;
 // v_max [length/time] (v_p may be 0: no stability verdict), dt [time].
 // Throws ArgError for non-positive d_min, rho_min, k_n_max, v_max, dt.
 TimestepAdvice timestep_advice(double d_min, double rho_min, double k_n_max, double v_p, double v_max, double dt);
+// The same for any law: `grains` gives the law, its stiffness and the two
+// grains (d_i = d_j = d_min, rho = rho_min); its dt is ignored.
+TimestepAdvice timestep_advice(const CollisionSetup& grains, double v_p, double v_max, double dt);
 
 }  // namespace friction

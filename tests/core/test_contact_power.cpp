@@ -9,8 +9,8 @@
 using namespace friction;
 
 namespace {
-HertzContactInput sliding_pair() {
-  HertzContactInput in;
+ContactInput sliding_pair() {
+  ContactInput in;
   in.delta[0] = 0.00099;  // 10 um overlap of two 1 mm grains along x
   in.radi = in.radj = 0.0005;
   in.mi = in.mj = 1.3e-6;
@@ -20,8 +20,8 @@ HertzContactInput sliding_pair() {
   in.shear[1] = 1e-3;  // far beyond the cap: slides
   return in;
 }
-HertzHistoryParams params() {
-  HertzHistoryParams p;
+ContactLaw params() {
+  ContactLaw p;
   p.k_n = 1e9;
   p.k_t = 5e8;
   p.gamma_n = 3e8;
@@ -40,11 +40,11 @@ TEST(ContactPower, SameVelocitiesGiveTheForcePassRates) {
   const double kt = pk * params().k_t, gamman = pk * meff * params().gamma_n, gammat = pk * meff * params().gamma_t;
   const double fn = pk * params().k_n * overlap - gamman * vn;
   for (double shear_y : {1e-3, 1e-9}) {  // sliding, sticking (with tangential damping)
-    HertzContactInput in = sliding_pair();
+    ContactInput in = sliding_pair();
     in.shear[1] = shear_y;
     const bool sliding = kt * shear_y > params().mu * fn;
     EXPECT_EQ(sliding, shear_y == 1e-3);
-    const HertzForcePass c = hertz_history_force_pass(in, params());
+    const ContactForcePass c = hertz_history_force_pass(in, params());
     const ContactRates r = contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
     // gamman vn^2; sliding: F_t = -mu fn y^ (capped), so -F_t . v_t = |F_t| |v_t| = mu fn vt;
     // sticking: F_t^damp = -gammat vt y^, -F_t^damp . v_t = gammat vt^2, and the

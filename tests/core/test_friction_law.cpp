@@ -5,7 +5,7 @@
 #include <random>
 
 #include "core/friction_law.h"
-#include "core/hertz_history_contact.h"
+#include "core/contact_law.h"
 
 using friction::friction_quantities;
 using friction::FrictionQuantities;
@@ -104,17 +104,17 @@ TEST(FrictionLaw, Eq6EqualsEq4OnRandomSamples) {
 
 TEST(FrictionLaw, StressSignFromAContactOfTheKernel) {
   // Grain i above j (l = +y), i sliding in +x over j: friction drags i back.
-  friction::HertzContactInput in;
+  friction::ContactInput in;
   in.delta[1] = 1.99;
   in.radi = in.radj = 1.0;
   in.mi = in.mj = 1.0;
   in.v_i[0] = 1.0;
   in.shear[0] = 1.0;  // far over the cap
-  friction::HertzHistoryParams p;
+  friction::ContactLaw p;
   p.k_n = 1e5;
   p.k_t = 5e4;
   p.mu = 0.3;
-  const friction::HertzForcePass c = friction::hertz_history_force_pass(in, p);
+  const friction::ContactForcePass c = friction::hertz_history_force_pass(in, p);
   ASSERT_TRUE(c.sliding);
   double f[3];
   friction::total_force(c, f);

@@ -6,21 +6,21 @@
 #include <cmath>
 
 #include "core/contact_power.h"
-#include "core/hertz_history_contact.h"
+#include "core/contact_law.h"
 
 using friction::ContactRates;
 using friction::hertz_history_force_pass;
-using friction::HertzContactInput;
-using friction::HertzForcePass;
-using friction::HertzHistoryParams;
+using friction::ContactInput;
+using friction::ContactForcePass;
+using friction::ContactLaw;
 using friction::rates_at_force_pass;
 using friction::total_force;
 
 namespace {
 constexpr double kRel = 1e-12;
 
-HertzHistoryParams params() {
-  HertzHistoryParams p;
+ContactLaw params() {
+  ContactLaw p;
   p.k_n = 1e5;
   p.k_t = 5e4;
   p.gamma_n = 10.0;
@@ -31,8 +31,8 @@ HertzHistoryParams params() {
 
 // Unit spheres of mass 2 (meff = 1), centres 1.99 apart along axis `ax`:
 // overlap 0.01, R* = sqrt(1/2), sqrt(delta) R* = sqrt(0.005).
-HertzContactInput pair_along(int ax) {
-  HertzContactInput in;
+ContactInput pair_along(int ax) {
+  ContactInput in;
   in.delta[ax] = 1.99;
   in.radi = in.radj = 1.0;
   in.mi = in.mj = 2.0;
@@ -46,7 +46,7 @@ void expect_rel(double got, double want, const char* what) {
 struct Force {
   double f[3];
 };
-Force total(const HertzForcePass& c) {
+Force total(const ContactForcePass& c) {
   Force t;
   total_force(c, t.f);
   return t;
@@ -54,20 +54,20 @@ Force total(const HertzForcePass& c) {
 }  // namespace
 
 TEST(HertzHistoryContact, SeparatedPairIsNotInContact) {
-  HertzContactInput in = pair_along(0);
+  ContactInput in = pair_along(0);
   in.delta[0] = 2.0;  // touching exactly: LIGGGHTS needs rsq < radsum^2
-  const HertzForcePass c = hertz_history_force_pass(in, params());
+  const ContactForcePass c = hertz_history_force_pass(in, params());
   EXPECT_FALSE(c.in_contact);
   EXPECT_EQ(total(c).f[0], 0.0);
   EXPECT_EQ(rates_at_force_pass(in, c).gamma_n, 0.0);
 }
 
 TEST(HertzHistoryContact, HeadOnApproachNormalForceAndDissipation) {
-  HertzContactInput in = pair_along(0);
+  ContactInput in = pair_along(0);
   in.v_i[0] = -0.5;  // i (at +x) moves towards j: approach speed 1
   in.v_j[0] = 0.5;
-  const HertzHistoryParams p = params();
-  const HertzForcePass c = hertz_history_force_pass(in, p);
+  const ContactLaw p = params();
+  const ContactForcePass c = hertz_history_force_pass(in, p);
   const ContactRates r = rates_at_force_pass(in, c);
   const Force f = total(c);
   ASSERT_TRUE(c.in_contact);
@@ -91,14 +91,14 @@ TEST(HertzHistoryContact, HeadOnApproachNormalForceAndDissipation) {
 }
 
 TEST(HertzHistoryContact, SeparatingPairWithAndWithoutLimitForce) {
-  HertzContactInput in = pair_along(0);
+  ContactInput in = pair_along(0);
   in.v_i[0] = 200.0;  // vn = +200: damping pulls harder than the spring pushes
-  HertzHistoryParams p = params();
+  ContactLaw p = params();
   const double pk = std::sqrt(0.005);          // sqrt(reff delta)
   const double f_el = pk * p.k_n * 0.01;       // 70.7
   const double gamman = pk * 1.0 * p.gamma_n;  // 0.707
   ASSERT_LT(f_el - gamman * 200.0, 0.0);
-  HertzForcePass c = hertz_history_force_pass(in, p);
+  ContactForcePass c = hertz_history_force_pass(in, p);
   expect_rel(c.fn, f_el - gamman * 200.0, "fn attractive");
   expect_rel(rates_at_force_pass(in, c).gamma_n, gamman * 200.0 * 200.0, "gamma_n");
   EXPECT_FALSE(c.force_limited);
@@ -113,11 +113,11 @@ TEST(HertzHistoryContact, SeparatingPairWithAndWithoutLimitForce) {
 }
 
 TEST(HertzHistoryContact, StickingContactHasSpringAndDampingForce) {
-  HertzContactInput in = pair_along(1);  // i above j, en = +y
+  ContactInput in = pair_along(1);  // i above j, en = +y
   in.v_i[0] = 0.3;
   in.shear[0] = 1e-4;
-  const HertzHistoryParams p = params();
-  const HertzForcePass c = hertz_history_force_pass(in, p);
+  const ContactLaw p = params();
+  const ContactForcePass c = hertz_history_force_pass(in, p);
   const ContactRates r = rates_at_force_pass(in, c);
   const double pk = std::sqrt(0.005);
   const double kt = pk * p.k_t, gammat = pk * 1.0 * p.gamma_t;
@@ -132,18 +132,18 @@ TEST(HertzHistoryContact, StickingContactHasSpringAndDampingForce) {
   EXPECT_EQ(r.gamma_s_actual, 0.0);
   EXPECT_EQ(r.gamma_n, 0.0);  // vn = 0
 
-  HertzHistoryParams off = p;
+  ContactLaw off = p;
   off.tangential_damping = false;
-  const HertzForcePass c2 = hertz_history_force_pass(in, off);
+  const ContactForcePass c2 = hertz_history_force_pass(in, off);
   expect_rel(c2.f_t[0], -kt * 1e-4, "f_t undamped");
   EXPECT_EQ(rates_at_force_pass(in, c2).gamma_t_damp, 0.0);
 }
 
 TEST(HertzHistoryContact, SlidingContactRescaledToTheCap) {
-  HertzContactInput in = pair_along(1);  // en = +y, vn = 0
+  ContactInput in = pair_along(1);  // en = +y, vn = 0
   in.v_i[0] = 0.3;
   in.v_i[2] = 0.4;  // |vt| = 0.5
-  const HertzHistoryParams p = params();
+  const ContactLaw p = params();
   const double pk = std::sqrt(0.005);
   const double kt = pk * p.k_t, fn = pk * p.k_n * 0.01, cap = p.mu * fn;
   // LIGGGHTS' update: an over-stretched history along (cos, 0, sin), then
@@ -152,7 +152,7 @@ TEST(HertzHistoryContact, SlidingContactRescaledToTheCap) {
   const double pre[3] = {3.0 * cap / kt * c, 0.0, 3.0 * cap / kt * s};
   const double mag = std::sqrt(pre[0] * pre[0] + pre[2] * pre[2]);
   for (int k = 0; k < 3; ++k) in.shear[k] = -(-kt * pre[k] * (cap / (kt * mag))) / kt;
-  const HertzForcePass fp = hertz_history_force_pass(in, p);
+  const ContactForcePass fp = hertz_history_force_pass(in, p);
   const ContactRates r = rates_at_force_pass(in, fp);
   EXPECT_TRUE(fp.sliding);
   expect_rel(fp.f_t[0], -cap * c, "f_t x");
@@ -165,21 +165,21 @@ TEST(HertzHistoryContact, SlidingContactRescaledToTheCap) {
 
   // Round-off either side of the cap: still sliding; clearly inside: sticking.
   for (double f : {1.0 - 1e-12, 1.0 + 1e-12, 1.0 - 1e-6}) {
-    HertzContactInput in2 = in;
+    ContactInput in2 = in;
     for (double& x : in2.shear) x *= f;
     const bool want = f != 1.0 - 1e-6;
     EXPECT_EQ(hertz_history_force_pass(in2, p).sliding, want) << f;
   }
   // A history that was not rescaled (shearupdate off) is capped as LIGGGHTS does.
-  HertzContactInput raw = in;
+  ContactInput raw = in;
   for (int k = 0; k < 3; ++k) raw.shear[k] = pre[k];
-  const HertzForcePass rr = hertz_history_force_pass(raw, p);
+  const ContactForcePass rr = hertz_history_force_pass(raw, p);
   EXPECT_TRUE(rr.sliding);
   expect_rel(std::hypot(rr.f_t[0], rr.f_t[2]), cap, "capped |f_t|");
 }
 
 TEST(HertzHistoryContact, SpinEntersTheContactPointVelocity) {
-  HertzContactInput in;
+  ContactInput in;
   in.delta[1] = 1.99;  // en = +y, overlap 0.01
   in.radi = 1.2;
   in.radj = 0.8;
@@ -190,7 +190,7 @@ TEST(HertzHistoryContact, SpinEntersTheContactPointVelocity) {
   in.omega_i[2] = 2.0;
   in.omega_j[2] = 3.0;
   in.omega_i[1] = 5.0;  // spin about the normal: no contact-point slip
-  const HertzForcePass r = hertz_history_force_pass(in, params());
+  const ContactForcePass r = hertz_history_force_pass(in, params());
   // i's contact point sits at -cri en, j's at +crj en; w x (-cri y^) for w = wz z^
   // is +cri wz x^, and -(w_j x crj y^) = +crj wzj x^.
   const double cri = 1.2 - 0.005, crj = 0.8 - 0.005;
@@ -203,7 +203,7 @@ TEST(HertzHistoryContact, SpinEntersTheContactPointVelocity) {
 }
 
 TEST(HertzHistoryContact, SwappingIAndJFlipsForceKeepsRates) {
-  HertzContactInput a;
+  ContactInput a;
   a.delta[0] = 0.7;
   a.delta[1] = 1.5;
   a.delta[2] = -0.9;  // |delta| = 1.8795, overlap ~0.12
@@ -222,7 +222,7 @@ TEST(HertzHistoryContact, SwappingIAndJFlipsForceKeepsRates) {
   for (double scale : {1e-4, 1.0}) {  // sticking, then sliding (over the cap)
     const double sh[3] = {0.2 * scale, 0.1 * scale, 0.3 * scale};  // any; projected or not
     for (int k = 0; k < 3; ++k) a.shear[k] = sh[k];
-    HertzContactInput b;
+    ContactInput b;
     b.radi = a.radj;
     b.radj = a.radi;
     b.mi = a.mj;
@@ -235,9 +235,9 @@ TEST(HertzHistoryContact, SwappingIAndJFlipsForceKeepsRates) {
       b.omega_j[k] = a.omega_i[k];
       b.shear[k] = -a.shear[k];  // history of (j,i) is minus that of (i,j)
     }
-    const HertzHistoryParams p = params();
-    const HertzForcePass ca = hertz_history_force_pass(a, p);
-    const HertzForcePass cb = hertz_history_force_pass(b, p);
+    const ContactLaw p = params();
+    const ContactForcePass ca = hertz_history_force_pass(a, p);
+    const ContactForcePass cb = hertz_history_force_pass(b, p);
     const ContactRates ra = rates_at_force_pass(a, ca);
     const ContactRates rb = rates_at_force_pass(b, cb);
     ASSERT_TRUE(ca.in_contact);
@@ -257,12 +257,12 @@ TEST(HertzHistoryContact, SwappingIAndJFlipsForceKeepsRates) {
 }
 
 TEST(HertzHistoryContact, NktvConversionDividesStiffnessOnly) {
-  HertzContactInput in = pair_along(0);
+  ContactInput in = pair_along(0);
   in.v_i[0] = -1.0;
-  HertzHistoryParams p = params();
-  const HertzForcePass r1 = hertz_history_force_pass(in, p);
+  ContactLaw p = params();
+  const ContactForcePass r1 = hertz_history_force_pass(in, p);
   p.nktv2p = 4.0;
-  const HertzForcePass r4 = hertz_history_force_pass(in, p);
+  const ContactForcePass r4 = hertz_history_force_pass(in, p);
   expect_rel(r4.kn, r1.kn / 4.0, "kn");
   expect_rel(r4.kt, r1.kt / 4.0, "kt");
   EXPECT_DOUBLE_EQ(r4.gamman, r1.gamman);

@@ -14,7 +14,7 @@ friction::CollisionSetup glass_like(double dt_over_tc = 1.0 / 200.0) {
   s.d_i = s.d_j = 1e-3;
   s.rho = 2500;
   s.k_n = 3.16e7;
-  s.dt = dt_over_tc * friction::hertz_contact_time(s, 0.5);
+  s.dt = dt_over_tc * friction::collision_time(s, 0.5);
   return s;
 }
 
@@ -23,7 +23,7 @@ TEST(Restitution, ElasticContactTimeIsHertz) {
   friction::CollisionSetup s = glass_like(1.0 / 2000.0);
   for (double v : {0.05, 0.5, 5.0}) {
     const auto c = friction::head_on_collision(s, v);
-    const double th = friction::hertz_contact_time(s, v);
+    const double th = friction::collision_time(s, v);
     EXPECT_NEAR(c.e, 1.0, 1e-5) << v;
     EXPECT_NEAR(c.contact_time / th, 1.0, 2.0 * s.dt / th) << v;  // resolved to a step
   }
@@ -37,7 +37,7 @@ TEST(Restitution, EqualSpheresContactTimeFormula) {
   // 2.94 (5/4)^(2/5) (pi/6)^(2/5) = 2.48.
   friction::CollisionSetup s = glass_like();
   const double v = 0.3, root = std::sqrt(s.rho / s.k_n);
-  EXPECT_NEAR(friction::hertz_contact_time(s, v) / (2.48 * s.d_i * root * std::pow(v * root, -0.2)), 1.0, 2.1e-3);  // 2.48 has 3 digits: +-0.005/2.48
+  EXPECT_NEAR(friction::collision_time(s, v) / (2.48 * s.d_i * root * std::pow(v * root, -0.2)), 1.0, 2.1e-3);  // 2.48 has 3 digits: +-0.005/2.48
 }
 
 TEST(Restitution, MaxOverlapIsHertz) {
@@ -47,7 +47,7 @@ TEST(Restitution, MaxOverlapIsHertz) {
   const double meff = s.rho * pi / 6 * 1e-9 / 2, K = s.k_n * std::sqrt(0.25e-3);
   const double dmax = std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
   EXPECT_NEAR(friction::head_on_collision(s, v).max_overlap / dmax, 1.0, 1e-4);
-  EXPECT_NEAR(friction::hertz_max_overlap(s, v) / dmax, 1.0, 1e-12);
+  EXPECT_NEAR(friction::collision_max_overlap(s, v) / dmax, 1.0, 1e-12);
 }
 
 TEST(Restitution, WeakDampingScalesAsVelocityToOneFifth) {

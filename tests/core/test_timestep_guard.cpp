@@ -21,7 +21,7 @@ friction::CollisionSetup grains() {
 
 double restitution_at(double dt_over_tc, double gstar, double v) {
   friction::CollisionSetup s = grains();
-  s.dt = dt_over_tc * friction::hertz_contact_time(s, v);
+  s.dt = dt_over_tc * friction::collision_time(s, v);
   s.gamma_n = gstar / (s.d_i * s.d_i * std::sqrt(s.rho / s.k_n));
   return friction::head_on_collision(s, v).e;
 }
@@ -48,7 +48,7 @@ TEST(TimestepGuard, StabilityBoundIsWhereCollisionsBreak) {
 
 TEST(TimestepGuard, Verdicts) {
   const friction::CollisionSetup s = grains();
-  const double tc_fast = friction::hertz_contact_time(s, 5.0), tc_slow = friction::hertz_contact_time(s, 0.632);
+  const double tc_fast = friction::collision_time(s, 5.0), tc_slow = friction::collision_time(s, 0.632);
   auto a = friction::timestep_advice(1e-3, 2500, 3.16e7, 0.632, 5.0, 0.05 * tc_fast);
   EXPECT_DOUBLE_EQ(a.t_c_fast, tc_fast);
   EXPECT_DOUBLE_EQ(a.recommended_dt, tc_fast / 20);

@@ -56,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         }
         // bound the work of one input: the integrator's step count is ~ t_c / dt
         if (s.dt > 0 && s.d_i > 0 && s.d_j > 0 && s.rho > 0 && s.k_n > 0 && v > 0 &&
-            friction::hertz_contact_time(s, v) / s.dt < 1e4 && s.gap / (v * s.dt) < 1e4)
+            friction::collision_time(s, v) / s.dt < 1e4 && s.gap / (v * s.dt) < 1e4)
           (void)friction::head_on_collision(s, v);
         break;
       }

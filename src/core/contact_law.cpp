@@ -1,0 +1,161 @@
+#include "contact_law.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace friction {
+
+// The kernel of one combination of models. The law is a template argument,
+// so each instantiation has no law test in its arithmetic; the statements
+// keep LIGGGHTS' order (scalar locals: the compiler keeps them in registers).
+template <NormalLaw N, TangentialLaw T>
+ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps) {
+  ContactForcePass out;
+  // pair_gran_base.h
+  const double delx = in.delta[0], dely = in.delta[1], delz = in.delta[2];
+  const double rsq = delx * delx + dely * dely + delz * delz;
+  const double radsum = in.radi + in.radj;
+  if (!(rsq < radsum * radsum)) return out;
+  out.in_contact = true;
+  const double r = std::sqrt(rsq);
+  const double rinv = 1.0 / r;
+  const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
+  const double meff = in.mi * in.mj / (in.mi + in.mj);
+
+  // surface_model_default.h
+  const double vr1 = in.v_i[0] - in.v_j[0];
+  const double vr2 = in.v_i[1] - in.v_j[1];
+  const double vr3 = in.v_i[2] - in.v_j[2];
+  const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
+  const double vt1 = vr1 - vn * enx;
+  const double vt2 = vr2 - vn * eny;
+  const double vt3 = vr3 - vn * enz;
+  const double deltan = radsum - r;
+  const double cri = in.radi - 0.5 * deltan;
+  const double crj = in.radj - 0.5 * deltan;
+  const double wr1 = (cri * in.omega_i[0] + crj * in.omega_j[0]) * rinv;
+  const double wr2 = (cri * in.omega_i[1] + crj * in.omega_j[1]) * rinv;
+  const double wr3 = (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv;
+  const double vtr[3] = {vt1 - (delz * wr2 - dely * wr3), vt2 - (delx * wr3 - delz * wr1),
+                         vt3 - (dely * wr1 - delx * wr2)};
+
+  // the normal model
+  const double reff = in.radi * in.radj / (in.radi + in.radj);
+  NormalCoefficients k;
+  if constexpr (N == NormalLaw::kHertzStiffness)
+    k = hertz_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, reff, meff,
+                                     deltan);
+  else if constexpr (N == NormalLaw::kHertz)
+    k = hertz_coefficients(p.y_eff, p.g_eff, p.beta, p.tangential_damping, p.nktv2p, reff, meff, deltan);
+  else if constexpr (N == NormalLaw::kHooke)
+    k = hooke_coefficients(p.y_eff, p.log_e, p.char_vel, p.tangential_damping, p.nktv2p, reff, meff);
+  else
+    k = hooke_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, meff);
+  const double fn_damping = -k.gamman * vn;
+  const double fn_contact = k.kn * deltan;
+  double fn = fn_damping + fn_contact;
+  out.force_limited = p.limit_force && fn < 0.0;
+  if (out.force_limited) fn = 0.0;
+
+  // the tangential model
+  double ft[3];
+  if constexpr (T == TangentialLaw::kHistory)
+    out.sliding = history_tangential_force(in.shear, vtr, k.kt, k.gammat, p.mu, fn, sliding_eps, ft);
+  else
+    out.sliding = no_history_tangential_force(vtr, k.gammat, p.mu, fn, ft);
+
+  // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
+  // cancellation against the much larger elastic part of stiff grains.
+  out.fn_viscous = out.force_limited ? -fn_contact : fn_damping;
+  out.en[0] = enx;
+  out.en[1] = eny;
+  out.en[2] = enz;
+  out.vtr[0] = vtr[0];
+  out.vtr[1] = vtr[1];
+  out.vtr[2] = vtr[2];
+  out.f_t[0] = ft[0];
+  out.f_t[1] = ft[1];
+  out.f_t[2] = ft[2];
+  out.deltan = deltan;
+  out.vn = vn;
+  out.kn = k.kn;
+  out.kt = k.kt;
+  out.gamman = k.gamman;
+  out.gammat = k.gammat;
+  out.fn = fn;
+  out.fn_elastic = fn_contact;
+  return out;
+}
+
+#define FRICTION_KERNELS_OF(N)                                                                        \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kHistory>(const ContactInput&, const ContactLaw&, \
+                                                                       double);                      \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kNoHistory>(const ContactInput&,        \
+                                                                         const ContactLaw&, double);
+FRICTION_KERNELS_OF(NormalLaw::kHertzStiffness)
+FRICTION_KERNELS_OF(NormalLaw::kHertz)
+FRICTION_KERNELS_OF(NormalLaw::kHooke)
+FRICTION_KERNELS_OF(NormalLaw::kHookeStiffness)
+#undef FRICTION_KERNELS_OF
+
+namespace {
+// The law whose name (name_of) is `name`, among `laws`.
+template <class Law, int N>
+bool law_from_name(const char* name, const Law (&laws)[N], const char* (*name_of)(Law), Law* law) {
+  for (Law l : laws)
+    if (std::strcmp(name, name_of(l)) == 0) {
+      *law = l;
+      return true;
+    }
+  return false;
+}
+}  // namespace
+
+const char* describe(const ContactLaw& law, char* buf, int size) {
+  std::snprintf(buf, size, "model %s tangential %s", normal_law_name(law.normal), tangential_law_name(law.tangential));
+  return buf;
+}
+
+const char* normal_law_name(NormalLaw law) {
+  switch (law) {
+    case NormalLaw::kHertzStiffness: return "hertz/stiffness";
+    case NormalLaw::kHertz: return "hertz";
+    case NormalLaw::kHooke: return "hooke";
+    case NormalLaw::kHookeStiffness: return "hooke/stiffness";
+  }
+  return "?";
+}
+
+bool normal_law_from_name(const char* name, NormalLaw* law) {
+  static const NormalLaw laws[] = {NormalLaw::kHertzStiffness, NormalLaw::kHertz, NormalLaw::kHooke,
+                                   NormalLaw::kHookeStiffness};
+  return law_from_name(name, laws, normal_law_name, law);
+}
+
+const char* tangential_law_name(TangentialLaw law) {
+  return law == TangentialLaw::kHistory ? "history" : "no_history";
+}
+
+bool tangential_law_from_name(const char* name, TangentialLaw* law) {
+  static const TangentialLaw laws[] = {TangentialLaw::kHistory, TangentialLaw::kNoHistory};
+  return law_from_name(name, laws, tangential_law_name, law);
+}
+
+// global_properties.cpp of LIGGGHTS 3.8, MODEL_PARAMS::createYeff
+double effective_youngs_modulus(double y_i, double nu_i, double y_j, double nu_j) {
+  return 1. / ((1. - std::pow(nu_i, 2.)) / y_i + (1. - std::pow(nu_j, 2.)) / y_j);
+}
+
+// MODEL_PARAMS::createGeff
+double effective_shear_modulus(double y_i, double nu_i, double y_j, double nu_j) {
+  return 1. / (2. * (2. - nu_i) * (1. + nu_i) / y_i + 2. * (2. - nu_j) * (1. + nu_j) / y_j);
+}
+
+// MODEL_PARAMS::createCoeffRestLog and createBetaEff
+double restitution_beta(double e) {
+  const double log_e = std::log(e);
+  return log_e / std::sqrt(std::pow(log_e, 2.) + std::pow(M_PI, 2.));
+}
+
+}  // namespace friction

@@ -1,0 +1,142 @@
+// One sphere-sphere contact of LIGGGHTS 3.8's `pair_style gran model N
+// tangential T` (N: hertz/stiffness, hertz, hooke, hooke/stiffness; T: history,
+// no_history; no cohesion, no rolling friction, surface default) re-evaluated
+// after the force pass, engine-independent. Its per-contact dissipation rates
+// (Hurley & Andrade 2015, Eqs. 8-9) are contact_rates of contact_power.h.
+//
+// Formulas and their order follow surface_model_default.h, the normal model's
+// header (contact_normal.h), the tangential model's (contact_tangential.h) and
+// pair_gran_base.h (sphere-sphere branch, no wall, no coarse graining):
+//
+//   delta = x_i - x_j,  r = |delta|,  en = delta / r    (en points from j to i)
+//   deltan = (rad_i + rad_j) - r > 0                    (overlap)
+//   vr = v_i - v_j,  vn = vr . en                       (vn < 0: approaching)
+//   vt = vr - vn en
+//   cr_i = rad_i - deltan/2,  cr_j = rad_j - deltan/2,  wr = (cr_i w_i + cr_j w_j) / r
+//   vtr = vt - wr x delta = vt - (cr_i w_i + cr_j w_j) x en : the velocity of
+//         i's contact point relative to j's (tangential, spin included)
+//   reff = rad_i rad_j / (rad_i + rad_j),  meff = m_i m_j / (m_i + m_j)
+//   kn, kt, gamman, gammat: the normal model's (contact_normal.h)
+//   Fn = kn deltan - gamman vn   (scalar along en, > 0 repulsive); limitForce: Fn >= 0
+//   Ft: the tangential model's (contact_tangential.h)
+//
+// The velocities must be those the force pass saw (in velocity Verlet, the
+// half-step v, w of post_force), not the end-of-step ones: Fn, hence the cap
+// mu|Fn| and the sliding test, depend on vn.
+//
+// The law of a type pair is a ContactLaw (a small struct: the two model
+// enums and the coefficients); contact_force_pass() switches on the pair of
+// models once per contact and runs the kernel of that combination, whose
+// arithmetic has no further law test. hertz/stiffness + history, the paper's
+// law, is hertz_history_force_pass.
+#pragma once
+
+#include "contact_normal.h"
+#include "contact_tangential.h"
+
+namespace friction {
+
+// The law of one type pair: which models, and their coefficients as LIGGGHTS
+// reads them for the pair (fix property/global ... peratomtypepair or the
+// per-type material constants mixed as contact_normal.h says).
+struct ContactLaw {
+  NormalLaw normal = NormalLaw::kHertzStiffness;
+  TangentialLaw tangential = TangentialLaw::kHistory;
+  // hertz/stiffness: "kn" "kt" [force/area], "gamman" "gammat" [1/(time length)];
+  // hooke/stiffness: "kn" "kt" [force/length], "gamman" "gammat" [1/time]
+  double k_n = 0.0, k_t = 0.0, gamma_n = 0.0, gamma_t = 0.0;
+  // hertz, hooke: Y*, G* (from youngsModulus, poissonsRatio) [force/area]
+  double y_eff = 0.0, g_eff = 0.0;
+  double beta = 0.0;      // hertz: restitution_beta(coefficientRestitution)
+  double log_e = 0.0;     // hooke: ln(coefficientRestitution)
+  double char_vel = 0.0;  // hooke: characteristicVelocity [length/time]
+  double mu = 0.0;        // interparticle friction coefficient ("coefficientFriction")
+  bool tangential_damping = true;  // LIGGGHTS default: on
+  bool limit_force = false;        // LIGGGHTS default: off
+  double nktv2p = 1.0;             // force->nktv2p, 1 for units si
+};
+
+// "model hooke tangential no_history" etc.
+const char* describe(const ContactLaw& law, char* buf, int size);
+
+struct ContactInput {
+  double delta[3] = {0, 0, 0};  // x_i - x_j (minimum image) [length]
+  double radi = 0.0, radj = 0.0;  // radii [length]
+  double mi = 0.0, mj = 0.0;      // masses [mass]; meff = mi mj / (mi + mj)
+  double v_i[3] = {0, 0, 0}, v_j[3] = {0, 0, 0};          // [length/time]
+  double omega_i[3] = {0, 0, 0}, omega_j[3] = {0, 0, 0};  // [1/time]
+  // stored history of pair (i,j) [length]; (j,i) holds -shear. Unused by
+  // no_history, and must be 0 there (contact_forces reads it).
+  double shear[3] = {0, 0, 0};
+};
+
+// The force pass: the forces, the sliding state and the contact geometry
+// (compute dissipation calls this once per contact and sample; the rates are
+// contact_rates of contact_power.h, at the force pass's own velocities
+// rates_at_force_pass there).
+struct ContactForcePass {
+  bool in_contact = false;  // rsq < radsum^2
+  double en[3];             // unit normal, j -> i
+  double deltan;            // overlap [length], > 0
+  double vn;                // (v_i - v_j) . en [length/time], < 0 approaching
+  double vtr[3];            // contact-point tangential velocity [length/time]
+  double kn, kt;            // [force/length]
+  double gamman, gammat;    // [mass/time]
+  // Normal force on i along en [force]: fn = fn_elastic + fn_viscous.
+  // fn_elastic = kn deltan; fn_viscous = -gamman vn, or -kn deltan when
+  // limitForce clipped fn to 0 (force_limited): the part that is not elastic.
+  // Dissipation is -fn_viscous vn: the rate of loss of kinetic plus elastic
+  // energy (kn deltan = dU/d(deltan) for every law here, d(deltan)/dt = -vn).
+  double fn, fn_elastic, fn_viscous;
+  bool force_limited;
+  double f_t[3];            // tangential force on i [force]
+  bool sliding;
+};
+
+// The kernel of one combination of models (instantiated for each in
+// contact_law.cpp). Leaves every field but in_contact uninitialised when
+// there is no contact.
+template <NormalLaw N, TangentialLaw T>
+ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps);
+
+// The paper's law, hertz/stiffness + tangential history.
+inline ContactForcePass hertz_history_force_pass(const ContactInput& in, const ContactLaw& p,
+                                                 double sliding_eps = kSlidingEps) {
+  return law_force_pass<NormalLaw::kHertzStiffness, TangentialLaw::kHistory>(in, p, sliding_eps);
+}
+
+template <NormalLaw N>
+inline ContactForcePass tangential_dispatch(const ContactInput& in, const ContactLaw& p, double sliding_eps) {
+  return p.tangential == TangentialLaw::kHistory ? law_force_pass<N, TangentialLaw::kHistory>(in, p, sliding_eps)
+                                                 : law_force_pass<N, TangentialLaw::kNoHistory>(in, p, sliding_eps);
+}
+
+// The force pass of the law's models: one switch, then that kernel.
+inline ContactForcePass contact_force_pass(const ContactInput& in, const ContactLaw& p,
+                                           double sliding_eps = kSlidingEps) {
+  switch (p.normal) {
+    case NormalLaw::kHertz: return tangential_dispatch<NormalLaw::kHertz>(in, p, sliding_eps);
+    case NormalLaw::kHooke: return tangential_dispatch<NormalLaw::kHooke>(in, p, sliding_eps);
+    case NormalLaw::kHookeStiffness: return tangential_dispatch<NormalLaw::kHookeStiffness>(in, p, sliding_eps);
+    case NormalLaw::kHertzStiffness: break;
+  }
+  return tangential_dispatch<NormalLaw::kHertzStiffness>(in, p, sliding_eps);
+}
+
+// Elastic energy of the normal spring of a contact [energy]: Hertz laws
+// 0.4 F_el deltan (the integral of K s^{3/2} ds), Hooke laws 0.5 F_el deltan.
+// (The tangential spring's energy is not a potential: its work is the
+// sticking-spring power, contact_power.h.)
+inline double hertz_elastic_energy(const ContactForcePass& c) { return hertz_spring_energy(c.fn_elastic, c.deltan); }
+inline double hooke_elastic_energy(const ContactForcePass& c) { return hooke_spring_energy(c.fn_elastic, c.deltan); }
+inline double elastic_energy(NormalLaw law, const ContactForcePass& c) {
+  return normal_law_exponent(law) == 1.5 ? hertz_elastic_energy(c) : hooke_elastic_energy(c);
+}
+
+// Total force of the contact on i, fn en + f_t [force]; -out on j. 0 when
+// the grains do not touch.
+inline void total_force(const ContactForcePass& c, double out[3]) {
+  for (int k = 0; k < 3; ++k) out[k] = c.in_contact ? c.fn * c.en[k] + c.f_t[k] : 0.0;
+}
+
+}  // namespace friction
