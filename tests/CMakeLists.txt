@@ -37,6 +37,13 @@ friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIM
 friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
 friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
+# Each supported contact law against LIGGGHTS' forces and energy (label laws).
+foreach(law hertz hooke hooke/stiffness hertz/stiffness)
+  string(REPLACE "/" "_" tag ${law})
+  friction_liggghts_test(test_contact_law_${tag} SCRIPT test_contact_laws ARGS ${law} TIMEOUT 900 LABELS "dissipation;laws")
+  friction_liggghts_test(test_contact_law_${tag}_no_history SCRIPT test_contact_laws ARGS ${law} no_history
+                         TIMEOUT 900 LABELS "dissipation;laws")
+endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
 friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi")
 friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")

@@ -24,13 +24,40 @@ for name, extra, expect in CASES:
     ok = res.returncode != 0 and any("compute dissipation" in e and expect in e for e in errs)
     checks.check(ok, f"{name}: exit {res.returncode}, {errs[:1] or res.output[-300:]}")
 
-# Wrong contact law, and no pair style at all.
+# Contact laws it does not support: each refused with an ERROR that names what
+# the pair style uses and lists the supported laws. The extra properties are
+# those the refused models need, so that LIGGGHTS itself accepts the script.
 base = harness.lattice_script(extra=C + USE)
-wrong = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off",
-                     "pair_style gran model hooke/stiffness tangential history")
-res = harness.run(wrong, timeout=120)
-checks.check(res.returncode != 0 and any("compute dissipation" in e and "contact law is not supported" in e
-                                         for e in res.errors()), f"hooke contact law refused: {res.errors()[:1]}")
+PAIR = "pair_style gran model hertz/stiffness tangential history tangential_damping off"
+PROPS = """fix p1 all property/global youngsModulus peratomtype 5e7
+fix p2 all property/global poissonsRatio peratomtype 0.3
+fix p3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix p4 all property/global characteristicVelocity scalar 1.0
+fix p5 all property/global cohesionEnergyDensity peratomtypepair 1 3000
+fix p6 all property/global coefficientRollingFriction peratomtypepair 1 0.1
+fix p7 all property/global coefficientRollingViscousDamping peratomtypepair 1 0.1
+fix p8 all property/global coefficientMaxElasticStiffness peratomtypepair 1 2.
+fix p9 all property/global coefficientAdhesionStiffness peratomtypepair 1 0.2
+fix p10 all property/global coefficientPlasticityDepth peratomtypepair 1 0.05
+"""
+SUPPORTED = "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | " \
+            "no_history, without cohesion and rolling_friction, surface default"
+REFUSED = [
+    ("hertz tangential history cohesion sjkr", "cohesion sjkr"),
+    ("hertz tangential history rolling_friction cdt", "rolling_friction cdt"),
+    ("hertz tangential history rolling_friction epsd2", "rolling_friction epsd2"),
+    ("hertz tangential history surface multicontact", "surface multicontact"),
+    ("hooke/hysteresis tangential history", "model hooke/hysteresis"),
+    ("hertz tangential history cohesion sjkr rolling_friction epsd", "cohesion sjkr, rolling_friction epsd"),
+]
+for law, named in REFUSED:
+    # multicontact needs its fix (as in LIGGGHTS' hydrogel_multicontact tutorial)
+    wall = "\nfix mc all multicontact/halfspace geometric_prefactor 1.125" if "multicontact" in law else ""
+    res = harness.run(base.replace(PAIR, PROPS + "pair_style gran model " + law + wall), timeout=120)
+    errs = [e for e in res.errors() if "compute dissipation" in e]
+    checks.check(res.returncode != 0 and any("contact law is not supported: " + named + " (" in e and SUPPORTED in e
+                                             for e in errs),
+                 f"{law}: refused naming '{named}' and the supported laws: {(errs or res.errors())[:1]}")
 nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
 res = harness.run(nopair, timeout=120)
 checks.check(res.returncode != 0 and any("compute dissipation" in e and "no pair style" in e for e in res.errors()),
