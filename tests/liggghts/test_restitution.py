@@ -35,12 +35,7 @@ set group all diameter ${D}
 set group all density ${RHO}
 set atom 1 vx $(0.5*v_V)
 set atom 2 vx $(-0.5*v_V)
-fix m1 all property/global kn peratomtypepair 1 ${KN}
-fix m2 all property/global kt peratomtypepair 1 $(v_KN/2)
-fix m3 all property/global gamman peratomtypepair 1 ${GN}
-fix m4 all property/global gammat peratomtypepair 1 0.0
-fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
-pair_style gran model hertz/stiffness tangential history tangential_damping off
+{law}
 pair_coeff * *
 timestep ${DT}
 neighbor $(0.2*v_D) bin
@@ -51,6 +46,21 @@ thermo_style custom step v_gapnow
 run ${NSTEPS}
 print "collision e $((vx[2]-vx[1])/v_V) gap $(v_gapnow)"
 """
+
+
+STIFFNESS_LAW = """fix m1 all property/global kn peratomtypepair 1 ${KN}
+fix m2 all property/global kt peratomtypepair 1 $(v_KN/2)
+fix m3 all property/global gamman peratomtypepair 1 ${GN}
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.3
+pair_style gran model hertz/stiffness tangential history tangential_damping off"""
+# hertz and hooke grains as LIGGGHTS' tutorials define them
+MATERIAL_LAW = """fix m1 all property/global youngsModulus peratomtype ${Y}
+fix m2 all property/global poissonsRatio peratomtype ${NU}
+fix m3 all property/global coefficientRestitution peratomtypepair 1 ${COR}
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
+fix m5 all property/global characteristicVelocity scalar ${VC}
+pair_style gran model ${LAW} tangential history"""
 
 
 def tool(*args):
@@ -112,6 +122,18 @@ BAD = [
     ("--curve VMAX < VMIN", BASE + OK_DT + ["--gamman", 0, "--curve", 1, 0.1, 5], ["keyword '--curve'"]),
     ("--curve N 2.5", BASE + OK_DT + ["--gamman", 0, "--curve", 0.1, 1, 2.5], ["keyword '--curve'"]),
     ("unknown keyword", BASE + OK_DT + ["--gamman", 0, "--v", 1, "--vv", 1], ["unknown keyword '--vv'"]),
+    ("unknown law", ["--law", "hooke/hysteresis"] + BASE + OK_DT + ["--gamman", 0, "--v", 1],
+     ["keyword '--law'", "hooke/hysteresis", "hertz/stiffness hertz hooke hooke/stiffness"]),
+    ("--kn with --law hertz", ["--law", "hertz", "--Y", 5e7, "--nu", 0.3] + BASE + OK_DT + ["--cor", 0.5, "--v", 1],
+     ["keyword '--kn'", "--law hertz"]),
+    ("--Y missing with --law hertz", ["--law", "hertz", "--nu", 0.3, "--rho", RHO, "--d", D] + OK_DT +
+     ["--cor", 0.5, "--v", 1], ["keyword '--Y'", "missing"]),
+    ("--vchar missing with --law hooke", ["--law", "hooke", "--Y", 5e7, "--nu", 0.3, "--rho", RHO, "--d", D] + OK_DT +
+     ["--cor", 0.5, "--v", 1], ["keyword '--vchar'", "missing"]),
+    ("--cor 1.5", ["--law", "hertz", "--Y", 5e7, "--nu", 0.3, "--rho", RHO, "--d", D] + OK_DT + ["--cor", 1.5, "--v", 1],
+     ["keyword '--cor'", "(0, 1]"]),
+    ("--Y with the default law", BASE + OK_DT + ["--Y", 5e7, "--gamman", 0, "--v", 1],
+     ["keyword '--Y'", "--law hertz/stiffness"]),
 ]
 
 
@@ -157,7 +179,8 @@ def main():
         e_tool = float(rows[2].split(",")[2])
         tc = float(rows[2].split(",")[3])
         nsteps = int((GAP / v + 3 * tc) / dt) + 10
-        res = harness.run(SCRIPT, variables=dict(KN=KN, RHO=RHO, D=D, GAP=GAP, V=v, GN=gn, DT=dt, NSTEPS=nsteps))
+        res = harness.run(SCRIPT.replace("{law}", STIFFNESS_LAW),
+                          variables=dict(KN=KN, RHO=RHO, D=D, GAP=GAP, V=v, GN=gn, DT=dt, NSTEPS=nsteps))
         got = res.printed("collision")
         ok = res.returncode == 0 and got.get("gap", -1) > 0
         e_lig = got.get("e", float("nan"))
@@ -165,6 +188,30 @@ def main():
             checks.check(ok and abs(e_lig / 0.5 - 1) < 2e-3, f"inverse: LIGGGHTS e {e_lig:.6f} for target 0.5")
         checks.check(ok and abs(e_lig / e_tool - 1) < 2e-3,
                      f"v {v} m/s: e LIGGGHTS {e_lig:.6f} tool {e_tool:.6f} rel diff {e_lig / e_tool - 1:.2e} (< 2e-3)")
+    # --law hertz and hooke (youngsModulus, poissonsRatio, coefficientRestitution, hooke's
+    # characteristicVelocity): the tool's e against LIGGGHTS', and the inverse (--e)
+    dt = 1e-6  # ~ t_c/60 for these 5e7 Pa grains
+    for law in ("hertz", "hooke"):
+        mat = ["--law", law, "--Y", 5e7, "--nu", 0.3, "--rho", RHO, "--d", D, "--dt", dt] + \
+              (["--vchar", 0.5] if law == "hooke" else [])
+        cor = float(tool(*mat, "--e", 0.6, "--v-ref", 0.632)[0].split()[1])
+        for v, c in ((0.2, 0.5), (0.632, cor)):
+            rows = tool(*mat, "--cor", c, "--v", v, "--gap", GAP)
+            e_tool, tc = float(rows[2].split(",")[2]), float(rows[2].split(",")[3])
+            nsteps = int((GAP / v + 3 * tc) / dt) + 10
+            res = harness.run(SCRIPT.replace("{law}", MATERIAL_LAW),
+                              variables=dict(Y=5e7, NU=0.3, COR=c, VC=0.5, LAW=law, RHO=RHO, D=D, GAP=GAP, V=v,
+                                             DT=dt, NSTEPS=nsteps))
+            got = res.printed("collision")
+            e_lig = got.get("e", float("nan"))
+            ok = res.returncode == 0 and got.get("gap", -1) > 0
+            checks.check(ok and abs(e_lig / e_tool - 1) < 2e-3,
+                         f"--law {law} --cor {c:.6f} v {v}: e LIGGGHTS {e_lig:.6f} tool {e_tool:.6f} "
+                         f"rel diff {e_lig / e_tool - 1:.2e} (< 2e-3) {res.errors()[:1]}")
+            if v == 0.632:
+                checks.check(ok and abs(e_lig / 0.6 - 1) < 2e-3,
+                             f"--law {law} inverse: --e 0.6 gives coefficientRestitution {cor:.6f}, LIGGGHTS e "
+                             f"{e_lig:.6f}")
     checks.done()
 
 
