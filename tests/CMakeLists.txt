@@ -44,6 +44,7 @@ foreach(law hertz hooke hooke/stiffness hertz/stiffness)
   friction_liggghts_test(test_contact_law_${tag}_no_history SCRIPT test_contact_laws ARGS ${law} no_history
                          TIMEOUT 900 LABELS "dissipation;laws")
 endforeach()
+friction_liggghts_test(test_tutorial_hertz TIMEOUT 1500 LABELS "dissipation;laws;mpi")
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
 friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi")
 friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")
