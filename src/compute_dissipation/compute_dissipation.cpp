@@ -139,6 +139,8 @@ void ComputeDissipation::read_law() {
     fail("the pair style's contact law is not supported: " + bad.substr(2) + " (pair_style gran " + found + "); " +
          kSupportedLaws);
   shear_history_ = law_.tangential == friction::TangentialLaw::kHistory;
+  kernel_ = friction::contact_kernel(law_);
+  elastic_factor_ = friction::elastic_energy_factor(law_.normal);
   const int expected = shear_history_ ? 3 : 0;
   if (pair_->dnum_pair() != expected)
     fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) + " values per contact, expected " +

@@ -77,6 +77,8 @@ class ComputeDissipation : public Compute {
   std::vector<friction::ContactLaw> params_;  // per type pair, (i-1)*ntypes + (j-1)
   friction::ContactLaw law_;    // the pair style's models (read_law), coefficients unset
   bool shear_history_ = true;   // tangential history: read the stored shear
+  friction::ContactKernel kernel_ = nullptr;  // the force pass of law_'s models (read_law)
+  double elastic_factor_ = 0.4;              // U = factor F_el deltan for law_ (read_law)
 
   struct StoredContact {
     int i, j;  // local / ghost indices, valid until the end of the step

@@ -98,6 +98,7 @@ void ComputeDissipation::sample_forces() {
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
   double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
   friction::ContactInput in;
+  const friction::ContactKernel kernel = kernel_;  // the law's force pass, chosen once (read_law)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
@@ -128,16 +129,15 @@ void ComputeDissipation::sample_forces() {
       }
       in.radi = radi;
       in.radj = radius[j];
-      const friction::ContactLaw& law = params_i[type[j] - 1];
       in.mi = rmass[i];
       in.mj = rmass[j];
-      const friction::ContactForcePass c = friction::contact_force_pass(in, law);
+      const friction::ContactForcePass c = kernel(in, params_i[type[j] - 1], friction::kSlidingEps);
       if (!c.in_contact) continue;
       n_contacts += 1.0;
       n_sliding += c.sliding ? 1.0 : 0.0;
       stored_.push_back({i, j, friction::contact_forces(in, c), {dx, dy, dz},
                          {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
-      elastic += friction::elastic_energy(law.normal, c);
+      elastic += c.fn_elastic * c.deltan;  // times the law's factor below: elastic_energy()
       if (in_i != in_j) {
         const int w = in_i ? j : i;  // the partner outside the group
         const int side = (mask[w] & top_bit) ? 0 : (mask[w] & bottom_bit) ? 1 : -1;
@@ -152,7 +152,7 @@ void ComputeDissipation::sample_forces() {
   force_pass_ = friction::SampleInput();
   force_pass_.n_contacts = n_contacts;
   force_pass_.n_sliding = n_sliding;
-  force_pass_.elastic = elastic;
+  force_pass_.elastic = elastic_factor_ * elastic;
   force_pass_.top_contacts = {wall_n[0], wall_y[0], wall_vx[0]};
   force_pass_.bottom_contacts = {wall_n[1], wall_y[1], wall_vx[1]};
   sample_time_ += MPI_Wtime() - t0;

@@ -99,6 +99,22 @@ FRICTION_KERNELS_OF(NormalLaw::kHooke)
 FRICTION_KERNELS_OF(NormalLaw::kHookeStiffness)
 #undef FRICTION_KERNELS_OF
 
+template <NormalLaw N>
+ContactKernel kernel_of(TangentialLaw t) {
+  return t == TangentialLaw::kHistory ? &law_force_pass<N, TangentialLaw::kHistory>
+                                      : &law_force_pass<N, TangentialLaw::kNoHistory>;
+}
+
+ContactKernel contact_kernel(const ContactLaw& p) {
+  switch (p.normal) {
+    case NormalLaw::kHertz: return kernel_of<NormalLaw::kHertz>(p.tangential);
+    case NormalLaw::kHooke: return kernel_of<NormalLaw::kHooke>(p.tangential);
+    case NormalLaw::kHookeStiffness: return kernel_of<NormalLaw::kHookeStiffness>(p.tangential);
+    case NormalLaw::kHertzStiffness: break;
+  }
+  return kernel_of<NormalLaw::kHertzStiffness>(p.tangential);
+}
+
 namespace {
 // The law whose name (name_of) is `name`, among `laws`.
 template <class Law, int N>

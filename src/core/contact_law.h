@@ -111,6 +111,11 @@ inline ContactForcePass tangential_dispatch(const ContactInput& in, const Contac
                                                  : law_force_pass<N, TangentialLaw::kNoHistory>(in, p, sliding_eps);
 }
 
+// The kernel of the law's models, for a caller that evaluates many contacts of
+// one law (compute dissipation: chosen once per run, no law test per contact).
+using ContactKernel = ContactForcePass (*)(const ContactInput& in, const ContactLaw& p, double sliding_eps);
+ContactKernel contact_kernel(const ContactLaw& p);
+
 // The force pass of the law's models: one switch, then that kernel.
 inline ContactForcePass contact_force_pass(const ContactInput& in, const ContactLaw& p,
                                            double sliding_eps = kSlidingEps) {
@@ -131,6 +136,13 @@ inline double hertz_elastic_energy(const ContactForcePass& c) { return hertz_spr
 inline double hooke_elastic_energy(const ContactForcePass& c) { return hooke_spring_energy(c.fn_elastic, c.deltan); }
 inline double elastic_energy(NormalLaw law, const ContactForcePass& c) {
   return normal_law_exponent(law) == 1.5 ? hertz_elastic_energy(c) : hooke_elastic_energy(c);
+}
+// The same as a factor: elastic_energy(law, c) = elastic_energy_factor(law) F_el deltan
+// (0.4 or 0.5), for sums over many contacts of one law.
+inline double elastic_energy_factor(NormalLaw law) {
+  ContactForcePass unit;
+  unit.fn_elastic = unit.deltan = 1.0;
+  return elastic_energy(law, unit);
 }
 
 // Total force of the contact on i, fn en + f_t [force]; -out on j. 0 when

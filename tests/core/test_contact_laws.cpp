@@ -304,3 +304,31 @@ TEST(ContactLaws, CollisionBadInputNamesTheField) {
     EXPECT_EQ(e.keyword(), "restitution");
   }
 }
+
+TEST(ContactLaws, KernelOfTheLawIsTheDispatchedOne) {
+  // compute dissipation picks the kernel once per run: the same forces as the
+  // per-contact switch, for every pair of models; the same elastic energy
+  ContactInput in = pair();
+  in.shear[1] = 1e-4;
+  for (NormalLaw n : {NormalLaw::kHertzStiffness, NormalLaw::kHertz, NormalLaw::kHooke, NormalLaw::kHookeStiffness})
+    for (TangentialLaw t : {TangentialLaw::kHistory, TangentialLaw::kNoHistory}) {
+      ContactLaw p = hertz_law(0.5);
+      p.normal = n;
+      p.tangential = t;
+      p.k_n = 3e4;
+      p.k_t = 1e4;
+      p.gamma_n = 20.0;
+      p.gamma_t = 5.0;
+      p.log_e = std::log(0.5);
+      p.char_vel = 1.0;
+      const ContactForcePass a = contact_force_pass(in, p), b = contact_kernel(p)(in, p, kSlidingEps);
+      EXPECT_EQ(a.fn, b.fn) << normal_law_name(n) << " " << tangential_law_name(t);
+      EXPECT_EQ(a.f_t[1], b.f_t[1]);
+      EXPECT_EQ(a.sliding, b.sliding);
+      EXPECT_EQ(elastic_energy_factor(n) * a.fn_elastic * a.deltan, elastic_energy(n, a));
+    }
+  EXPECT_EQ(elastic_energy_factor(NormalLaw::kHertz), 0.4);
+  EXPECT_EQ(elastic_energy_factor(NormalLaw::kHertzStiffness), 0.4);
+  EXPECT_EQ(elastic_energy_factor(NormalLaw::kHooke), 0.5);
+  EXPECT_EQ(elastic_energy_factor(NormalLaw::kHookeStiffness), 0.5);
+}
