@@ -93,7 +93,7 @@ void ComputeDissipation::sample_forces() {
   // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
   // Sums go to locals: stores through members could alias x, v and force reloads.
   NeighList* list = pair_->list;
-  NeighList* hist = pair_->listgranhistory;
+  NeighList* hist = shear_history_ ? pair_->listgranhistory : nullptr;  // none: tangential no_history
   const int dnum = pair_->dnum();
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
   double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
@@ -103,7 +103,7 @@ void ComputeDissipation::sample_forces() {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    const double* allhist = hist && shear_history_ ? hist->firstdouble[i] : nullptr;  // none: no_history
+    const double* allhist = hist ? hist->firstdouble[i] : nullptr;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
     const bool in_i = mask[i] & groupbit;
     const int tag_i = tag[i];

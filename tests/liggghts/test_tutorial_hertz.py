@@ -11,7 +11,10 @@ gravity on the poured grains, sum over steps of sum m g.v(t+dt) dt (an
 atom-style variable reduced and averaged every step), must equal the integral
 of the compute's contact work (dissipation + sticking-spring work) plus the
 change of their kinetic energy (LIGGGHTS' compute ke and erotate/sphere) and
-of the compute's elastic energy, within 1 %, on 1 and 2 MPI ranks.
+of the compute's elastic energy, within 1 %, on 1 and 2 MPI ranks. At the
+end, the contact sigma_yy V of the whole packing (grains and floor, sliding
+and sticking contacts) equals LIGGGHTS' `compute stress/atom pair` sum of the
+same step to 1e-12.
 
     test_tutorial_hertz.py
 """
@@ -96,9 +99,20 @@ thermo_style	custom step v_ekin c_diss[{elastic}] c_diss[{diss}] c_diss[{stick}]
 		c_diss[{gn}] c_diss[{gs}] c_diss[{slide}] c_diss[{nc}]
 thermo_modify	format float %.17g
 run		0
+
+#---- Eq. 7 of the whole packing against LIGGGHTS' own virial of the same step
+compute		dall all dissipation every 1 start $(step+1)
+compute		sa all stress/atom pair
+compute		st all reduce sum c_sa[2]
+variable	lig equal -c_st
+variable	ours equal c_dall[{syy}]*vol
+thermo_style	custom step v_lig v_ours c_dall[{nc}] c_dall[{slide}]
+thermo_modify	format float %.17g
+thermo		1
+run		1
 """
 for key, column in dict(elastic="last_elastic", nc="nc", diss="diss", stick="stick_power", samples="samples",
-                       gn="gn_sum", gs="gs_act_sum", slide="sliding_fraction").items():
+                       gn="gn_sum", gs="gs_act_sum", slide="sliding_fraction", syy="sigma_yy").items():
     SCRIPT = SCRIPT.replace("{" + key + "}", str(harness.diss(column)))
 NWIN = 6000
 DT = 1e-5
@@ -110,8 +124,9 @@ for np in (1, 2):
                                              f"({res.errors()[:2] or res.output[-500:]})"):
         continue
     tables = res.runs()  # LIGGGHTS' headers: v_ekin as ekin, c_diss[n] as diss[n], f_pgavg as pgavg
-    first = tables[-3]  # run 1: the row before the window and its first sample
-    last = tables[-1]   # run 0 at the window's end
+    first = tables[-4]  # run 1: the row before the window and its first sample
+    last = tables[-2]   # run 0 at the window's end
+    virial = tables[-1]  # one sampled step of the packing (grains and floor)
     ekin0, el0 = first["ekin"][0], first[f"diss[{harness.diss('last_elastic')}]"][1]
     end = {k: v[-1] for k, v in last.items()}
     col = lambda c: end[f"diss[{harness.diss(c)}]"]  # noqa: E731
@@ -129,4 +144,9 @@ for np in (1, 2):
     checks.check(work > 0.2 * gravity and col("nc") > 50,
                  f"{np} ranks: the window is one of active settling (contact work {work / gravity:.0%} of gravity's)")
     checks.check(abs(bal) < 0.01, f"{np} ranks: energy balance closes within 1 % ({bal:+.2e})")
+    lig, ours = virial["lig"][-1], virial["ours"][-1]
+    nc, slide = virial[f"dall[{harness.diss('nc')}]"][-1], virial[f"dall[{harness.diss('sliding_fraction')}]"][-1]
+    checks.check(abs(ours / lig - 1) < 1e-12 and nc > 100 and 0 < slide < 1,
+                 f"{np} ranks: sum l_y f_y of the packing ({nc:.0f} contacts, {slide:.0%} sliding) = LIGGGHTS' "
+                 f"stress/atom sum to {abs(ours / lig - 1):.1e} (< 1e-12)")
 checks.done()
