@@ -15,7 +15,22 @@ if(FRICTION_SANITIZE)
 endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(LIGGGHTS REQUIRED)
+# The engines: each one found is built; at least one is needed.
+find_package(LIGGGHTS)                # cmake/FindLIGGGHTS.cmake
+find_package(LAMMPS CONFIG QUIET)     # Debian's liblammps-dev
+set(FRICTION_HAVE_LAMMPS FALSE)
+if(LAMMPS_FOUND)
+  include(LAMMPSExtraHeaders)         # fmt/*.h, fix_neigh_history.h from tools/install-deps.sh
+  if(LAMMPS_EXTRA_HEADERS_OK)
+    set(FRICTION_HAVE_LAMMPS TRUE)
+    message(STATUS "LAMMPS ${LAMMPS_VERSION}: building lammps-friction (extra headers ${LAMMPS_EXTRA_INCLUDE_DIR})")
+  else()
+    message(WARNING "LAMMPS ${LAMMPS_VERSION} is installed but lammps-friction is not built: ${LAMMPS_EXTRA_HEADERS_WHY}")
+  endif()
+endif()
+if(NOT LIGGGHTS_FOUND AND NOT FRICTION_HAVE_LAMMPS)
+  message(FATAL_ERROR "neither LIGGGHTS (libliggghts-dev) nor LAMMPS (liblammps-dev) was found: run tools/install-deps.sh")
+endif()
 
 # Engine-independent physics: no LIGGGHTS headers here.
 add_library(friction_core STATIC
@@ -38,21 +53,45 @@ target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
-add_library(friction_styles SHARED
-  src/fix_pressure_wall/fix_pressure_wall.cpp
-  src/compute_dissipation/compute_dissipation.cpp
-  src/compute_dissipation/dissipation_sample_pass.cpp
-  src/compute_dissipation/dissipation_timestep.cpp
-  src/compute_dissipation/fix_dissipation_sampler.cpp
-  src/register_styles.cpp)
-target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)
-target_compile_options(friction_styles PRIVATE -Wall)
+# The styles' adapters use the API LIGGGHTS 3.8 and LAMMPS share and are
+# compiled once per engine; what differs (the Compute constructor, the pair
+# style and its contact law, ghost communication, registration) is in each
+# engine's directory.
+set(FRICTION_ADAPTER_SOURCES
+  src/fix_pressure_wall/fix_pressure_wall.cpp)
 
-add_executable(liggghts-friction src/main.cpp)
-target_link_libraries(liggghts-friction PRIVATE friction_styles)
-set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+if(LIGGGHTS_FOUND)
+  # The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
+  add_library(friction_styles SHARED
+    ${FRICTION_ADAPTER_SOURCES}
+    src/compute_dissipation/compute_dissipation.cpp
+    src/compute_dissipation/dissipation_sample_pass.cpp
+    src/compute_dissipation/dissipation_timestep.cpp
+    src/compute_dissipation/fix_dissipation_sampler.cpp
+    src/register_styles.cpp)
+  target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)
+  target_compile_options(friction_styles PRIVATE -Wall)
+
+  add_executable(liggghts-friction src/main.cpp)
+  target_link_libraries(liggghts-friction PRIVATE friction_styles)
+  set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+endif()
+
+if(FRICTION_HAVE_LAMMPS)
+  # The LAMMPS styles (src/lammps/: registration and what is LAMMPS' own).
+  add_library(friction_lammps_styles SHARED
+    ${FRICTION_ADAPTER_SOURCES}
+    src/lammps/register_styles_lammps.cpp)
+  target_include_directories(friction_lammps_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
+  target_link_libraries(friction_lammps_styles PUBLIC friction_core LAMMPS::lammps MPI::MPI_CXX)
+  target_compile_options(friction_lammps_styles PRIVATE -Wall)
+
+  add_executable(lammps-friction src/main.cpp)
+  target_link_libraries(lammps-friction PRIVATE friction_lammps_styles)
+  set_target_properties(lammps-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_lammps_styles>")
+endif()
 
 # Restitution of the contact law (binary head-on collision), for choosing gamma_n.
 add_executable(friction-restitution src/tools/restitution_main.cpp)

@@ -1,5 +1,8 @@
-// liggghts-friction: the stock LIGGGHTS driver (same command line: -in, -var,
-// -log, -echo, -screen, ...) with this package's styles registered.
+// liggghts-friction and lammps-friction: the engine's stock driver (the same
+// command line as `liggghts` or `lmp`: -in, -var, -log, -echo, -screen, ...)
+// with this package's styles registered. Compiled once per engine: the
+// engine's registration (src/register_styles.cpp for LIGGGHTS,
+// src/lammps/register_styles_lammps.cpp for LAMMPS) provides register_styles.
 #include <mpi.h>
 
 #include "input.h"

@@ -20,6 +20,9 @@ gtest_discover_tests(core_tests PROPERTIES LABELS core)
 # scripts (Debian's /usr/bin/python3, which sees apt's numpy).
 set(FRICTION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with Debian's modules")
 function(friction_liggghts_test name)
+  if(NOT TARGET liggghts-friction)  # LIGGGHTS not found: its tests are not registered
+    return()
+  endif()
   cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
   if(NOT T_SCRIPT)
     set(T_SCRIPT ${name})
@@ -69,6 +72,9 @@ friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
 function(friction_benchmark_smoke name)
+  if(NOT TARGET liggghts-friction)
+    return()
+  endif()
   add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
   set_tests_properties(benchmark_${name}_smoke PROPERTIES
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
@@ -81,3 +87,22 @@ add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
 add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)
 set_tests_properties(test_sweep_state PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;sweep")
+
+# LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by
+# Python scripts like the LIGGGHTS ones; without LAMMPS one skipped test says so.
+function(friction_lammps_test name)
+  cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
+  if(NOT T_SCRIPT)
+    set(T_SCRIPT ${name})
+  endif()
+  add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${T_SCRIPT}.py ${T_ARGS})
+  set(env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET liggghts-friction)
+    list(APPEND env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>")
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${T_TIMEOUT} LABELS "lammps;${T_LABELS}")
+endfunction()
+if(NOT TARGET lammps-friction)
+  add_test(NAME lammps_not_built COMMAND ${CMAKE_COMMAND} -E echo "LAMMPS (liblammps-dev and the headers of tools/install-deps.sh) not found: the LAMMPS tests are skipped")
+  set_tests_properties(lammps_not_built PROPERTIES LABELS lammps SKIP_REGULAR_EXPRESSION "skipped")
+endif()
