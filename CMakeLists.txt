@@ -39,6 +39,7 @@ add_library(friction_core STATIC
   src/core/pressure_servo.cpp
   src/core/dissipation_args.cpp
   src/core/hertz_history_contact.cpp
+  src/core/lammps_hertz_history.cpp
   src/core/friction_law.cpp
   src/core/running_stats.cpp
   src/core/contact_power.cpp

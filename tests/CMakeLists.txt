@@ -5,6 +5,7 @@ add_executable(core_tests
   core/test_dissipation_args.cpp
   core/test_contact_power.cpp
   core/test_hertz_history_contact.cpp
+  core/test_lammps_hertz_history.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
   core/test_restitution.cpp
