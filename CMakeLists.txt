@@ -59,39 +59,34 @@ set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # style and its contact law, ghost communication, registration) is in each
 # engine's directory.
 set(FRICTION_ADAPTER_SOURCES
-  src/fix_pressure_wall/fix_pressure_wall.cpp)
+  src/fix_pressure_wall/fix_pressure_wall.cpp
+  src/compute_dissipation/compute_dissipation.cpp
+  src/compute_dissipation/dissipation_sample_pass.cpp
+  src/compute_dissipation/dissipation_timestep.cpp
+  src/compute_dissipation/fix_dissipation_sampler.cpp)
+
+# friction_engine(EXE LIB ENGINE_TARGET SOURCES...): the styles of one engine as
+# library LIB (for programs that embed the engine) and its driver EXE.
+function(friction_engine exe lib engine)
+  add_library(${lib} SHARED ${FRICTION_ADAPTER_SOURCES} ${ARGN})
+  target_include_directories(${lib} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${lib} PUBLIC friction_core ${engine} MPI::MPI_CXX)
+  target_compile_options(${lib} PRIVATE -Wall)
+  add_executable(${exe} src/main.cpp)
+  target_link_libraries(${exe} PRIVATE ${lib})
+  set_target_properties(${exe} PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:${lib}>")
+endfunction()
 
 if(LIGGGHTS_FOUND)
-  # The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
-  add_library(friction_styles SHARED
-    ${FRICTION_ADAPTER_SOURCES}
-    src/compute_dissipation/compute_dissipation.cpp
-    src/compute_dissipation/dissipation_sample_pass.cpp
-    src/compute_dissipation/dissipation_timestep.cpp
-    src/compute_dissipation/fix_dissipation_sampler.cpp
-    src/register_styles.cpp)
-  target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
-  target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)
-  target_compile_options(friction_styles PRIVATE -Wall)
-
-  add_executable(liggghts-friction src/main.cpp)
-  target_link_libraries(liggghts-friction PRIVATE friction_styles)
-  set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+  # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own
+  friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
+                  src/liggghts/compute_dissipation_liggghts.cpp src/register_styles.cpp)
 endif()
-
 if(FRICTION_HAVE_LAMMPS)
-  # The LAMMPS styles (src/lammps/: registration and what is LAMMPS' own).
-  add_library(friction_lammps_styles SHARED
-    ${FRICTION_ADAPTER_SOURCES}
-    src/lammps/register_styles_lammps.cpp)
-  target_include_directories(friction_lammps_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  # src/lammps/: what is LAMMPS' own, and its registration
+  friction_engine(lammps-friction friction_lammps_styles LAMMPS::lammps
+                  src/lammps/compute_dissipation_lammps.cpp src/lammps/register_styles_lammps.cpp)
   target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
-  target_link_libraries(friction_lammps_styles PUBLIC friction_core LAMMPS::lammps MPI::MPI_CXX)
-  target_compile_options(friction_lammps_styles PRIVATE -Wall)
-
-  add_executable(lammps-friction src/main.cpp)
-  target_link_libraries(lammps-friction PRIVATE friction_lammps_styles)
-  set_target_properties(lammps-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_lammps_styles>")
 endif()
 
 # Restitution of the contact law (binary head-on collision), for choosing gamma_n.

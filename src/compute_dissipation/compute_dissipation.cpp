@@ -13,13 +13,10 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_property_global.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "pair_gran.h"
 #include "update.h"
 
 #include "core/arg_error.h"
@@ -28,17 +25,13 @@
 
 using namespace LAMMPS_NS;
 
-ComputeDissipation::ComputeDissipation(LAMMPS* lmp, int& iarg, int narg, char** arg)
-    : Compute(lmp, iarg, narg, arg) {
-  std::vector<std::string> tokens(arg + iarg, arg + narg);
-  iarg = narg;
+void ComputeDissipation::construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine) {
   try {
-    args_ = friction::parse_dissipation_args(tokens);
+    args_ = friction::parse_dissipation_args(tokens, engine);
   } catch (const friction::ArgError& e) {
     fail(e.what());
   }
   vector_flag = 1;
-  update_on_run_end_ = true;  // LIGGGHTS: readable between runs (print, variables)
   size_vector = friction::diss::kVectorSize;
   extvector = 0;
   vector = new double[size_vector]();
@@ -91,55 +84,15 @@ Fix* ComputeDissipation::find_wall_fix() const {
   return f;
 }
 
-void ComputeDissipation::read_contact_params() {
-  ntypes_ = atom->ntypes;
-  params_.assign(ntypes_ * ntypes_, friction::HertzHistoryParams{});
-  const char* names[5] = {"kn", "kt", "gamman", "gammat", "coefficientFriction"};
-  FixPropertyGlobal* props[5];
-  for (int k = 0; k < 5; ++k) {
-    Fix* f = modify->find_fix_property(names[k], "property/global", "peratomtypepair", ntypes_, ntypes_,
-                                       "compute dissipation", false);
-    if (!f) fail(std::string("no fix property/global ") + names[k] + " peratomtypepair (needed by the contact law)");
-    props[k] = static_cast<FixPropertyGlobal*>(f);
-  }
-  for (int a = 0; a < ntypes_; ++a)
-    for (int b = 0; b < ntypes_; ++b) {
-      friction::HertzHistoryParams& p = params_[a * ntypes_ + b];
-      p.k_n = props[0]->compute_array(a, b);
-      p.k_t = props[1]->compute_array(a, b);
-      p.gamma_n = props[2]->compute_array(a, b);
-      p.gamma_t = props[3]->compute_array(a, b);
-      p.mu = props[4]->compute_array(a, b);
-      p.tangential_damping = args_.tangential_damping;
-      p.limit_force = args_.limit_force;
-      p.nktv2p = force->nktv2p;
-    }
-}
-
 void ComputeDissipation::init() {
   if (group->count(igroup) == 0) fail("group '" + std::string(group->names[igroup]) + "' has no atoms");
-  if (!force->pair) fail("no pair style is defined; needs pair_style gran model hertz/stiffness tangential history");
-  pair_ = dynamic_cast<PairGran*>(force->pair);
-  if (!pair_ || std::strcmp(force->pair_style, "gran") != 0)
-    fail(std::string("pair style '") + force->pair_style +
-         "' is not supported; needs pair_style gran model hertz/stiffness tangential history");
-  if (!pair_->contact_match("normal", "hertz/stiffness") || !pair_->contact_match("tangential", "history") ||
-      !pair_->contact_match("cohesion", "off") || !pair_->contact_match("rolling_friction", "off") ||
-      !pair_->contact_match("surface", "default"))
-    fail("the pair style's contact law is not supported; needs pair_style gran model hertz/stiffness "
-         "tangential history (no cohesion, no rolling friction, default surface)");
-  if (pair_->dnum_pair() != 3)
-    fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) +
-         " values per contact, expected the 3 of tangential history)");
+  init_contact_law();  // the engine's: pair style, law, fix freeze / rigid bodies
   if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
-  if (pair_->freeze_group_bit() || pair_->fr_pair())
-    fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
   if (modify->find_fix(sampler_id_.c_str()) < 0)
     fail("its internal fix " + sampler_id_ + " was removed (unfix); re-create the compute");
   if (domain->triclinic)
-    fail("does not support triclinic boxes (LIGGGHTS 3.8 loses grains in a triclinic granular box; the layer, the "
-         "slab and the profile are defined in an orthogonal box)");
-  read_contact_params();
+    fail("does not support triclinic boxes (the layer, the slab and the profile are defined in an orthogonal box; "
+         "LIGGGHTS 3.8 also loses grains in a triclinic granular box)");
   // the wall fix and its groups, once per run (fixes cannot change during a run)
   wall_ = find_wall_fix();
   wall_top_bit_ = wall_bottom_bit_ = 0;

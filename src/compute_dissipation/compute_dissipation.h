@@ -10,17 +10,25 @@
 // sample_forces() from post_force, in the exact state of that step's force
 // pass (x(t+dt), v(t+dt/2), tangential history just updated): every contact
 // with at least one grain of the group is visited once, whatever the rank
-// count, and re-evaluated with the hertz/stiffness + tangential history law.
-// At end_of_step it calls finish_sample(): rates from those forces and the
-// full-step velocities, the kinetic stress, reductions, the columns
+// count, and re-evaluated with the engine's contact law. At end_of_step it
+// calls finish_sample(): rates from those forces and the full-step
+// velocities, the kinetic stress, reductions, the columns
 // (src/core/dissipation_sample.h), running statistics. Steps that are not
 // sampled cost two integer tests. Columns: src/core/*_columns.def.
+//
+// This class uses only the API LIGGGHTS 3.8 and LAMMPS share and is compiled
+// once per engine. What differs (the Compute constructor's arguments, the pair
+// style, its contact law and the contact loop, gravity, ghost communication)
+// is a few member functions that each engine's file defines:
+// src/liggghts/compute_dissipation_liggghts.cpp and
+// src/lammps/compute_dissipation_lammps.cpp.
 //
 // Files: compute_dissipation.cpp (the style: arguments, checks, output,
 // restart data), dissipation_sample_pass.cpp (the sample), dissipation_timestep.cpp
 // (the time-step advice).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,7 +43,12 @@ namespace LAMMPS_NS {
 
 class ComputeDissipation : public Compute {
  public:
-  ComputeDissipation(class LAMMPS* lmp, int& iarg, int narg, char** arg);
+  // The engine's Compute constructor arguments (LIGGGHTS 3.8: lmp, iarg, narg,
+  // arg; LAMMPS: lmp, narg, arg), passed on to its Compute and engine_construct.
+  template <typename... EngineArgs>
+  explicit ComputeDissipation(class LAMMPS* lmp, EngineArgs&&... args) : Compute(lmp, args...) {
+    engine_construct(args...);
+  }
   ~ComputeDissipation() override;
   void init() override;
   void compute_vector() override;
@@ -50,37 +63,89 @@ class ComputeDissipation : public Compute {
   void sample_forces();
   void finish_sample();
   void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
-  // Running statistics as a flat array, for the sampler fix's restart data.
-  std::vector<double> statistics() const;
-  void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
-
- private:
-  [[noreturn]] void fail(const std::string& msg) const;
-  void warn(const std::string& msg) const;
-  std::string group_name_of(int igroup_index) const;
-  double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
-  void check_group_without_walls() const;
-  void warn_uncounted_walls();
-  void read_contact_params();
-  class Fix* find_wall_fix() const;
-  void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
-  void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
-
-  friction::DissipationArgs args_;
-  std::string sampler_id_;
-  class PairGran* pair_ = nullptr;
-  class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
-  int wall_top_bit_ = 0, wall_bottom_bit_ = 0;  // `wall`'s groups or `wall_groups`, 0 without walls
-  int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
-  int ntypes_ = 0;
-  std::vector<friction::HertzHistoryParams> params_;  // per type pair, (i-1)*ntypes + (j-1)
-
+  // The contacts of the pending sample (from sample_forces to the end of the
+  // step; tests compare their forces with the engine's).
   struct StoredContact {
     int i, j;  // local / ghost indices, valid until the end of the step
     friction::ContactForces forces;
     double delta[3];  // branch vector x_i - x_j [length]
     double f[3];      // total contact force on i [force]
   };
+  const std::vector<StoredContact>& stored_contacts() const { return stored_; }
+  // Running statistics as a flat array, for the sampler fix's restart data.
+  std::vector<double> statistics() const;
+  void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
+
+ private:
+  // ---- the engine's part: each engine's file defines its own
+  // the style's tokens from the Compute arguments, then construct()
+  void engine_construct(int& iarg, int narg, char** arg);  // LIGGGHTS 3.8
+  void engine_construct(int narg, char** arg);             // LAMMPS
+  // Checks the pair style and reads its contact law (ERROR if unsupported);
+  // sets stiffest_kn_. Called by init().
+  void init_contact_law();
+  // The force pass's sums on this rank, filled by contact_pass() through
+  // record_contact(): a local of the loop (stores through members could alias
+  // x, v and force reloads).
+  struct ContactTally {
+    double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
+    double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
+  };
+  // Visits every contact with a grain of the group once over all ranks and
+  // calls record_contact() for it.
+  void contact_pass(ContactTally& tally);
+  // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
+  bool gravity_of(class Fix* gravity, double g[3]) const;
+  struct EngineState;                    // the pair style and its law, defined by the engine's file
+  std::shared_ptr<EngineState> engine_;  // set by init_contact_law()
+
+  // ---- shared by the engines
+  void construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine);  // the style's arguments
+  // The contact loop of contact_pass() over the pair style's half neighbour
+  // list (src/compute_dissipation/contact_loop.h): every touching pair with a
+  // grain of the group, the history of (i, jj) at first_history[i][stride jj]
+  // (none: nullptr). A pair of a local and a ghost atom that is listed on both
+  // ranks (newton off) is kept where tag i < tag j. law(in, i, j, &forces)
+  // returns the force pass of a contact and sets its ContactForces.
+  template <class Law>
+  void visit_contacts(ContactTally& t, class NeighList* list, double** first_history, int stride,
+                      bool ghost_pairs_on_two_ranks, const Law& law);
+  // One contact of the force pass: i local, j local or ghost; in_i, in_j: in the group.
+  void record_contact(ContactTally& t, int i, int j, bool in_i, bool in_j, const friction::HertzForcePass& c,
+                      const friction::ContactForces& forces, const double delta[3], double** x, double** v,
+                      const int* mask) {
+    t.n_contacts += 1.0;
+    t.n_sliding += c.sliding ? 1.0 : 0.0;
+    stored_.push_back({i, j, forces, {delta[0], delta[1], delta[2]},
+                       {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
+    t.elastic += friction::hertz_elastic_energy(c);
+    if (in_i != in_j) {
+      const int w = in_i ? j : i;  // the partner outside the group
+      const int side = (mask[w] & wall_top_bit_) ? 0 : (mask[w] & wall_bottom_bit_) ? 1 : -1;
+      if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
+        t.wall_y[side] += x[w][1];
+        t.wall_vx[side] += v[w][0];
+        t.wall_n[side] += 1.0;
+      }
+    }
+  }
+  [[noreturn]] void fail(const std::string& msg) const;
+  friction::DissipationArgs args_;
+  double stiffest_kn_ = 0.0;  // the largest k_n / nktv2p of the contact law [force/area], for the advice
+  void warn(const std::string& msg) const;
+  std::string group_name_of(int igroup_index) const;
+  double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
+  void check_group_without_walls() const;
+  void warn_uncounted_walls();
+  class Fix* find_wall_fix() const;
+  void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
+  void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
+
+  std::string sampler_id_;
+  class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
+  int wall_top_bit_ = 0, wall_bottom_bit_ = 0;  // `wall`'s groups or `wall_groups`, 0 without walls
+  int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
+
   std::vector<StoredContact> stored_;  // contacts of the pending sample
   friction::SampleInput force_pass_;   // this rank's part of stage 1 from the force pass
   // buffers of the sample, kept between samples (no allocation per sample)

@@ -11,8 +11,6 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
-#include "neigh_list.h"
-#include "pair_gran.h"
 #include "update.h"
 
 #include "compute_dissipation/compute_dissipation.h"
@@ -65,14 +63,13 @@ constexpr int kRates = 5, kTensor = 9;
 constexpr int kKinOffset = kRates + 2 * kTensor;
 constexpr int kMom = friction::MomentumSums::kSize;
 
-// The per-atom arrays a sample reads (one place that knows LIGGGHTS' names).
+// The per-atom arrays a sample reads (one place that knows the engines' names).
 struct AtomView {
   double **x, **v, **omega, *radius, *rmass;
-  int *mask, *type, *tag;
+  int* mask;
   int nlocal;
   explicit AtomView(const Atom* a)
-      : x(a->x), v(a->v), omega(a->omega), radius(a->radius), rmass(a->rmass), mask(a->mask), type(a->type),
-        tag(a->tag), nlocal(a->nlocal) {}
+      : x(a->x), v(a->v), omega(a->omega), radius(a->radius), rmass(a->rmass), mask(a->mask), nlocal(a->nlocal) {}
 };
 
 }  // namespace
@@ -84,76 +81,16 @@ bool ComputeDissipation::is_sample_step(bigint step) const {
 void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
-  const AtomView a(atom);
-  double **x = a.x, **v = a.v, **omega = a.omega, *radius = a.radius, *rmass = a.rmass;
-  int *mask = a.mask, *type = a.type, *tag = a.tag;
-  const int nlocal = a.nlocal;
-  const int top_bit = wall_top_bit_, bottom_bit = wall_bottom_bit_;  // from init(), via Fix::extract
   stored_.clear();
-  // ---- contacts: each once (pair (i, ghost j) is on two ranks: keep tag i < tag j).
-  // Sums go to locals: stores through members could alias x, v and force reloads.
-  NeighList* list = pair_->list;
-  NeighList* hist = pair_->listgranhistory;
-  const int dnum = pair_->dnum();
-  double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
-  double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
-  friction::HertzContactInput in;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int* jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    const double* allhist = hist ? hist->firstdouble[i] : nullptr;
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
-    const bool in_i = mask[i] & groupbit;
-    const int tag_i = tag[i];
-    const friction::HertzHistoryParams* params_i = &params_[(type[i] - 1) * ntypes_];
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      // most neighbours do not touch: the overlap test comes first
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsum = radi + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
-      const bool in_j = mask[j] & groupbit;
-      if (!in_i && !in_j) continue;
-      if (j >= nlocal && tag[j] < tag_i) continue;
-      in.delta[0] = dx;
-      in.delta[1] = dy;
-      in.delta[2] = dz;
-      for (int k = 0; k < 3; ++k) {
-        in.v_i[k] = v[i][k];
-        in.v_j[k] = v[j][k];
-        in.omega_i[k] = omega[i][k];
-        in.omega_j[k] = omega[j][k];
-        in.shear[k] = allhist ? allhist[dnum * jj + k] : 0.0;
-      }
-      in.radi = radi;
-      in.radj = radius[j];
-      in.mi = rmass[i];
-      in.mj = rmass[j];
-      const friction::HertzForcePass c = friction::hertz_history_force_pass(in, params_i[type[j] - 1]);
-      if (!c.in_contact) continue;
-      n_contacts += 1.0;
-      n_sliding += c.sliding ? 1.0 : 0.0;
-      stored_.push_back({i, j, friction::contact_forces(in, c), {dx, dy, dz},
-                         {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
-      elastic += friction::hertz_elastic_energy(c);
-      if (in_i != in_j) {
-        const int w = in_i ? j : i;  // the partner outside the group
-        const int side = (mask[w] & top_bit) ? 0 : (mask[w] & bottom_bit) ? 1 : -1;
-        if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
-          wall_y[side] += x[w][1];
-          wall_vx[side] += v[w][0];
-          wall_n[side] += 1.0;
-        }
-      }
-    }
-  }
+  // ---- contacts: each once, from the engine's loop
+  ContactTally t;
+  contact_pass(t);
   force_pass_ = friction::SampleInput();
-  force_pass_.n_contacts = n_contacts;
-  force_pass_.n_sliding = n_sliding;
-  force_pass_.elastic = elastic;
-  force_pass_.top_contacts = {wall_n[0], wall_y[0], wall_vx[0]};
-  force_pass_.bottom_contacts = {wall_n[1], wall_y[1], wall_vx[1]};
+  force_pass_.n_contacts = t.n_contacts;
+  force_pass_.n_sliding = t.n_sliding;
+  force_pass_.elastic = t.elastic;
+  force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
+  force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }

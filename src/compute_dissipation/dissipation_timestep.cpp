@@ -12,7 +12,6 @@
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_gravity.h"
 #include "modify.h"
 #include "update.h"
 
@@ -42,8 +41,7 @@ bool ComputeDissipation::check_timestep() {
   double g[2], vmax_group = 0.0;
   MPI_Allreduce(lo, g, 2, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&vmax_local, &vmax_group, 1, MPI_DOUBLE, MPI_MAX, world);
-  double kn = 0.0;
-  for (const friction::HertzHistoryParams& p : params_) kn = std::max(kn, p.k_n / p.nktv2p);
+  const double kn = stiffest_kn_;
   // The impact speed scale, in this order: keyword impact_velocity; the wall
   // fix's pressure velocity sqrt(P/rho) and the walls' relative speed 2|vx|
   // (an upper bound of relative grain speeds in the layer); under gravity
@@ -113,12 +111,9 @@ bool ComputeDissipation::check_timestep() {
 double ComputeDissipation::gravity_magnitude() const {
   double largest = 0.0;
   for (int k = 0; k < modify->nfix; ++k) {
-    if (std::strcmp(modify->fix[k]->style, "gravity") != 0) continue;
-    FixGravity* fg = dynamic_cast<FixGravity*>(modify->fix[k]);
-    if (!fg) continue;
-    double gv[3] = {0.0, 0.0, 0.0};
-    fg->get_gravity(gv);
-    largest = std::max(largest, std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]));
+    double g[3] = {0.0, 0.0, 0.0};
+    if (std::strcmp(modify->fix[k]->style, "gravity") != 0 || !gravity_of(modify->fix[k], g)) continue;
+    largest = std::max(largest, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
   }
   return largest;
 }

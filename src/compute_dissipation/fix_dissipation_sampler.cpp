@@ -81,12 +81,12 @@ void FixDissipationSampler::end_of_step() {
   compute_->finish_sample();
 }
 
-int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) {
+void FixDissipationSampler::pack_velocities(int n, const int* list, double* buf, int pbc_flag, const int* pbc) const {
   // An image across a periodic boundary that `fix deform ... remap v` deforms
   // moves with the boundary: its velocity is the atom's plus the box's rate of
   // change across that boundary (pbc[k] = -1, 0, 1 images per direction;
   // h_rate = d/dt of the box lengths x y z and tilts yz xz xy), the velocity
-  // LIGGGHTS' own ghost communication gives the pair style.
+  // the engines' own ghost communication gives the pair style.
   double dv[3] = {0.0, 0.0, 0.0};
   const bool shift = pbc_flag && domain->deform_vremap;
   if (shift) {
@@ -102,10 +102,9 @@ int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int pbc_flag
     for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d] + (moves ? dv[d] : 0.0);
     for (int d = 0; d < 3; ++d) buf[m++] = atom->omega[i][d];
   }
-  return 6;  // LIGGGHTS' Comm::forward_comm_fix expects the values per atom
 }
 
-void FixDissipationSampler::unpack_comm(int n, int first, double* buf) {
+void FixDissipationSampler::unpack_velocities(int n, int first, const double* buf) {
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     for (int d = 0; d < 3; ++d) atom->v[i][d] = buf[m++];

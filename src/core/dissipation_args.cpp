@@ -20,7 +20,9 @@ const std::string& nth_value(const std::vector<std::string>& args, std::size_t i
 }
 }  // namespace
 
-DissipationArgs parse_dissipation_args(const std::vector<std::string>& args) {
+DissipationArgs parse_dissipation_args(const std::vector<std::string>& args, DissipationEngine engine) {
+  const bool lammps = engine == DissipationEngine::kLammps;
+  const std::string limit_keyword = lammps ? "limit_damping" : "limitForce";
   DissipationArgs out;
   std::string layer_keyword;  // the keyword that set the layer, for conflicts
   auto set_layer = [&](const std::string& key) {
@@ -57,8 +59,13 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args) {
       if (out.every < 1) throw ArgError(key, "must be >= 1, got " + value_after(args, i));
     } else if (key == "tangential_damping") {
       out.tangential_damping = parse_on_off(key, value_after(args, i));
-    } else if (key == "limitForce") {
+      out.tangential_damping_given = true;
+    } else if (key == limit_keyword) {
       out.limit_force = parse_on_off(key, value_after(args, i));
+    } else if (key == "limitForce" || key == "limit_damping") {
+      throw ArgError(key, std::string("is the option's name on ") + (lammps ? "LIGGGHTS" : "LAMMPS") + "; on " +
+                              (lammps ? "LAMMPS (pair_style gran/hertz/history ... limit_damping)" : "LIGGGHTS") +
+                              " the keyword is '" + limit_keyword + "'");
     } else if (key == "profile") {
       const long long n = parse_integer(key, value_after(args, i));
       if (n < 1 || n > kMaxProfileBins)

@@ -1,7 +1,8 @@
 // Arguments of `compute ID group dissipation ...`, parsed without LIGGGHTS
 // (unit-tested, fuzzable). Syntax (docs/compute-dissipation.md has the table):
 //   [wall FIX_ID | wall_groups BOTTOM TOP | layer YLO YHI] [start N] [every N]
-//   [profile N] [impact_velocity V] [tangential_damping on|off] [limitForce on|off]
+//   [profile N] [impact_velocity V] [tangential_damping on|off]
+//   [limitForce on|off] (LIGGGHTS) or [limit_damping on|off] (LAMMPS)
 #pragma once
 #include <string>
 #include <vector>
@@ -17,14 +18,21 @@ struct DissipationArgs {
   long long start = 0;         // first step that is sampled (steady state), >= 0
   long long every = 100;       // sampling interval [steps], >= 1
   bool tangential_damping = true;  // must match the pair style's setting (LIGGGHTS default on)
-  bool limit_force = false;        // must match the pair style's limitForce (LIGGGHTS default off)
+  bool tangential_damping_given = false;  // the keyword was given (LAMMPS checks it against the pair)
+  // must match the pair style's limitForce (LIGGGHTS, default off) or limit_damping (LAMMPS, default off)
+  bool limit_force = false;
   int profile_bins = 0;            // bins of the profile array across the layer; 0: no array
   double impact_velocity = 0.0;    // the time-step guard's impact speed [length/time]; 0: from the scene
   bool has_walls() const { return !wall_fix.empty() || !wall_bottom.empty(); }
 };
 inline constexpr int kMaxProfileBins = 10000;
 
+// Which engine's pair style the compute reads: the keyword that declares the
+// clipping of an attractive normal force is the pair style's own name for it.
+enum class DissipationEngine { kLiggghts, kLammps };
+
 // Throws ArgError naming the offending keyword.
-DissipationArgs parse_dissipation_args(const std::vector<std::string>& args);
+DissipationArgs parse_dissipation_args(const std::vector<std::string>& args,
+                                       DissipationEngine engine = DissipationEngine::kLiggghts);
 
 }  // namespace friction

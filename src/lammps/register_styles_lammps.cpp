@@ -2,10 +2,13 @@
 // 20210929 has no `plugin load`). Its style tables Modify::fix_map and
 // Modify::compute_map are public: one line per style. Declared in
 // src/register_styles.h, like the LIGGGHTS registration (src/register_styles.cpp).
+#include "compute.h"
 #include "fix.h"
 #include "lammps.h"
 #include "modify.h"
 
+#include "compute_dissipation/compute_dissipation.h"
+#include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
 #include "register_styles.h"
 
@@ -16,12 +19,19 @@ LAMMPS_NS::Fix* make_fix(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   return new T(lmp, narg, arg);
 }
 
+template <typename T>
+LAMMPS_NS::Compute* make_compute(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+  return new T(lmp, narg, arg);
+}
+
 }  // namespace
 
 namespace friction {
 
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
   (*lmp->modify->fix_map)["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
+  (*lmp->modify->fix_map)["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
+  (*lmp->modify->compute_map)["dissipation"] = &make_compute<LAMMPS_NS::ComputeDissipation>;
 }
 
 }  // namespace friction

@@ -4,6 +4,9 @@
 #include "core/arg_error.h"
 #include "core/dissipation_args.h"
 
+#include <string>
+#include <tuple>
+
 using friction::ArgError;
 using friction::parse_dissipation_args;
 
@@ -73,4 +76,24 @@ TEST(DissipationArgs, LayerKeywordsAndImpactVelocity) {
   EXPECT_EQ(error_keyword({"impact_velocity", "-1"}), "impact_velocity");
   EXPECT_EQ(error_keyword({"profile", "0"}), "profile");
   EXPECT_EQ(error_keyword({"profile", "10001"}), "profile");
+}
+
+TEST(DissipationArgs, EachEngineNamesTheForceLimitItsWay) {
+  using friction::DissipationEngine;
+  const auto lmp = parse_dissipation_args({"limit_damping", "on", "tangential_damping", "on"}, DissipationEngine::kLammps);
+  EXPECT_TRUE(lmp.limit_force);
+  EXPECT_TRUE(lmp.tangential_damping_given);
+  EXPECT_FALSE(parse_dissipation_args({}, DissipationEngine::kLammps).tangential_damping_given);
+  // the other engine's name is refused with a pointer to this engine's
+  for (const auto& [engine, wrong, right] :
+       {std::make_tuple(DissipationEngine::kLammps, "limitForce", "limit_damping"),
+        std::make_tuple(DissipationEngine::kLiggghts, "limit_damping", "limitForce")}) {
+    try {
+      parse_dissipation_args({wrong, "on"}, engine);
+      ADD_FAILURE() << wrong << " accepted";
+    } catch (const ArgError& e) {
+      EXPECT_EQ(e.keyword(), wrong);
+      EXPECT_NE(std::string(e.what()).find(right), std::string::npos) << e.what();
+    }
+  }
 }

@@ -1,0 +1,60 @@
+// compute dissipation: the contact loop of both engines' contact_pass()
+// (declared in compute_dissipation.h), over the pair style's half neighbour
+// list in the force pass's state. Included by the engines' files only.
+#pragma once
+
+#include "atom.h"
+#include "neigh_list.h"
+
+#include "compute_dissipation/compute_dissipation.h"
+
+namespace LAMMPS_NS {
+
+template <class Law>
+void ComputeDissipation::visit_contacts(ContactTally& t, NeighList* list, double** first_history, int stride,
+                                        bool ghost_pairs_on_two_ranks, const Law& law) {
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
+  int* mask = atom->mask;
+  const auto* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  friction::HertzContactInput in;
+  friction::ContactForces forces;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const double* allhist = first_history ? first_history[i] : nullptr;
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const bool in_i = mask[i] & groupbit;
+    const auto tag_i = tag[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // most neighbours do not touch: the overlap test comes first
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsum = radi + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
+      const bool in_j = mask[j] & groupbit;
+      if (!in_i && !in_j) continue;
+      if (ghost_pairs_on_two_ranks && j >= nlocal && tag[j] < tag_i) continue;
+      in.delta[0] = dx;
+      in.delta[1] = dy;
+      in.delta[2] = dz;
+      for (int k = 0; k < 3; ++k) {
+        in.v_i[k] = v[i][k];
+        in.v_j[k] = v[j][k];
+        in.omega_i[k] = omega[i][k];
+        in.omega_j[k] = omega[j][k];
+        in.shear[k] = allhist ? allhist[stride * jj + k] : 0.0;
+      }
+      in.radi = radi;
+      in.radj = radius[j];
+      in.mi = rmass[i];
+      in.mj = rmass[j];
+      const friction::HertzForcePass c = law(in, i, j, &forces);
+      if (!c.in_contact) continue;
+      record_contact(t, i, j, in_i, in_j, c, forces, in.delta, x, v, mask);
+    }
+  }
+}
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,116 @@
+// compute dissipation on LAMMPS (Debian's 20210929): what is LAMMPS' own (the
+// shared part is src/compute_dissipation/). The law is `pair_style
+// gran/hertz/history` (src/core/lammps_hertz_history.h), one global set of
+// coefficients read from the pair; newton pair on and off.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+
+#include "compute_dissipation/compute_dissipation.h"
+#include "compute_dissipation/contact_loop.h"
+#include "compute_dissipation/fix_dissipation_sampler.h"
+#include "core/arg_error.h"
+#include "core/lammps_hertz_history.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr const char* kLaw = "pair_style gran/hertz/history";
+constexpr int kHistoryValues = 3;  // gran/hertz/history's values per contact: the shear displacement
+}  // namespace
+
+struct ComputeDissipation::EngineState {
+  Pair* pair = nullptr;
+  FixNeighHistory* history = nullptr;  // the pair's contact history (fix NEIGH_HISTORY)
+  friction::LammpsHertzHistoryParams params;
+  bool newton = false;  // newton pair on: a pair of a local and a ghost atom is listed on one rank only
+};
+
+void ComputeDissipation::engine_construct(int narg, char** arg) {
+  construct(std::vector<std::string>(arg + 3, arg + narg), friction::DissipationEngine::kLammps);
+}
+
+namespace {
+// The coefficients are protected and the pair has no extract(): its restart
+// settings, written to memory, are kn kt gamman gammat xmu dampflag.
+std::string read_settings(Pair* pair, friction::LammpsHertzHistoryParams* out) {
+  char* bytes = nullptr;
+  std::size_t size = 0;
+  FILE* fp = open_memstream(&bytes, &size);
+  if (!fp) return "cannot open a memory stream for the pair style's settings";
+  pair->write_restart_settings(fp);
+  std::fclose(fp);
+  std::string why;
+  try {
+    *out = friction::lammps_params_from_restart_settings(bytes, size);
+  } catch (const friction::ArgError& e) {
+    why = e.what();
+  }
+  std::free(bytes);
+  return why;
+}
+}  // namespace
+
+void ComputeDissipation::init_contact_law() {
+  if (!force->pair) fail(std::string("no pair style is defined; needs ") + kLaw);
+  if (std::strcmp(force->pair_style, "gran/hertz/history") != 0)
+    fail(std::string("pair style '") + force->pair_style + "' is not supported; needs " + kLaw +
+         " (not gran/hooke/history, granular or a hybrid style)");
+  engine_ = std::make_shared<EngineState>();
+  EngineState& e = *engine_;
+  e.pair = force->pair;
+  const std::string why = read_settings(e.pair, &e.params);
+  if (!why.empty()) fail(why);
+  e.params.limit_damping = args_.limit_force;  // not among the settings: declared by keyword limit_damping
+  if (args_.tangential_damping_given && args_.tangential_damping != e.params.tangential_damping())
+    fail(std::string("keyword 'tangential_damping': '") + (args_.tangential_damping ? "on" : "off") + "' but " +
+         kLaw + " has " +
+         (e.params.tangential_damping() ? "tangential damping (gammat " + std::to_string(e.params.gammat) + ")"
+                                        : std::string("none (dampflag 0 or gammat 0)")) +
+         "; on LAMMPS the compute reads it from the pair style: drop the keyword or make them agree");
+  for (int k = 0; k < modify->nfix; ++k)
+    if (std::strcmp(modify->fix[k]->style, "freeze") == 0 || modify->fix[k]->rigid_flag)
+      fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
+  for (int k = 0; k < modify->nfix && !e.history; ++k)
+    if (std::strcmp(modify->fix[k]->style, "NEIGH_HISTORY") == 0) {
+      auto* h = static_cast<FixNeighHistory*>(modify->fix[k]);
+      if (h->pair == e.pair) e.history = h;
+    }
+  if (!e.history) fail(std::string("the contact history of ") + kLaw + " (fix NEIGH_HISTORY) was not found");
+  e.newton = force->newton_pair != 0;
+  stiffest_kn_ = e.params.kn;
+}
+
+void ComputeDissipation::contact_pass(ContactTally& tally) {
+  const EngineState& e = *engine_;
+  const friction::LammpsHertzHistoryParams p = e.params;
+  visit_contacts(tally, e.pair->list, e.history->firstvalue, kHistoryValues, !e.newton,
+                 [&p](const friction::HertzContactInput& in, int, int, friction::ContactForces* f) {
+                   const friction::HertzForcePass c = friction::lammps_hertz_history_force_pass(in, p);
+                   if (c.in_contact) *f = friction::lammps_contact_forces(in, c);
+                   return c;
+                 });
+}
+
+bool ComputeDissipation::gravity_of(Fix* gravity, double g[3]) const {
+  int dim = 0;
+  const auto* gvec = static_cast<const double*>(gravity->extract("gvec", dim));  // LAMMPS' fix gravity
+  for (int k = 0; gvec && k < 3; ++k) g[k] = gvec[k];
+  return gvec != nullptr;
+}
+
+int FixDissipationSampler::pack_forward_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) {
+  pack_velocities(n, list, buf, pbc_flag, pbc);
+  return 6 * n;  // LAMMPS' Comm::forward_comm_fix expects the values packed
+}
+
+void FixDissipationSampler::unpack_forward_comm(int n, int first, double* buf) { unpack_velocities(n, first, buf); }
