@@ -72,15 +72,16 @@ class Result:
         return [line for line in self.output.splitlines() if line.startswith("ERROR")]
 
 
-def run(script, np=1, variables=None, workdir=None, timeout=1800):
+def run(script, np=1, variables=None, workdir=None, timeout=1800, exe=None):
     """Writes `script` to a file in `workdir` (a new temporary directory by
     default) and runs it with `np` MPI ranks. `variables` become -var options;
-    `inputs` is always passed so scripts can include ${inputs}/...."""
+    `inputs` is always passed so scripts can include ${inputs}/.... `exe`: the
+    program (default EXE, liggghts-friction; tests/lammps/ pass lammps-friction)."""
     workdir = workdir or tempfile.mkdtemp(prefix="friction-test-")
     path = os.path.join(workdir, "in.test")
     with open(path, "w") as f:
         f.write(script)
-    args = ["mpirun", "-np", str(np), os.path.abspath(EXE), "-in", "in.test", "-log", "log.test",
+    args = ["mpirun", "-np", str(np), os.path.abspath(exe or EXE), "-in", "in.test", "-log", "log.test",
             "-var", "inputs", os.path.abspath(INPUTS)]
     for k, v in (variables or {}).items():
         args += ["-var", k, str(v)]

@@ -1,0 +1,72 @@
+"""The LAMMPS tests' side of tests/liggghts/harness.py: the same runner and
+parsers, with lammps-friction (FRICTION_LAMMPS_EXE) as the program, and the
+tiny LAMMPS cells the tests share."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "liggghts"))
+import harness  # noqa: E402
+from harness import Checks, block_mean_error, diss  # noqa: E402,F401
+import friction_env  # noqa: E402  (harness put tools/ on the path)
+
+LAMMPS = friction_env.LAMMPS_EXE
+CHECK = friction_env.LAMMPS_CHECK  # lammps-friction plus fix dissipation/forcecheck
+LIGGGHTS = friction_env.EXE
+
+
+def run(script, np=1, variables=None, workdir=None, timeout=600, exe=None):
+    """harness.run with lammps-friction (or `exe`)."""
+    return harness.run(script, np=np, variables=variables, workdir=workdir, timeout=timeout, exe=exe or LAMMPS)
+
+
+def contact_law(damping=False, limit_damping=False, kn=1e9, kt=5e8, gamman=1e8, mu=0.3):
+    """pair_style gran/hertz/history: gammat NULL (= gamman/2) with dampflag 1, or dampflag 0."""
+    return (f"pair_style gran/hertz/history {kn} {kt} {gamman} NULL {mu} {1 if damping else 0}"
+            f"{' limit_damping' if limit_damping else ''}\npair_coeff * *\n")
+
+
+def lattice_script(newton="off", law=None, walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000",
+                   extra="", integrate_group="flow", steps=100, spacing=0.00105, velocities=""):
+    """The LAMMPS twin of harness.lattice_script: a simple-cubic lattice of
+    equal grains, walls = bottom and top rows; runs in a second."""
+    return f"""
+units si
+atom_style sphere
+atom_modify map array
+boundary p f p
+newton {newton}
+comm_modify vel yes
+region box block 0 0.0063 -0.001 0.014 0 0.0063 units box
+create_box 1 box
+lattice sc {spacing}
+region fill block 0 0.0063 0 0.0085 0 0.0063 units box
+create_atoms 1 region fill
+set group all diameter 0.001
+set group all density 2500
+{law or contact_law()}timestep 2e-7
+neighbor 0.0002 bin
+neigh_modify delay 0
+region rb block INF INF INF 0.0012 INF INF units box
+region rt block INF INF 0.0072 INF INF INF units box
+region nowhere block INF INF 1.0 2.0 INF INF units box
+group bot region rb
+group top region rt
+group empty region nowhere
+group flow subtract all bot top
+{velocities}
+fix integ {integrate_group} nve/sphere
+{walls_fix}
+{extra}
+thermo 50
+run {steps}
+"""
+
+
+# Random translational and spin velocities of the flowing grains (v ~ 0.3 m/s,
+# spin ~ 300 rad/s): contacts that stick and contacts that slide.
+RANDOM_VELOCITIES = """velocity flow create 1.5e16 4928459 dist gaussian
+variable wx atom random(-300,300,7919)
+variable wy atom random(-300,300,7927)
+variable wz atom random(-300,300,7933)
+set group flow omega v_wx v_wy v_wz
+"""
