@@ -111,6 +111,8 @@ if(TARGET lammps-friction)
   set_target_properties(lammps-friction-check PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_lammps_styles>"
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   friction_lammps_test(test_lammps_forces TIMEOUT 300 LABELS "dissipation;mpi")
+  friction_lammps_test(test_lammps_collision TIMEOUT 300 LABELS "dissipation")
+  friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart")
 else()
   add_test(NAME lammps_not_built COMMAND ${CMAKE_COMMAND} -E echo "LAMMPS (liblammps-dev and the headers of tools/install-deps.sh) not found: the LAMMPS tests are skipped")
   set_tests_properties(lammps_not_built PROPERTIES LABELS lammps SKIP_REGULAR_EXPRESSION "skipped")

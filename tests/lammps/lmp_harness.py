@@ -70,3 +70,27 @@ variable wy atom random(-300,300,7927)
 variable wz atom random(-300,300,7933)
 set group flow omega v_wx v_wy v_wz
 """
+
+
+# LAMMPS 20210929's write_restart takes the contact history of pairs with a
+# ghost partner from the neighbour list of the last build, indexed by ghosts
+# that write_restart itself has just rebuilt: when atoms moved since that
+# build, some pairs come back with another pair's history (and the state read
+# then depends on the rank count). `run 0` right before write_restart (a fresh
+# neighbour list, nothing moved) makes the file exact.
+WRITE_RESTART = "run 0  # LAMMPS: a fresh neighbour list for write_restart's contact history\nwrite_restart"
+
+# A sheared packing of inputs/lammps/in.shear written to base.restart (the
+# twin of harness.PREPARE) and the head of a script that continues from it.
+PREPARE = harness.PREPARE.replace("${inputs}/shear_pack.lmp", "${inputs}/lammps/shear_pack.lmp").replace(
+    "write_restart", WRITE_RESTART)
+CONTINUE_HEAD = harness.CONTINUE_HEAD.replace("${{inputs}}/shear_restart.lmp", "${{inputs}}/lammps/shear_restart.lmp")
+# The small cell of the shear tests (as tests/liggghts/test_dissipation_shear.py's).
+CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.1, strain=2.0)
+
+
+def prepare(variables, np=1, timeout=900):
+    """Runs PREPARE on LAMMPS; returns (result, printed values Vw dt gap lx, restart path)."""
+    res = run(PREPARE, np=np, variables=variables, timeout=timeout)
+    values = res.printed("prepared") if res.returncode == 0 else {}
+    return res, values, os.path.join(res.workdir, "base.restart")
