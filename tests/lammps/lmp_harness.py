@@ -26,14 +26,14 @@ def contact_law(damping=False, limit_damping=False, kn=1e9, kt=5e8, gamman=1e8, 
 
 
 def lattice_script(newton="off", law=None, walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000",
-                   extra="", integrate_group="flow", steps=100, spacing=0.00105, velocities=""):
+                   extra="", integrate_group="flow", steps=100, spacing=0.00105, velocities="", boundary="p f p"):
     """The LAMMPS twin of harness.lattice_script: a simple-cubic lattice of
     equal grains, walls = bottom and top rows; runs in a second."""
     return f"""
 units si
 atom_style sphere
 atom_modify map array
-boundary p f p
+boundary {boundary}
 newton {newton}
 comm_modify vel yes
 region box block 0 0.0063 -0.001 0.014 0 0.0063 units box
@@ -43,7 +43,7 @@ region fill block 0 0.0063 0 0.0085 0 0.0063 units box
 create_atoms 1 region fill
 set group all diameter 0.001
 set group all density 2500
-{law or contact_law()}timestep 2e-7
+{contact_law() if law is None else law}timestep 2e-7
 neighbor 0.0002 bin
 neigh_modify delay 0
 region rb block INF INF INF 0.0012 INF INF units box

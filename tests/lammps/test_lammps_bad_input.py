@@ -1,0 +1,71 @@
+"""compute dissipation and fix pressure/wall on LAMMPS: bad input gets an
+ERROR line naming the style and the keyword (or the cause), as on LIGGGHTS
+(tests/liggghts/test_dissipation_bad_input.py, test_wall_bad_input.py), and
+what is LAMMPS' own: the law must be pair_style gran/hertz/history, the
+force limit is declared with limit_damping (not LIGGGHTS' limitForce),
+tangential_damping must agree with the pair. Each case is its own LAMMPS
+process on a tiny lattice cell."""
+import lmp_harness as h
+
+W = "fix walls all pressure/wall"
+OK = f"{W} bottom bot top top pressure 1000 vx 0.01"
+C = "compute d flow dissipation wall walls"
+USE = "\nthermo_style custom step c_d[1]"
+WALL_CASES = [
+    ("missing pressure", dict(walls_fix=f"{W} bottom bot top top vx 0.01"), "keyword 'pressure': required"),
+    ("zero pressure", dict(walls_fix=f"{W} bottom bot top top pressure 0"), "keyword 'pressure': must be > 0"),
+    ("non-numeric pressure", dict(walls_fix=f"{W} bottom bot top top pressure high"), "keyword 'pressure': expected a number"),
+    ("unknown keyword", dict(walls_fix=OK + " speed 3"), "keyword 'speed': unknown keyword"),
+    ("unknown wall group", dict(walls_fix=f"{W} bottom nosuch top top pressure 1000"), "keyword 'bottom': group 'nosuch' does not exist"),
+    ("empty wall group", dict(walls_fix=f"{W} bottom bot top empty pressure 1000"), "keyword 'top': group 'empty' has no atoms"),
+    ("bad shear mode", dict(walls_fix=OK + " shear sideways"), "keyword 'shear': expected 'both' or 'top'"),
+    ("wall also integrated", dict(walls_fix=OK, integrate_group="all"), "also time-integrated by fix integ (nve/sphere)"),
+    ("non-periodic x", dict(walls_fix=OK, boundary="f f p"), "needs a box periodic in x and z"),
+    ("periodic y", dict(walls_fix=OK, boundary="p p p"), "needs a non-periodic y boundary"),
+    ("shrink-wrapped y", dict(walls_fix=OK, boundary="p s p"), "needs a fixed y boundary"),
+    ("atom-style variable", dict(walls_fix=f"variable pa atom x\n{W} bottom bot top top pressure v_pa"),
+     "keyword 'pressure': variable 'pa' is not equal-style"),
+]
+DISS_CASES = [
+    ("unknown keyword", C + " sample 3", "keyword 'sample': unknown keyword"),
+    ("missing value", C + " every", "keyword 'every': missing value"),
+    ("bad every", C + " every 0", "keyword 'every': must be >= 1"),
+    ("negative start", C + " start -5", "keyword 'start': must be >= 0"),
+    ("bad on/off", C + " limit_damping maybe", "keyword 'limit_damping': expected 'on' or 'off'"),
+    ("LIGGGHTS' keyword limitForce", C + " limitForce on", "keyword 'limitForce': is the option's name on LIGGGHTS"),
+    ("tangential_damping against the pair", C + " tangential_damping on", "keyword 'tangential_damping': 'on' but"),
+    ("unknown wall fix", "compute d flow dissipation wall nosuch", "keyword 'wall': fix 'nosuch' does not exist"),
+    ("wall fix of another style", "compute d flow dissipation wall integ", "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
+    ("empty group", "compute d empty dissipation", "group 'empty' has no atoms"),
+    ("group with the walls", "compute d all dissipation wall walls", "grains of the walls"),
+    ("fix freeze", "fix fr bot freeze\n" + C, "fix freeze or rigid bodies"),
+]
+
+checks = h.Checks("test_lammps_bad_input")
+for name, kw, expect in WALL_CASES:
+    r = h.run(h.lattice_script(**kw), timeout=120)
+    ok = r.returncode != 0 and any("fix pressure/wall" in e and expect in e for e in r.errors())
+    checks.check(ok, f"fix pressure/wall, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
+for name, extra, expect in DISS_CASES:
+    r = h.run(h.lattice_script(walls_fix=OK, extra=extra + USE), timeout=120)
+    ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
+    checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
+
+# the law: other granular pair styles and no pair style
+for name, law, expect in [
+        ("gran/hooke/history", "pair_style gran/hooke/history 1e6 NULL 1e3 NULL 0.3 0\npair_coeff * *\n",
+         "pair style 'gran/hooke/history' is not supported; needs pair_style gran/hertz/history"),
+        ("granular", "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential mindlin NULL 1.0 0.3\n",
+         "pair style 'granular' is not supported"),
+        ("no pair style", "", "no pair style is defined")]:
+    r = h.run(h.lattice_script(walls_fix=OK, law=law, extra=C + USE), timeout=120)
+    ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
+    checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
+
+# valid arguments run, with the pair's damping named or not, and a stock script runs unchanged
+for extra in (C + " every 10" + USE, C + " tangential_damping off limit_damping off profile 3" + USE):
+    r = h.run(h.lattice_script(walls_fix=OK, extra=extra), timeout=120)
+    checks.check(r.returncode == 0 and len(r.runs()) == 1, f"valid: '{extra.splitlines()[0]}': exit {r.returncode} {r.errors()[:1]}")
+r = h.run(h.lattice_script(walls_fix="", integrate_group="all"), timeout=120)
+checks.check(r.returncode == 0, f"stock script runs unchanged: exit {r.returncode} {r.errors()[:1]}")
+checks.done()
