@@ -1,0 +1,134 @@
+"""The same shear cell on both engines: one packing (inputs/lammps/in.shear's
+stages 1-4 with 600 grains, written with write_data, its wall grains by ID) read by LIGGGHTS
+(inputs/contact_law.lmp, hertz/stiffness + history) and by LAMMPS
+(inputs/lammps/contact_law.lmp, gran/hertz/history), both with gammat = 0,
+where the two laws differ only in the spin's lever arm (R against
+R - delta/2), the same walls, the same wall speed (I = 0.1): after 3 strain of
+shear, mu (Eq. 7, contact stresses of the slab), phi and Z measured by
+compute dissipation over 8 strain agree within 2 standard errors (10 blocks).
+The contact history starts from zero on both (data files do not hold it).
+Skipped (exit 77) without liggghts-friction.
+"""
+import os
+import re
+import sys
+
+import lmp_harness as h
+
+if not os.path.exists(h.LIGGGHTS):
+    print(f"test_cross_engine: skipped: no LIGGGHTS build ({h.LIGGGHTS})")
+    sys.exit(77)
+
+CELL = dict(h.CELL)
+BLOCKS, WINDOW, SETTLE = 10, 8.0, 3.0
+KEYS = ["mu7", "phi", "Z", "I", "samples"]
+PACK = """
+include ${inputs}/shear_params.lmp
+include ${inputs}/lammps/shear_pack.lmp
+include ${inputs}/shear_start.lmp
+print "packed Vw ${Vw} dt ${dt}"
+write_dump bot custom bot.ids id modify sort id
+write_dump top custom top.ids id modify sort id
+write_data cross.data nocoeff
+"""
+HEAD = {  # what differs between the engines' scripts
+    "LIGGGHTS": "communicate single vel yes\nread_data {data}\ninclude ${{inputs}}/contact_law.lmp\n",
+    "LAMMPS": "comm_modify vel yes\nread_data {data}\ninclude ${{inputs}}/lammps/contact_law.lmp\n",
+}
+BODY = """
+include ${{inputs}}/shear_params.lmp
+units si
+atom_style sphere
+atom_modify map array
+boundary p f p
+processors * 1 *
+newton off
+{head}neighbor $(0.2*v_d) bin
+neigh_modify delay 0
+timestep {dt}
+group bot id {bot}
+group top id {top}
+group flow subtract all bot top
+fix integ flow nve/sphere
+fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
+thermo_modify lost error norm no
+thermo 10000
+run 1
+variable nstrain equal ceil(f_walls[5]/(2*{vw}*{dt})/10)*10
+variable nblk equal ceil({window}/{blocks}*v_nstrain/10)*10
+variable nblk equal ${{nblk}}
+run $(ceil({settle}*v_nstrain/v_nblk)*v_nblk-step)  # settle; thermo writes at multiples of nblk
+compute diss flow dissipation wall walls every 10 start $(step+10)
+thermo_style custom step {cols}
+thermo_modify format float %.15g
+thermo ${{nblk}}
+run $({blocks}*v_nblk)
+"""
+
+
+def blocks(res):
+    """Per-block means of each key from the compute's running means at block ends."""
+    t = res.runs(["step"] + KEYS)[-1]
+    out = {k: [] for k in KEYS[:-1]}
+    n_prev, prev = 0.0, {k: 0.0 for k in KEYS[:-1]}
+    for row in range(len(t["step"])):
+        n = t["samples"][row]
+        if n <= n_prev:
+            continue
+        for k in KEYS[:-1]:
+            out[k].append((t[k][row] * n - prev[k] * n_prev) / (n - n_prev))
+            prev[k] = t[k][row]
+        n_prev = n
+    return out
+
+
+def one_type(src, dst):
+    """The LAMMPS packing has two atom types (small, large); LIGGGHTS' contact
+    law is set for one: write the data file with every atom of type 1."""
+    lines = open(src).read().splitlines()
+    out, section = [], None
+    for line in lines:
+        if re.match(r"^\s*\d+\s+atom types", line):
+            line = "1 atom types"
+        elif line.strip() and line.strip()[0].isalpha():
+            section = line.split()[0]
+        elif section == "Atoms" and line.strip():
+            f = line.split()
+            f[1] = "1"
+            line = " ".join(f)
+        out.append(line)
+    open(dst, "w").write("\n".join(out) + "\n")
+
+
+checks = h.Checks("test_cross_engine")
+pack = h.run(PACK, np=2, variables=dict(CELL, strain=SETTLE), timeout=900)
+if not checks.check(pack.returncode == 0, f"packing on LAMMPS ({pack.errors()[:1]})"):
+    checks.done()
+p = pack.printed("packed")
+data = os.path.join(pack.workdir, "cross1.data")
+ids = {}  # the wall grains of the packing, by ID (data files do not hold groups)
+for wall in ("bot", "top"):
+    lines = open(os.path.join(pack.workdir, f"{wall}.ids")).read().splitlines()
+    ids[wall] = " ".join(lines[lines.index("ITEM: ATOMS id") + 1:])
+one_type(os.path.join(pack.workdir, "cross.data"), data)
+stats = {}
+for engine, exe in (("LIGGGHTS", h.LIGGGHTS), ("LAMMPS", h.LAMMPS)):
+    script = BODY.format(head=HEAD[engine].format(data=data), dt=repr(p["dt"]), vw=repr(p["Vw"]), bot=ids["bot"],
+                         top=ids["top"], window=WINDOW, blocks=BLOCKS, settle=SETTLE,
+                         cols=" ".join(f"c_diss[{h.diss(k)}]" for k in KEYS))
+    r = h.run(script, np=2, variables=CELL, exe=exe, timeout=1500)
+    if not checks.check(r.returncode == 0, f"{engine}: run ({r.errors()[:1]})"):
+        continue
+    b = blocks(r)
+    if not checks.check(len(b["mu7"]) == BLOCKS, f"{engine}: {len(b['mu7'])} blocks of {BLOCKS}"):
+        continue
+    stats[engine] = {k: h.block_mean_error(v, nblocks=BLOCKS) for k, v in b.items()}
+    print(engine + ": " + ", ".join(f"{k} {m:.4f} +- {e:.4f}" for k, (m, e) in stats[engine].items()))
+if len(stats) == 2:
+    for k in ("mu7", "phi", "Z"):
+        (ma, ea), (mb, eb) = stats["LIGGGHTS"][k], stats["LAMMPS"][k]
+        se = (ea ** 2 + eb ** 2) ** 0.5
+        checks.check(abs(ma - mb) <= 2 * se,
+                     f"{k}: LIGGGHTS {ma:.4f} and LAMMPS {mb:.4f} differ by {abs(ma - mb):.4f} <= 2 standard errors "
+                     f"({2 * se:.4f})")
+checks.done()
