@@ -115,6 +115,12 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_collision TIMEOUT 300 LABELS "dissipation")
   friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart")
   friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input")
+  # keeps the LAMMPS benchmark program working on a tiny case (no timing is asserted)
+  add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
+           --grains 400 --hd 6 --steps 200 --rounds 1)
+  set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
+    ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600 LABELS "lammps;bench")
   # the same packing on both engines (skipped without LIGGGHTS)
   friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical")
 else()
