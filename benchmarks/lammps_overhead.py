@@ -12,7 +12,7 @@ sheared packing of inputs/lammps/in.shear for the same number of steps:
 
 and the 1 to 2 rank speed-up of `lmp` and of diss100 (--ranks).
 
-    benchmarks/lammps_overhead.py [--grains N] [--steps S] [--rounds R] [--hd H] [--ranks 1,2]
+    benchmarks/lammps_overhead.py [--grains N] [--steps S] [--rounds R] [--hd H] [--ranks 1,2] [--quick-pack]
 
 Prints each configuration's median loop time (LAMMPS' "Loop time"), its ratio
 to `lmp`, the compute's own time share, the cost of one sample in contact
@@ -66,9 +66,12 @@ def main():
     ap.add_argument("--hd", type=float, default=20, help="flowing-layer height / d (in.shear's hd)")
     ap.add_argument("--ranks", default="1,2", help="rank counts; the first is the one of the overhead table")
     ap.add_argument("--lmp", default=shutil.which("lmp") or "/usr/bin/lmp", help="stock LAMMPS")
+    ap.add_argument("--quick-pack", action="store_true", help="a short packing (the smoke test)")
     a = ap.parse_args()
     ranks = [int(r) for r in a.ranks.split(",")]
     cell = dict(N=a.grains, hd=a.hd, nthermo=100000, strain=0.5, I=0.1)
+    if a.quick_pack:
+        cell.update(np_pack=5000, np_dense=5000, tcomp=10, trelax=2, strain=0.2)
     prep, pv, base = h.prepare(cell, np=max(ranks), timeout=3600)
     if prep.returncode != 0:
         sys.exit("prepare failed: " + str(prep.errors()))

@@ -100,6 +100,8 @@ function(friction_lammps_test name)
   set(env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_LAMMPS_CHECK=$<TARGET_FILE:lammps-friction-check>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
   if(TARGET liggghts-friction)
     list(APPEND env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>")
+  else()
+    list(APPEND env "FRICTION_EXE=")  # test_cross_engine skips
   endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${T_TIMEOUT} LABELS "lammps;${T_LABELS}"
                        SKIP_RETURN_CODE 77)
@@ -117,7 +119,7 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input")
   # keeps the LAMMPS benchmark program working on a tiny case (no timing is asserted)
   add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
-           --grains 400 --hd 6 --steps 200 --rounds 1)
+           --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)
   set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
     ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600 LABELS "lammps;bench")
