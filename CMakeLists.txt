@@ -15,7 +15,22 @@ if(FRICTION_SANITIZE)
 endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(LIGGGHTS REQUIRED)
+# The engines: each one found is built; at least one is needed.
+find_package(LIGGGHTS)                # cmake/FindLIGGGHTS.cmake
+find_package(LAMMPS CONFIG QUIET)     # Debian's liblammps-dev
+set(FRICTION_HAVE_LAMMPS FALSE)
+if(LAMMPS_FOUND)
+  include(LAMMPSExtraHeaders)         # fmt/*.h, fix_neigh_history.h from tools/install-deps.sh
+  if(LAMMPS_EXTRA_HEADERS_OK)
+    set(FRICTION_HAVE_LAMMPS TRUE)
+    message(STATUS "LAMMPS ${LAMMPS_VERSION}: building lammps-friction (extra headers ${LAMMPS_EXTRA_INCLUDE_DIR})")
+  else()
+    message(WARNING "LAMMPS ${LAMMPS_VERSION} is installed but lammps-friction is not built: ${LAMMPS_EXTRA_HEADERS_WHY}")
+  endif()
+endif()
+if(NOT LIGGGHTS_FOUND AND NOT FRICTION_HAVE_LAMMPS)
+  message(FATAL_ERROR "neither LIGGGHTS (libliggghts-dev) nor LAMMPS (liblammps-dev) was found: run tools/install-deps.sh")
+endif()
 
 # Engine-independent physics: no LIGGGHTS headers here.
 add_library(friction_core STATIC
@@ -24,6 +39,7 @@ add_library(friction_core STATIC
   src/core/pressure_servo.cpp
   src/core/dissipation_args.cpp
   src/core/contact_law.cpp
+  src/core/lammps_hertz_history.cpp
   src/core/friction_law.cpp
   src/core/running_stats.cpp
   src/core/contact_power.cpp
@@ -38,21 +54,40 @@ target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The LIGGGHTS styles and their registration, for programs that embed LIGGGHTS.
-add_library(friction_styles SHARED
+# The styles' adapters use the API LIGGGHTS 3.8 and LAMMPS share and are
+# compiled once per engine; what differs (the Compute constructor, the pair
+# style and its contact law, ghost communication, registration) is in each
+# engine's directory.
+set(FRICTION_ADAPTER_SOURCES
   src/fix_pressure_wall/fix_pressure_wall.cpp
   src/compute_dissipation/compute_dissipation.cpp
   src/compute_dissipation/dissipation_sample_pass.cpp
   src/compute_dissipation/dissipation_timestep.cpp
-  src/compute_dissipation/fix_dissipation_sampler.cpp
-  src/register_styles.cpp)
-target_include_directories(friction_styles PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(friction_styles PUBLIC friction_core LIGGGHTS::LIGGGHTS MPI::MPI_CXX)
-target_compile_options(friction_styles PRIVATE -Wall)
+  src/compute_dissipation/fix_dissipation_sampler.cpp)
 
-add_executable(liggghts-friction src/main.cpp)
-target_link_libraries(liggghts-friction PRIVATE friction_styles)
-set_target_properties(liggghts-friction PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_styles>")
+# friction_engine(EXE LIB ENGINE_TARGET SOURCES...): the styles of one engine as
+# library LIB (for programs that embed the engine) and its driver EXE.
+function(friction_engine exe lib engine)
+  add_library(${lib} SHARED ${FRICTION_ADAPTER_SOURCES} ${ARGN})
+  target_include_directories(${lib} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${lib} PUBLIC friction_core ${engine} MPI::MPI_CXX)
+  target_compile_options(${lib} PRIVATE -Wall)
+  add_executable(${exe} src/main.cpp)
+  target_link_libraries(${exe} PRIVATE ${lib})
+  set_target_properties(${exe} PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:${lib}>")
+endfunction()
+
+if(LIGGGHTS_FOUND)
+  # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own
+  friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
+                  src/liggghts/compute_dissipation_liggghts.cpp src/register_styles.cpp)
+endif()
+if(FRICTION_HAVE_LAMMPS)
+  # src/lammps/: what is LAMMPS' own, and its registration
+  friction_engine(lammps-friction friction_lammps_styles LAMMPS::lammps
+                  src/lammps/compute_dissipation_lammps.cpp src/lammps/register_styles_lammps.cpp)
+  target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
+endif()
 
 # Restitution of the contact law (binary head-on collision), for choosing gamma_n.
 add_executable(friction-restitution src/tools/restitution_main.cpp)

@@ -6,6 +6,7 @@ add_executable(core_tests
   core/test_contact_power.cpp
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
+  core/test_lammps_hertz_history.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
   core/test_restitution.cpp
@@ -21,6 +22,9 @@ gtest_discover_tests(core_tests PROPERTIES LABELS core)
 # scripts (Debian's /usr/bin/python3, which sees apt's numpy).
 set(FRICTION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with Debian's modules")
 function(friction_liggghts_test name)
+  if(NOT TARGET liggghts-friction)  # LIGGGHTS not found: its tests are not registered
+    return()
+  endif()
   cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
   if(NOT T_SCRIPT)
     set(T_SCRIPT ${name})
@@ -78,6 +82,9 @@ friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
 function(friction_benchmark_smoke name)
+  if(NOT TARGET liggghts-friction)
+    return()
+  endif()
   add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
   set_tests_properties(benchmark_${name}_smoke PROPERTIES
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
@@ -90,3 +97,44 @@ add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
 add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)
 set_tests_properties(test_sweep_state PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;sweep")
+
+# LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by
+# Python scripts like the LIGGGHTS ones; without LAMMPS one skipped test says so.
+function(friction_lammps_test name)
+  cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
+  if(NOT T_SCRIPT)
+    set(T_SCRIPT ${name})
+  endif()
+  add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${T_SCRIPT}.py ${T_ARGS})
+  set(env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_LAMMPS_CHECK=$<TARGET_FILE:lammps-friction-check>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET liggghts-friction)
+    list(APPEND env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>")
+  else()
+    list(APPEND env "FRICTION_EXE=")  # test_cross_engine skips
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${T_TIMEOUT} LABELS "lammps;${T_LABELS}"
+                       SKIP_RETURN_CODE 77)
+endfunction()
+if(TARGET lammps-friction)
+  # lammps-friction plus a test-only fix that compares the compute's contact
+  # forces with LAMMPS' atom->f and atom->torque (test_lammps_forces)
+  add_executable(lammps-friction-check lammps/force_check.cpp)
+  target_link_libraries(lammps-friction-check PRIVATE friction_lammps_styles)
+  set_target_properties(lammps-friction-check PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_lammps_styles>"
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  friction_lammps_test(test_lammps_forces TIMEOUT 300 LABELS "dissipation;mpi")
+  friction_lammps_test(test_lammps_collision TIMEOUT 300 LABELS "dissipation")
+  friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart")
+  friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input")
+  # keeps the LAMMPS benchmark program working on a tiny case (no timing is asserted)
+  add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
+           --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)
+  set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
+    ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600 LABELS "lammps;bench")
+  # the same packing on both engines (skipped without LIGGGHTS)
+  friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical")
+else()
+  add_test(NAME lammps_not_built COMMAND ${CMAKE_COMMAND} -E echo "LAMMPS (liblammps-dev and the headers of tools/install-deps.sh) not found: the LAMMPS tests are skipped")
+  set_tests_properties(lammps_not_built PROPERTIES LABELS lammps SKIP_REGULAR_EXPRESSION "skipped")
+endif()

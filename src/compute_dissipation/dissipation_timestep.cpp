@@ -12,7 +12,6 @@
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_gravity.h"
 #include "modify.h"
 #include "update.h"
 
@@ -42,16 +41,10 @@ bool ComputeDissipation::check_timestep() {
   double g[2], vmax_group = 0.0;
   MPI_Allreduce(lo, g, 2, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&vmax_local, &vmax_group, 1, MPI_DOUBLE, MPI_MAX, world);
-  // the stiffest type pair: largest k_n (stiffness laws) or Y* (hertz, hooke)
-  friction::CollisionSetup grains;
-  grains.law = law_.normal;
-  const bool stiffness_law = friction::stiffness_law(law_.normal);
-  double kn = 0.0;
-  for (const friction::ContactLaw& p : params_) {
-    kn = std::max(kn, (stiffness_law ? p.k_n : p.y_eff) / p.nktv2p);
-    grains.char_vel = p.char_vel;
-  }
-  (stiffness_law ? grains.k_n : grains.y_eff) = kn;
+  // the stiffest type pair (init_contact_law): largest k_n (stiffness laws) or Y* (hertz, hooke)
+  friction::CollisionSetup grains = stiffest_pair_;
+  const bool stiffness_law = friction::stiffness_law(grains.law);
+  const double kn = stiffness_law ? grains.k_n : grains.y_eff;
   // The impact speed scale, in this order: keyword impact_velocity; the wall
   // fix's pressure velocity sqrt(P/rho) and the walls' relative speed 2|vx|
   // (an upper bound of relative grain speeds in the layer); under gravity
@@ -96,10 +89,10 @@ bool ComputeDissipation::check_timestep() {
   char buf[512];
   std::snprintf(buf, sizeof(buf),
                 "compute dissipation: dt %.4g = t_c/%.1f, t_c %.4g the %s collision time of the smallest grains "
-                "(d %.4g, %s %.4g, model %s) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
-                update->dt, a.t_c_fast / update->dt, a.t_c_fast, friction::collision_time_name(law_.normal),
-                2.0 * g[0], stiffness_law ? "k_n" : "Y*", kn, friction::normal_law_name(law_.normal), v_max,
-                source.c_str(), a.recommended_dt);
+                "(d %.4g, %s %.4g, %s) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
+                update->dt, a.t_c_fast / update->dt, a.t_c_fast, friction::collision_time_name(grains.law),
+                2.0 * g[0], stiffness_law ? "k_n" : "Y*", kn, law_name_.c_str(), v_max, source.c_str(),
+                a.recommended_dt);
   if (comm->me == 0) {
     if (screen) std::fprintf(screen, "%s\n", buf);
     if (logfile) std::fprintf(logfile, "%s\n", buf);
@@ -124,12 +117,9 @@ bool ComputeDissipation::check_timestep() {
 double ComputeDissipation::gravity_magnitude() const {
   double largest = 0.0;
   for (int k = 0; k < modify->nfix; ++k) {
-    if (std::strcmp(modify->fix[k]->style, "gravity") != 0) continue;
-    FixGravity* fg = dynamic_cast<FixGravity*>(modify->fix[k]);
-    if (!fg) continue;
-    double gv[3] = {0.0, 0.0, 0.0};
-    fg->get_gravity(gv);
-    largest = std::max(largest, std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]));
+    double g[3] = {0.0, 0.0, 0.0};
+    if (std::strcmp(modify->fix[k]->style, "gravity") != 0 || !gravity_of(modify->fix[k], g)) continue;
+    largest = std::max(largest, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
   }
   return largest;
 }
