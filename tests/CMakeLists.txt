@@ -6,6 +6,7 @@ add_executable(core_tests
   core/test_contact_power.cpp
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
+  core/test_wall_contact.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
   core/test_restitution.cpp

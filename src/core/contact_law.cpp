@@ -6,9 +6,50 @@
 
 namespace friction {
 
+// The law's forces from the contact's kinematics (out.deltan, out.vn,
+// out.vtr, set by the caller): the normal model's coefficients, Fn, the
+// tangential model. Shared by the sphere-sphere and the wall kernels; the
+// statements keep LIGGGHTS' order (scalar locals: the compiler keeps them in
+// registers).
+template <NormalLaw N, TangentialLaw T>
+inline void law_forces(ContactForcePass& out, const double shear[3], double reff, double meff, const ContactLaw& p,
+                       double sliding_eps) {
+  const double deltan = out.deltan, vn = out.vn;
+  NormalCoefficients k;
+  if constexpr (N == NormalLaw::kHertzStiffness)
+    k = hertz_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, reff, meff,
+                                     deltan);
+  else if constexpr (N == NormalLaw::kHertz)
+    k = hertz_coefficients(p.y_eff, p.g_eff, p.beta, p.tangential_damping, p.nktv2p, reff, meff, deltan);
+  else if constexpr (N == NormalLaw::kHooke)
+    k = hooke_coefficients(p.y_eff, p.log_e, p.char_vel, p.tangential_damping, p.nktv2p, reff, meff);
+  else
+    k = hooke_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, meff);
+  const double fn_damping = -k.gamman * vn;
+  const double fn_contact = k.kn * deltan;
+  double fn = fn_damping + fn_contact;
+  out.force_limited = p.limit_force && fn < 0.0;
+  if (out.force_limited) fn = 0.0;
+
+  // the tangential model
+  if constexpr (T == TangentialLaw::kHistory)
+    out.sliding = history_tangential_force(shear, out.vtr, k.kt, k.gammat, p.mu, fn, sliding_eps, out.f_t);
+  else
+    out.sliding = no_history_tangential_force(out.vtr, k.gammat, p.mu, fn, out.f_t);
+
+  // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
+  // cancellation against the much larger elastic part of stiff grains.
+  out.fn_viscous = out.force_limited ? -fn_contact : fn_damping;
+  out.kn = k.kn;
+  out.kt = k.kt;
+  out.gamman = k.gamman;
+  out.gammat = k.gammat;
+  out.fn = fn;
+  out.fn_elastic = fn_contact;
+}
+
 // The kernel of one combination of models. The law is a template argument,
-// so each instantiation has no law test in its arithmetic; the statements
-// keep LIGGGHTS' order (scalar locals: the compiler keeps them in registers).
+// so each instantiation has no law test in its arithmetic.
 template <NormalLaw N, TangentialLaw T>
 ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps) {
   ContactForcePass out;
@@ -37,83 +78,109 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
   const double wr1 = (cri * in.omega_i[0] + crj * in.omega_j[0]) * rinv;
   const double wr2 = (cri * in.omega_i[1] + crj * in.omega_j[1]) * rinv;
   const double wr3 = (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv;
-  const double vtr[3] = {vt1 - (delz * wr2 - dely * wr3), vt2 - (delx * wr3 - delz * wr1),
-                         vt3 - (dely * wr1 - delx * wr2)};
-
-  // the normal model
-  const double reff = in.radi * in.radj / (in.radi + in.radj);
-  NormalCoefficients k;
-  if constexpr (N == NormalLaw::kHertzStiffness)
-    k = hertz_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, reff, meff,
-                                     deltan);
-  else if constexpr (N == NormalLaw::kHertz)
-    k = hertz_coefficients(p.y_eff, p.g_eff, p.beta, p.tangential_damping, p.nktv2p, reff, meff, deltan);
-  else if constexpr (N == NormalLaw::kHooke)
-    k = hooke_coefficients(p.y_eff, p.log_e, p.char_vel, p.tangential_damping, p.nktv2p, reff, meff);
-  else
-    k = hooke_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, meff);
-  const double fn_damping = -k.gamman * vn;
-  const double fn_contact = k.kn * deltan;
-  double fn = fn_damping + fn_contact;
-  out.force_limited = p.limit_force && fn < 0.0;
-  if (out.force_limited) fn = 0.0;
-
-  // the tangential model
-  double ft[3];
-  if constexpr (T == TangentialLaw::kHistory)
-    out.sliding = history_tangential_force(in.shear, vtr, k.kt, k.gammat, p.mu, fn, sliding_eps, ft);
-  else
-    out.sliding = no_history_tangential_force(vtr, k.gammat, p.mu, fn, ft);
-
-  // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
-  // cancellation against the much larger elastic part of stiff grains.
-  out.fn_viscous = out.force_limited ? -fn_contact : fn_damping;
+  out.vtr[0] = vt1 - (delz * wr2 - dely * wr3);
+  out.vtr[1] = vt2 - (delx * wr3 - delz * wr1);
+  out.vtr[2] = vt3 - (dely * wr1 - delx * wr2);
   out.en[0] = enx;
   out.en[1] = eny;
   out.en[2] = enz;
-  out.vtr[0] = vtr[0];
-  out.vtr[1] = vtr[1];
-  out.vtr[2] = vtr[2];
-  out.f_t[0] = ft[0];
-  out.f_t[1] = ft[1];
-  out.f_t[2] = ft[2];
   out.deltan = deltan;
   out.vn = vn;
-  out.kn = k.kn;
-  out.kt = k.kt;
-  out.gamman = k.gamman;
-  out.gammat = k.gammat;
-  out.fn = fn;
-  out.fn_elastic = fn_contact;
+
+  // the normal and tangential models
+  const double reff = in.radi * in.radj / (in.radi + in.radj);
+  law_forces<N, T>(out, in.shear, reff, meff, p, sliding_eps);
   return out;
 }
 
-#define FRICTION_KERNELS_OF(N)                                                                        \
-  template ContactForcePass law_force_pass<N, TangentialLaw::kHistory>(const ContactInput&, const ContactLaw&, \
-                                                                       double);                      \
-  template ContactForcePass law_force_pass<N, TangentialLaw::kNoHistory>(const ContactInput&,        \
-                                                                         const ContactLaw&, double);
+// The wall kernel: fix_wall_gran_base.h (Granular::compute_force) and the wall
+// branches of surface_model_default.h and the normal models.
+template <NormalLaw N, TangentialLaw T>
+ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLaw& p, double sliding_eps) {
+  ContactForcePass out;
+  if (!(in.overlap >= 0.0)) return out;  // the wall's intersectflag: distance - radius <= 0
+  out.in_contact = true;
+  // Granular::compute_force: r from the overlap, en along delta
+  const double r = in.radi - in.overlap;
+  const double rinv = 1.0 / r;
+  const double delx = in.delta[0], dely = in.delta[1], delz = in.delta[2];
+  const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
+
+  // surface_model_default.h, the wall moving at v_wall; radsum = radi
+  const double vr1 = in.v_i[0] - in.v_wall[0];
+  const double vr2 = in.v_i[1] - in.v_wall[1];
+  const double vr3 = in.v_i[2] - in.v_wall[2];
+  const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
+  const double vt1 = vr1 - vn * enx;
+  const double vt2 = vr2 - vn * eny;
+  const double vt3 = vr3 - vn * enz;
+  const double deltan = in.radi - r;
+  const double cr = in.radi - 0.5 * in.overlap;  // the wall branch takes the overlap as passed
+  const double wr1 = cr * in.omega_i[0] * rinv;
+  const double wr2 = cr * in.omega_i[1] * rinv;
+  const double wr3 = cr * in.omega_i[2] * rinv;
+  out.vtr[0] = vt1 - (delz * wr2 - dely * wr3);
+  out.vtr[1] = vt2 - (delx * wr3 - delz * wr1);
+  out.vtr[2] = vt3 - (dely * wr1 - delx * wr2);
+  out.en[0] = enx;
+  out.en[1] = eny;
+  out.en[2] = enz;
+  out.deltan = deltan;
+  out.vn = vn;
+
+  // the wall branches of the models: reff = radi, meff = the grain's mass
+  law_forces<N, T>(out, in.shear, in.radi, in.mi, p, sliding_eps);
+  return out;
+}
+
+#define FRICTION_KERNELS_OF(N)                                                                             \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kHistory>(const ContactInput&, const ContactLaw&,      \
+                                                                       double);                                    \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kNoHistory>(const ContactInput&, const ContactLaw&,    \
+                                                                         double);                                  \
+  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kHistory>(const WallContactInput&,               \
+                                                                            const ContactLaw&, double);            \
+  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kNoHistory>(const WallContactInput&,             \
+                                                                              const ContactLaw&, double);
 FRICTION_KERNELS_OF(NormalLaw::kHertzStiffness)
 FRICTION_KERNELS_OF(NormalLaw::kHertz)
 FRICTION_KERNELS_OF(NormalLaw::kHooke)
 FRICTION_KERNELS_OF(NormalLaw::kHookeStiffness)
 #undef FRICTION_KERNELS_OF
 
-template <NormalLaw N>
-ContactKernel kernel_of(TangentialLaw t) {
-  return t == TangentialLaw::kHistory ? &law_force_pass<N, TangentialLaw::kHistory>
-                                      : &law_force_pass<N, TangentialLaw::kNoHistory>;
+namespace {
+// The kernels of the sphere-sphere and of the wall contact, by models.
+struct PairKernels {
+  using Type = ContactKernel;
+  template <NormalLaw N, TangentialLaw T>
+  static Type of() { return &law_force_pass<N, T>; }
+};
+struct WallKernels {
+  using Type = WallContactKernel;
+  template <NormalLaw N, TangentialLaw T>
+  static Type of() { return &wall_law_force_pass<N, T>; }
+};
+
+template <class K, NormalLaw N>
+typename K::Type kernel_of(TangentialLaw t) {
+  return t == TangentialLaw::kHistory ? K::template of<N, TangentialLaw::kHistory>()
+                                      : K::template of<N, TangentialLaw::kNoHistory>();
 }
 
-ContactKernel contact_kernel(const ContactLaw& p) {
+template <class K>
+typename K::Type kernel_of_law(const ContactLaw& p) {
   switch (p.normal) {
-    case NormalLaw::kHertz: return kernel_of<NormalLaw::kHertz>(p.tangential);
-    case NormalLaw::kHooke: return kernel_of<NormalLaw::kHooke>(p.tangential);
-    case NormalLaw::kHookeStiffness: return kernel_of<NormalLaw::kHookeStiffness>(p.tangential);
+    case NormalLaw::kHertz: return kernel_of<K, NormalLaw::kHertz>(p.tangential);
+    case NormalLaw::kHooke: return kernel_of<K, NormalLaw::kHooke>(p.tangential);
+    case NormalLaw::kHookeStiffness: return kernel_of<K, NormalLaw::kHookeStiffness>(p.tangential);
     case NormalLaw::kHertzStiffness: break;
   }
-  return kernel_of<NormalLaw::kHertzStiffness>(p.tangential);
+  return kernel_of<K, NormalLaw::kHertzStiffness>(p.tangential);
 }
+}  // namespace
+
+ContactKernel contact_kernel(const ContactLaw& p) { return kernel_of_law<PairKernels>(p); }
+WallContactKernel wall_contact_kernel(const ContactLaw& p) { return kernel_of_law<WallKernels>(p); }
 
 namespace {
 // The law whose name (name_of) is `name`, among `laws`.

@@ -1,7 +1,8 @@
 // One sphere-sphere contact of LIGGGHTS 3.8's `pair_style gran model N
 // tangential T` (N: hertz/stiffness, hertz, hooke, hooke/stiffness; T: history,
 // no_history; no cohesion, no rolling friction, surface default) re-evaluated
-// after the force pass, engine-independent. Its per-contact dissipation rates
+// after the force pass, engine-independent; and one contact of a grain with a
+// `fix wall/gran` wall of the same laws (wall_law_force_pass, below). Its per-contact dissipation rates
 // (Hurley & Andrade 2015, Eqs. 8-9) are contact_rates of contact_power.h.
 //
 // Formulas and their order follow surface_model_default.h, the normal model's
@@ -70,6 +71,25 @@ struct ContactInput {
   double shear[3] = {0, 0, 0};
 };
 
+// One contact of a grain with a `fix wall/gran` wall (primitive or mesh), as
+// LIGGGHTS' wall resolved it in the force pass (fix_wall_gran.cpp,
+// post_force_primitive and post_force_mesh: PrimitiveWall::resolveContact or
+// TriMesh::resolveTriSphereContactBary give the distance d to the wall and
+// the vector from the grain's centre to its closest point on the wall).
+struct WallContactInput {
+  // from the wall's closest point to the grain's centre (LIGGGHTS' sidata.delta,
+  // the negated vector the geometry returns), |delta| = radi - overlap [length]
+  double delta[3] = {0, 0, 0};
+  double overlap = 0.0;  // radi - d (LIGGGHTS' sidata.deltan as passed); a contact when >= 0 [length]
+  double radi = 0.0;     // the grain's radius: R* of a wall contact [length]
+  double mi = 0.0;       // the grain's mass: m* of a wall contact [mass]
+  double v_i[3] = {0, 0, 0}, omega_i[3] = {0, 0, 0};  // the grain's [length/time, 1/time]
+  // the wall's velocity at the contact: primitive walls' `shear`, mesh nodes'
+  // velocities interpolated at the contact point (fix move/mesh) [length/time]
+  double v_wall[3] = {0, 0, 0};
+  double shear[3] = {0, 0, 0};  // the contact's stored history (tangential history; 0 for no_history) [length]
+};
+
 // The force pass: the forces, the sliding state and the contact geometry
 // (compute dissipation calls this once per contact and sample; the rates are
 // contact_rates of contact_power.h, at the force pass's own velocities
@@ -99,6 +119,15 @@ struct ContactForcePass {
 template <NormalLaw N, TangentialLaw T>
 ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps);
 
+// The wall contact under the wall's law (fix_wall_gran_base.h,
+// Granular::compute_force, and the models' wall branches): r = radi - overlap,
+// en = delta / r (from the wall to the grain), the wall moving at v_wall and
+// not spinning, R* = radi, m* = mi, the grain's spin lever radi - overlap/2,
+// then the models' formulas as for two spheres. The force acts on the grain
+// alone. Leaves every field but in_contact uninitialised when overlap < 0.
+template <NormalLaw N, TangentialLaw T>
+ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLaw& p, double sliding_eps);
+
 // The paper's law, hertz/stiffness + tangential history.
 inline ContactForcePass hertz_history_force_pass(const ContactInput& in, const ContactLaw& p,
                                                  double sliding_eps = kSlidingEps) {
@@ -115,6 +144,9 @@ inline ContactForcePass tangential_dispatch(const ContactInput& in, const Contac
 // one law (compute dissipation: chosen once per run, no law test per contact).
 using ContactKernel = ContactForcePass (*)(const ContactInput& in, const ContactLaw& p, double sliding_eps);
 ContactKernel contact_kernel(const ContactLaw& p);
+
+using WallContactKernel = ContactForcePass (*)(const WallContactInput& in, const ContactLaw& p, double sliding_eps);
+WallContactKernel wall_contact_kernel(const ContactLaw& p);
 
 // The force pass of the law's models: one switch, then that kernel.
 inline ContactForcePass contact_force_pass(const ContactInput& in, const ContactLaw& p,

@@ -4,19 +4,30 @@
 
 namespace friction {
 
-ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c) {
+namespace {
+// What the rates need, with the contact's spin levers cri, crj.
+ContactForces forces_of(const double shear[3], const ContactForcePass& c, double cri, double crj) {
   ContactForces f;
   for (int k = 0; k < 3; ++k) {
     f.en[k] = c.en[k];
     f.f_t[k] = c.f_t[k];
     // sticking branch: f_t = -kt shear - gammat vtr; the damping part is f_t + kt shear
-    f.f_t_damp[k] = c.sliding ? 0.0 : c.f_t[k] + c.kt * in.shear[k];
+    f.f_t_damp[k] = c.sliding ? 0.0 : c.f_t[k] + c.kt * shear[k];
   }
   f.fn_viscous = c.fn_viscous;
-  f.cri = in.radi - 0.5 * c.deltan;
-  f.crj = in.radj - 0.5 * c.deltan;
+  f.cri = cri;
+  f.crj = crj;
   f.sliding = c.sliding;
   return f;
+}
+}  // namespace
+
+ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c) {
+  return forces_of(in.shear, c, in.radi - 0.5 * c.deltan, in.radj - 0.5 * c.deltan);
+}
+
+ContactForces wall_contact_forces(const WallContactInput& in, const ContactForcePass& c) {
+  return forces_of(in.shear, c, in.radi - 0.5 * in.overlap, 0.0);
 }
 
 ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],
@@ -49,6 +60,19 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
 ContactRates rates_at_force_pass(const ContactInput& in, const ContactForcePass& c) {
   if (!c.in_contact) return ContactRates();
   return contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
+}
+
+ContactRates wall_rates_at_force_pass(const WallContactInput& in, const ContactForcePass& c) {
+  if (!c.in_contact) return ContactRates();
+  const double no_spin[3] = {0.0, 0.0, 0.0};
+  return contact_rates(wall_contact_forces(in, c), in.v_i, in.v_wall, in.omega_i, no_spin);
+}
+
+double wall_power_input(const ContactForcePass& c, const double v_wall[3]) {
+  if (!c.in_contact) return 0.0;
+  double f[3];
+  total_force(c, f);
+  return f[0] * v_wall[0] + f[1] * v_wall[1] + f[2] * v_wall[2];
 }
 
 }  // namespace friction

@@ -29,6 +29,10 @@ struct ContactForces {
 };
 
 ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
+// A wall contact (wall_law_force_pass): the grain is i, the wall j (no spin,
+// crj = 0); its rates are contact_rates(f, v_i, v_wall, omega_i, 0) with the
+// wall's velocity at the contact.
+ContactForces wall_contact_forces(const WallContactInput& in, const ContactForcePass& c);
 
 struct ContactRates {
   double gamma_n = 0.0;         // -F_n^v . v_n [energy/time]
@@ -51,5 +55,12 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
 // contact_rates(contact_forces(in, c), in.v_i, in.v_j, in.omega_i, in.omega_j);
 // all 0 when the grains do not touch.
 ContactRates rates_at_force_pass(const ContactInput& in, const ContactForcePass& c);
+ContactRates wall_rates_at_force_pass(const WallContactInput& in, const ContactForcePass& c);
+
+// The power a wall puts into the grain through the contact, F . v_wall
+// [energy/time]: with the contact's work on the relative motion (its
+// dissipation and spring work, at v_i - v_wall) it makes the force's power on
+// the grain, F . v_i. 0 for a wall at rest.
+double wall_power_input(const ContactForcePass& c, const double v_wall[3]);
 
 }  // namespace friction
