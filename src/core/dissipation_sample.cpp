@@ -6,6 +6,20 @@
 
 namespace friction {
 
+void GranWallSums::to_array(double* out) const {
+  const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual,
+                           gamma_t,    stick,     power_in, force[0], force[1],      force[2]};
+  for (int k = 0; k < kSize; ++k) out[k] = v[k];
+}
+
+GranWallSums GranWallSums::from_array(const double* in) {
+  GranWallSums s;
+  s.n_contacts = in[0], s.n_sliding = in[1], s.elastic = in[2], s.gamma_n = in[3], s.gamma_s_paper = in[4];
+  s.gamma_s_actual = in[5], s.gamma_t = in[6], s.stick = in[7], s.power_in = in[8];
+  s.force[0] = in[9], s.force[1] = in[10], s.force[2] = in[11];
+  return s;
+}
+
 SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, const Interval& box_y, double area,
                                LayerMemory& memory) {
   SampleGeometry g;
@@ -130,6 +144,20 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kSigmaYXLayer] = shear_in_flow_sense(layer_sigma, fs.shear_rate);
   q[kMu7Layer] = layer_sigma[1][1] > 0 ? q[kSigmaYXLayer] / layer_sigma[1][1] : 0.0;
   q[kTemperature] = slab_mass > 0 ? (fluct[kXX] + fluct[kYY] + fluct[kZZ]) / (3.0 * slab_mass) : 0.0;
+  const GranWallSums& w = in.gran_walls;
+  q[kWgNc] = w.n_contacts;
+  q[kWgSlidingFrac] = w.n_contacts > 0 ? w.n_sliding / w.n_contacts : 0.0;
+  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t;
+  q[kWgGammaNSum] = w.gamma_n;
+  q[kWgGammaSSum] = w.gamma_s_paper;
+  q[kWgGammaSActSum] = w.gamma_s_actual;
+  q[kWgGammaT] = w.gamma_t;
+  q[kWgStickPower] = w.stick;
+  q[kWgElastic] = w.elastic;
+  q[kWgPowerIn] = w.power_in;
+  q[kWgFx] = w.force[0];
+  q[kWgFy] = w.force[1];
+  q[kWgFz] = w.force[2];
   return out;
 }
 

@@ -33,6 +33,21 @@ struct GrainSums {
   double kinetic = 0.0;       // translational + rotational kinetic energy
 };
 
+// Sums over the group's contacts with `fix wall/gran` walls (primitive and
+// mesh), rates with the full-step velocities relative to the wall's velocity
+// at the contact (contact_power.h: wall_contact_forces, wall_power_input).
+// Kept apart from the pair style's contacts: they enter the wg_* columns only.
+struct GranWallSums {
+  double n_contacts = 0.0, n_sliding = 0.0;
+  double elastic = 0.0;  // the wall laws' elastic energy [energy]
+  double gamma_n = 0.0, gamma_s_paper = 0.0, gamma_s_actual = 0.0, gamma_t = 0.0, stick = 0.0;
+  double power_in = 0.0;  // sum F . v_wall [energy/time]
+  double force[3] = {0.0, 0.0, 0.0};  // sum of the walls' forces on the grains [force]
+  static constexpr int kSize = 12;
+  void to_array(double* out) const;
+  static GranWallSums from_array(const double* in);
+};
+
 // Stage 1: what the force pass and the first grain pass give (reduced).
 struct SampleInput {
   GrainSums grains;
@@ -40,6 +55,7 @@ struct SampleInput {
   WallSums top_contacts, bottom_contacts;  // per contact of the group with that wall's grains
   double n_contacts = 0.0, n_sliding = 0.0;
   double elastic = 0.0;  // Hertz elastic energy of the counted contacts [energy]
+  GranWallSums gran_walls;  // contacts with fix wall/gran walls
 };
 
 // Persists between samples (and through restart files): the offset of the

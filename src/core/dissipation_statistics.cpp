@@ -53,6 +53,7 @@ void DissipationStatistics::vector(double* out) const {
   extra[kMu6OfMeans] = ratio(work_.mean(), syy * gdot_v_.mean());
   extra[kLastKinetic] = last_[kKinetic];
   extra[kLastElastic] = last_[kElastic];
+  extra[kLastWgElastic] = last_[kWgElastic];
   extra[kDetached] = detached_.mean();
   const double tyy = stats_[kSigmaYYTotal].mean();
   extra[kMuTotalOfMeans] = ratio(stats_[kSigmaYXTotal].mean(), tyy);

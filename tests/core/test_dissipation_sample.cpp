@@ -137,6 +137,42 @@ TEST(DissipationSample, ValuesTotalStressAndLayer) {
   EXPECT_NEAR(v.gdot_v, 100.0 * v_layer, 1e-15);
 }
 
+TEST(DissipationSample, GranWallColumnsApartFromThePairs) {
+  // the fix wall/gran sums go to the wg_* columns only: the pair style's columns
+  // (nc, diss, elastic, Z, every mu) do not change with them
+  LayerMemory mem;
+  SampleInput in = cell();
+  const SampleGeometry g = sample_geometry(in, kWalls, {-0.01, 0.05}, 1e-4, mem);
+  ContactSums c;
+  c.gamma_n = 1.0, c.gamma_s_actual = 2.0, c.gamma_s_paper = 2.2, c.gamma_t = 0.5, c.stick = -0.1;
+  c.slab_lf[1][1] = 900.0 * 1e-4 * 0.018;
+  const std::vector<MomentumSums> none(g.kinetic_bins.n);
+  const SampleValues without = sample_values(in, g, c, none, none, 0.0);
+  GranWallSums& w = in.gran_walls;
+  w.n_contacts = 40, w.n_sliding = 10, w.elastic = 3e-6, w.gamma_n = 0.25, w.gamma_s_paper = 0.5;
+  w.gamma_s_actual = 0.45, w.gamma_t = 0.125, w.stick = -0.03, w.power_in = 0.9;
+  w.force[0] = 1.5, w.force[1] = -2.0, w.force[2] = 7.0;
+  double flat[GranWallSums::kSize];
+  w.to_array(flat);
+  const GranWallSums back = GranWallSums::from_array(flat);
+  EXPECT_EQ(back.power_in, 0.9);
+  EXPECT_EQ(back.force[2], 7.0);
+  EXPECT_EQ(back.n_sliding, 10.0);
+  const SampleValues with = sample_values(in, g, c, none, none, 0.0);
+  using namespace diss;
+  for (int k = 0; k < kWgNc; ++k) EXPECT_EQ(with.column[k], without.column[k]) << kSampleInfo[k].key;
+  EXPECT_EQ(with.contact_work, without.contact_work);
+  EXPECT_EQ(with.column[kWgNc], 40.0);
+  EXPECT_EQ(with.column[kWgSlidingFrac], 0.25);
+  EXPECT_EQ(with.column[kWgDiss], 0.25 + 0.45 + 0.125);
+  EXPECT_EQ(with.column[kWgGammaSSum], 0.5);
+  EXPECT_EQ(with.column[kWgStickPower], -0.03);
+  EXPECT_EQ(with.column[kWgElastic], 3e-6);
+  EXPECT_EQ(with.column[kWgPowerIn], 0.9);
+  EXPECT_EQ(with.column[kWgFy], -2.0);
+  for (int k = kWgNc; k < kNumSample; ++k) EXPECT_EQ(without.column[k], 0.0) << kSampleInfo[k].key;
+}
+
 TEST(DissipationProfile, ContactWeights) {
   const BinGrid g{0.0, 4.0, 4};
   double t = 0, n = 0;
