@@ -43,6 +43,7 @@ add_library(friction_styles SHARED
   src/fix_pressure_wall/fix_pressure_wall.cpp
   src/compute_dissipation/compute_dissipation.cpp
   src/compute_dissipation/dissipation_sample_pass.cpp
+  src/compute_dissipation/dissipation_wall_pass.cpp
   src/compute_dissipation/dissipation_timestep.cpp
   src/compute_dissipation/fix_dissipation_sampler.cpp
   src/register_styles.cpp)

@@ -7,13 +7,17 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_mesh_surface.h"
+#include "fix_property_atom.h"
 #include "fix_property_global.h"
+#include "fix_wall_gran.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -111,49 +115,75 @@ const ModelKind kKinds[] = {
     {"rolling_friction", "rolling_friction", 18, {"off", "cdt", "epsd", "epsd2", "epsd3", "luding"}},
     {"surface", "surface", 24, {"default", "multicontact", "superquadric"}},
 };
-const char* kSupportedLaws =
-    "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | "
-    "no_history, without cohesion and rolling_friction, surface default";
+const std::string kSupportedWallLaws =
+    "model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | no_history, without cohesion and "
+    "rolling_friction, surface default";
+const std::string kSupportedLaws = "supported: pair_style gran " + kSupportedWallLaws;
 
-std::string model_of(PairGran* pair, const ModelKind& k) {
+// The model of kind k that a pair style or a fix wall/gran uses (their contact_match).
+template <class Styled>
+std::string model_of(Styled* styled, const ModelKind& k) {
   for (const char* name : k.names)
-    if (pair->contact_match(k.kind, name)) return name;
-  return "with id " + std::to_string(static_cast<int>((pair->hashcode() >> k.shift) & 63));
+    if (styled->contact_match(k.kind, name)) return name;
+  if constexpr (std::is_same_v<Styled, PairGran>)
+    return "with id " + std::to_string(static_cast<int>((styled->hashcode() >> k.shift) & 63));
+  else
+    return "(not a LIGGGHTS 3.8 name)";
+}
+
+// The law of a pair style or a wall into *law (coefficients unset): `found`,
+// every model it uses as its keywords ("model hertz tangential history ...");
+// `bad`, the ones not supported (empty if none); `tangential`, its tangential model.
+struct LawFound {
+  friction::ContactLaw law;
+  std::string found, bad, tangential;
+};
+template <class Styled>
+LawFound law_of(Styled* styled) {
+  LawFound r;
+  std::string names[5];
+  for (int k = 0; k < 5; ++k) {
+    names[k] = model_of(styled, kKinds[k]);
+    r.found += std::string(k ? " " : "") + kKinds[k].keyword + " " + names[k];
+  }
+  if (!friction::normal_law_from_name(names[0].c_str(), &r.law.normal)) r.bad += ", model " + names[0];
+  if (!friction::tangential_law_from_name(names[1].c_str(), &r.law.tangential)) r.bad += ", tangential " + names[1];
+  for (int k = 2; k < 5; ++k)
+    if (names[k] != kKinds[k].names[0]) r.bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
+  if (!r.bad.empty()) r.bad = r.bad.substr(2);
+  r.tangential = names[1];
+  return r;
+}
+
+// The history values per contact the law keeps: 3 (the shear) with tangential history.
+int history_values(const friction::ContactLaw& law) {
+  return law.tangential == friction::TangentialLaw::kHistory ? 3 : 0;
 }
 
 }  // namespace
 
 void ComputeDissipation::read_law() {
-  std::string found, bad;
-  std::string names[5];
-  for (int k = 0; k < 5; ++k) {
-    names[k] = model_of(pair_, kKinds[k]);
-    found += std::string(k ? " " : "") + kKinds[k].keyword + " " + names[k];
-  }
-  law_ = friction::ContactLaw();
-  if (!friction::normal_law_from_name(names[0].c_str(), &law_.normal)) bad += ", model " + names[0];
-  if (!friction::tangential_law_from_name(names[1].c_str(), &law_.tangential)) bad += ", tangential " + names[1];
-  for (int k = 2; k < 5; ++k)
-    if (names[k] != kKinds[k].names[0]) bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
-  if (!bad.empty())
-    fail("the pair style's contact law is not supported: " + bad.substr(2) + " (pair_style gran " + found + "); " +
+  const LawFound f = law_of(pair_);
+  if (!f.bad.empty())
+    fail("the pair style's contact law is not supported: " + f.bad + " (pair_style gran " + f.found + "); " +
          kSupportedLaws);
+  law_ = f.law;
   shear_history_ = law_.tangential == friction::TangentialLaw::kHistory;
   kernel_ = friction::contact_kernel(law_);
   elastic_factor_ = friction::elastic_energy_factor(law_.normal);
-  const int expected = shear_history_ ? 3 : 0;
+  const int expected = history_values(law_);
   if (pair_->dnum_pair() != expected)
     fail("unexpected contact history layout (" + std::to_string(pair_->dnum_pair()) + " values per contact, expected " +
-         std::to_string(expected) + " of tangential " + names[1] +
+         std::to_string(expected) + " of tangential " + f.tangential +
          "): options such as computeElasticPotential are not supported");
 }
 
-void ComputeDissipation::read_contact_params() {
+std::vector<friction::ContactLaw> ComputeDissipation::contact_params(const friction::ContactLaw& law) {
   ntypes_ = atom->ntypes;
-  params_.assign(ntypes_ * ntypes_, law_);
+  std::vector<friction::ContactLaw> params(ntypes_ * ntypes_, law);
   const bool stiffness =
-      law_.normal == friction::NormalLaw::kHertzStiffness || law_.normal == friction::NormalLaw::kHookeStiffness;
-  const std::string model = std::string("model ") + friction::normal_law_name(law_.normal);
+      law.normal == friction::NormalLaw::kHertzStiffness || law.normal == friction::NormalLaw::kHookeStiffness;
+  const std::string model = std::string("model ") + friction::normal_law_name(law.normal);
   auto find = [&](const char* name, const char* kind, int n1, int n2) {
     Fix* f = modify->find_fix_property(name, "property/global", kind, n1, n2, "compute dissipation", false);
     if (!f) fail(std::string("no fix property/global ") + name + " " + kind + " (needed by the contact law, " + model + ")");
@@ -170,11 +200,11 @@ void ComputeDissipation::read_contact_params() {
     youngs = find("youngsModulus", "peratomtype", ntypes_, 0);
     poisson = find("poissonsRatio", "peratomtype", ntypes_, 0);
     restitution = find("coefficientRestitution", "peratomtypepair", ntypes_, ntypes_);
-    if (law_.normal == friction::NormalLaw::kHooke) char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
+    if (law.normal == friction::NormalLaw::kHooke) char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
   }
   for (int a = 0; a < ntypes_; ++a)
     for (int b = 0; b < ntypes_; ++b) {
-      friction::ContactLaw& p = params_[a * ntypes_ + b];
+      friction::ContactLaw& p = params[a * ntypes_ + b];
       p.mu = mu->compute_array(a, b);
       if (stiffness) {
         p.k_n = pair_props[0]->compute_array(a, b);
@@ -195,6 +225,7 @@ void ComputeDissipation::read_contact_params() {
       p.limit_force = args_.limit_force;
       p.nktv2p = force->nktv2p;
     }
+  return params;
 }
 
 void ComputeDissipation::init() {
@@ -212,7 +243,7 @@ void ComputeDissipation::init() {
   if (domain->triclinic)
     fail("does not support triclinic boxes (LIGGGHTS 3.8 loses grains in a triclinic granular box; the layer, the "
          "slab and the profile are defined in an orthogonal box)");
-  read_contact_params();
+  params_ = contact_params(law_);
   // the wall fix and its groups, once per run (fixes cannot change during a run)
   wall_ = find_wall_fix();
   wall_top_bit_ = wall_bottom_bit_ = 0;
@@ -237,7 +268,7 @@ void ComputeDissipation::init() {
       fail("keyword 'layer': the bounds must lie inside the box in y (" + std::to_string(domain->boxlo[1]) + " .. " +
            std::to_string(domain->boxhi[1]) + ")");
   }
-  warn_uncounted_walls();
+  find_gran_walls();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
 }
 
@@ -260,15 +291,58 @@ void ComputeDissipation::check_group_without_walls() const {
          "`group flow subtract all BOTTOM TOP`");
 }
 
-void ComputeDissipation::warn_uncounted_walls() {
-  if (warned_walls_) return;
+void ComputeDissipation::find_gran_walls() {
+  gran_walls_.clear();
   for (int k = 0; k < modify->nfix; ++k) {
-    const Fix* f = modify->fix[k];
+    Fix* f = modify->fix[k];
     if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
-    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
-         ") are not counted: their dissipation, forces and contacts are missing from every column, and the energy "
-         "balance of the group does not close while grains touch them");
-    warned_walls_ = true;
+    auto* wall = dynamic_cast<FixWallGran*>(f);
+    std::string why;  // why its contacts cannot be counted
+    GranWall w{wall, nullptr, {}, 0.0, -1, nullptr, {}};
+    if (!wall) {
+      why = "not a fix wall/gran of LIGGGHTS 3.8";
+    } else {
+      const LawFound law = law_of(wall);
+      const int expected = law.bad.empty() ? history_values(law.law) : 0;
+      if (!law.bad.empty())
+        why = "its contact law is not supported: " + law.bad + " (" + law.found + ")";
+      else if (wall->dnum() != expected)
+        why = "unexpected contact history layout (" + std::to_string(wall->dnum()) + " values per contact, expected " +
+              std::to_string(expected) + " of tangential " + law.tangential +
+              "): options such as computeElasticPotential are not supported";
+      else if (!wall->is_mesh_wall() && !wall->primitiveWall())
+        why = "neither a primitive nor a mesh wall";
+      if (why.empty()) {
+        w.kernel = friction::wall_contact_kernel(law.law);
+        w.params = contact_params(law.law);
+        w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
+        // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
+        // know it: the model does not register its name), as for the pair style
+        w.history_offset = expected > 0 ? 0 : -1;
+        if (wall->is_mesh_wall()) {
+          for (int m = 0; m < wall->n_meshes(); ++m) {
+            FixMeshSurface* mesh = wall->mesh_list()[m];
+            if (!mesh->contactHistory() || !mesh->hasNeighList()) why = "mesh " + std::string(mesh->id) + " has no contact list";
+            w.meshes.push_back({mesh, mesh->atomTypeWall()});
+          }
+        } else if (expected > 0) {
+          const int h = modify->find_fix(("history_" + std::string(wall->id)).c_str());
+          w.primitive_history = h >= 0 ? dynamic_cast<FixPropertyAtom*>(modify->fix[h]) : nullptr;
+          if (!w.primitive_history) why = "its contact history (fix history_" + std::string(wall->id) + ") is missing";
+        }
+        if (why.empty()) why = check_primitive_wall_state(wall);
+      }
+    }
+    if (why.empty()) {
+      gran_walls_.push_back(std::move(w));
+      continue;
+    }
+    if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
+    warned_walls_.push_back(f->id);
+    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style + ") are not counted: " + why +
+         "; their dissipation, forces and contacts are missing from every column, and the energy balance of the group "
+         "does not close while grains touch them (counted: fix wall/gran primitive and mesh walls with " +
+         kSupportedWallLaws + ")");
   }
 }
 

@@ -60,9 +60,13 @@ class ComputeDissipation : public Compute {
   std::string group_name_of(int igroup_index) const;
   double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
   void check_group_without_walls() const;
-  void warn_uncounted_walls();
   void read_law();             // the pair style's models; ERROR naming an unsupported one
-  void read_contact_params();  // the law's coefficients per type pair
+  // The law's coefficients per type pair, (i-1)*ntypes + (j-1); ERROR naming a missing property.
+  std::vector<friction::ContactLaw> contact_params(const friction::ContactLaw& law);
+  // ---- fix wall/gran walls (dissipation_wall_pass.cpp)
+  void find_gran_walls();  // init: the walls whose contacts count; a WARNING naming each one that cannot
+  void save_half_step();   // post_force: the velocities the walls' force pass saw
+  void gather_gran_walls(friction::GranWallSums& out) const;  // end of step: this rank's wall contacts
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
   void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
@@ -79,6 +83,29 @@ class ComputeDissipation : public Compute {
   bool shear_history_ = true;   // tangential history: read the stored shear
   friction::ContactKernel kernel_ = nullptr;  // the force pass of law_'s models (read_law)
   double elastic_factor_ = 0.4;              // U = factor F_el deltan for law_ (read_law)
+
+  // A fix wall/gran wall whose contacts are counted, with its own law.
+  struct GranMesh {
+    class FixMeshSurface* mesh;
+    int wall_type;  // its atom type (LIGGGHTS' atomTypeWall): the type pair's coefficients
+  };
+  struct GranWall {
+    class FixWallGran* fix;
+    friction::WallContactKernel kernel;
+    std::vector<friction::ContactLaw> params;  // per type pair, as params_
+    double elastic_factor;
+    int history_offset;                        // of the shear in the contact's history; -1: no_history
+    class FixPropertyAtom* primitive_history;  // primitive wall with history: its per-atom history
+    std::vector<GranMesh> meshes;              // mesh wall: its meshes; primitive: none
+  };
+  std::vector<GranWall> gran_walls_;
+  std::vector<std::string> warned_walls_;  // fixes named in a WARNING already
+  std::vector<double> half_step_;          // v, omega of the local grains in the force pass, 6 per grain
+  // "" if the protected state of a primitive wall this pass reads (its `shear`
+  // motion) is laid out as in the headers; else why not
+  std::string check_primitive_wall_state(class FixWallGran* wall) const;
+  void gather_primitive_wall(const GranWall& w, friction::GranWallSums& out) const;
+  void gather_mesh_wall(const GranWall& w, friction::GranWallSums& out) const;
 
   struct StoredContact {
     int i, j;  // local / ghost indices, valid until the end of the step
@@ -98,7 +125,6 @@ class ComputeDissipation : public Compute {
   double run_phi_sum_ = 0;
   friction::LayerSpec layer_;  // where the layer comes from (init)
   std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
-  bool warned_walls_ = false;
   double sample_time_ = 0.0;          // wall time spent in the sample [s]
   double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample
 };

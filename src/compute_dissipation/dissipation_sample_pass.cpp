@@ -25,7 +25,7 @@ namespace {
 
 // Stage 1 as a flat array for one MPI reduction.
 constexpr int kGrainFields = 8, kWallFields = 3;
-constexpr int kStage1Size = kGrainFields + 4 * kWallFields + 3;
+constexpr int kStage1Size = kGrainFields + 4 * kWallFields + 3 + friction::GranWallSums::kSize;
 
 void pack(const friction::SampleInput& in, double* out) {
   const friction::GrainSums& g = in.grains;
@@ -41,6 +41,7 @@ void pack(const friction::SampleInput& in, double* out) {
   w[0] = in.n_contacts;
   w[1] = in.n_sliding;
   w[2] = in.elastic;
+  in.gran_walls.to_array(w + 3);
 }
 
 friction::SampleInput unpack(const double* in) {
@@ -56,6 +57,7 @@ friction::SampleInput unpack(const double* in) {
   s.n_contacts = w[0];
   s.n_sliding = w[1];
   s.elastic = w[2];
+  s.gran_walls = friction::GranWallSums::from_array(w + 3);
   return s;
 }
 
@@ -155,6 +157,7 @@ void ComputeDissipation::sample_forces() {
   force_pass_.elastic = elastic_factor_ * elastic;
   force_pass_.top_contacts = {wall_n[0], wall_y[0], wall_vx[0]};
   force_pass_.bottom_contacts = {wall_n[1], wall_y[1], wall_vx[1]};
+  if (!gran_walls_.empty()) save_half_step();  // their contacts are taken at the end of the step
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }
@@ -282,6 +285,7 @@ void ComputeDissipation::finish_sample() {
   // ---- stage 1: the force pass's sums and the grains, reduced
   friction::SampleInput local = force_pass_;
   gather_grains(local);
+  if (!gran_walls_.empty()) gather_gran_walls(local.gran_walls);
   double l1[kStage1Size], g1[kStage1Size];
   pack(local, l1);
   MPI_Allreduce(l1, g1, kStage1Size, MPI_DOUBLE, MPI_SUM, world);
