@@ -88,11 +88,30 @@ if prep.returncode == 0:
                      f"sigma_top {got:.9g} = F_y/(lx lz) {true:.9g} (box of the force pass) while lx grew "
                      f"{t['lx'][-1] / t0['lx'][0]:.3f}x")
 
-# 6. walls of fix wall/gran are named in a WARNING (before: 0 contacts, 0 dissipation, silent)
-wg = "fix wg all wall/gran model hertz/stiffness tangential history primitive type 1 yplane -0.0009\n"
-r = run(wg + "compute d flow dissipation wall walls")
-ok, lines = has(r, "WARNING", "compute dissipation", "fix wg (wall/gran", "not counted")
-checks.check(r.returncode == 0 and ok, f"fix wall/gran: WARNING naming it ({lines})")
+# 6. contacts with fix wall/gran walls are counted (before: a WARNING that they
+# were not, and 0 contacts, 0 dissipation): the bottom row of the lattice, not
+# integrated, rests on a primitive wall; the compute's wall force is LIGGGHTS'
+# force on the row. A wall whose law the compute does not support is named in a
+# WARNING with that law (its contacts are not counted).
+wg = "fix wg all wall/gran model hertz/stiffness tangential history primitive type 1 yplane -0.00049\n"
+row = (wg + "region rrow block INF INF INF 0.0001 INF INF units box\ngroup row region rrow\n"
+       "compute fyrow row reduce sum fy\nvariable nrow equal count(row)\ncompute d all dissipation every 1\n"
+       f"thermo_style custom step v_nrow c_fyrow c_d[{D('wg_nc')}] c_d[{D('wg_fy')}] c_d[{D('nc')}] "
+       f"c_d[{D('wg_elastic')}]\nthermo_modify format float %.17g")
+r = run(row, walls="")
+if checks.check(r.returncode == 0 and "not counted" not in r.output,
+                f"fix wall/gran: runs, no WARNING about uncounted contacts ({r.errors()[:1]})"):
+    t = r.runs(["step", "nrow", "fyrow", "wg_nc", "wg_fy", "nc", "wg_el"])[-1]
+    end = {k: v[-1] for k, v in t.items()}
+    checks.check(end["wg_nc"] == end["nrow"] == 36 and end["fyrow"] > 0 and end["wg_el"] > 0 and
+                 abs(end["wg_fy"] / end["fyrow"] - 1) < 1e-12,
+                 f"fix wall/gran: the {end['nrow']:.0f} grains on the wall counted (wg_nc {end['wg_nc']}), their wall "
+                 f"force {end['wg_fy']!r} = LIGGGHTS' {end['fyrow']!r}")
+coh = ("fix m6 all property/global cohesionEnergyDensity peratomtypepair 1 0.0\n"
+       "fix wg all wall/gran model hertz/stiffness tangential history cohesion sjkr primitive type 1 yplane -0.0009\n")
+r = run(coh + "compute d flow dissipation wall walls")
+ok, lines = has(r, "WARNING", "compute dissipation", "fix wg (wall/gran", "not counted", "cohesion sjkr")
+checks.check(r.returncode == 0 and ok, f"fix wall/gran with cohesion: WARNING naming it and its law ({lines})")
 
 # 7. no sample yet: NaN and a WARNING, not zeros (before: mu, Z, phi read 0 and
 # variables built on them died with "Divide by 0")
