@@ -123,20 +123,21 @@ for np in (1, 2):
     if not checks.check(res.returncode == 0, f"{np} ranks: the tutorial script with the compute runs "
                                              f"({res.errors()[:2] or res.output[-500:]})"):
         continue
-    tables = res.runs()  # LIGGGHTS' headers: v_ekin as ekin, c_diss[n] as diss[n], f_pgavg as pgavg
-    first = tables[-4]  # run 1: the row before the window and its first sample
-    last = tables[-2]   # run 0 at the window's end
-    virial = tables[-1]  # one sampled step of the packing (grains and floor)
-    ekin0, el0 = first["ekin"][0], first[f"diss[{harness.diss('last_elastic')}]"][1]
+    # keyed by the thermo_style keywords (LIGGGHTS cuts its header names to 8 characters)
+    first = res.runs(["step", "atoms", "ekin", "last_elastic", "nc"])[-4]  # run 1: the row before the window
+    last = res.runs(["step", "ekin", "last_elastic", "diss", "stick_power", "samples", "pgavg", "gn_sum",
+                     "gs_act_sum", "sliding_fraction", "nc"])[-2]  # run 0 at the window's end
+    virial = res.runs(["step", "lig", "ours", "nc", "sliding_fraction"])[-1]  # one sampled step of the packing
+    ekin0, el0 = first["ekin"][0], first["last_elastic"][1]
     end = {k: v[-1] for k, v in last.items()}
-    col = lambda c: end[f"diss[{harness.diss(c)}]"]  # noqa: E731
+    col = lambda c: end[c]  # noqa: E731
     samples = col("samples")
     gravity = end["pgavg"] * samples * DT
     work = (col("diss") + col("stick_power")) * samples * DT
     d_kin = end["ekin"] - ekin0
     d_el = col("last_elastic") - el0
     bal = (work + d_kin + d_el) / gravity - 1
-    print(f"{np} ranks: {first['Atoms'][0] if 'Atoms' in first else first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work {gravity:.6e} J = "
+    print(f"{np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work {gravity:.6e} J = "
           f"contact work {work:.6e} J (normal {col('gn_sum') * samples * DT:.3e}, sliding "
           f"{col('gs_act_sum') * samples * DT:.3e}) + dKE {d_kin:+.6e} J + dU {d_el:+.3e} J; balance {bal:+.3e}; "
           f"contacts at the end {col('nc'):.0f}, sliding fraction (mean) {col('sliding_fraction'):.3f}")
@@ -145,7 +146,7 @@ for np in (1, 2):
                  f"{np} ranks: the window is one of active settling (contact work {work / gravity:.0%} of gravity's)")
     checks.check(abs(bal) < 0.01, f"{np} ranks: energy balance closes within 1 % ({bal:+.2e})")
     lig, ours = virial["lig"][-1], virial["ours"][-1]
-    nc, slide = virial[f"dall[{harness.diss('nc')}]"][-1], virial[f"dall[{harness.diss('sliding_fraction')}]"][-1]
+    nc, slide = virial["nc"][-1], virial["sliding_fraction"][-1]
     checks.check(abs(ours / lig - 1) < 1e-12 and nc > 100 and 0 < slide < 1,
                  f"{np} ranks: sum l_y f_y of the packing ({nc:.0f} contacts, {slide:.0%} sliding) = LIGGGHTS' "
                  f"stress/atom sum to {abs(ours / lig - 1):.1e} (< 1e-12)")
