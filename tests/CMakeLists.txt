@@ -54,6 +54,11 @@ foreach(law hertz hertz/stiffness)
                            TIMEOUT 900 LABELS "dissipation;laws;walls")
   endforeach()
 endforeach()
+# Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
+foreach(scene packing drum)
+  friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
+                         LABELS "dissipation;laws;walls;mpi")
+endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
 friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi")
 friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")

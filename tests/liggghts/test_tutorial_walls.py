@@ -1,0 +1,202 @@
+"""Scenes in the style of LIGGGHTS' tutorials whose grains touch `fix wall/gran`
+walls, with compute dissipation added; the energy balance of the grains over a
+window closes within 1 % on 1 and 2 MPI ranks.
+
+    test_tutorial_walls.py SCENE
+
+SCENE:
+- packing (after examples/LIGGGHTS/Tutorials_public/packing): `model hertz`
+  grains (youngsModulus, poissonsRatio, coefficientRestitution,
+  coefficientFriction) of two sizes inserted by fix insert/pack and poured
+  under gravity into a container of primitive walls, a zplane floor and a
+  zcylinder, where they land and pile up.
+- drum (after the rotating-drum examples): the grains in a drum of 24 x 2
+  triangles (an STL written here) turned by fix move/mesh rotate, closed by
+  two primitive yplane walls at rest; the drum lifts the grains (its power
+  input) and they avalanche.
+
+Over the window the work of gravity on the grains, sum over steps of sum m
+g.v(t+dt) dt (an atom-style variable reduced and averaged every step), plus
+the power the walls put in (wg_power_in, the moving drum) must equal the
+integral of the contact work, grain-grain (diss + stick_power) and
+grain-wall (wg_diss + wg_stick_power), plus the change of the grains' kinetic
+energy (LIGGGHTS' compute ke and erotate/sphere) and of the elastic energies
+(last_elastic + last_wg_elastic). The walls' share is large (checked), so the
+balance does not close without them.
+"""
+import math
+import os
+import sys
+import tempfile
+
+import harness
+
+SCENE = sys.argv[1]
+
+MATERIAL = """fix		m1 all property/global youngsModulus peratomtype 5.e6 5.e6
+fix		m2 all property/global poissonsRatio peratomtype 0.45 0.45
+fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
+fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+pair_style	gran model hertz tangential history
+pair_coeff	* *
+timestep	0.00001
+fix		gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix		pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.002
+fix		pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.0025
+fix		pdd1 all particledistribution/discrete 32452843 2 pts1 0.3 pts2 0.7
+"""
+
+PACKING = """
+#Particles poured into a container of primitive walls (after LIGGGHTS' packing tutorial)
+atom_style	granular
+atom_modify	map array
+boundary	m m m
+newton		off
+communicate	single vel yes
+units		si
+region		reg block -0.03 0.03 -0.03 0.03 0. 0.09 units box
+create_box	2 reg
+neighbor	0.002 bin
+neigh_modify	delay 0
+{material}
+fix		zwalls all wall/gran model hertz tangential history primitive type 2 zplane 0.0
+fix		cylwalls all wall/gran model hertz tangential history primitive type 2 zcylinder 0.025 0. 0.
+region		ins cylinder z 0. 0. 0.022 0.005 0.08 units box
+group		nve_group region ins
+fix		ins nve_group insert/pack seed 32452867 distributiontemplate pdd1 maxattempt 200 insert_every once &
+		overlapcheck yes all_in yes vel constant 0. 0. -0.5 region ins volumefraction_region 0.25
+fix		integr nve_group nve/sphere
+compute		1 all erotate/sphere
+thermo_style	custom step atoms ke c_1 vol
+thermo		1000
+thermo_modify	lost ignore norm no
+run		1
+unfix		ins
+run		1500
+"""
+
+DRUM = """
+#Grains in a drum turned by fix move/mesh (after the rotating-drum examples)
+atom_style	granular
+atom_modify	map array
+boundary	f f f
+newton		off
+communicate	single vel yes
+units		si
+region		reg block -0.045 0.045 -0.021 0.021 -0.045 0.045 units box
+create_box	2 reg
+neighbor	0.002 bin
+neigh_modify	delay 0
+{material}
+fix		drum all mesh/surface file {stl} type 2
+fix		walls all wall/gran model hertz tangential history mesh n_meshes 1 meshes drum
+fix		ends1 all wall/gran model hertz tangential history primitive type 2 yplane -0.02
+fix		ends2 all wall/gran model hertz tangential history primitive type 2 yplane 0.02
+region		incyl cylinder y 0. 0. 0.036 -0.017 0.017 units box
+region		inlow block INF INF INF INF INF 0.005 units box
+region		ins intersect 2 incyl inlow
+group		nve_group region ins
+fix		ins nve_group insert/pack seed 32452867 distributiontemplate pdd1 maxattempt 200 insert_every once &
+		overlapcheck yes all_in yes vel constant 0. 0. 0. region ins volumefraction_region 0.35
+fix		integr nve_group nve/sphere
+compute		1 all erotate/sphere
+thermo_style	custom step atoms ke c_1 vol
+thermo		1000
+thermo_modify	lost ignore norm no
+run		1
+unfix		ins
+run		3000
+fix		turn all move/mesh mesh drum rotate origin 0. 0. 0. axis 0. 1. 0. period 0.5
+run		3000
+"""
+
+WINDOW = """
+#---- added: compute dissipation and the energy balance over a window
+compute		diss nve_group dissipation every 1 start $(step+1)
+compute		ke nve_group ke
+compute		rke nve_group erotate/sphere
+variable	ekin equal c_ke+c_rke
+variable	pg atom -mass*9.81*vz
+compute		pg nve_group reduce sum v_pg
+fix		pgavg all ave/time 1 1 1 c_pg ave running
+thermo_style	custom step atoms v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}]
+thermo_modify	format float %.17g
+thermo		1
+run		1
+thermo		${nwin}
+run		$(v_nwin-1)
+thermo_style	custom step v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}] c_diss[{diss}] &
+		c_diss[{stick_power}] c_diss[{wg_diss}] c_diss[{wg_stick_power}] c_diss[{wg_power_in}] &
+		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}]
+thermo_modify	format float %.17g
+run		0
+"""
+LAST = ["step", "ekin", "last_elastic", "last_wg_elastic", "diss", "stick_power", "wg_diss", "wg_stick_power",
+        "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction"]
+for key in set(LAST) - {"step", "ekin", "pgavg"}:
+    WINDOW = WINDOW.replace("{" + key + "}", str(harness.diss(key)))
+NWIN = 3000
+DT = 1e-5
+
+
+def drum_stl(path, radius=0.04, half_length=0.021, facets=24):
+    """The drum's lateral surface: `facets` quads of two triangles each, normals inwards."""
+    fmt = lambda p: " ".join(f"{x:.17g}" for x in p)  # noqa: E731
+    with open(path, "w") as f:
+        f.write("solid drum\n")
+        for k in range(facets):
+            a, b = 2 * math.pi * k / facets, 2 * math.pi * (k + 1) / facets
+            p = [(radius * math.cos(a), -half_length, radius * math.sin(a)),
+                 (radius * math.cos(b), -half_length, radius * math.sin(b)),
+                 (radius * math.cos(b), half_length, radius * math.sin(b)),
+                 (radius * math.cos(a), half_length, radius * math.sin(a))]
+            mid = (a + b) / 2
+            n = (-math.cos(mid), 0.0, -math.sin(mid))
+            for tri in ((p[0], p[1], p[2]), (p[0], p[2], p[3])):
+                f.write(f"  facet normal {fmt(n)}\n    outer loop\n")
+                for q in tri:
+                    f.write(f"      vertex {fmt(q)}\n")
+                f.write("    endloop\n  endfacet\n")
+        f.write("endsolid drum\n")
+
+
+checks = harness.Checks(f"test_tutorial_walls {SCENE}")
+for np in (1, 2):
+    workdir = None
+    if SCENE == "drum":
+        workdir = tempfile.mkdtemp(prefix="friction-test-")
+        drum_stl(os.path.join(workdir, "drum.stl"))
+        script = DRUM.replace("{stl}", "drum.stl")
+    else:
+        script = PACKING
+    script = script.replace("{material}", MATERIAL) + WINDOW
+    res = harness.run(script, np=np, variables=dict(nwin=NWIN), workdir=workdir, timeout=1500)
+    if not checks.check(res.returncode == 0, f"{SCENE}, {np} ranks: the script with the compute runs "
+                                             f"({res.errors()[:2] or res.output[-500:]})"):
+        continue
+    checks.check("not counted" not in res.output, f"{SCENE}, {np} ranks: every wall's contacts are counted")
+    first = res.runs(["step", "atoms", "ekin", "last_elastic", "last_wg_elastic"])[-3]  # run 1: before the window
+    end = {k: v[-1] for k, v in res.runs(LAST)[-1].items()}
+    samples = end["samples"]
+    gravity = end["pgavg"] * samples * DT
+    walls_in = end["wg_power_in"] * samples * DT
+    pair_work = (end["diss"] + end["stick_power"]) * samples * DT
+    wall_work = (end["wg_diss"] + end["wg_stick_power"]) * samples * DT
+    d_kin = end["ekin"] - first["ekin"][0]
+    d_el = (end["last_elastic"] - first["last_elastic"][1]) + (end["last_wg_elastic"] - first["last_wg_elastic"][1])
+    supplied = gravity + walls_in
+    bal = (pair_work + wall_work + d_kin + d_el) / supplied - 1
+    print(f"{SCENE}, {np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work "
+          f"{gravity:.6e} J + walls' power input {walls_in:.6e} J = contact work grain-grain {pair_work:.6e} J + "
+          f"grain-wall {wall_work:.6e} J (sliding {end['wg_gs_act_sum'] * samples * DT:.3e}) + dKE {d_kin:+.6e} J + "
+          f"dU {d_el:+.3e} J; balance {bal:+.3e}; contacts at the end: {end['nc']:.0f} grain-grain, "
+          f"{end['wg_nc']:.0f} grain-wall (sliding fraction, mean {end['wg_sliding_fraction']:.3f})")
+    checks.check(samples == NWIN, f"{SCENE}, {np} ranks: {samples:.0f} samples in the window")
+    checks.check(wall_work > 0.05 * supplied and end["wg_nc"] > 20,
+                 f"{SCENE}, {np} ranks: the walls carry a large share (grain-wall work {wall_work / supplied:.0%} of "
+                 f"the energy supplied, {end['wg_nc']:.0f} contacts)")
+    if SCENE == "drum":
+        checks.check(walls_in > 0.3 * supplied, f"{SCENE}, {np} ranks: the turning drum puts in "
+                                                f"{walls_in / supplied:.0%} of the energy")
+    checks.check(abs(bal) < 0.01, f"{SCENE}, {np} ranks: energy balance closes within 1 % ({bal:+.2e})")
+checks.done()
