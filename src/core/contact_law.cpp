@@ -6,6 +6,25 @@
 
 namespace friction {
 
+// surface_model_default.h: the normal relative velocity vn = vr . en and the
+// slip of the contact point, vtr = vt - delta x wr with vt = vr - vn en (wr:
+// the spins' part, (cri w_i + crj w_j) / r), into out with en and the overlap.
+inline void surface_kinematics(ContactForcePass& out, const double vr[3], const double en[3], const double del[3],
+                               const double wr[3], double deltan) {
+  const double vn = vr[0] * en[0] + vr[1] * en[1] + vr[2] * en[2];
+  const double vt1 = vr[0] - vn * en[0];
+  const double vt2 = vr[1] - vn * en[1];
+  const double vt3 = vr[2] - vn * en[2];
+  out.vtr[0] = vt1 - (del[2] * wr[1] - del[1] * wr[2]);
+  out.vtr[1] = vt2 - (del[0] * wr[2] - del[2] * wr[0]);
+  out.vtr[2] = vt3 - (del[1] * wr[0] - del[0] * wr[1]);
+  out.en[0] = en[0];
+  out.en[1] = en[1];
+  out.en[2] = en[2];
+  out.deltan = deltan;
+  out.vn = vn;
+}
+
 // The law's forces from the contact's kinematics (out.deltan, out.vn,
 // out.vtr, set by the caller): the normal model's coefficients, Fn, the
 // tangential model. Shared by the sphere-sphere and the wall kernels; the
@@ -65,27 +84,15 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
   const double meff = in.mi * in.mj / (in.mi + in.mj);
 
   // surface_model_default.h
-  const double vr1 = in.v_i[0] - in.v_j[0];
-  const double vr2 = in.v_i[1] - in.v_j[1];
-  const double vr3 = in.v_i[2] - in.v_j[2];
-  const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
-  const double vt1 = vr1 - vn * enx;
-  const double vt2 = vr2 - vn * eny;
-  const double vt3 = vr3 - vn * enz;
+  const double en[3] = {enx, eny, enz};
+  const double vr[3] = {in.v_i[0] - in.v_j[0], in.v_i[1] - in.v_j[1], in.v_i[2] - in.v_j[2]};
   const double deltan = radsum - r;
   const double cri = in.radi - 0.5 * deltan;
   const double crj = in.radj - 0.5 * deltan;
-  const double wr1 = (cri * in.omega_i[0] + crj * in.omega_j[0]) * rinv;
-  const double wr2 = (cri * in.omega_i[1] + crj * in.omega_j[1]) * rinv;
-  const double wr3 = (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv;
-  out.vtr[0] = vt1 - (delz * wr2 - dely * wr3);
-  out.vtr[1] = vt2 - (delx * wr3 - delz * wr1);
-  out.vtr[2] = vt3 - (dely * wr1 - delx * wr2);
-  out.en[0] = enx;
-  out.en[1] = eny;
-  out.en[2] = enz;
-  out.deltan = deltan;
-  out.vn = vn;
+  const double wr[3] = {(cri * in.omega_i[0] + crj * in.omega_j[0]) * rinv,
+                        (cri * in.omega_i[1] + crj * in.omega_j[1]) * rinv,
+                        (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv};
+  surface_kinematics(out, vr, en, in.delta, wr, deltan);
 
   // the normal and tangential models
   const double reff = in.radi * in.radj / (in.radi + in.radj);
@@ -103,30 +110,15 @@ ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLa
   // Granular::compute_force: r from the overlap, en along delta
   const double r = in.radi - in.overlap;
   const double rinv = 1.0 / r;
-  const double delx = in.delta[0], dely = in.delta[1], delz = in.delta[2];
-  const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
+  const double enx = in.delta[0] * rinv, eny = in.delta[1] * rinv, enz = in.delta[2] * rinv;
 
   // surface_model_default.h, the wall moving at v_wall; radsum = radi
-  const double vr1 = in.v_i[0] - in.v_wall[0];
-  const double vr2 = in.v_i[1] - in.v_wall[1];
-  const double vr3 = in.v_i[2] - in.v_wall[2];
-  const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
-  const double vt1 = vr1 - vn * enx;
-  const double vt2 = vr2 - vn * eny;
-  const double vt3 = vr3 - vn * enz;
+  const double en[3] = {enx, eny, enz};
+  const double vr[3] = {in.v_i[0] - in.v_wall[0], in.v_i[1] - in.v_wall[1], in.v_i[2] - in.v_wall[2]};
   const double deltan = in.radi - r;
   const double cr = in.radi - 0.5 * in.overlap;  // the wall branch takes the overlap as passed
-  const double wr1 = cr * in.omega_i[0] * rinv;
-  const double wr2 = cr * in.omega_i[1] * rinv;
-  const double wr3 = cr * in.omega_i[2] * rinv;
-  out.vtr[0] = vt1 - (delz * wr2 - dely * wr3);
-  out.vtr[1] = vt2 - (delx * wr3 - delz * wr1);
-  out.vtr[2] = vt3 - (dely * wr1 - delx * wr2);
-  out.en[0] = enx;
-  out.en[1] = eny;
-  out.en[2] = enz;
-  out.deltan = deltan;
-  out.vn = vn;
+  const double wr[3] = {cr * in.omega_i[0] * rinv, cr * in.omega_i[1] * rinv, cr * in.omega_i[2] * rinv};
+  surface_kinematics(out, vr, en, in.delta, wr, deltan);
 
   // the wall branches of the models: reff = radi, meff = the grain's mass
   law_forces<N, T>(out, in.shear, in.radi, in.mi, p, sliding_eps);
