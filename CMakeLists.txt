@@ -80,7 +80,8 @@ endfunction()
 if(LIGGGHTS_FOUND)
   # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own
   friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
-                  src/liggghts/compute_dissipation_liggghts.cpp src/register_styles.cpp)
+                  src/liggghts/compute_dissipation_liggghts.cpp src/liggghts/dissipation_wall_pass_liggghts.cpp
+                  src/register_styles.cpp)
 endif()
 if(FRICTION_HAVE_LAMMPS)
   # src/lammps/: what is LAMMPS' own, and its registration

@@ -7,6 +7,7 @@ add_executable(core_tests
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
   core/test_lammps_hertz_history.cpp
+  core/test_wall_contact.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
   core/test_restitution.cpp
@@ -49,6 +50,19 @@ foreach(law hertz hooke hooke/stiffness hertz/stiffness)
                          TIMEOUT 900 LABELS "dissipation;laws")
 endforeach()
 friction_liggghts_test(test_tutorial_hertz TIMEOUT 1500 LABELS "dissipation;laws;mpi")
+# One grain on a fix wall/gran wall: forces against LIGGGHTS', energy, a moving wall (label walls).
+foreach(law hertz hertz/stiffness)
+  string(REPLACE "/" "_" tag ${law})
+  foreach(wall primitive mesh)
+    friction_liggghts_test(test_wall_contacts_${wall}_${tag} SCRIPT test_wall_contacts ARGS ${law} ${wall}
+                           TIMEOUT 900 LABELS "dissipation;laws;walls")
+  endforeach()
+endforeach()
+# Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
+foreach(scene packing drum)
+  friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
+                         LABELS "dissipation;laws;walls;mpi")
+endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
 friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi")
 friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")

@@ -117,7 +117,7 @@ void ComputeDissipation::init() {
       fail("keyword 'layer': the bounds must lie inside the box in y (" + std::to_string(domain->boxlo[1]) + " .. " +
            std::to_string(domain->boxhi[1]) + ")");
   }
-  warn_uncounted_walls();
+  find_gran_walls();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
 }
 
@@ -138,18 +138,6 @@ void ComputeDissipation::check_group_without_walls() const {
          " grains of the walls, " + walls_name_ + ": the group must be the flowing grains "
          "only (phi, Z and the stresses are those of the layer between the walls), e.g. "
          "`group flow subtract all BOTTOM TOP`");
-}
-
-void ComputeDissipation::warn_uncounted_walls() {
-  if (warned_walls_) return;
-  for (int k = 0; k < modify->nfix; ++k) {
-    const Fix* f = modify->fix[k];
-    if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
-    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
-         ") are not counted: their dissipation, forces and contacts are missing from every column, and the energy "
-         "balance of the group does not close while grains touch them");
-    warned_walls_ = true;
-  }
 }
 
 void ComputeDissipation::end_of_run() {

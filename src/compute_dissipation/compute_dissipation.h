@@ -99,6 +99,13 @@ class ComputeDissipation : public Compute {
   void contact_pass(ContactTally& tally);
   // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
   bool gravity_of(class Fix* gravity, double g[3]) const;
+  // The engine's fix wall/gran walls. init: find the walls whose contacts
+  // count, a WARNING naming each one that cannot (LIGGGHTS: primitive and mesh
+  // walls, src/liggghts/dissipation_wall_pass_liggghts.cpp; LAMMPS: none yet).
+  void find_gran_walls();
+  bool has_gran_walls() const;  // any wall counted (then the two calls below are made)
+  void save_half_step();        // post_force: the velocities the walls' force pass saw
+  void gather_gran_walls(friction::GranWallSums& out) const;  // end of step: this rank's wall contacts
   struct EngineState;                    // the pair style and its law, defined by the engine's file
   std::shared_ptr<EngineState> engine_;  // set by init_contact_law()
 
@@ -144,7 +151,6 @@ class ComputeDissipation : public Compute {
   std::string group_name_of(int igroup_index) const;
   double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
   void check_group_without_walls() const;
-  void warn_uncounted_walls();
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
   void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
@@ -166,7 +172,7 @@ class ComputeDissipation : public Compute {
   double run_phi_sum_ = 0;
   friction::LayerSpec layer_;  // where the layer comes from (init)
   std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
-  bool warned_walls_ = false;
+  std::vector<std::string> warned_walls_;  // fix wall/gran walls named in a WARNING already
   double sample_time_ = 0.0;          // wall time spent in the sample [s]
   double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample
 };

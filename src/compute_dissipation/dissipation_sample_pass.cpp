@@ -23,7 +23,7 @@ namespace {
 
 // Stage 1 as a flat array for one MPI reduction.
 constexpr int kGrainFields = 8, kWallFields = 3;
-constexpr int kStage1Size = kGrainFields + 4 * kWallFields + 3;
+constexpr int kStage1Size = kGrainFields + 4 * kWallFields + 3 + friction::GranWallSums::kSize;
 
 void pack(const friction::SampleInput& in, double* out) {
   const friction::GrainSums& g = in.grains;
@@ -39,6 +39,7 @@ void pack(const friction::SampleInput& in, double* out) {
   w[0] = in.n_contacts;
   w[1] = in.n_sliding;
   w[2] = in.elastic;
+  in.gran_walls.to_array(w + 3);
 }
 
 friction::SampleInput unpack(const double* in) {
@@ -54,6 +55,7 @@ friction::SampleInput unpack(const double* in) {
   s.n_contacts = w[0];
   s.n_sliding = w[1];
   s.elastic = w[2];
+  s.gran_walls = friction::GranWallSums::from_array(w + 3);
   return s;
 }
 
@@ -91,6 +93,7 @@ void ComputeDissipation::sample_forces() {
   force_pass_.elastic = elastic_factor_ * t.elastic;
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
   force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
+  if (has_gran_walls()) save_half_step();  // the engine's wall contacts are taken at the end of the step
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }
@@ -218,6 +221,7 @@ void ComputeDissipation::finish_sample() {
   // ---- stage 1: the force pass's sums and the grains, reduced
   friction::SampleInput local = force_pass_;
   gather_grains(local);
+  if (has_gran_walls()) gather_gran_walls(local.gran_walls);
   double l1[kStage1Size], g1[kStage1Size];
   pack(local, l1);
   MPI_Allreduce(l1, g1, kStage1Size, MPI_DOUBLE, MPI_SUM, world);

@@ -2,6 +2,7 @@
 // shared part is src/compute_dissipation/). The law is `pair_style
 // gran/hertz/history` (src/core/lammps_hertz_history.h), one global set of
 // coefficients read from the pair; newton pair on and off.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -119,3 +120,20 @@ int FixDissipationSampler::pack_forward_comm(int n, int* list, double* buf, int 
 }
 
 void FixDissipationSampler::unpack_forward_comm(int n, int first, double* buf) { unpack_velocities(n, first, buf); }
+
+// ---- fix wall/gran walls: LAMMPS' are not counted yet; a WARNING names each one (once)
+void ComputeDissipation::find_gran_walls() {
+  for (int k = 0; k < modify->nfix; ++k) {
+    const Fix* f = modify->fix[k];
+    if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
+    if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
+    warned_walls_.push_back(f->id);
+    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
+         ") are not counted on LAMMPS: their dissipation, forces and contacts are missing from every column, and "
+         "the energy balance of the group does not close while grains touch them");
+  }
+}
+
+bool ComputeDissipation::has_gran_walls() const { return false; }
+void ComputeDissipation::save_half_step() {}
+void ComputeDissipation::gather_gran_walls(friction::GranWallSums&) const {}

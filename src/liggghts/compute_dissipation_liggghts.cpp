@@ -7,31 +7,27 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fix.h"
 #include "fix_gravity.h"
+#include "fix_mesh_surface.h"
+#include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
 #include "modify.h"
+#include "fix_wall_gran.h"
 #include "pair_gran.h"
 
 #include "compute_dissipation/compute_dissipation.h"
+#include "liggghts/engine_state_liggghts.h"
 #include "compute_dissipation/contact_loop.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "core/contact_law.h"
 #include "core/contact_power.h"
 
 using namespace LAMMPS_NS;
-
-struct ComputeDissipation::EngineState {
-  PairGran* pair = nullptr;
-  friction::ContactLaw law;          // the pair style's models (read_law), coefficients unset
-  bool shear_history = true;         // tangential history: read the stored shear
-  friction::ContactKernel kernel = nullptr;  // the force pass of law's models, chosen once per run
-  int ntypes = 0;
-  std::vector<friction::ContactLaw> params;  // per type pair, (i-1)*ntypes + (j-1)
-};
 
 void ComputeDissipation::engine_construct(int& iarg, int narg, char** arg) {
   std::vector<std::string> tokens(arg + iarg, arg + narg);
@@ -46,7 +42,7 @@ namespace {
 // normal_model_*.h, tangential_model_*.h, cohesion_model_*.h,
 // rolling_model_*.h, surface_model_*.h headers), to name the one a pair style uses.
 struct ModelKind {
-  const char* kind;     // PairGran::contact_match's model type
+  const char* kind;  // PairGran::contact_match's model type
   const char* keyword;  // pair_style keyword
   int shift;            // bit offset of its id in the style's hashcode (contact_models.h)
   std::vector<const char*> names;
@@ -60,69 +56,63 @@ const ModelKind kKinds[] = {
     {"rolling_friction", "rolling_friction", 18, {"off", "cdt", "epsd", "epsd2", "epsd3", "luding"}},
     {"surface", "surface", 24, {"default", "multicontact", "superquadric"}},
 };
-const char* kSupportedLaws =
-    "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | "
-    "no_history, without cohesion and rolling_friction, surface default";
+const std::string kSupportedWallLaws =
+    "model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | no_history, without cohesion and "
+    "rolling_friction, surface default";
+const std::string kSupportedLaws = "supported: pair_style gran " + kSupportedWallLaws;
 
-std::string model_of(PairGran* pair, const ModelKind& k) {
+// The model of kind k that a pair style or a fix wall/gran uses (their contact_match).
+template <class Styled>
+std::string model_of(Styled* styled, const ModelKind& k) {
   for (const char* name : k.names)
-    if (pair->contact_match(k.kind, name)) return name;
-  return "with id " + std::to_string(static_cast<int>((pair->hashcode() >> k.shift) & 63));
+    if (styled->contact_match(k.kind, name)) return name;
+  if constexpr (std::is_same_v<Styled, PairGran>)
+    return "with id " + std::to_string(static_cast<int>((styled->hashcode() >> k.shift) & 63));
+  else
+    return "(not a LIGGGHTS 3.8 name)";
 }
 
-// The pair style's models into *law (coefficients unset): "" or the ERROR
-// message naming the unsupported ones.
-std::string read_law(PairGran* pair, friction::ContactLaw* law) {
-  std::string found, bad;
+// The law of a pair style or a wall into *law (coefficients unset): `found`,
+// every model it uses as its keywords ("model hertz tangential history ...");
+// `bad`, the ones not supported (empty if none); `tangential`, its tangential model.
+struct LawFound {
+  friction::ContactLaw law;
+  std::string found, bad, tangential;
+};
+template <class Styled>
+LawFound law_of(Styled* styled) {
+  LawFound r;
   std::string names[5];
   for (int k = 0; k < 5; ++k) {
-    names[k] = model_of(pair, kKinds[k]);
-    found += std::string(k ? " " : "") + kKinds[k].keyword + " " + names[k];
+    names[k] = model_of(styled, kKinds[k]);
+    r.found += std::string(k ? " " : "") + kKinds[k].keyword + " " + names[k];
   }
-  *law = friction::ContactLaw();
-  if (!friction::normal_law_from_name(names[0].c_str(), &law->normal)) bad += ", model " + names[0];
-  if (!friction::tangential_law_from_name(names[1].c_str(), &law->tangential)) bad += ", tangential " + names[1];
+  if (!friction::normal_law_from_name(names[0].c_str(), &r.law.normal)) r.bad += ", model " + names[0];
+  if (!friction::tangential_law_from_name(names[1].c_str(), &r.law.tangential)) r.bad += ", tangential " + names[1];
   for (int k = 2; k < 5; ++k)
-    if (names[k] != kKinds[k].names[0]) bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
-  if (!bad.empty())
-    return "the pair style's contact law is not supported: " + bad.substr(2) + " (pair_style gran " + found + "); " +
-           kSupportedLaws;
-  const int expected = law->tangential == friction::TangentialLaw::kHistory ? 3 : 0;
-  if (pair->dnum_pair() != expected)
-    return "unexpected contact history layout (" + std::to_string(pair->dnum_pair()) + " values per contact, expected " +
-           std::to_string(expected) + " of tangential " + names[1] +
-           "): options such as computeElasticPotential are not supported";
-  return "";
+    if (names[k] != kKinds[k].names[0]) r.bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
+  if (!r.bad.empty()) r.bad = r.bad.substr(2);
+  r.tangential = names[1];
+  return r;
 }
 
-}  // namespace
+// The history values per contact the law keeps: 3 (the shear) with tangential history.
+int history_values(const friction::ContactLaw& law) {
+  return law.tangential == friction::TangentialLaw::kHistory ? 3 : 0;
+}
 
-void ComputeDissipation::init_contact_law() {
-  if (!force->pair) fail(std::string("no pair style is defined; ") + kSupportedLaws);
-  auto* pair = dynamic_cast<PairGran*>(force->pair);
-  if (!pair || std::strcmp(force->pair_style, "gran") != 0)
-    fail(std::string("pair style '") + force->pair_style + "' is not supported; " + kSupportedLaws);
-  engine_ = std::make_shared<EngineState>();
-  EngineState& e = *engine_;
-  e.pair = pair;
-  const std::string why = read_law(pair, &e.law);
-  if (!why.empty()) fail(why);
-  const friction::ContactLaw& law = e.law;
-  e.shear_history = law.tangential == friction::TangentialLaw::kHistory;
-  e.kernel = friction::contact_kernel(law);
-  elastic_factor_ = friction::elastic_energy_factor(law.normal);
-  law_name_ = std::string("model ") + friction::normal_law_name(law.normal);
-  if (pair->freeze_group_bit() || pair->fr_pair())
-    fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
 
-  // the law's coefficients of every type pair, from fix property/global
-  e.ntypes = atom->ntypes;
-  const int nt = e.ntypes;
-  e.params.assign(nt * nt, law);
+// The law's coefficients per type pair, (i-1)*ntypes + (j-1), from the fix
+// property/global entries the pair style (or a wall) reads; fail(msg) names a missing one.
+template <class Fail>
+std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, int nt, const friction::ContactLaw& law,
+                                                 const friction::DissipationArgs& args, const Fail& fail) {
+  std::vector<friction::ContactLaw> params(nt * nt, law);
   const bool stiffness = friction::stiffness_law(law.normal);
+  const std::string model = std::string("model ") + friction::normal_law_name(law.normal);
   auto find = [&](const char* name, const char* kind, int n1, int n2) {
     Fix* f = modify->find_fix_property(name, "property/global", kind, n1, n2, "compute dissipation", false);
-    if (!f) fail(std::string("no fix property/global ") + name + " " + kind + " (needed by the contact law, " + law_name_ + ")");
+    if (!f) fail(std::string("no fix property/global ") + name + " " + kind + " (needed by the contact law, " + model + ")");
     return static_cast<FixPropertyGlobal*>(f);
   };
   FixPropertyGlobal* mu = find("coefficientFriction", "peratomtypepair", nt, nt);
@@ -138,13 +128,9 @@ void ComputeDissipation::init_contact_law() {
     restitution = find("coefficientRestitution", "peratomtypepair", nt, nt);
     if (law.normal == friction::NormalLaw::kHooke) char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
   }
-  // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)
-  stiffest_pair_ = friction::CollisionSetup();
-  stiffest_pair_.law = law.normal;
-  double stiffest = 0.0;
   for (int a = 0; a < nt; ++a)
     for (int b = 0; b < nt; ++b) {
-      friction::ContactLaw& p = e.params[a * nt + b];
+      friction::ContactLaw& p = params[a * nt + b];
       p.mu = mu->compute_array(a, b);
       if (stiffness) {
         p.k_n = pair_props[0]->compute_array(a, b);
@@ -161,12 +147,51 @@ void ComputeDissipation::init_contact_law() {
         p.log_e = std::log(r);
         p.char_vel = char_vel;
       }
-      p.tangential_damping = args_.tangential_damping;
-      p.limit_force = args_.limit_force;
+      p.tangential_damping = args.tangential_damping;
+      p.limit_force = args.limit_force;
       p.nktv2p = force->nktv2p;
-      stiffest = std::max(stiffest, (stiffness ? p.k_n : p.y_eff) / p.nktv2p);
-      stiffest_pair_.char_vel = p.char_vel;
     }
+  return params;
+}
+
+}  // namespace
+
+void ComputeDissipation::init_contact_law() {
+  if (!force->pair) fail(std::string("no pair style is defined; ") + kSupportedLaws);
+  auto* pair = dynamic_cast<PairGran*>(force->pair);
+  if (!pair || std::strcmp(force->pair_style, "gran") != 0)
+    fail(std::string("pair style '") + force->pair_style + "' is not supported; " + kSupportedLaws);
+  engine_ = std::make_shared<EngineState>();
+  EngineState& e = *engine_;
+  e.pair = pair;
+  const LawFound f = law_of(pair);
+  if (!f.bad.empty())
+    fail("the pair style's contact law is not supported: " + f.bad + " (pair_style gran " + f.found + "); " +
+         kSupportedLaws);
+  e.law = f.law;
+  const friction::ContactLaw& law = e.law;
+  const int expected = history_values(law);
+  if (pair->dnum_pair() != expected)
+    fail("unexpected contact history layout (" + std::to_string(pair->dnum_pair()) + " values per contact, expected " +
+         std::to_string(expected) + " of tangential " + f.tangential +
+         "): options such as computeElasticPotential are not supported");
+  e.shear_history = law.tangential == friction::TangentialLaw::kHistory;
+  e.kernel = friction::contact_kernel(law);
+  elastic_factor_ = friction::elastic_energy_factor(law.normal);
+  law_name_ = std::string("model ") + friction::normal_law_name(law.normal);
+  if (pair->freeze_group_bit() || pair->fr_pair())
+    fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
+  e.ntypes = atom->ntypes;
+  e.params = type_pair_laws(modify, force, e.ntypes, law, args_, [this](const std::string& m) { fail(m); });
+  // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)
+  const bool stiffness = friction::stiffness_law(law.normal);
+  stiffest_pair_ = friction::CollisionSetup();
+  stiffest_pair_.law = law.normal;
+  double stiffest = 0.0;
+  for (const friction::ContactLaw& p : e.params) {
+    stiffest = std::max(stiffest, (stiffness ? p.k_n : p.y_eff) / p.nktv2p);
+    stiffest_pair_.char_vel = p.char_vel;
+  }
   (stiffness ? stiffest_pair_.k_n : stiffest_pair_.y_eff) = stiffest;
 }
 
@@ -201,3 +226,79 @@ int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int pbc_flag
 }
 
 void FixDissipationSampler::unpack_comm(int n, int first, double* buf) { unpack_velocities(n, first, buf); }
+
+// ---- fix wall/gran walls: which count (init); their contacts are gathered in
+// dissipation_wall_pass_liggghts.cpp
+void ComputeDissipation::find_gran_walls() {
+  std::vector<GranWall>& walls = engine_->gran_walls;
+  walls.clear();
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix* f = modify->fix[k];
+    if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
+    auto* wall = dynamic_cast<FixWallGran*>(f);
+    std::string why;  // why its contacts cannot be counted
+    GranWall w{wall, nullptr, {}, 0.0, -1, nullptr, {}};
+    if (!wall) {
+      why = "not a fix wall/gran of LIGGGHTS 3.8";
+    } else {
+      const LawFound law = law_of(wall);
+      const int expected = law.bad.empty() ? history_values(law.law) : 0;
+      if (!law.bad.empty())
+        why = "its contact law is not supported: " + law.bad + " (" + law.found + ")";
+      else if (wall->dnum() != expected)
+        why = "unexpected contact history layout (" + std::to_string(wall->dnum()) + " values per contact, expected " +
+              std::to_string(expected) + " of tangential " + law.tangential +
+              "): options such as computeElasticPotential are not supported";
+      else if (!wall->is_mesh_wall() && !wall->primitiveWall())
+        why = "neither a primitive nor a mesh wall";
+      if (why.empty()) {
+        w.kernel = friction::wall_contact_kernel(law.law);
+        w.params = type_pair_laws(modify, force, atom->ntypes, law.law, args_, [this](const std::string& m) { fail(m); });
+        w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
+        // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
+        // know it: the model does not register its name), as for the pair style
+        w.history_offset = expected > 0 ? 0 : -1;
+        if (wall->is_mesh_wall()) {
+          for (int m = 0; m < wall->n_meshes(); ++m) {
+            FixMeshSurface* mesh = wall->mesh_list()[m];
+            if (!mesh->contactHistory() || !mesh->hasNeighList()) why = "mesh " + std::string(mesh->id) + " has no contact list";
+            w.meshes.push_back({mesh, mesh->atomTypeWall()});
+          }
+        } else if (expected > 0) {
+          const int h = modify->find_fix(("history_" + std::string(wall->id)).c_str());
+          w.primitive_history = h >= 0 ? dynamic_cast<FixPropertyAtom*>(modify->fix[h]) : nullptr;
+          if (!w.primitive_history) why = "its contact history (fix history_" + std::string(wall->id) + ") is missing";
+        }
+        if (why.empty()) why = primitive_wall_state_problem(wall);
+      }
+    }
+    if (why.empty()) {
+      walls.push_back(std::move(w));
+      continue;
+    }
+    if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
+    warned_walls_.push_back(f->id);
+    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style + ") are not counted: " + why +
+         "; their dissipation, forces and contacts are missing from every column, and the energy balance of the group "
+         "does not close while grains touch them (counted: fix wall/gran primitive and mesh walls with " +
+         kSupportedWallLaws + ")");
+  }
+}
+
+bool ComputeDissipation::has_gran_walls() const { return !engine_->gran_walls.empty(); }
+
+void ComputeDissipation::save_half_step() {
+  const int n = atom->nlocal;
+  std::vector<double>& saved = engine_->half_step;
+  saved.resize(6 * static_cast<std::size_t>(n));
+  double* h = saved.data();
+  for (int i = 0; i < n; ++i, h += 6)
+    for (int k = 0; k < 3; ++k) {
+      h[k] = atom->v[i][k];
+      h[3 + k] = atom->omega[i][k];
+    }
+}
+
+void ComputeDissipation::gather_gran_walls(friction::GranWallSums& out) const {
+  for (const GranWall& w : engine_->gran_walls) gather_gran_wall(atom, groupbit, engine_->ntypes, w, engine_->half_step, out);
+}
