@@ -62,6 +62,13 @@ for name, law, expect in [
     ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
     checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
 
+# a fix wall/gran wall (LAMMPS' grain-wall contacts are not counted): a WARNING naming the fix, once, and the run goes on
+r = h.run(h.lattice_script(walls_fix=OK, extra="fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 yplane -1.0 NULL\n"
+                           + C + USE + "\nrun 10"), timeout=120)
+warned = [line for line in r.output.splitlines() if "WARNING" in line and "compute dissipation" in line and "fix floor" in line]
+checks.check(r.returncode == 0 and len(warned) == 1 and "not counted" in warned[0],
+             f"fix wall/gran on LAMMPS: exit {r.returncode}, {len(warned)} WARNING(s) naming it: {warned[:1] or r.errors()[:1]}")
+
 # valid arguments run, with the pair's damping named or not, and a stock script runs unchanged
 for extra in (C + " every 10" + USE, C + " tangential_damping off limit_damping off profile 3" + USE):
     r = h.run(h.lattice_script(walls_fix=OK, extra=extra), timeout=120)
