@@ -51,7 +51,7 @@ foreach(law hertz hooke hooke/stiffness hertz/stiffness)
 endforeach()
 friction_liggghts_test(test_tutorial_hertz TIMEOUT 1500 LABELS "dissipation;laws;mpi")
 # One grain on a fix wall/gran wall: forces against LIGGGHTS', energy, a moving wall (label walls).
-foreach(law hertz hertz/stiffness)
+foreach(law hertz hertz/stiffness hooke hooke/stiffness)
   string(REPLACE "/" "_" tag ${law})
   foreach(wall primitive mesh)
     friction_liggghts_test(test_wall_contacts_${wall}_${tag} SCRIPT test_wall_contacts ARGS ${law} ${wall}

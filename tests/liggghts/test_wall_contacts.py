@@ -3,7 +3,7 @@ LIGGGHTS' own force on the grain and the energy LIGGGHTS' integration loses.
 
     test_wall_contacts.py MODEL WALL
 
-MODEL: hertz or hertz/stiffness (fix wall/gran model MODEL tangential history,
+MODEL: hertz, hertz/stiffness, hooke or hooke/stiffness (fix wall/gran model MODEL tangential history,
 tangential damping on, the pair style the same); WALL: primitive (a zplane,
 its keyword `shear` for the moving wall) or mesh (a flat plate of two
 triangles written here, tilted so that its normal has three components; the
@@ -44,6 +44,18 @@ MATERIAL = {
 fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
 fix m4 all property/global coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+""",
+    "hooke": """fix m1 all property/global youngsModulus peratomtype 5e7 5e7
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+fix m5 all property/global characteristicVelocity scalar 0.5
+""",
+    "hooke/stiffness": """fix m1 all property/global kn peratomtypepair 2 2000 2000 2000 2000
+fix m2 all property/global kt peratomtypepair 2 600 600 600 600
+fix m3 all property/global gamman peratomtypepair 2 3e4 3e4 3e4 3e4
+fix m4 all property/global gammat peratomtypepair 2 1e4 1e4 1e4 1e4
+fix m5 all property/global coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3
 """,
     "hertz/stiffness": """fix m1 all property/global kn peratomtypepair 2 1e9 1e9 1e9 1e9
 fix m2 all property/global kt peratomtypepair 2 5e8 5e8 5e8 5e8
@@ -116,8 +128,14 @@ def contact_time(v):
     """Elastic (Hertz) contact time of the grain on the wall at impact speed v [s]:
     F = K delta^1.5 with R* = the grain's radius, m* = its mass."""
     r = D_GRAIN / 2
-    k = (4 / 3 * 5e7 / (2 * (1 - 0.3 ** 2)) if MODEL == "hertz" else 1e9) * math.sqrt(r)
-    return 3.218 * (MASS / k) ** 0.4 * v ** -0.2
+    ystar = 5e7 / (2 * (1 - 0.3 ** 2))
+    if MODEL in ("hertz", "hertz/stiffness"):
+        k = (4 / 3 * ystar if MODEL == "hertz" else 1e9) * math.sqrt(r)
+        return 3.218 * (MASS / k) ** 0.4 * v ** -0.2
+    # Hooke: F = k delta, LIGGGHTS' k from Y* and the characteristic velocity 0.5 (v_char^2 = 0.25)
+    k = 2000.0 if MODEL == "hooke/stiffness" else \
+        16 / 15 * math.sqrt(r) * ystar * (15 * MASS * 0.25 / (16 * math.sqrt(r) * ystar)) ** 0.2
+    return math.pi * math.sqrt(MASS / k)
 
 
 def setup(vn, vt, vz, gap, v_along=0.0):
