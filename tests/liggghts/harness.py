@@ -135,6 +135,22 @@ timestep 2e-7
 """
 
 
+
+def elastic_contact_time(model, meff, reff, v, ystar, k_stiffness, v_char):
+    """Closed-form elastic collision time [s] of a contact with effective mass
+    meff and radius reff at impact speed v, for LIGGGHTS' normal law `model`:
+    Hertz, F = K delta^1.5 (K = 4/3 Y* sqrt(R*), or k_n sqrt(R*) for
+    hertz/stiffness), t = 3.218 (m*/K)^0.4 v^-0.2; Hooke, F = k delta (k_n for
+    hooke/stiffness, LIGGGHTS' k from Y* and the characteristic velocity for
+    hooke), t = pi sqrt(m*/k). Undamped: a bound for choosing dt and run lengths."""
+    import math
+    if model in ("hertz", "hertz/stiffness"):
+        k = (4 / 3 * ystar if model == "hertz" else k_stiffness) * math.sqrt(reff)
+        return 3.218 * (meff / k) ** 0.4 * v ** -0.2
+    k = k_stiffness if model == "hooke/stiffness" else \
+        16 / 15 * math.sqrt(reff) * ystar * (15 * meff * v_char ** 2 / (16 * math.sqrt(reff) * ystar)) ** 0.2
+    return math.pi * math.sqrt(meff / k)
+
 def lattice_script(boundary="p f p", walls_fix="", extra="", integrate_group="flow"):
     """A tiny deterministic cell (simple-cubic lattice of equal grains, walls =
     bottom and top rows) for argument and error tests; runs in a second."""

@@ -67,13 +67,8 @@ def contact_time(v):
     """Elastic collision time of the two grains at impact speed v [s] (closed forms)."""
     m1, m2 = RHO * math.pi / 6 * D1 ** 3, RHO * math.pi / 6 * D2 ** 3
     meff, reff = m1 * m2 / (m1 + m2), (D1 * D2 / 4) / (D1 + D2)
-    ystar = 5e7 / (2 * (1 - 0.3 ** 2))
-    if MODEL in ("hertz", "hertz/stiffness"):
-        K = (4 / 3 * ystar if MODEL == "hertz" else 1e9) * math.sqrt(reff)
-        return 3.218 * (meff / K) ** 0.4 * v ** -0.2
-    k = 2000.0 if MODEL == "hooke/stiffness" else \
-        16 / 15 * math.sqrt(reff) * ystar * (15 * meff * 0.25 / (16 * math.sqrt(reff) * ystar)) ** 0.2
-    return math.pi * math.sqrt(meff / k)
+    k_stiff = 2000.0 if MODEL == "hooke/stiffness" else 1e9
+    return harness.elastic_contact_time(MODEL, meff, reff, v, 5e7 / (2 * (1 - 0.3 ** 2)), k_stiff, 0.5)
 
 
 HEAD = """

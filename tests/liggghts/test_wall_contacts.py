@@ -125,17 +125,10 @@ neigh_modify delay 0
 
 
 def contact_time(v):
-    """Elastic (Hertz) contact time of the grain on the wall at impact speed v [s]:
-    F = K delta^1.5 with R* = the grain's radius, m* = its mass."""
-    r = D_GRAIN / 2
-    ystar = 5e7 / (2 * (1 - 0.3 ** 2))
-    if MODEL in ("hertz", "hertz/stiffness"):
-        k = (4 / 3 * ystar if MODEL == "hertz" else 1e9) * math.sqrt(r)
-        return 3.218 * (MASS / k) ** 0.4 * v ** -0.2
-    # Hooke: F = k delta, LIGGGHTS' k from Y* and the characteristic velocity 0.5 (v_char^2 = 0.25)
-    k = 2000.0 if MODEL == "hooke/stiffness" else \
-        16 / 15 * math.sqrt(r) * ystar * (15 * MASS * 0.25 / (16 * math.sqrt(r) * ystar)) ** 0.2
-    return math.pi * math.sqrt(MASS / k)
+    """Elastic contact time of the grain on the wall at impact speed v [s]
+    (R* = the grain's radius, m* = its mass)."""
+    k_stiff = 2000.0 if MODEL == "hooke/stiffness" else 1e9
+    return harness.elastic_contact_time(MODEL, MASS, D_GRAIN / 2, v, 5e7 / (2 * (1 - 0.3 ** 2)), k_stiff, 0.5)
 
 
 def setup(vn, vt, vz, gap, v_along=0.0):
