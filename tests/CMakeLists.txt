@@ -107,6 +107,17 @@ endfunction()
 friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(speed_error smoke)
+# LIGGGHTS' own tutorials (Debian's liggghts package) with compute dissipation added: the grains' energy
+# balance closes within 1 % (packing: primitive walls; movingMeshGran: moving mesh and primitive walls, hooke;
+# conveyor: a moving mesh belt) and the laws it refuses stop with the ERROR naming them.
+if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public)
+  add_test(NAME test_tutorials COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/tools/tutorials.py
+           --only packing,movingMeshGran,conveyor,cohesion,hysteresis --cap 5000 --window 500 --check 0.01
+           --work ${CMAKE_CURRENT_BINARY_DIR}/tutorials)
+  set_tests_properties(test_tutorials PROPERTIES
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 900 LABELS "dissipation;laws;walls;tools")
+endif()
 add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_columns.py)
 set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
 add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)

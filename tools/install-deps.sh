@@ -5,8 +5,9 @@
 # LAMMPS into $FRICTION_LAMMPS_HEADERS (default
 # /usr/local/share/friction-lammps-headers), outside the repository.
 # Nothing of LAMMPS or fmt is copied into the repository.
+# liggghts-doc carries LIGGGHTS' tutorials (test_tutorials, tools/tutorials.py).
 set -euo pipefail
-pkgs=(cmake g++ make libgtest-dev liggghts libliggghts-dev openmpi-bin libopenmpi-dev
+pkgs=(cmake g++ make libgtest-dev liggghts libliggghts-dev liggghts-doc openmpi-bin libopenmpi-dev
       lammps liblammps-dev xz-utils
       python3 python3-numpy python3-scipy python3-matplotlib valgrind)
 sudo_cmd=""
