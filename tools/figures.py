@@ -37,8 +37,8 @@ def load(path):
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
     out = {}
     for k in rows[0] if rows else []:
-        try:
-            out[k] = np.array([float(r[k]) for r in rows])
+        try:  # an empty cell (a column the older segments lack) is NaN
+            out[k] = np.array([float(r[k]) if r[k] != "" else np.nan for r in rows])
         except ValueError:
             out[k] = np.array([r[k] for r in rows])
     order = np.argsort(out["I"]) if rows else []
