@@ -771,7 +771,8 @@ def decumulate(segs):
                     b[std_key] = math.sqrt(max(0.0, (ss - nb * mean ** 2) / (nb - 1))) if nb > 1 else 0.0
 
             for m in COMPUTE_MEANS:
-                split(m, m + "_std")
+                if m in s and m in prev:  # segments of an older build lack the newer columns
+                    split(m, m + "_std")
             split("detached_fraction")
 
             def gdot_v(x):  # mean |gammadot| V per sample, from mu6_of_means = work / (sigma_yy gdot_v)

@@ -10,6 +10,8 @@ after segments 0..n: means, sample standard deviations (ddof 1), the ratios
 of means mu7_of_means = <sigma_yx>/<sigma_yy> and mu6_of_means =
 <diss + stick_power> / (<sigma_yy> <|gammadot| V>), the sample count. Every
 block value must match numpy on that segment's own samples to 1e-9 relative.
+Segments of an older build, without the newer columns, give the same blocks
+for the columns they have.
 """
 import os
 import sys
@@ -66,6 +68,20 @@ for k, b in enumerate(blocks):
 # the cumulative values themselves differ from the blocks (else the test proves nothing)
 if not abs(segs[3]["sigma_yy"] - blocks[3]["sigma_yy"]) > 1e-3 * blocks[3]["sigma_yy"]:
     failures.append("the cumulative and block values hardly differ: the data cannot tell them apart")
+# segments printed by an older build lack the newer columns (here the wg_* walls): decumulate
+# recovers the columns they have, exactly as above, and leaves the missing ones out
+newer = [c for c in cols if c.startswith("wg_")]
+old_segs = [{k: v for k, v in seg.items() if not any(k in (c, c + "_std") for c in newer)} for seg in segs]
+try:
+    old_blocks = sweep.decumulate(old_segs)
+    for k, (b_old, b_new) in enumerate(zip(old_blocks, blocks)):
+        if any(c in b_old for c in newer):
+            failures.append(f"older segments, block {k}: a column they lack appears in the block")
+        for key in ("sigma_yy", "sigma_yx_std", "mu7_of_means", "mu6_of_means", "samples"):
+            if b_old[key] != b_new[key]:
+                failures.append(f"older segments, block {k} {key}: {b_old[key]!r} != {b_new[key]!r}")
+except KeyError as e:
+    failures.append(f"segments of an older build (without {newer[0]} ...): decumulate raised KeyError {e}")
 print(f"{len(blocks)} blocks, {len(want)} values each: worst relative difference {worst:.2e}")
 for f in failures[:10]:
     print("FAIL", f)
