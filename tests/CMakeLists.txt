@@ -120,6 +120,9 @@ if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS
 endif()
 add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_columns.py)
 set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
+add_test(NAME test_paper_table COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_paper_table.py)
+set_tests_properties(test_paper_table PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
+                     TIMEOUT 120 LABELS "tools")
 add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)
 set_tests_properties(test_sweep_state PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;sweep")
 

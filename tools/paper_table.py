@@ -9,8 +9,11 @@ Z1 + Z2/b of Eq. 10); the exponents of <Gamma_n>/Gamma~ and <Gamma_s>/Gamma~
 over I >= 0.05 and over the paper's whole range; the two slopes of Z phi / I
 and their crossing; the Jop fit against Jop et al.'s glass beads; the I below
 which DS1 and DS2 agree in mu; Eq. 10 and 11 parameters (the paper gives
-none). The verdict column is left to the reader of the numbers
-(docs/results.md gives it with the reasons).
+none). The verdict column compares each number with the paper's within 2
+of our standard errors plus the precision the paper states it with (PAPER_TOL:
+"~0.59" is taken as 0.59 ± 0.01); it says "range incomplete" where our lowest
+steady I is above the paper's quasi-static end (I < 0.005), and leaves the
+reasons to docs/results.md.
 """
 import argparse
 import math
@@ -25,9 +28,28 @@ import fits  # noqa: E402
 from figures import load  # noqa: E402
 
 INERTIAL_MIN_I = 0.05
+QUASI_STATIC_I = 0.005  # the paper's lowest I are 0.001: quasi-static values need points below this
+# the precision of each number the paper states (its text gives "~0.59", "~4", "2.4", "1.87", "I ~ 0.1", "~0.4")
+PAPER_TOL = {"phi": 0.01, "Z": 0.5, "gn": 0.05, "gs": 0.005, "s1": 0.1, "s2": 0.1, "Ic": 0.05, "limit": 0.05}
+
+
+def verdict(value, err, paper, tol, lowest_I=None):
+    """'agrees' / 'differs by D (N sigma)' against the paper's value within
+    2 err + tol; 'range incomplete' appended when lowest_I > QUASI_STATIC_I."""
+    if value is None or not math.isfinite(value):
+        return "-"
+    err = err if err is not None and math.isfinite(err) else 0.0
+    d = value - paper
+    text = "agrees" if abs(d) <= 2 * err + tol else (
+        f"differs by {d:+.3g}" + (f" ({abs(d) / err:.0f} sigma)" if err > 0 else ""))
+    if lowest_I is not None and lowest_I > QUASI_STATIC_I:
+        text += f"; range incomplete (lowest I {lowest_I:.2g})"
+    return text
 
 
 def steady(d, *keys):
+    if "steady" not in d:  # a table without rows
+        return [np.array([]) for _ in keys]
     s = d["steady"] == 1
     return [d[k][s] for k in keys]
 
@@ -72,43 +94,57 @@ def rows(d1, d2):
         lo = np.argmin(I)
         f = fit_or_none(fits.solid_fraction, I, phi, pe)
         out.append((f"quasi-static phi ({name})", "~0.59", (pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f")
-                    if f else "-") + f"; phi at I = {I[lo]:.2g}: {phi[lo]:.4f}"))
+                    if f else "-") + f"; phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
+                    verdict(f["params"]["phi_max"], f["errors"]["phi_max"], 0.59, PAPER_TOL["phi"], I[lo])
+                    if f else "-"))
         f = fit_or_none(fits.coordination, I, Z, ze)
         zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if f else "-"
-        out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}"))
+        out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}",
+                    verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo])))
         for col, paper in (("gn_norm", "2.4"), ("gs_norm", "1.87")):
             Ic, y, ye = steady(d, "I", col, col + "_err")
-            parts = []
+            parts, whole = [], None
             for lo_I, label in ((INERTIAL_MIN_I, f"I >= {INERTIAL_MIN_I:g}"), (0.0, "all I (the paper's range)")):
                 k = Ic >= lo_I
                 f = fit_or_none(fits.power_law, Ic[k], y[k], ye[k])
                 if f:
                     parts.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
-            out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-"))
+                    if lo_I == 0.0:
+                        whole = f
+            out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
+                        "over all I: " + verdict(whole["params"]["alpha"], whole["errors"]["alpha"], float(paper),
+                                                 PAPER_TOL[col[:2]], Ic.min()) if whole else "-"))
         I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
         f = fit_or_none(fits.two_slopes, I3, y3, e3)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
                         f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
-                        f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-"))
+                        f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-",
+                        "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in
+                                  (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1)) if k in p)))
         Ij, mj, ej = steady(d, "I", "mu7_of_means", "mu7_of_means_err")
         f = fit_or_none(fits.jop, Ij, mj, ej)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
-                        f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}"))
+                        f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}",
+                        "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in
+                                  (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279)))))
         f = fit_or_none(fits.coordination, I, Z, ze)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 10 Z1, Z2, b ({name})", "not given",
-                        f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}"))
+                        f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}",
+                        "-"))
         f = fit_or_none(fits.solid_fraction, I, phi, pe)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 11 phi_max, m ({name})", "not given",
-                        f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}"))
-    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{agreement_limit(d1, d2):.3g}"))
+                        f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}",
+                        "-"))
+    lim = agreement_limit(d1, d2)
+    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g}", verdict(lim, 0.0, 0.4, PAPER_TOL["limit"])))
     return out
 
 
@@ -120,8 +156,9 @@ def main(argv=None):
     a = ap.parse_args(argv)
     d1, d2 = load(a.ds1), load(a.ds2)
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
-            "scaled by the reduced chi-square):\n\n| quantity | paper | ours |\n|---|---|---|\n")
-    text += "".join(f"| {q} | {p} | {o} |\n" for q, p, o in rows(d1, d2))
+            "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
+            "| quantity | paper | ours | verdict |\n|---|---|---|---|\n")
+    text += "".join(f"| {q} | {p} | {o} | {v} |\n" for q, p, o, v in rows(d1, d2))
     sys.stdout.write(text)
     if a.md:
         with open(a.md, "w") as f:
