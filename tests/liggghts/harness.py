@@ -151,6 +151,18 @@ def elastic_contact_time(model, meff, reff, v, ystar, k_stiffness, v_char):
         16 / 15 * math.sqrt(reff) * ystar * (15 * meff * v_char ** 2 / (16 * math.sqrt(reff) * ystar)) ** 0.2
     return math.pi * math.sqrt(meff / k)
 
+
+def energy_window(keys, compute_opts=""):
+    """A script block that samples compute dissipation at every step of a run of
+    ${nsteps} and prints, at its start and end, step, the grains' total kinetic
+    energy (translation + rotation) and the compute columns `keys` in full
+    precision: the measurement of the collision energy-closure tests."""
+    cols = " ".join(f"c_diss[{diss(k)}]" for k in keys)
+    return (f"compute diss all dissipation every 1{(' ' + compute_opts) if compute_opts else ''}\n"
+            "compute ke all ke\ncompute rke all erotate/sphere\nvariable etot equal c_ke+c_rke\n"
+            f"thermo_style custom step v_etot {cols}\nthermo_modify format float %.16g\n"
+            "thermo ${nsteps}\nrun ${nsteps}\n")
+
 def lattice_script(boundary="p f p", walls_fix="", extra="", integrate_group="flow"):
     """A tiny deterministic cell (simple-cubic lattice of equal grains, walls =
     bottom and top rows) for argument and error tests; runs in a second."""

@@ -159,16 +159,7 @@ checks.check(max(worst.values()) < 1e-12,
              f"{NAME}: contact force = LIGGGHTS' fx[1], fy[1] to {max(worst.values()):.1e} (< 1e-12)")
 
 # ---- energy closure of whole collisions
-ENERGY = """compute diss all dissipation every 1
-compute ke all ke
-compute rke all erotate/sphere
-variable etot equal c_ke+c_rke
-thermo_style custom step v_etot {cols}
-thermo_modify format float %.16g
-thermo ${nsteps}
-run ${nsteps}
-""".replace("{cols}", " ".join(f"c_diss[{D(c)}]" for c in ["diss", "stick_power", "sliding_fraction", "nc",
-                                                              "gs_act_sum", "samples"]))
+ENERGY = harness.energy_window(["diss", "stick_power", "sliding_fraction", "nc", "gs_act_sum", "samples"])
 ECOLS = "step etot diss stick slide nc gs samples".split()
 
 

@@ -209,17 +209,8 @@ if WALL == "mesh":
                  f"{len(two)} steps with two contacts")
 
 # ---- energy closure of whole collisions
-ENERGY = """compute diss all dissipation every 1
-compute ke all ke
-compute rke all erotate/sphere
-variable etot equal c_ke+c_rke
-thermo_style custom step v_etot {cols}
-thermo_modify format float %.16g
-thermo ${nsteps}
-run ${nsteps}
-""".replace("{cols}", " ".join(f"c_diss[{D(c)}]" for c in
-                               ["wg_diss", "wg_stick_power", "wg_sliding_fraction", "wg_nc", "wg_gs_act_sum",
-                                "wg_power_in", "samples", "last_wg_elastic", "nc"]))
+ENERGY = harness.energy_window(["wg_diss", "wg_stick_power", "wg_sliding_fraction", "wg_nc", "wg_gs_act_sum",
+                                "wg_power_in", "samples", "last_wg_elastic", "nc"])
 ECOLS = "step etot diss stick slide nc gs power samples elastic pair_nc".split()
 
 
