@@ -84,12 +84,16 @@ def ax_inset(ax):
 
 
 def caption(data):
-    """Which preset made each table and how many of its points are steady (hollow: not steady)."""
+    """Which preset made each table, how many of its points are steady (hollow:
+    not steady) and, where the table's data set is one of sweep_config's, how
+    many of the data set's points the table has."""
     parts = []
     for name, d in data.items():
         preset = d["preset"][0] if "preset" in d and len(d["preset"]) else "?"
+        ds = d["dataset"][0] if "dataset" in d and len(d["dataset"]) else name
+        of = f" (of the data set's {len(cfg.DATASETS[ds]['I'])})" if ds in cfg.DATASETS else ""
         parts.append(f"{STYLE[name]['label']}: {preset} preset, {int(np.sum(d['steady'] == 1))} of "
-                     f"{len(d['steady'])} points steady")
+                     f"{len(d['steady'])} points steady{of}")
     return "\n".join(parts) + " (hollow: not steady)"
 
 

@@ -12,8 +12,22 @@ which DS1 and DS2 agree in mu; Eq. 10 and 11 parameters (the paper gives
 none). The verdict column compares each number with the paper's within 2
 of our standard errors plus the precision the paper states it with (PAPER_TOL:
 "~0.59" is taken as 0.59 ± 0.01); it says "range incomplete" where our lowest
-steady I is above the paper's quasi-static end (I < 0.005), and leaves the
-reasons to docs/results.md.
+steady I is above the paper's quasi-static end (I < 0.005).
+
+The cause column gives measured terms, not guesses:
+- preset: with --paper-size TABLE (DS1 points of the `paper` preset, 10,000
+  grains), the same number taken from our table and from the paper-size one
+  at the points both ran (same point index), cheap minus paper-size, with its
+  error. Where a row differs from the paper, it says whether this term can
+  account for the difference (same sign, |term| + 2 err >= |difference| - the
+  paper's precision) or not. The term is measured only over the paper-size
+  points' I range, which it names.
+- definition: for phi, the paper's "maximum quasi-static value" is a measured
+  plateau, our row's number the intercept of the linear Eq. 11 over all I;
+  the cause column gives the measured phi at our lowest I against 0.59.
+What neither term accounts for is left as "not the preset" with the number:
+a difference of definitions the paper does not state (its e(v) curves) or of
+physics.
 """
 import argparse
 import math
@@ -31,6 +45,14 @@ INERTIAL_MIN_I = 0.05
 QUASI_STATIC_I = 0.005  # the paper's lowest I are 0.001: quasi-static values need points below this
 # the precision of each number the paper states (its text gives "~0.59", "~4", "2.4", "1.87", "I ~ 0.1", "~0.4")
 PAPER_TOL = {"phi": 0.01, "Z": 0.5, "gn": 0.05, "gs": 0.005, "s1": 0.1, "s2": 0.1, "Ic": 0.05, "limit": 0.05}
+
+
+def differs(value, err, paper, tol):
+    """True where verdict() says 'differs'."""
+    if value is None or not math.isfinite(value):
+        return False
+    err = err if err is not None and math.isfinite(err) else 0.0
+    return abs(value - paper) > 2 * err + tol
 
 
 def verdict(value, err, paper, tol, lowest_I=None):
@@ -85,22 +107,98 @@ def agreement_limit(d1, d2, key="mu7_of_means"):
     return limit
 
 
-def rows(d1, d2):
+def _common(cheap, ref):
+    """Indices into cheap and ref of the points both ran (same point index), by I."""
+    if cheap is None or ref is None or "point" not in cheap or "point" not in ref:
+        return np.array([], int), np.array([], int)
+    pc, pr = list(cheap["point"].astype(int)), list(ref["point"].astype(int))
+    both = sorted(set(pc) & set(pr), key=lambda k: cheap["I"][pc.index(k)])
+    return np.array([pc.index(k) for k in both], int), np.array([pr.index(k) for k in both], int)
+
+
+def _diff(cheap, ref, i, j, key):
+    e = math.hypot(cheap.get(key + "_err", np.full(len(cheap["I"]), np.nan))[i],
+                   ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[j])
+    return float(cheap[key][i] - ref[key][j]), e
+
+
+def _alpha(d, idx, key):
+    f = fit_or_none(fits.power_law, d["I"][idx], d[key][idx], d[key + "_err"][idx])
+    return (f["params"]["alpha"], f["errors"]["alpha"]) if f else (float("nan"), float("nan"))
+
+
+def _slope(d, a, b, key="zphi_over_i"):
+    return float(np.log(d[key][b] / d[key][a]) / np.log(d["I"][b] / d["I"][a]))
+
+
+def preset_terms(cheap, ref):
+    """The preset's measured term of each row's number: cheap minus paper-size
+    at the points both tables ran. key -> (term, err, where)."""
+    i, j = _common(cheap, ref)
+    if len(i) < 2:
+        return {}
+    where = (f"fast - paper-size over I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[-1]]:.2g}, {len(i)} points"
+             + ("" if np.all(ref["steady"][j] == 1) else f", {int(np.sum(ref['steady'][j] != 1))} paper-size not steady"))
+    t = {}
+    dphi = [_diff(cheap, ref, a, b, "phi") for a, b in zip(i, j)]
+    t["phi"] = (float(np.mean([x for x, _ in dphi])), math.sqrt(sum(e * e for _, e in dphi)) / len(dphi), where)
+    t["Z"] = _diff(cheap, ref, i[0], j[0], "Z") + (f"fast - paper-size at I = {ref['I'][j[0]]:.2g}",)
+    for key, name in (("gn_norm", "gn"), ("gs_norm", "gs")):
+        (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
+        t[name] = (ac - ar, math.hypot(ec, er), where)
+    if len(i) >= 3:
+        t["s1"] = (_slope(cheap, i[0], i[1]) - _slope(ref, j[0], j[1]), float("nan"),
+                   f"local slope, fast - paper-size, I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[1]]:.2g}")
+        t["s2"] = (_slope(cheap, i[-2], i[-1]) - _slope(ref, j[-2], j[-1]), float("nan"),
+                   f"local slope, fast - paper-size, I = {ref['I'][j[-2]]:.2g} .. {ref['I'][j[-1]]:.2g}")
+    t["mu1"] = _diff(cheap, ref, i[0], j[0], "mu7_of_means") + (f"mu (Eq. 7) fast - paper-size at I = {ref['I'][j[0]]:.2g}",)
+    t["mu2"] = _diff(cheap, ref, i[-1], j[-1], "mu7_of_means") + (f"mu (Eq. 7) fast - paper-size at I = {ref['I'][j[-1]]:.2g}",)
+    return t
+
+
+def cause(term, value, err, paper, tol, proxy=""):
+    """The cause column: the measured preset term, and whether it can account
+    for a difference from the paper."""
+    if term is None:
+        return "preset term not measured (no paper-size points)"
+    t, te, where = term
+    te_txt = f" ± {te:.2g}" if math.isfinite(te) else ""
+    text = f"preset term {t:+.3g}{te_txt} ({where}{proxy})"
+    if not differs(value, err, paper, tol):
+        return text
+    d = value - paper
+    te = te if math.isfinite(te) else 0.0
+    can = t * d > 0 and abs(t) + 2 * te >= abs(d) - tol
+    return text + (": can account for the difference" if can else f": not the preset (difference {d:+.3g})")
+
+
+def rows(d1, d2, ref=None):
+    """(quantity, paper, ours, verdict, cause) per number the paper states."""
+    terms = preset_terms(d1, ref) if ref is not None else {}
     out = []
     for name, d in (("DS1", d1), ("DS2", d2)):
         I, phi, pe, Z, ze = steady(d, "I", "phi", "phi_err", "Z", "Z_err")
         if not len(I):
             continue
+        proxy = "" if name == "DS1" else "; DS1's term, no paper-size DS2 points"
+
+        def why(key, value, err, paper, tol):
+            return cause(terms.get(key), value, err, paper, tol, proxy) if terms else "-"
+
         lo = np.argmin(I)
         f = fit_or_none(fits.solid_fraction, I, phi, pe)
-        out.append((f"quasi-static phi ({name})", "~0.59", (pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f")
-                    if f else "-") + f"; phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
-                    verdict(f["params"]["phi_max"], f["errors"]["phi_max"], 0.59, PAPER_TOL["phi"], I[lo])
-                    if f else "-"))
+        if f:
+            v, e = f["params"]["phi_max"], f["errors"]["phi_max"]
+            plateau = (f"definition: the measured phi at I = {I[lo]:.2g}, {phi[lo]:.4f}, "
+                       + verdict(phi[lo], pe[lo], 0.59, PAPER_TOL["phi"], I[lo]) + "; " + why("phi", v, e, 0.59,
+                                                                                         PAPER_TOL["phi"]))
+            out.append((f"quasi-static phi ({name})", "~0.59",
+                        pm(v, e, ".4f") + f" (Eq. 11 intercept); phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
+                        verdict(v, e, 0.59, PAPER_TOL["phi"], I[lo]), plateau))
         f = fit_or_none(fits.coordination, I, Z, ze)
         zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if f else "-"
         out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}",
-                    verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo])))
+                    verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo]), why("Z", Z[lo], ze[lo], 4.0, PAPER_TOL["Z"])))
         for col, paper in (("gn_norm", "2.4"), ("gs_norm", "1.87")):
             Ic, y, ye = steady(d, "I", col, col + "_err")
             parts, whole = [], None
@@ -111,40 +209,45 @@ def rows(d1, d2):
                     parts.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
                     if lo_I == 0.0:
                         whole = f
+            a, ae = (whole["params"]["alpha"], whole["errors"]["alpha"]) if whole else (float("nan"), 0.0)
             out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
-                        "over all I: " + verdict(whole["params"]["alpha"], whole["errors"]["alpha"], float(paper),
-                                                 PAPER_TOL[col[:2]], Ic.min()) if whole else "-"))
+                        "over all I: " + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole else "-",
+                        why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-"))
         I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
         f = fit_or_none(fits.two_slopes, I3, y3, e3)
         if f:
             p, e = f["params"], f["errors"]
+            checks = (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1))
             out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
                         f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
                         f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-",
-                        "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in
-                                  (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1)) if k in p)))
+                        "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks if k in p),
+                        "; ".join(f"{k}: {why(k, p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks[:2] if k in p)))
         Ij, mj, ej = steady(d, "I", "mu7_of_means", "mu7_of_means_err")
         f = fit_or_none(fits.jop, Ij, mj, ej)
         if f:
             p, e = f["params"], f["errors"]
+            checks = (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279))
             out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
                         f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}",
-                        "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in
-                                  (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279)))))
+                        "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in checks),
+                        "physics: other grains (Jop et al.'s glass beads, the paper's comparison); "
+                        + "; ".join(f"{k}: {why(k, p[k], e[k], v, 0.0)}" for k, v in checks[:2])))
         f = fit_or_none(fits.coordination, I, Z, ze)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 10 Z1, Z2, b ({name})", "not given",
                         f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}",
-                        "-"))
+                        "-", "-"))
         f = fit_or_none(fits.solid_fraction, I, phi, pe)
         if f:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 11 phi_max, m ({name})", "not given",
                         f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}",
-                        "-"))
+                        "-", "-"))
     lim = agreement_limit(d1, d2)
-    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g}", verdict(lim, 0.0, 0.4, PAPER_TOL["limit"])))
+    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g}", verdict(lim, 0.0, 0.4, PAPER_TOL["limit"]),
+                "preset term not measured (no paper-size DS2 points)" if terms else "-"))
     return out
 
 
@@ -153,12 +256,15 @@ def main(argv=None):
     ap.add_argument("--ds1", required=True)
     ap.add_argument("--ds2", required=True)
     ap.add_argument("--md", default=None)
+    ap.add_argument("--paper-size", default=None,
+                    help="a DS1 table of the paper preset (results/ds1-paper.csv): the preset's measured terms")
     a = ap.parse_args(argv)
     d1, d2 = load(a.ds1), load(a.ds2)
+    ref = load(a.paper_size) if a.paper_size else None
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
             "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
-            "| quantity | paper | ours | verdict |\n|---|---|---|---|\n")
-    text += "".join(f"| {q} | {p} | {o} | {v} |\n" for q, p, o, v in rows(d1, d2))
+            "| quantity | paper | ours | verdict | cause (measured) |\n|---|---|---|---|---|\n")
+    text += "".join(f"| {q} | {p} | {o} | {v} | {c} |\n" for q, p, o, v, c in rows(d1, d2, ref))
     sys.stdout.write(text)
     if a.md:
         with open(a.md, "w") as f:

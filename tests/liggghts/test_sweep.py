@@ -75,8 +75,8 @@ def main():
     figs = os.path.join(tmp, "figs")
     for args, what in (([os.path.join(tools, "figures.py"), "--ds1", a + ".csv", "--ds2", a + ".csv", "--out", figs],
                         "figures.py"),
-                       ([os.path.join(tools, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv"],
-                        "paper_table.py"),
+                       ([os.path.join(tools, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv",
+                         "--paper-size", a + ".csv"], "paper_table.py"),
                        ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py")):
         proc = subprocess.run([sys.executable] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                               env=dict(os.environ, MPLBACKEND="Agg"))

@@ -1,12 +1,16 @@
 """tools/paper_table.py: the verdict of a number against the paper's (within
-2 of our standard errors plus the precision the paper states it with), and a
-table without rows (a sweep not started) gives a table, not a traceback."""
+2 of our standard errors plus the precision the paper states it with), the
+measured preset terms of the cause column on synthetic tables with known
+offsets and exponents, and a table without rows (a sweep not started) gives
+a table, not a traceback."""
 import csv
 import math
 import os
 import subprocess
 import sys
 import tempfile
+
+import numpy as np
 
 TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
 sys.path.insert(0, TOOLS)
@@ -38,6 +42,47 @@ check("range incomplete" not in pt.verdict(0.585, 0.001, 0.59, 0.01, lowest_I=0.
       "from points down to I = 0.001: not flagged")
 check(pt.verdict(0.5, 0.0, 0.4, 0.05) == "differs by +0.1", "no error (a derived limit): the distance only")
 
+# cause(): the preset term can account for a difference of the same sign and size
+term = (+0.02, 0.001, "here")
+c = pt.cause(term, 0.62, 0.001, 0.59, 0.01)
+check(c.endswith("can account for the difference"), f"a term of the difference's sign and size: can account ({c})")
+c = pt.cause((-0.02, 0.001, "here"), 0.62, 0.001, 0.59, 0.01)
+check(c.endswith("not the preset (difference +0.03)"), f"a term of the other sign: not the preset ({c})")
+c = pt.cause((+0.002, 0.001, "here"), 0.62, 0.001, 0.59, 0.01)
+check("not the preset" in c, f"a term far too small: not the preset ({c})")
+c = pt.cause(term, 0.592, 0.001, 0.59, 0.01)
+check(c == "preset term +0.02 ± 0.001 (here)", f"an agreeing number: the term only ({c})")
+check("not measured" in pt.cause(None, 0.62, 0.001, 0.59, 0.01), "no paper-size points: says so")
+
+# preset_terms(): tables with y = A I^a (different a), phi offset by a known amount
+I = np.array([0.03, 0.1, 0.3])
+
+
+def table(alpha_n, alpha_s, dphi, z, mu, steady=1):
+    n = len(I)
+    t = {"I": I.copy(), "point": np.array([12, 17, 21]), "steady": np.full(n, steady),
+         "phi": 0.58 - 0.14 * I + dphi, "Z": np.full(n, z), "mu7_of_means": np.full(n, mu),
+         "gn_norm": 0.5 * I ** alpha_n, "gs_norm": 0.3 * I ** alpha_s, "zphi_over_i": 2.0 * I ** -1.5}
+    for k in list(t):
+        if k not in ("point", "steady"):
+            t[k + "_err"] = 0.01 * np.abs(t[k]) + 1e-12
+    return t
+
+
+terms = pt.preset_terms(table(2.5, 1.8, 0.004, 3.5, 0.40), table(2.4, 1.7, 0.0, 3.6, 0.39))
+check(abs(terms["phi"][0] - 0.004) < 1e-12, f"phi term = the offset 0.004 ({terms['phi'][0]:.6g})")
+check(abs(terms["gn"][0] - 0.1) < 1e-9 and abs(terms["gs"][0] - 0.1) < 1e-9,
+      f"exponent terms = 2.5 - 2.4 and 1.8 - 1.7 ({terms['gn'][0]:.6g}, {terms['gs'][0]:.6g})")
+check(abs(terms["Z"][0] + 0.1) < 1e-12 and abs(terms["mu1"][0] - 0.01) < 1e-12,
+      f"Z and mu terms at the lowest common point ({terms['Z'][0]:.6g}, {terms['mu1'][0]:.6g})")
+check(abs(terms["s1"][0]) < 1e-12 and abs(terms["s2"][0]) < 1e-12, "equal Z phi/I slopes: zero slope terms")
+check("not steady" not in terms["phi"][2], "all paper-size points steady: not flagged")
+terms = pt.preset_terms(table(2.5, 1.8, 0.0, 3.5, 0.40), table(2.4, 1.7, 0.0, 3.6, 0.39, steady=0))
+check("3 paper-size not steady" in terms["phi"][2], f"unsteady paper-size points are named ({terms['phi'][2]})")
+other = table(2.4, 1.7, 0.0, 3.6, 0.39)
+other["point"] = np.array([1, 2, 3])
+check(pt.preset_terms(table(2.5, 1.8, 0.0, 3.5, 0.40), other) == {}, "no common points: no terms")
+
 # a table with the header only
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "empty.csv")
@@ -45,7 +90,7 @@ with tempfile.TemporaryDirectory() as tmp:
         csv.writer(f).writerow(["dataset", "preset", "point", "I_target", "status", "steady", "I", "phi"])
     r = subprocess.run([sys.executable, os.path.join(TOOLS, "paper_table.py"), "--ds1", path, "--ds2", path],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    check(r.returncode == 0 and "| quantity | paper | ours | verdict |" in r.stdout,
+    check(r.returncode == 0 and "| quantity | paper | ours | verdict | cause (measured) |" in r.stdout,
           f"tables without rows: a table (exit {r.returncode}: {r.stdout.strip().splitlines()[-1][:100]})")
 print(f"test_paper_table: {len(checked) - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
