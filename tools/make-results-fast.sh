@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Makes the faithful results (issue 14) at the paper's stiffness, resumably:
+#  1. DS1 (26 points) and DS2 (18 points) at the `fast` preset, one rank each,
+#     side by side on a 2-core machine, lowest I last (the costliest: a point
+#     at I = 0.001 is ~6 segments of ~11 min);
+#  2. the paper-size DS1 points PAPER_POINTS (default 4,21,25: I = 0.003,
+#     0.33, 0.89; 10,000 grains on all cores) into their own work directory
+#     and table, results/ds1-paper-balances.csv (the older results/ds1-paper.csv,
+#     points 12, 17, 21, predates the kinetic-stress and balance columns);
+#  3. the figures, the fits, the paper table and the friction-measures table.
+# Every finished segment is in the work directories under runs/; after each
+# stage the state is saved to results/sweep-state/ (tools/sweep_state.py), and
+# a missing work directory is restored from there first, so a fresh machine
+# continues where the last one stopped. Commit results/ to keep it.
+#   bash tools/make-results-fast.sh            # everything
+#   STAGES=sweeps bash tools/make-results-fast.sh   # one stage: sweeps, paper, figures
+set -euo pipefail
+cd "$(dirname "$0")/.."
+py=/usr/bin/python3
+stages=${STAGES:-sweeps,paper,figures}
+paper_work=runs/ds1-paper-balances
+paper_state=results/sweep-state/ds1-paper-balances
+bash tools/install-deps.sh
+bash tools/build.sh
+mkdir -p runs
+
+restore() {  # dataset preset [work state]
+  local work=${3:-runs/$1-$2} state=${4:-results/sweep-state/$1-$2}
+  if [ -d "$state" ] && [ ! -d "$work" ]; then
+    $py tools/sweep_state.py restore "$1" --preset "$2" --work "$work" --state "$state"
+  fi
+}
+
+if [[ $stages == *sweeps* ]]; then
+  restore ds1 fast
+  restore ds2 fast
+  $py tools/sweep.py run ds1 --preset fast --np 1 --points "$(seq -s, 25 -1 0)" >> runs/ds1-fast.out 2>&1 &
+  p1=$!
+  $py tools/sweep.py run ds2 --preset fast --np 1 --points "$(seq -s, 17 -1 0)" >> runs/ds2-fast.out 2>&1 &
+  p2=$!
+  tail -n 0 -f runs/ds1-fast.out runs/ds2-fast.out --pid=$p2 &
+  wait $p1 || echo "make-results-fast.sh: the DS1 sweep did not finish every point (runs/ds1-fast.out)"
+  wait $p2 || echo "make-results-fast.sh: the DS2 sweep did not finish every point (runs/ds2-fast.out)"
+  $py tools/sweep_state.py save ds1 --preset fast
+  $py tools/sweep_state.py save ds2 --preset fast
+fi
+
+if [[ $stages == *paper* ]]; then
+  restore ds1 paper "$paper_work" "$paper_state"
+  $py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points "${PAPER_POINTS:-4,21,25}" \
+    --work "$paper_work" --csv results/ds1-paper-balances.csv \
+    || echo "make-results-fast.sh: a paper-size point did not finish"
+  $py tools/sweep_state.py save ds1 --preset paper --work "$paper_work" --state "$paper_state"
+fi
+
+if [[ $stages == *figures* ]]; then
+  $py tools/figures.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --out results/figures-fast
+  ref=results/ds1-paper-balances.csv
+  [ -f "$ref" ] || ref=results/ds1-paper.csv
+  $py tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --paper-size "$ref" \
+    --md results/figures-fast/paper_table.md
+  $py tools/friction_measures.py results/ds1-fast.csv --md results/figures-fast/friction_measures.md
+  $py tools/compare_presets.py results/ds1-fast.csv "$ref" --md results/preset-comparison-fast.md
+fi
