@@ -19,7 +19,7 @@ to `lmp`, the compute's own time share, the cost of one sample in contact
 passes (diss1: compute time per sample over LAMMPS' Pair time per step of the
 same run), and the speed-ups.
 """
-import argparse
+import functools
 import os
 import shutil
 import statistics
@@ -27,6 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "lammps"))
 import lmp_harness as h  # noqa: E402
+import bench_rounds  # noqa: E402
 
 WALL = h.CONTINUE_HEAD
 # Stock dynamics: the same restart, walls translated by fix move at +-V
@@ -38,16 +39,8 @@ comm_modify     vel yes
 neighbor        $(0.2*v_d) bin
 neigh_modify    delay 0
 include ${{inputs}}/lammps/contact_law.lmp
-timestep        ${{dt}}
-fix integ flow nve/sphere
-fix mtop top move linear {vw} 0 0
-fix mbot bot move linear {mvw} 0 0
-"""
-TAIL = """
-thermo_style custom step ke {extra}
-thermo {steps}
-run {steps}
-"""
+""" + bench_rounds.STOCK_WALLS
+TAIL = bench_rounds.TAIL
 
 
 def pair_time(res):
@@ -59,11 +52,7 @@ def pair_time(res):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grains", type=int, default=3000)
-    ap.add_argument("--steps", type=int, default=5000)
-    ap.add_argument("--rounds", type=int, default=3)
-    ap.add_argument("--hd", type=float, default=20, help="flowing-layer height / d (in.shear's hd)")
+    ap = bench_rounds.arguments()
     ap.add_argument("--ranks", default="1,2", help="rank counts; the first is the one of the overhead table")
     ap.add_argument("--lmp", default=shutil.which("lmp") or "/usr/bin/lmp", help="stock LAMMPS")
     ap.add_argument("--quick-pack", action="store_true", help="a short packing (the smoke test)")
@@ -86,19 +75,9 @@ def main():
                ("diss100", diss[100], h.LAMMPS, np0), ("diss1", diss[1], h.LAMMPS, np0)]
     for np in ranks[1:]:
         configs += [(f"lmp@{np}", stock, a.lmp, np), (f"diss100@{np}", diss[100], h.LAMMPS, np)]
-    times = {c[0]: [] for c in configs}
-    share, per_sample = {}, []
-    for r in range(a.rounds):
-        for name, script, exe, np in configs:
-            res = h.run(script, np=np, variables=cell, exe=exe, timeout=3600)
-            if res.returncode != 0:
-                sys.exit(f"{name} failed: {res.errors()[:2]} {res.output[-1500:]}")
-            times[name].append(h.harness.loop_time(res))
-            if name.startswith("diss"):
-                share[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
-            if name == "diss1":  # one sample against one contact pass, in the same run
-                per_sample.append(share[name] * times[name][-1] / a.steps / (pair_time(res) / a.steps))
-        print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in times.items()), flush=True)
+    times, share, per_sample = bench_rounds.timed_rounds(
+        a.rounds, [(name, script, dict(exe=exe, np=np)) for name, script, exe, np in configs],
+        functools.partial(h.run, variables=cell, timeout=3600), a.steps, pair_time)
 
     def ratio(x, y):
         return statistics.median(p / q for p, q in zip(times[x], times[y]))

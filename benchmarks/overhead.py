@@ -21,7 +21,7 @@ to `stock`, the compute's own reported time share, and the cost of one sample
 in contact passes (diss1: compute time per sample over LIGGGHTS' Pair time per
 step, both from the same run).
 """
-import argparse
+import functools
 import os
 import statistics
 import time
@@ -29,6 +29,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "liggghts"))
 import harness  # noqa: E402
+import bench_rounds  # noqa: E402
 
 
 HEAD = harness.CONTINUE_HEAD.replace("include ${{inputs}}/shear_restart.lmp\n", "")
@@ -41,16 +42,8 @@ communicate     single vel yes
 neighbor        $(0.2*v_d) bin
 neigh_modify    delay 0
 include ${{inputs}}/contact_law.lmp
-timestep        ${{dt}}
-fix integ flow nve/sphere
-fix mtop top move linear {vw} 0 0
-fix mbot bot move linear {mvw} 0 0
-"""
-TAIL = """
-thermo_style custom step ke {extra}
-thermo {steps}
-run {steps}
-"""
+""" + bench_rounds.STOCK_WALLS
+TAIL = bench_rounds.TAIL
 
 
 def offline_recompute(path):
@@ -100,12 +93,8 @@ def pair_time(res):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grains", type=int, default=3000)
-    ap.add_argument("--steps", type=int, default=5000)
-    ap.add_argument("--rounds", type=int, default=3)
+    ap = bench_rounds.arguments()
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--hd", type=float, default=20, help="flowing-layer height / d (in.shear's hd)")
     a = ap.parse_args()
     cell = dict(N=a.grains, hd=a.hd, nthermo=100000, strain=0.5, I=0.1)
     prep, pv, base = harness.prepare(cell, np=a.np, timeout=3600)
@@ -127,25 +116,18 @@ def main():
                          "dump dl all local 100 contacts.dump " +
                          " ".join(f"c_pgl[{k}]" for k in range(1, 19)) + "\n" +
                          TAIL.format(extra="", **fmt))
-    times = {k: [] for k in configs}
-    extra = {}
-    dump_bytes = 0
-    offline = []
-    per_sample = []
-    for r in range(a.rounds):
-        for name, script in configs.items():
-            res = harness.run(script, np=a.np, variables=cell, timeout=3600)
-            if res.returncode != 0:
-                sys.exit(f"{name} failed: {res.errors()[:2]} {res.output[-1500:]}")
-            times[name].append(harness.loop_time(res))
-            if name.startswith("diss"):
-                extra[name] = res.runs()[-1][list(res.runs()[-1])[-1]][-1]
-            if name == "diss1":  # one sample against one contact pass, in the same run
-                per_sample.append(extra[name] * times[name][-1] / a.steps / (pair_time(res) / a.steps))
-            if name == "pgl100":
-                dump_bytes = os.path.getsize(os.path.join(res.workdir, "contacts.dump"))
-                offline.append(offline_recompute(os.path.join(res.workdir, "contacts.dump")))
-        print(f"round {r + 1}/{a.rounds}: " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in times.items()), flush=True)
+    dump_sizes, offline = [], []
+
+    def after(name, res):  # the users' way: the dump's size, its offline recomputation
+        if name == "pgl100":
+            dump = os.path.join(res.workdir, "contacts.dump")
+            dump_sizes.append(os.path.getsize(dump))
+            offline.append(offline_recompute(dump))
+
+    times, extra, per_sample = bench_rounds.timed_rounds(
+        a.rounds, [(name, script, {}) for name, script in configs.items()],
+        functools.partial(harness.run, np=a.np, variables=cell, timeout=3600), a.steps, pair_time, after)
+    dump_bytes = dump_sizes[-1] if dump_sizes else 0
     print(f"\n{a.grains} grains, {a.steps} steps, {a.np} rank(s), {a.rounds} rounds; median of per-round ratios:")
     print(f"{'config':<10} {'time [s]':>9} {'ratio to stock':>15} {'compute share':>14}")
     for name, ts in times.items():

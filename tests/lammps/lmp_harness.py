@@ -44,16 +44,7 @@ create_atoms 1 region fill
 set group all diameter 0.001
 set group all density 2500
 {contact_law() if law is None else law}timestep 2e-7
-neighbor 0.0002 bin
-neigh_modify delay 0
-region rb block INF INF INF 0.0012 INF INF units box
-region rt block INF INF 0.0072 INF INF INF units box
-region nowhere block INF INF 1.0 2.0 INF INF units box
-group bot region rb
-group top region rt
-group empty region nowhere
-group flow subtract all bot top
-{velocities}
+{harness.LATTICE_GROUPS}{velocities}
 fix integ {integrate_group} nve/sphere
 {walls_fix}
 {extra}

@@ -16,6 +16,7 @@ standards (tests/liggghts/test_dissipation_shear.py, test_wall_servo.py):
 import os
 
 import lmp_harness as h
+import rank_checks  # tests/liggghts/, on the path through lmp_harness
 
 WINDOW = 4.0
 CELL = h.CELL
@@ -38,22 +39,7 @@ def cont(np, body, restart=base):
 
 
 # ---- rank invariance of one sample
-SUMS = [D(c) for c in ("sigma_yy", "sigma_yx", "diss", "diss_paper", "nc", "gn_sum", "gs_sum", "gs_act_sum",
-                        "sliding_fraction", "layer_h", "elastic")]
-one_step = ("thermo_style custom step " + " ".join(f"c_diss[{k}]" for k in SUMS) +
-            "\nthermo_modify format float %.17g\nthermo 1\nrun 1\n")
-vals = {}
-for np in (1, 2, 4):
-    r = cont(np, one_step)
-    if checks.check(r.returncode == 0, f"{np} ranks: one sampled step ({r.errors()[:1]})"):
-        t = r.runs()[-1]
-        vals[np] = [t[c][-1] for c in list(t)[1:]]
-if len(vals) == 3:
-    worst = max(abs(a - b) / max(abs(a), 1e-300) for np in (2, 4) for a, b in zip(vals[1], vals[np]))
-    for np in (1, 2, 4):
-        print(f"{np}-rank sums:", ["%.10e" % v for v in vals[np]])
-    checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
-    checks.check(vals[1][4] > 0 and vals[1][8] > 0, f"contacts counted: {vals[1][4]:.0f}, some sliding")
+rank_checks.rank_invariance(checks, cont, sliding=True)
 
 # ---- the running statistics survive a restart: 200 + 200 sampled steps in one
 # run vs. the second 200 from the restart file written in the middle (1 rank)

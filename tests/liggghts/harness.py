@@ -134,6 +134,21 @@ pair_coeff * *
 timestep 2e-7
 """
 
+# The rest of lattice_script's cell, shared with the LAMMPS twin
+# (tests/lammps/lmp_harness.py): neighbour settings and the groups bot and top
+# (the wall rows, y < 1.2 mm and y > 7.2 mm), empty (no grain) and flow (the
+# grains between the walls).
+LATTICE_GROUPS = """neighbor 0.0002 bin
+neigh_modify delay 0
+region rb block INF INF INF 0.0012 INF INF units box
+region rt block INF INF 0.0072 INF INF INF units box
+region nowhere block INF INF 1.0 2.0 INF INF units box
+group bot region rb
+group top region rt
+group empty region nowhere
+group flow subtract all bot top
+"""
+
 
 
 def elastic_contact_time(model, meff, reff, v, ystar, k_stiffness, v_char):
@@ -180,16 +195,7 @@ region fill block 0 0.0063 0 0.0085 0 0.0063 units box
 create_atoms 1 region fill
 set group all diameter 0.001
 set group all density 2500
-{LATTICE_CONTACT_LAW}neighbor 0.0002 bin
-neigh_modify delay 0
-region rb block INF INF INF 0.0012 INF INF units box
-region rt block INF INF 0.0072 INF INF INF units box
-region nowhere block INF INF 1.0 2.0 INF INF units box
-group bot region rb
-group top region rt
-group empty region nowhere
-group flow subtract all bot top
-fix integ {integrate_group} nve/sphere
+{LATTICE_CONTACT_LAW}{LATTICE_GROUPS}fix integ {integrate_group} nve/sphere
 {walls_fix}
 {extra}
 thermo 50

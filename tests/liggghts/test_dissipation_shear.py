@@ -15,6 +15,7 @@ import os
 import sys
 
 import harness
+import rank_checks
 
 I = float(sys.argv[1])
 CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=I, strain=2.0)
@@ -40,22 +41,7 @@ def cont(np, body):
 
 
 # ---- rank invariance of one sample
-SUMS = [D(c) for c in ("sigma_yy", "sigma_yx", "diss", "diss_paper", "nc", "gn_sum", "gs_sum", "gs_act_sum",
-                        "sliding_fraction", "layer_h", "elastic")]
-one_step = ("thermo_style custom step " + " ".join(f"c_diss[{k}]" for k in SUMS) +
-            "\nthermo_modify format float %.17g\nthermo 1\nrun 1\n")
-vals = {}
-for np in (1, 2, 4):
-    r = cont(np, one_step)
-    if checks.check(r.returncode == 0, f"{np} ranks: one sampled step ({r.errors()[:1]})"):
-        t = r.runs()[0]
-        vals[np] = [t[c][-1] for c in list(t)[1:]]
-if len(vals) == 3:
-    worst = max(abs(a - b) / max(abs(a), 1e-300) for np in (2, 4) for a, b in zip(vals[1], vals[np]))
-    for np in (1, 2, 4):
-        print(f"{np}-rank sums:", ["%.10e" % v for v in vals[np]])
-    checks.check(worst < 1e-10, f"1, 2, 4 ranks: same sums to {worst:.2e} < 1e-10 relative")
-    checks.check(vals[1][4] > 0, f"contacts counted: {vals[1][4]:.0f}")  # nc
+rank_checks.rank_invariance(checks, cont)
 
 # ---- Eq. 7 against LIGGGHTS' own virial: with the group `all` (no walls, no
 # slab) sigma_yy V = sum l_y f_y must equal -sum of compute stress/atom over all
