@@ -73,15 +73,28 @@ def main(argv=None):
     if a.command == "save":
         if not os.path.isdir(work):
             sys.exit(f"sweep_state.py: no work directory {work}")
+        if not os.path.exists(os.path.join(work, "pack.json")):
+            sys.exit(f"sweep_state.py: {work} has no pack.json: not a sweep's work directory; nothing saved")
         rels = wanted(work)
         n = copy(work, state, rels, only_missing=False)
-        # a point's older restart files are stale once a later segment is saved (or it finished)
+        # the state mirrors what the work directory would resume from: a
+        # point's older restart files are stale once a later segment is saved
+        # (or it finished), and a point (or segment) deleted from the work
+        # directory, to be computed again, leaves the state too
+        gone = []
         for dirpath, _, files in os.walk(state):
             for f in files:
                 rel = os.path.relpath(os.path.join(dirpath, f), state)
-                if f.endswith(".restart") and rel not in rels:
+                if rel not in rels:
                     os.remove(os.path.join(state, rel))
-        print(f"sweep_state.py: saved {n} files of {name} to {os.path.relpath(state, ROOT)}")
+                    if not f.endswith(".restart"):
+                        gone.append(rel)
+        for d in sorted(os.listdir(state)):
+            if d.startswith("point_") and os.path.isdir(os.path.join(state, d)) and not os.listdir(os.path.join(state, d)):
+                os.rmdir(os.path.join(state, d))
+        print(f"sweep_state.py: saved {n} files of {name} to {os.path.relpath(state, ROOT)}"
+              + (f"; removed {len(gone)} no longer in the work directory ({', '.join(gone[:4])}"
+                 f"{', ...' if len(gone) > 4 else ''})" if gone else ""))
     else:
         if not os.path.isdir(state):
             sys.exit(f"sweep_state.py: no saved state {state}")

@@ -2,6 +2,7 @@
 last restart of an unfinished point) and nothing stale; restore fills a new
 work directory without overwriting what is there."""
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -55,6 +56,20 @@ put(os.path.join(work, "point_01", "seg_02.restart"))
 r = tool("save", "ds1", "--work", work, "--state", state)
 check(r.returncode == 0 and "point_01/seg_02.restart" in files(state) and
       "point_01/seg_01.restart" not in files(state), "save again: only the newest restart of the point is kept")
+# point 1 deleted from the work directory (to be computed again): it leaves the state
+before = files(state)
+shutil.rmtree(os.path.join(work, "point_01"))
+r = tool("save", "ds1", "--work", work, "--state", state)
+check(r.returncode == 0 and not any(f.startswith("point_01") for f in files(state))
+      and not os.path.exists(os.path.join(state, "point_01")) and "removed 3" in r.stdout
+      and set(files(state)) == {f for f in before if not f.startswith("point_01")},
+      f"a point deleted from the work directory leaves the state, the others stay ({r.stdout.strip()})")
+empty = os.path.join(tmp, "not-a-sweep")
+os.makedirs(empty)
+r = tool("save", "ds1", "--work", empty, "--state", state)
+check(r.returncode != 0 and "no pack.json" in r.stdout and files(state) == [f for f in before
+                                                                           if not f.startswith("point_01")],
+      f"a directory without pack.json: nothing saved, nothing removed ({r.stdout.strip()})")
 put(os.path.join(fresh, "pack.json"), "mine")
 r = tool("restore", "ds1", "--work", fresh, "--state", state)
 check(r.returncode == 0 and files(fresh) == files(state) and open(os.path.join(fresh, "pack.json")).read() == "mine",
