@@ -24,7 +24,10 @@ The cause column gives measured terms, not guesses:
   points' I range, which it names.
 - definition: for phi, the paper's "maximum quasi-static value" is a measured
   plateau, our row's number the intercept of the linear Eq. 11 over all I;
-  the cause column gives the measured phi at our lowest I against 0.59.
+  the cause column gives the measured phi at our lowest I against 0.59;
+  for the exponents, the local exponent at each end of the range (fits over
+  I <= 0.03 and I >= 0.3): the rates are not one power law, so one exponent
+  depends on the range fitted, which the paper does not give.
 What neither term accounts for is left as "not the preset" with the number:
 a difference of definitions the paper does not state (its e(v) curves) or of
 physics.
@@ -172,6 +175,23 @@ def cause(term, value, err, paper, tol, proxy=""):
     return text + (": can account for the difference" if can else f": not the preset (difference {d:+.3g})")
 
 
+LOW_END, HIGH_END = 0.03, 0.3  # the two ends of the range where the local exponent is taken
+
+
+def curvature(I, y, err):
+    """definition (fit range): the exponent of a power-law fit over each end
+    of the range (I <= LOW_END, I >= HIGH_END; three points at least): the
+    rates are not one power law, so the single exponent depends on the range
+    fitted, which the paper does not state."""
+    ends = []
+    for k, label in ((I <= LOW_END, f"I <= {LOW_END:g}"), (I >= HIGH_END, f"I >= {HIGH_END:g}")):
+        f = fit_or_none(fits.power_law, I[k], y[k], err[k]) if k.sum() >= 3 else None
+        if f:
+            ends.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
+    return ("definition (fit range): the local exponent runs from " + " to ".join(ends)) if len(ends) == 2 else \
+        "definition (fit range): too few points at the ends to measure the local exponent"
+
+
 def rows(d1, d2, ref=None):
     """(quantity, paper, ours, verdict, cause) per number the paper states."""
     terms = preset_terms(d1, ref) if ref is not None else {}
@@ -212,7 +232,8 @@ def rows(d1, d2, ref=None):
             a, ae = (whole["params"]["alpha"], whole["errors"]["alpha"]) if whole else (float("nan"), 0.0)
             out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
                         "over all I: " + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole else "-",
-                        why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-"))
+                        (curvature(Ic, y, ye) + "; " if whole else "")
+                        + (why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-")))
         I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
         f = fit_or_none(fits.two_slopes, I3, y3, e3)
         if f:

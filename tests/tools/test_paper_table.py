@@ -83,6 +83,14 @@ other = table(2.4, 1.7, 0.0, 3.6, 0.39)
 other["point"] = np.array([1, 2, 3])
 check(pt.preset_terms(table(2.5, 1.8, 0.0, 3.5, 0.40), other) == {}, "no common points: no terms")
 
+# curvature(): a broken power law, exponent 1 below I = 0.05 and 2 above, gives 1 and 2 at the ends
+Ib = np.logspace(-3, 0, 13)
+yb = np.where(Ib < 0.05, Ib / 0.05, (Ib / 0.05) ** 2)
+c = pt.curvature(Ib, yb, 0.01 * yb)
+check("1.00 ± 0.00 (I <= 0.03, 6 pts)" in c and "2.00 ± 0.00 (I >= 0.3, 3 pts)" in c,
+      f"local exponents at the two ends of a broken power law ({c})")
+check("too few points" in pt.curvature(Ib[5:], yb[5:], 0.01 * yb[5:]), "fewer than 3 points at an end: says so")
+
 # a table with the header only
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "empty.csv")
