@@ -55,10 +55,13 @@ fi
 
 if [[ $stages == *figures* ]]; then
   $py tools/figures.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --out results/figures-fast
-  ref=results/ds1-paper-balances.csv
-  [ -f "$ref" ] || ref=results/ds1-paper.csv
-  $py tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --paper-size "$ref" \
+  # the paper-size points: the older table's, then the new one's (a point in both from the new one)
+  refs=(results/ds1-paper.csv)
+  [ -f results/ds1-paper-balances.csv ] && refs+=(results/ds1-paper-balances.csv)
+  $py tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --paper-size "${refs[@]}" \
     --md results/figures-fast/paper_table.md
   $py tools/friction_measures.py results/ds1-fast.csv --md results/figures-fast/friction_measures.md
-  $py tools/compare_presets.py results/ds1-fast.csv "$ref" --md results/preset-comparison-fast.md
+  for ref in "${refs[@]}"; do
+    $py tools/compare_presets.py results/ds1-fast.csv "$ref" --md "results/preset-comparison-fast-$(basename "$ref" .csv).md"
+  done
 fi

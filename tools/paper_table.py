@@ -134,6 +134,29 @@ def _slope(d, a, b, key="zphi_over_i"):
     return float(np.log(d[key][b] / d[key][a]) / np.log(d["I"][b] / d["I"][a]))
 
 
+def merge(tables):
+    """One table of the rows of several (load()'s column arrays), a point
+    that more than one holds taken from the last; a column a table lacks is
+    NaN in its rows. Sorted by I."""
+    tables = [t for t in tables if "point" in t and len(t["point"])]
+    if not tables:
+        return {}
+    rows = {}
+    for t in tables:
+        for n, k in enumerate(t["point"].astype(int)):
+            rows[k] = {c: v[n] for c, v in t.items()}
+    keys = sorted({c for t in tables for c in t})
+    pts = sorted(rows, key=lambda k: rows[k]["I"])
+    out = {}
+    for c in keys:
+        vals = [rows[k].get(c, np.nan) for k in pts]
+        try:
+            out[c] = np.array(vals, float)
+        except (TypeError, ValueError):
+            out[c] = np.array(vals)
+    return out
+
+
 def preset_terms(cheap, ref):
     """The preset's measured term of each row's number: cheap minus paper-size
     at the points both tables ran. key -> (term, err, where)."""
@@ -277,11 +300,12 @@ def main(argv=None):
     ap.add_argument("--ds1", required=True)
     ap.add_argument("--ds2", required=True)
     ap.add_argument("--md", default=None)
-    ap.add_argument("--paper-size", default=None,
-                    help="a DS1 table of the paper preset (results/ds1-paper.csv): the preset's measured terms")
+    ap.add_argument("--paper-size", default=None, nargs="+", metavar="TABLE",
+                    help="DS1 tables of the paper preset (results/ds1-paper.csv ...): the preset's measured terms; "
+                         "a point in more than one comes from the last")
     a = ap.parse_args(argv)
     d1, d2 = load(a.ds1), load(a.ds2)
-    ref = load(a.paper_size) if a.paper_size else None
+    ref = merge([load(p) for p in a.paper_size]) if a.paper_size else None
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
             "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
             "| quantity | paper | ours | verdict | cause (measured) |\n|---|---|---|---|---|\n")

@@ -83,6 +83,18 @@ other = table(2.4, 1.7, 0.0, 3.6, 0.39)
 other["point"] = np.array([1, 2, 3])
 check(pt.preset_terms(table(2.5, 1.8, 0.0, 3.5, 0.40), other) == {}, "no common points: no terms")
 
+# merge(): the rows of two paper-size tables, a point in both from the second; a missing column is NaN
+ta, tb = table(2.4, 1.7, 0.0, 3.6, 0.39), table(2.4, 1.7, 0.0, 3.6, 0.39)
+tb["point"] = np.array([21, 25, 4])
+tb["I"] = np.array([0.33, 0.9, 0.003])
+tb["Z"] = np.array([1.0, 0.5, 4.0])
+tb["mu_total_of_means"] = np.full(3, 0.5)
+m = pt.merge([ta, tb])
+check(list(m["point"].astype(int)) == [4, 12, 17, 21, 25] and m["Z"][3] == 1.0 and m["Z"][1] == 3.6,
+      f"merge: points {list(m['point'].astype(int))}, sorted by I, point 21 from the last table")
+check(np.isnan(m["mu_total_of_means"][1]) and m["mu_total_of_means"][0] == 0.5, "merge: a column one table lacks is NaN")
+check(pt.merge([{}]) == {}, "merge of empty tables: empty")
+
 # curvature(): a broken power law, exponent 1 below I = 0.05 and 2 above, gives 1 and 2 at the ends
 Ib = np.logspace(-3, 0, 13)
 yb = np.where(Ib < 0.05, Ib / 0.05, (Ib / 0.05) ** 2)
