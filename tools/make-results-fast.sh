@@ -61,7 +61,9 @@ if [[ $stages == *figures* ]]; then
   $py tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv --paper-size "${refs[@]}" \
     --md results/figures-fast/paper_table.md
   $py tools/friction_measures.py results/ds1-fast.csv --md results/figures-fast/friction_measures.md
-  for ref in "${refs[@]}"; do
-    $py tools/compare_presets.py results/ds1-fast.csv "$ref" --md "results/preset-comparison-fast-$(basename "$ref" .csv).md"
-  done
+  $py tools/compare_presets.py results/ds1-fast.csv results/ds1-paper.csv --md results/preset-comparison-fast.md
+  if [ -f results/ds1-paper-balances.csv ]; then
+    $py tools/compare_presets.py results/ds1-fast.csv results/ds1-paper-balances.csv \
+      --md results/preset-comparison-fast-balances.md
+  fi
 fi
