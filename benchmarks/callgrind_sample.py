@@ -57,7 +57,8 @@ def count(exe, base, pv, cell, toggles, steps):
     for k, v in cell.items():
         args += ["-var", k, str(v)]
     env = dict(harness._ENV, LD_LIBRARY_PATH=os.path.dirname(exe))
-    r = subprocess.run(args, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    r = subprocess.run(args, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       errors="replace")
     if r.returncode != 0:
         raise SystemExit(f"callgrind_sample.py: {exe} failed:\n{r.stdout[-3000:]}")
     return instructions(work)

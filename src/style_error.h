@@ -12,7 +12,12 @@
 namespace friction {
 
 [[noreturn]] inline void style_error(LAMMPS_NS::Error* error, const char* style, const std::string& msg) {
-  static std::string message;  // outlives the call: LIGGGHTS may print it again while exiting
+  // Static: error->all prints it and exits from inside this frame (LIGGGHTS)
+  // or throws (LAMMPS built with exceptions); either way the text must stay
+  // valid while the engine prints it. (The second, garbled line that
+  // LIGGGHTS 3.8 sometimes prints after an ERROR is its own "Tip of the
+  // day", from a freed temporary: also after its stock styles' errors.)
+  static std::string message;
   message = std::string(style) + ": " + msg;
   error->all(FLERR, message.c_str());
   throw;  // not reached: error->all aborts

@@ -118,6 +118,8 @@ if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 900 LABELS "dissipation;laws;walls;tools")
 endif()
+add_test(NAME test_engine_output COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_engine_output.py)
+set_tests_properties(test_engine_output PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 60 LABELS "tools")
 add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_columns.py)
 set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
 add_test(NAME test_paper_table COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_paper_table.py)

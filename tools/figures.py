@@ -111,7 +111,7 @@ def fig3b(data, out):
         gamman = t["gstar"][0] / (d * d * root)
         res = subprocess.run([RESTITUTION, "--kn", repr(kn), "--rho", repr(rho), "--d", repr(d), "--dt",
                               repr(t["dt"][0]), "--gamman", repr(gamman), "--curve", repr(1e-5 / root),
-                              repr(0.1 / root), "40"], stdout=subprocess.PIPE, text=True, check=True)
+                              repr(0.1 / root), "40"], stdout=subprocess.PIPE, text=True, errors="replace", check=True)
         rows = [l.split(",") for l in res.stdout.splitlines()[2:]]
         vstar = [float(r[1]) for r in rows]
         e = [float(r[2]) for r in rows]

@@ -70,7 +70,8 @@ print "profile vector: {vec}"
         for k, v in sw.variables().items():
             cmd += ["-var", k, str(v)]
         print(f"profiles.py: point {args.point} (I = {plan['I']:.4g}): {nseg} steps, {nb} bins", flush=True)
-        r = subprocess.run(cmd, cwd=tmp, env=sw.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        r = subprocess.run(cmd, cwd=tmp, env=sw.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           errors="replace")
         if r.returncode != 0:
             raise SystemExit("profiles.py: LIGGGHTS failed:\n" + "\n".join(sweep.errors(r.stdout) or
                                                                            r.stdout.splitlines()[-20:]))

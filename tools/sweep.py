@@ -331,7 +331,7 @@ class Sweep:
                 self.check_executable(self.restitution, "FRICTION_RESTITUTION", RESTITUTION)
                 out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
                                       repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
                 if out.returncode != 0:
                     raise SystemExit(f"sweep.py: {self.restitution} failed: {out.stderr.strip() or out.stdout}")
                 for line in out.stderr.splitlines():  # warnings (time-step guard): shown, not parsed

@@ -120,7 +120,7 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     t0 = time.time()
     try:
         p = subprocess.run([exe, "-in", "in.tutorial", "-log", "log.tutorial"], cwd=work, env=env,
-                           capture_output=True, text=True, timeout=timeout)
+                           capture_output=True, text=True, errors="replace", timeout=timeout)
         out, rc = p.stdout + p.stderr, p.returncode
     except subprocess.TimeoutExpired:
         return dict(name=name, result=f"timeout after {timeout} s")
@@ -133,7 +133,7 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     if rc != 0 or errors:
         row["result"] = "stops: " + (errors[0][:200] if errors else f"exit {rc}")
         return row
-    log = open(os.path.join(work, "log.tutorial")).read()
+    log = open(os.path.join(work, "log.tutorial"), errors="replace").read()
     tail = log[log.rfind("thermo_style custom step atoms v_tut_dt"):]
     rows = [dict(zip(THERMO_KEYS, map(float, r))) for r in (line.split() for line in tail.splitlines())
             if len(r) == len(THERMO_KEYS) and re.fullmatch(r"\d+", r[0])]

@@ -19,6 +19,7 @@
 #include "variable.h"
 
 #include "core/arg_error.h"
+#include "style_error.h"
 #include "core/columns.h"
 #include "core/layer_geometry.h"
 
@@ -94,14 +95,7 @@ int FixPressureWall::setmask() {
   return FixConst::INITIAL_INTEGRATE | FixConst::POST_FORCE | FixConst::FINAL_INTEGRATE;
 }
 
-void FixPressureWall::fail(const std::string& msg) const {
-  // LIGGGHTS may print the message again while exiting, after this frame is
-  // gone: keep it in storage that outlives the call.
-  static std::string message;
-  message = "fix pressure/wall: " + msg;
-  error->all(FLERR, message.c_str());
-  throw;  // not reached: error->all aborts
-}
+void FixPressureWall::fail(const std::string& msg) const { friction::style_error(error, "fix pressure/wall", msg); }
 
 int FixPressureWall::find_variable(const friction::NumberOrVariable& v, const char* keyword) const {
   if (!v.is_variable) return -1;

@@ -323,10 +323,11 @@ uncompute q{q}
         while not stop.is_set():
             try:
                 out = subprocess.run(["pgrep", "-f", f"liggghts-friction -in in.test"], stdout=subprocess.PIPE,
-                                     text=True).stdout.split()
+                                     text=True, errors="replace").stdout.split()
                 log = os.path.join(workdir, "log.test")
                 # output lines only (the log also echoes the print commands)
-                marks = len(re.findall(r"^memory-mark \d+$", open(log).read(), re.M)) if os.path.exists(log) else 0
+                text = open(log, errors="replace").read() if os.path.exists(log) else ""
+                marks = len(re.findall(r"^memory-mark \d+$", text, re.M))
                 for pid in out:
                     with open(f"/proc/{pid}/status") as f:
                         for line in f:

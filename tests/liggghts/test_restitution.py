@@ -64,7 +64,8 @@ pair_style gran model ${LAW} tangential history"""
 
 
 def tool(*args):
-    out = subprocess.run([TOOL, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = subprocess.run([TOOL, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True, errors="replace")
     if out.returncode != 0:
         raise RuntimeError(out.stdout)
     return out.stdout.splitlines()
@@ -138,7 +139,8 @@ BAD = [
 
 
 def run_tool(args):
-    return subprocess.run([TOOL, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return subprocess.run([TOOL, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, errors="replace")
 
 
 def bad_input():

@@ -44,7 +44,7 @@ def main():
     a = os.path.join(tmp, "a")
     t0 = time.time()
     proc = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny", "--work", a, "--csv", a + ".csv"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     print(proc.stdout[-3000:])
     c.check(proc.returncode == 0, f"3-point sweep ran ({time.time() - t0:.0f} s)")
     header, rows = table(a + ".csv")
@@ -79,7 +79,7 @@ def main():
                          "--paper-size", a + ".csv"], "paper_table.py"),
                        ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py")):
         proc = subprocess.run([sys.executable] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env=dict(os.environ, MPLBACKEND="Agg"))
+                              errors="replace", env=dict(os.environ, MPLBACKEND="Agg"))
         made = what != "figures.py" or all(os.path.exists(os.path.join(figs, f"fig{n}.png"))
                                            for n in ("3b", "4", "5", "6", "7", "8"))
         c.check(proc.returncode == 0 and made and "|" in proc.stdout + "|",
@@ -112,7 +112,8 @@ def main():
     for f in ("pack.json", "pack.restart", "restitution.json"):  # same packing (deterministic anyway)
         shutil.copy(os.path.join(a, f), os.path.join(b, f))
     p = subprocess.Popen(SWEEP + ["run", "tiny", "--preset", "tiny", "--work", b, "--csv", b + ".csv"],
-                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                         start_new_session=True)
     seg1_log = os.path.join(b, "point_01", "log.seg_01")
     deadline = time.time() + 300
     while not os.path.exists(seg1_log) and time.time() < deadline and p.poll() is None:
@@ -123,7 +124,7 @@ def main():
                   and not os.path.exists(os.path.join(b, "point_01", "point.json")))
     c.check(killed_mid, "killed with SIGKILL while point 1 was unfinished (its segment 0 done)")
     proc = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny", "--work", b, "--csv", b + ".csv"],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     c.check(proc.returncode == 0 and "point 1 (I = 0.15): resuming after segment" in proc.stdout,
             "the rerun resumed point 1 from its last finished segment")
     _, rows_b = table(b + ".csv")
@@ -136,17 +137,18 @@ def main():
 
     # ---- the Slurm array script
     proc = subprocess.run(SWEEP + ["slurm", "tiny", "--preset", "tiny", "--np", "4", "--work", a],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     script = proc.stdout
-    syntax = subprocess.run(["bash", "-n"], input=script, text=True).returncode
+    syntax = subprocess.run(["bash", "-n"], input=script, text=True, errors="replace").returncode
     c.check(proc.returncode == 0 and "#SBATCH --array=0-2" in script and "--points $SLURM_ARRAY_TASK_ID" in script
             and "--ntasks=4" in script and syntax == 0, "Slurm script: one array task per point, valid bash")
 
     # ---- bad input
-    proc = subprocess.run(SWEEP + ["run", "nosuch"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.run(SWEEP + ["run", "nosuch"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace")
     c.check(proc.returncode != 0 and "unknown data set 'nosuch'" in proc.stdout, "unknown data set is refused")
     proc = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny", "--points", "7", "--work", a],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     c.check(proc.returncode != 0 and "--points [7] outside 0..2" in proc.stdout, "out-of-range point is refused")
     shutil.rmtree(tmp, ignore_errors=True)
     c.done()

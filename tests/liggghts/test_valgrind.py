@@ -51,8 +51,8 @@ run 50
         proc = subprocess.run(["valgrind", "--tool=memcheck", "--leak-check=full", "--num-callers=40",
                                f"--log-file={log}", os.path.abspath(harness.EXE), "-in", name, "-log",
                                f"log.{name}"], cwd=work, env=harness._ENV, stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, text=True, timeout=1200)
-        text = open(log).read()
+                              stderr=subprocess.STDOUT, text=True, errors="replace", timeout=1200)
+        text = open(log, errors="replace").read()
         records = re.split(r"\n==\d+== \n", text)
         ours = [r for r in records if OURS.search(r)]
         summary = re.search(r"ERROR SUMMARY: (\d+) errors", text)

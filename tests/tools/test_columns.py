@@ -25,7 +25,7 @@ def check(ok, what):
 
 
 r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "columns.py"), "check"], stdout=subprocess.PIPE,
-                   stderr=subprocess.STDOUT, text=True)
+                   stderr=subprocess.STDOUT, text=True, errors="replace")
 check(r.returncode == 0, "generated files are up to date " + r.stdout.strip())
 
 GENERATED = {os.path.join(ROOT, p) for p in columns.generated()}

@@ -12,7 +12,7 @@ RESULTS = os.path.join(os.path.dirname(os.path.abspath(TOOLS)), "results")
 out = tempfile.mkdtemp(prefix="friction-figures-")
 proc = subprocess.run([sys.executable, os.path.join(TOOLS, "figures.py"), "--ds1", os.path.join(RESULTS, "ds1-reduced.csv"),
                        "--ds2", os.path.join(RESULTS, "ds2-reduced.csv"), "--out", out],
-                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
 print(proc.stdout[-3000:])
 failed = 0
 for name in ("fig3b", "fig4", "fig5", "fig6", "fig7", "fig8"):

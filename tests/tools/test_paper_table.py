@@ -109,7 +109,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(path, "w", newline="") as f:
         csv.writer(f).writerow(["dataset", "preset", "point", "I_target", "status", "steady", "I", "phi"])
     r = subprocess.run([sys.executable, os.path.join(TOOLS, "paper_table.py"), "--ds1", path, "--ds2", path],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     check(r.returncode == 0 and "| quantity | paper | ours | verdict | cause (measured) |" in r.stdout,
           f"tables without rows: a table (exit {r.returncode}: {r.stdout.strip().splitlines()[-1][:100]})")
 print(f"test_paper_table: {len(checked) - len(failures)} passed, {len(failures)} failed")

@@ -73,7 +73,7 @@ class Env:
             json.dump(dict(rules=rules or []), f)
         args = [PY, os.path.join(TOOLS, "sweep.py"), command, "tiny", "--preset", "tiny", "--work", work,
                 "--csv", csv_path or work + ".csv", "--launcher", launcher or f"{PY} {FAKE}", *extra]
-        p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+        p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
                            env=dict(env or self.env, FAKE_LIGGGHTS_CTRL=ctrl), timeout=300)
         return p.returncode, p.stdout
 

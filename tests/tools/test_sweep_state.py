@@ -29,7 +29,8 @@ def files(d):
 
 
 def tool(*args):
-    return subprocess.run([sys.executable, TOOL, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return subprocess.run([sys.executable, TOOL, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace")
 
 
 tmp = tempfile.mkdtemp(prefix="friction-state-")
