@@ -45,6 +45,7 @@ import fits  # noqa: E402
 from figures import load  # noqa: E402
 
 INERTIAL_MIN_I = 0.05
+SIMILAR = 0.05  # a looser reading of the paper's "similar values for mu" (DS1 against DS2)
 QUASI_STATIC_I = 0.005  # the paper's lowest I are 0.001: quasi-static values need points below this
 # the precision of each number the paper states (its text gives "~0.59", "~4", "2.4", "1.87", "I ~ 0.1", "~0.4")
 PAPER_TOL = {"phi": 0.01, "Z": 0.5, "gn": 0.05, "gs": 0.005, "s1": 0.1, "s2": 0.1, "Ic": 0.05, "limit": 0.05}
@@ -90,9 +91,10 @@ def fit_or_none(f, *a):
         return None
 
 
-def agreement_limit(d1, d2, key="mu7_of_means"):
+def agreement_limit(d1, d2, key="mu7_of_means", rel=0.02, nsig=2.0):
     """The largest DS1 I below which DS2's mu (log-interpolated to it) agrees
-    with DS1's within 2 combined standard errors and 2 %, for every DS1 point."""
+    with DS1's, for every DS1 point: within nsig combined standard errors or
+    within the fraction rel (nsig None: within rel only)."""
     I1, m1, e1 = steady(d1, "I", key, key + "_err")
     I2, m2, e2 = steady(d2, "I", key, key + "_err")
     if len(I2) < 2:
@@ -103,7 +105,7 @@ def agreement_limit(d1, d2, key="mu7_of_means"):
             continue
         mi = np.interp(np.log(I), np.log(I2), m2)
         ei = np.interp(np.log(I), np.log(I2), e2)
-        if abs(m - mi) <= max(2 * math.hypot(e, ei), 0.02 * abs(m)):
+        if abs(m - mi) <= max(nsig * math.hypot(e, ei) if nsig else 0.0, rel * abs(m)):
             limit = I
         else:
             break
@@ -290,8 +292,12 @@ def rows(d1, d2, ref=None):
                         f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}",
                         "-", "-"))
     lim = agreement_limit(d1, d2)
-    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g}", verdict(lim, 0.0, 0.4, PAPER_TOL["limit"]),
-                "preset term not measured (no paper-size DS2 points)" if terms else "-"))
+    loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
+    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g} (2 sigma or 2 %)",
+                verdict(lim, 0.0, 0.4, PAPER_TOL["limit"]),
+                f"definition (the paper's \"similar\" is not quantified): within {SIMILAR:.0%} below I = {loose:.3g}, "
+                + verdict(loose, 0.0, 0.4, PAPER_TOL["limit"])
+                + ("; preset term not measured (no paper-size DS2 points)" if terms else "")))
     return out
 
 

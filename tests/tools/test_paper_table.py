@@ -95,6 +95,14 @@ check(list(m["point"].astype(int)) == [4, 12, 17, 21, 25] and m["Z"][3] == 1.0 a
 check(np.isnan(m["mu_total_of_means"][1]) and m["mu_total_of_means"][0] == 0.5, "merge: a column one table lacks is NaN")
 check(pt.merge([{}]) == {}, "merge of empty tables: empty")
 
+# agreement_limit(): DS2's mu 1 % below DS1's up to I = 0.1, 3 % at 0.2, 10 % above (errors 0.001)
+Ia = np.array([0.01, 0.03, 0.1, 0.2, 0.4])
+mu1 = np.array([0.36, 0.38, 0.42, 0.48, 0.56])
+d_1 = {"I": Ia, "steady": np.ones(5), "mu7_of_means": mu1, "mu7_of_means_err": np.full(5, 0.001)}
+d_2 = dict(d_1, mu7_of_means=mu1 / np.array([1.01, 1.01, 1.01, 1.03, 1.10]))
+check(pt.agreement_limit(d_1, d_2) == 0.1, f"2 sigma or 2 %: agree below I = 0.1 ({pt.agreement_limit(d_1, d_2)})")
+check(pt.agreement_limit(d_1, d_2, rel=0.05, nsig=None) == 0.2, "within 5 %: below I = 0.2")
+
 # curvature(): a broken power law, exponent 1 below I = 0.05 and 2 above, gives 1 and 2 at the ends
 Ib = np.logspace(-3, 0, 13)
 yb = np.where(Ib < 0.05, Ib / 0.05, (Ib / 0.05) ** 2)
