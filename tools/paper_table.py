@@ -66,7 +66,7 @@ def verdict(value, err, paper, tol, lowest_I=None):
         return "-"
     err = err if err is not None and math.isfinite(err) else 0.0
     d = value - paper
-    text = "agrees" if abs(d) <= 2 * err + tol else (
+    text = "agrees" if not differs(value, err, paper, tol) else (
         f"differs by {d:+.3g}" + (f" ({abs(d) / err:.0f} sigma)" if err > 0 else ""))
     if lowest_I is not None and lowest_I > QUASI_STATIC_I:
         text += f"; range incomplete (lowest I {lowest_I:.2g})"
@@ -143,15 +143,15 @@ def merge(tables):
     tables = [t for t in tables if "point" in t and len(t["point"])]
     if not tables:
         return {}
-    rows = {}
+    by_point = {}
     for t in tables:
         for n, k in enumerate(t["point"].astype(int)):
-            rows[k] = {c: v[n] for c, v in t.items()}
+            by_point[k] = {c: v[n] for c, v in t.items()}
     keys = sorted({c for t in tables for c in t})
-    pts = sorted(rows, key=lambda k: rows[k]["I"])
+    pts = sorted(by_point, key=lambda k: by_point[k]["I"])
     out = {}
     for c in keys:
-        vals = [rows[k].get(c, np.nan) for k in pts]
+        vals = [by_point[k].get(c, np.nan) for k in pts]
         try:
             out[c] = np.array(vals, float)
         except (TypeError, ValueError):

@@ -77,6 +77,7 @@ def main(argv=None):
             sys.exit(f"sweep_state.py: {work} has no pack.json: not a sweep's work directory; nothing saved")
         rels = wanted(work)
         n = copy(work, state, rels, only_missing=False)
+        keep = set(rels)
         # the state mirrors what the work directory would resume from: a
         # point's older restart files are stale once a later segment is saved
         # (or it finished), and a point (or segment) deleted from the work
@@ -85,7 +86,7 @@ def main(argv=None):
         for dirpath, _, files in os.walk(state):
             for f in files:
                 rel = os.path.relpath(os.path.join(dirpath, f), state)
-                if rel not in rels:
+                if rel not in keep:
                     os.remove(os.path.join(state, rel))
                     if not f.endswith(".restart"):
                         gone.append(rel)
