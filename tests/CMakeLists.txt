@@ -125,6 +125,9 @@ set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECOD
 add_test(NAME test_paper_table COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_paper_table.py)
 set_tests_properties(test_paper_table PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
                      TIMEOUT 120 LABELS "tools")
+add_test(NAME test_doc_blocks COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_doc_blocks.py)
+set_tests_properties(test_doc_blocks PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
+                     TIMEOUT 120 LABELS "tools;docs")
 add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)
 set_tests_properties(test_sweep_state PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;sweep")
 

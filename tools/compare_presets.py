@@ -7,13 +7,22 @@ For each common point (same data set and point index, i.e. the same target
 I) and each quantity it prints the relative difference (cheap - reference) /
 reference and, beside it, the combined standard error of that difference, so
 that a bias (|difference| well above the error) is told apart from noise.
-Writes the same table as markdown with --md FILE.
+Writes the same table as markdown with --md FILE. --quantities chooses the
+columns (e.g. the friction measures of docs/friction-measures.md); a column a
+table lacks (one older than it) reads '-'.
 """
 import argparse
 import csv
 import math
 
 QUANTITIES = ["mu7_of_means", "mu6_of_means", "mu_wall", "phi", "Z", "mu_n", "mu_s", "gn_norm", "gs_norm", "I"]
+
+
+def value(row, key):
+    try:
+        return float(row.get(key) or "nan")
+    except ValueError:
+        return float("nan")
 
 
 def rows(path):
@@ -50,32 +59,37 @@ def plot(paths, out):
     plt.close(fig)
 
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cheap")
     ap.add_argument("reference")
     ap.add_argument("--md", default=None)
     ap.add_argument("--plot", default=None, help="PNG: mu, phi, Z, mu_n against I of every table given")
     ap.add_argument("--also", nargs="*", default=[], help="more tables to draw in --plot")
-    args = ap.parse_args()
+    ap.add_argument("--quantities", nargs="+", default=QUANTITIES, metavar="COLUMN",
+                    help="the columns to compare (default: %(default)s)")
+    ap.add_argument("--no-cost", action="store_true", help="leave out the cost column (wall times)")
+    args = ap.parse_args(argv)
     if args.plot:
         plot([args.reference, args.cheap] + args.also, args.plot)
     a, b = rows(args.cheap), rows(args.reference)
     common = sorted(set(a) & set(b))
-    head = "| point | I (ref) | " + " | ".join(QUANTITIES) + " | cost ratio (wall time, at each run's own machine load) |"
-    lines = [head, "|" + "---|" * (len(QUANTITIES) + 3)]
+    qs = args.quantities
+    cost_head = "" if args.no_cost else " cost ratio (wall time, at each run's own machine load) |"
+    head = "| point | I (ref) | " + " | ".join(qs) + " |" + cost_head
+    lines = [head, "|" + "---|" * (len(qs) + 2 + (not args.no_cost))]
     for k in common:
         ra, rb = a[k], b[k]
         cells = []
-        for q in QUANTITIES:
-            va, vb = float(ra[q]), float(rb[q])
-            ea, eb = float(ra.get(q + "_err") or "nan"), float(rb.get(q + "_err") or "nan")
+        for q in qs:
+            va, vb = value(ra, q), value(rb, q)
+            ea, eb = value(ra, q + "_err"), value(rb, q + "_err")
             rel = va / vb - 1
             err = math.hypot(ea / vb, va * eb / vb ** 2)
-            cells.append(f"{rel:+.3f} ± {err:.3f}")
-        cost = float(ra["wall_time"]) / float(rb["wall_time"])
+            cells.append(f"{rel:+.3f} ± {err:.3f}" if math.isfinite(rel) else "-")
+        cost = "" if args.no_cost else f" {value(ra, 'wall_time') / value(rb, 'wall_time'):.3f} |"
         flag = "" if ra["steady"] == rb["steady"] == "1" else " (not steady)"
-        lines.append(f"| {k}{flag} | {float(rb['I']):.3g} | " + " | ".join(cells) + f" | {cost:.3f} |")
+        lines.append(f"| {k}{flag} | {float(rb['I']):.3g} | " + " | ".join(cells) + " |" + cost)
     text = "\n".join(lines)
     print(text)
     if args.md:

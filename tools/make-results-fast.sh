@@ -7,7 +7,8 @@
 #     0.33, 0.89; 10,000 grains on all cores) into their own work directory
 #     and table, results/ds1-paper-balances.csv (the older results/ds1-paper.csv,
 #     points 12, 17, 21, predates the kinetic-stress and balance columns);
-#  3. the figures, the fits, the paper table and the friction-measures table.
+#  3. the figures, the fits, the paper table and the friction-measures table,
+#     and the docs' generated tables (tools/doc_blocks.py).
 # Every finished segment is in the work directories under runs/; after each
 # stage the state is saved to results/sweep-state/ (tools/sweep_state.py), and
 # a missing work directory is restored from there first, so a fresh machine
@@ -66,4 +67,5 @@ if [[ $stages == *figures* ]]; then
     $py tools/compare_presets.py results/ds1-fast.csv results/ds1-paper-balances.csv \
       --md results/preset-comparison-fast-balances.md
   fi
+  $py tools/doc_blocks.py update  # the docs' generated tables (docs/results.md, docs/friction-measures.md)
 fi

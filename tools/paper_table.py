@@ -301,6 +301,64 @@ def rows(d1, d2, ref=None):
     return out
 
 
+def _exponent(I, y, e, k):
+    f = fit_or_none(fits.power_law, I[k], y[k], e[k]) if k.sum() >= 3 else None
+    return pm(f["params"]["alpha"], f["errors"]["alpha"], ".2f") if f else "-"
+
+
+def summary(d1, d2):
+    """The condensed side-by-side table of docs/results.md: paper, DS1, DS2
+    (the same fits as rows(), one column per data set)."""
+    cols = []
+    for d in (d1, d2):
+        I, phi, pe, Z, ze = steady(d, "I", "phi", "phi_err", "Z", "Z_err")
+        c = {}
+        if len(I):
+            lo = np.argmin(I)
+            c["phi"] = f"{phi[lo]:.3f} (I = {I[lo]:.2g})"
+            c["Z"] = f"{Z[lo]:.2f}"
+            f = fit_or_none(fits.solid_fraction, I, phi, pe)
+            c["phi_max"] = pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f") if f else "-"
+            for col in ("gn_norm", "gs_norm"):
+                Ic, y, ye = steady(d, "I", col, col + "_err")
+                c[col] = _exponent(Ic, y, ye, Ic > 0)
+                c[col + "_inertial"] = _exponent(Ic, y, ye, Ic >= INERTIAL_MIN_I)
+                c[col + "_ends"] = ", ".join(_exponent(Ic, y, ye, k).split(" ")[0]
+                                            for k in (Ic <= LOW_END, Ic >= HIGH_END))
+            f = fit_or_none(fits.two_slopes, *steady(d, "I", "zphi_over_i", "zphi_over_i_err"))
+            if f and "Ic" in f["params"]:
+                p = f["params"]
+                c["slopes"] = f"{p['s1']:.2f}, {p['s2']:.2f}, {p['Ic']:.3f}"
+            f = fit_or_none(fits.jop, *steady(d, "I", "mu7_of_means", "mu7_of_means_err"))
+            if f:
+                p = f["params"]
+                c["jop"] = f"{p['mu1']:.3f}, {p['mu2']:.2f}, {p['I0']:.2f}"
+        cols.append(c)
+    lim = agreement_limit(d1, d2)
+    loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
+    if math.isfinite(lim) or math.isfinite(loose):
+        cols[0]["limit"] = f"{lim:.3g} (2 sigma or 2 %); {loose:.3g} (within {SIMILAR:.0%})"
+    lines = [("phi at the lowest I (quasi-static)", "~0.59", "phi"),
+             ("Eq. 11 intercept phi_max", "", "phi_max"),
+             ("Z at the lowest I (quasi-static)", "~4", "Z"),
+             ("<Gamma_n>/Gamma~ exponent, all I done", "2.4", "gn_norm"),
+             ("<Gamma_s>/Gamma~ exponent, all I done", "1.87", "gs_norm"),
+             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_n", "", "gn_norm_inertial"),
+             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_s", "", "gs_norm_inertial"),
+             (f"local exponents, I <= {LOW_END:g} and I >= {HIGH_END:g}: Gamma_n", "", "gn_norm_ends"),
+             ("the same: Gamma_s", "", "gs_norm_ends"),
+             ("Z phi/I slopes, crossing", "-1, -2, ~0.1", "slopes"),
+             ("Jop fit mu1, mu2, I0", "(glass beads: 0.38, 0.64, 0.279)", "jop"),
+             ("DS1 ~ DS2 in mu below I", "~0.4", "limit")]
+    head = f"| | paper | DS1 {_preset(d1)} | DS2 {_preset(d2)} |\n|---|---|---|---|\n"
+    return head + "".join(f"| {q} | {p} | {cols[0].get(k, '-')} | {cols[1].get(k, '') if k != 'limit' else ''} |\n"
+                          for q, p, k in lines)
+
+
+def _preset(d):
+    return str(d["preset"][0]) if "preset" in d and len(d["preset"]) else ""
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ds1", required=True)
@@ -309,8 +367,13 @@ def main(argv=None):
     ap.add_argument("--paper-size", default=None, nargs="+", metavar="TABLE",
                     help="DS1 tables of the paper preset (results/ds1-paper.csv ...): the preset's measured terms; "
                          "a point in more than one comes from the last")
+    ap.add_argument("--summary", action="store_true",
+                    help="print the condensed side-by-side table of docs/results.md instead")
     a = ap.parse_args(argv)
     d1, d2 = load(a.ds1), load(a.ds2)
+    if a.summary:
+        sys.stdout.write(summary(d1, d2))
+        return
     ref = merge([load(p) for p in a.paper_size]) if a.paper_size else None
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
             "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"

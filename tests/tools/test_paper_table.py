@@ -16,14 +16,10 @@ TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__),
 sys.path.insert(0, TOOLS)
 import paper_table as pt  # noqa: E402
 
-failures, checked = [], []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checklist import Checklist  # noqa: E402
 
-
-def check(ok, what):
-    checked.append(what)
-    print("PASS" if ok else "FAIL", what)
-    if not ok:
-        failures.append(what)
+check = Checklist("test_paper_table")
 
 
 # 0.585 +- 0.001 against ~0.59 (precision 0.01): |d| 0.005 <= 2 * 0.001 + 0.01
@@ -111,6 +107,26 @@ check("1.00 ± 0.00 (I <= 0.03, 6 pts)" in c and "2.00 ± 0.00 (I >= 0.3, 3 pts)
       f"local exponents at the two ends of a broken power law ({c})")
 check("too few points" in pt.curvature(Ib[5:], yb[5:], 0.01 * yb[5:]), "fewer than 3 points at an end: says so")
 
+# summary(): the condensed table of docs/results.md carries the same fits
+Is = np.logspace(-3, 0, 13)
+syn = {"I": Is, "point": np.arange(13), "steady": np.ones(13), "phi": 0.58 - 0.14 * Is, "Z": 4.0 - Is,
+       "mu7_of_means": 0.35 + 0.3 / (1 + 0.3 / Is), "gn_norm": 0.5 * Is ** 2.4, "gs_norm": 0.3 * Is ** 1.87,
+       "zphi_over_i": np.where(Is < 0.1, (Is / 0.1) ** -1.0, (Is / 0.1) ** -2.0), "preset": np.array(["x"] * 13)}
+for k in [k for k in syn if k not in ("point", "steady", "preset")]:
+    syn[k + "_err"] = 0.002 * np.abs(syn[k]) + 1e-12
+s = pt.summary(syn, syn)
+lines = {ln.split(" | ")[0].lstrip("| "): ln for ln in s.splitlines()}
+check("| 2.40 ± 0.00 | 2.40 ± 0.00 |" in lines["<Gamma_n>/Gamma~ exponent, all I done"]
+      and "| 1.87 ± 0.00 |" in lines["<Gamma_s>/Gamma~ exponent, all I done"],
+      "summary: the exponents of pure power laws (2.4, 1.87) in both columns")
+check("| 0.580 (I = 0.001) |" in lines["phi at the lowest I (quasi-static)"] and "0.5800 ± 0.0000" in s,
+      "summary: phi at the lowest I and Eq. 11's intercept")
+check("-1.00, -2.00, 0.100" in lines["Z phi/I slopes, crossing"], "summary: slopes -1, -2 crossing at I = 0.1")
+check("0.350, 0.65, 0.30" in lines["Jop fit mu1, mu2, I0"], "summary: the Jop parameters of the table's own law")
+check("| 1 (2 sigma or 2 %); 1 (within 5%) |" in lines["DS1 ~ DS2 in mu below I"],
+      "summary: identical sets agree up to the largest I")
+check(s.startswith("| | paper | DS1 x | DS2 x |"), "summary: the preset in the column heads")
+
 # a table with the header only
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "empty.csv")
@@ -120,5 +136,8 @@ with tempfile.TemporaryDirectory() as tmp:
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
     check(r.returncode == 0 and "| quantity | paper | ours | verdict | cause (measured) |" in r.stdout,
           f"tables without rows: a table (exit {r.returncode}: {r.stdout.strip().splitlines()[-1][:100]})")
-print(f"test_paper_table: {len(checked) - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+    r = subprocess.run([sys.executable, os.path.join(TOOLS, "paper_table.py"), "--ds1", path, "--ds2", path,
+                        "--summary"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
+    check(r.returncode == 0 and "| Z at the lowest I (quasi-static) | ~4 | - |" in r.stdout,
+          f"tables without rows: a summary of '-' (exit {r.returncode}: {r.stdout.strip()[-100:]})")
+check.finish()

@@ -1,0 +1,73 @@
+"""tools/doc_blocks.py: a generated block that no longer matches its command's
+output is found (file and line named) and rewritten, text outside the blocks
+is kept byte for byte, malformed blocks and commands other than tools/*.py
+are refused with an ERROR; and the repository's own docs are current (their
+tables are those of the committed results)."""
+import os
+import subprocess
+import sys
+import tempfile
+
+TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+ROOT = os.path.dirname(os.path.abspath(TOOLS))
+SCRIPT = os.path.join(TOOLS, "doc_blocks.py")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checklist import Checklist  # noqa: E402
+
+check = Checklist("test_doc_blocks")
+
+
+def doc_blocks(*args, root=None):
+    extra = ["--root", root] if root else []
+    return subprocess.run([sys.executable, SCRIPT, *args, *extra], capture_output=True, text=True, errors="replace")
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    os.makedirs(os.path.join(tmp, "tools"))
+    os.makedirs(os.path.join(tmp, "docs"))
+    with open(os.path.join(tmp, "tools", "table.py"), "w") as f:
+        f.write("import sys\nprint('| n |')\nprint('|---|')\nfor a in sys.argv[1:]:\n    print(f'| {a} |')\n")
+    with open(os.path.join(tmp, "tools", "fails.py"), "w") as f:
+        f.write("import sys\nsys.exit('no such table')\n")
+    with open(os.path.join(tmp, "README.md"), "w") as f:
+        f.write("# x\n")
+    page = os.path.join(tmp, "docs", "page.md")
+    before = "Intro  with  spaces\n\n"
+    after = "\nTail text.\n"
+    with open(page, "w") as f:
+        f.write(before + "<!-- BEGIN generated: tools/table.py 1 2 -->\n| n |\n|---|\n| 1 |\n<!-- END generated -->"
+                + after)
+    r = doc_blocks("check", root=tmp)
+    check(r.returncode == 1 and "docs/page.md:3: stale block of `tools/table.py 1 2`" in r.stderr,
+          f"a stale block: check exits 1 naming file and line ({r.stderr.strip()})")
+    r = doc_blocks("update", root=tmp)
+    text = open(page).read()
+    check(r.returncode == 0 and "| 1 |\n| 2 |\n<!-- END generated -->" in text, "update writes the command's output")
+    check(text.startswith(before) and text.endswith("<!-- END generated -->" + after),
+          "text outside the block is kept byte for byte")
+    r = doc_blocks("check", root=tmp)
+    check(r.returncode == 0 and not r.stderr, f"after update: check passes ({r.stderr.strip()})")
+    r = doc_blocks("update", root=tmp)
+    check(r.returncode == 0 and not r.stdout and open(page).read() == text, "a current block is not rewritten")
+
+    cases = [
+        ("<!-- BEGIN generated: tools/table.py 1 -->\n| n |\n", "docs/page.md:1: BEGIN generated without"),
+        ("x\n<!-- END generated -->\n", "docs/page.md:2: END without a BEGIN"),
+        ("<!-- BEGIN generated: tools/table.py -->\n<!-- BEGIN generated: tools/table.py -->\n<!-- END generated -->\n",
+         "docs/page.md:2: BEGIN inside the block opened at line 1"),
+        ("<!-- BEGIN generated: rm -rf docs -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
+        ("<!-- BEGIN generated: tools/../../x.py -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
+        ("<!-- BEGIN generated: tools/missing.py -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
+        ("<!-- BEGIN generated: tools/fails.py -->\n<!-- END generated -->\n", "failed (exit 1): no such table"),
+    ]
+    for body, message in cases:
+        with open(page, "w") as f:
+            f.write(body)
+        r = doc_blocks("update", root=tmp)
+        check(r.returncode == 2 and "ERROR:" in r.stderr and message in r.stderr and open(page).read() == body,
+              f"refused, file untouched: {message} ({r.stderr.strip()[:120]})")
+
+r = doc_blocks("check")
+check(r.returncode == 0, "the repository's docs are current with the committed results" +
+      (f": {r.stderr.strip()}" if r.returncode else ""))
+check.finish()
