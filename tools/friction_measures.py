@@ -17,8 +17,18 @@ Per point (measured I, steady flag):
              walls      top - bottom: mu_wall_top - mu_wall_bottom, and
                         (sigma_top - sigma_bottom) / P
              slosh      rms piston velocity / sqrt(P/rho), gap spread / d
-  balances   r_energy, r_shear, r_normal, r_eq6 with their standard errors
+  balances   r_energy, r_momentum (= its parts r_shear and r_normal), r_eq6,
+             in percent, with their standard errors
 Rows without the balance columns (tables older than the kinetic stress) show '-'.
+
+--targets prints instead the three targets of issue 12 over the table's
+steady points, each with the point where it comes closest to its limit and
+every point that misses it:
+  energy closure  |r_energy| <= 1 % of the wall work
+  momentum        |r_momentum| (walls' traction ratio against the bulk
+                  total-stress mu) <= 2 % or <= 2 standard errors
+  Eq. 6           |r_eq6| (Eq. 6 with the total sigma_yy against the
+                  total-stress mu) <= 2 % or <= 2 standard errors
 """
 import argparse
 import csv
@@ -43,18 +53,19 @@ def fmt(v, spec=".3f"):
     return "-" if not math.isfinite(v) else format(v, spec)
 
 
-def pm(row, key, scale=100.0):
+def pm(row, key, scale=100.0, digits=1):
     v, e = num(row, key), num(row, key + "_err")
     if not math.isfinite(v):
         return "-"
-    return f"{v * scale:+.1f} ± {e * scale:.1f}" if math.isfinite(e) else f"{v * scale:+.1f}"
+    return f"{v * scale:+.{digits}f} ± {e * scale:.{digits}f}" if math.isfinite(e) else f"{v * scale:+.{digits}f}"
 
 
 def table(rows):
     vref = math.sqrt(cfg.SCENE["P"] / cfg.SCENE["rho"])
     d = cfg.SCENE["d"] * ((0.8 ** 3 + 1.2 ** 3) / 2) ** (1 / 3)
     head = ("| I | steady | mu7 | mu_total | mu6 | mu6_total | mu_wall | kinetic | slab | ratios | slip % | "
-            "walls top-bottom: mu, sigma/P | slosh: v_rms/v_P, gap sd/d | r_energy % | r_shear % | r_normal % | "
+            "walls top-bottom: mu, sigma/P | slosh: v_rms/v_P, gap sd/d | r_energy % | r_momentum % | r_shear % | "
+            "r_normal % | "
             "r_eq6 % |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in sorted(rows, key=lambda r: num(r, "I")):
@@ -77,7 +88,45 @@ def table(rows):
             fmt(num(r, "I"), ".4f"), str(r.get("steady", "")), fmt(mu7), fmt(mut), fmt(mu6), fmt(mu6t), fmt(muw),
             fmt(mut - mu7, "+.3f"), fmt(mu7 - num(r, "mu7_layer_of_means"), "+.3f"),
             fmt(num(r, "mu7") - num(r, "mu7_of_means"), "+.4f"), fmt(100 * slip, "+.1f"), walls, slosh,
-            pm(r, "r_energy"), pm(r, "r_shear"), pm(r, "r_normal"), pm(r, "r_eq6")]) + " |")
+            pm(r, "r_energy"), pm(r, "r_momentum"), pm(r, "r_shear"), pm(r, "r_normal"), pm(r, "r_eq6")]) + " |")
+    return "\n".join(out) + "\n"
+
+
+# issue 12's targets: (column, relative limit, or within this many standard errors)
+TARGETS = (("r_energy", "energy closure", 0.01, None), ("r_momentum", "momentum balance", 0.02, 2.0),
+           ("r_eq6", "Eq. 6 against the total-stress mu", 0.02, 2.0))
+
+
+def allowance(e, limit, nsig):
+    """The largest |residual| a target accepts: the limit, or nsig errors where larger."""
+    return max(limit, nsig * e) if nsig is not None and math.isfinite(e) else limit
+
+
+def meets(v, e, limit, nsig):
+    return abs(v) <= allowance(e, limit, nsig)
+
+
+def targets(rows):
+    """Markdown lines: per target, how many steady points meet it, the
+    point nearest its limit and every miss (with the value and its error)."""
+    steady = sorted((r for r in rows if str(r.get("steady")) == "1"), key=lambda r: num(r, "I"))
+    if not steady:
+        return "No steady points.\n"
+    I = [num(r, "I") for r in steady]
+    out = [f"{len(steady)} steady points of {len(rows)}, I = {min(I):.2g} .. {max(I):.2g}:\n"]
+    for key, name, limit, nsig in TARGETS:
+        have = [r for r in steady if math.isfinite(num(r, key))]
+        if not have:
+            out.append(f"- {name}: not measured (the table predates the balance columns)")
+            continue
+        rule = f"|{key}| <= {limit:.0%}" + (f" or {nsig:g} standard errors" if nsig else "")
+        miss = [r for r in have if not meets(num(r, key), num(r, key + "_err"), limit, nsig)]
+        worst = max(have, key=lambda r: abs(num(r, key)) / allowance(num(r, key + "_err"), limit, nsig))
+        text = (f"- {name} ({rule}): met at {len(have) - len(miss)} of {len(have)} points; nearest its limit "
+                f"{pm(worst, key, digits=2)} % at I = {num(worst, 'I'):.2g}")
+        if miss:
+            text += "; **missed** at " + ", ".join(f"I = {num(r, 'I'):.2g} ({pm(r, key, digits=2)} %)" for r in miss)
+        out.append(text)
     return "\n".join(out) + "\n"
 
 
@@ -85,10 +134,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("table")
     ap.add_argument("--md", default=None, help="write the table to this file too")
+    ap.add_argument("--targets", action="store_true", help="print the issue 12 targets over the points instead")
     a = ap.parse_args(argv)
     with open(a.table) as f:
         rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
-    text = f"From `{os.path.relpath(a.table)}` ({len(rows)} points):\n\n" + table(rows)
+    text = f"From `{os.path.relpath(a.table)}` ({len(rows)} points):\n\n" + (targets(rows) if a.targets else table(rows))
     sys.stdout.write(text)
     if a.md:
         with open(a.md, "w") as f:

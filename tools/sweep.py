@@ -236,6 +236,7 @@ class Sweep:
         self.quiet = quiet
         self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
         self.recheck = False   # run --recheck: finished points judged again by today's rule
+        self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
         probe_writable(self.work, "the work directory", "choose another with --work")
         self.snapshot()
         self.t0 = time.time()
@@ -515,7 +516,8 @@ class Sweep:
         relative standard error of mu7 is <= rel_err; or (b) max_segments ran
         and the total time is >= max_tP pressure times (steady = 0 unless (a)'s
         tests pass). The time bounds matter at high I, where the grain gas
-        sloshes between the walls with a period of tens of t_P."""
+        sloshes between the walls with a period of tens of t_P. With --min-tP T
+        neither ends a point before it ran T pressure times in all."""
         pr = self.pr
         n = len(segs)
         blocks = decumulate(segs)
@@ -541,8 +543,8 @@ class Sweep:
         row.update(steady=int(steady), window_start=start, n_segments=n, window_tP=window_tP,
                    strain_window=sum(s["strain"] for s in segs[start:]),
                    strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
-        finished = (n >= pr["min_segments"] and steady and rel <= pr["rel_err"]) \
-            or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])
+        finished = ((n >= pr["min_segments"] and steady and rel <= pr["rel_err"])
+                    or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])) and total_tP >= self.min_tP
         return finished, row
 
     # ---- the whole data set
@@ -972,9 +974,15 @@ def main(argv=None):
     ap.add_argument("--recheck", action="store_true",
                     help="run: judge finished points again by today's steady rule and extend those it does not "
                          "accept from their last segment")
+    ap.add_argument("--min-tP", type=float, default=0.0, metavar="T",
+                    help="run: no point finishes before it has run T pressure times t_P in all; finished shorter "
+                         "ones are reopened and continued from their last segment (a longer average, e.g. at "
+                         "high I where the grain gas sloshes); their rows then come from the longer window")
     args = ap.parse_args(argv)
     if args.np < 1:
         raise SystemExit("sweep.py: --np must be >= 1")
+    if not math.isfinite(args.min_tP) or args.min_tP < 0:
+        raise SystemExit(f"sweep.py: --min-tP {args.min_tP:g}: give a number of pressure times >= 0")
     points = None
     if args.points is not None and args.dataset in cfg.DATASETS:
         points = parse_points(args.points, len(cfg.DATASETS[args.dataset]["I"]))
@@ -991,7 +999,8 @@ def main(argv=None):
                              + "; ".join(f"point {k}: {why}" for k, why in skipped))
         return
     sw.check_run()
-    sw.recheck = args.recheck
+    sw.recheck = args.recheck or args.min_tP > 0
+    sw.min_tP = args.min_tP
     unfinished = sw.run(points)
     if unfinished:
         raise SystemExit(f"sweep.py: {len(unfinished)} of {len(points) if points else len(sw.ds['I'])} points "

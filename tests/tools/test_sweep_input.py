@@ -144,6 +144,24 @@ def main():
                  f"fake sweep: 3 points ok, exit 0 (rc {rc})"):
         print(out[-3000:])
 
+    # ---- --min-tP: finished points reopened and continued to at least T pressure times
+    num = cfg.scene_numbers("tiny")  # (the fake engine prints its own dt into the table's rows)
+    tP, dt = num["tP"], num["dt"]
+    before = {k: int(x["n_segments"]) * int(x["steps_per_segment"]) * dt / tP for k, x in r.items()}
+    target = 2.5 * max(before.values()) if before else 1.0
+    w_clean = w
+    rc, out = e.sweep("run", w_clean, "--min-tP", f"{target:.6g}")
+    r2 = rows(w_clean + ".csv")
+    after = {k: int(x["n_segments"]) * int(x["steps_per_segment"]) * dt / tP for k, x in r2.items()}
+    check(rc == 0 and len(after) == 3 and all(after[k] >= target > before[k] for k in after)
+          and all(int(r2[k]["n_segments"]) > int(r[k]["n_segments"]) for k in r2),
+          f"--min-tP {target:.3g}: every point continued from {max(before.values(), default=0):.3g} t_P at most to "
+          f"{min(after.values(), default=0):.3g} at least (segments {[r[k]['n_segments'] for k in sorted(r)]} -> "
+          f"{[r2[k]['n_segments'] for k in sorted(r2)]}; rc {rc})")
+    for bad in ("-1", "nan"):
+        rc, out = e.sweep("run", w_clean, "--min-tP", bad)
+        check(clean_error(rc, out, f"--min-tP {bad}", "pressure times >= 0"), f"--min-tP {bad}: {last_line(out)}")
+
     # ---- arguments
     w = os.path.join(tmp, "points")
     rc, out = e.sweep("run", w, "--points", "0,a")

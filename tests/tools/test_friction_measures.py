@@ -1,0 +1,49 @@
+"""tools/friction_measures.py --targets: issue 12's three targets decided
+per point (within the relative limit, or within 2 standard errors where the
+target allows it), unsteady points left out, every miss named, and a table
+without the balance columns said to be unmeasured, not passed."""
+import os
+import sys
+
+TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+sys.path.insert(0, TOOLS)
+import friction_measures as fm  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checklist import Checklist  # noqa: E402
+
+check = Checklist("test_friction_measures")
+
+
+def row(I, steady=1, **r):
+    out = {"I": str(I), "steady": str(steady)}
+    for key in ("r_energy", "r_momentum", "r_eq6"):
+        v, e = r.get(key, (0.0, 0.001))
+        out[key], out[key + "_err"] = str(v), str(e)
+    return out
+
+
+rows = [row(0.01),
+        row(0.1, r_momentum=(0.019, 0.001)),       # within 2 %
+        row(0.3, r_momentum=(0.03, 0.016)),        # beyond 2 %, within 2 standard errors
+        row(0.5, r_momentum=(0.03, 0.01), r_eq6=(-0.025, 0.012)),  # misses both (3 sigma; 2.08 sigma)
+        row(0.7, r_energy=(0.012, 0.02)),          # energy: 1.2 % misses whatever its error
+        row(0.9, steady=0, r_energy=(0.5, 0.0))]   # not steady: not counted
+text = fm.targets(rows)
+lines = text.splitlines()
+energy = next(ln for ln in lines if ln.startswith("- energy closure"))
+momentum = next(ln for ln in lines if ln.startswith("- momentum balance"))
+eq6 = next(ln for ln in lines if ln.startswith("- Eq. 6"))
+check(lines[0].startswith("5 steady points of 6, I = 0.01 .. 0.7"), f"unsteady points left out ({lines[0]})")
+check("met at 4 of 5" in energy and "**missed** at I = 0.7 (+1.20 ± 2.00 %)" in energy,
+      f"energy: 1 % of the wall work, no allowance for the error ({energy})")
+check("met at 4 of 5" in momentum and "**missed** at I = 0.5 (+3.00 ± 1.00 %)" in momentum and "0.3" not in
+      momentum.split("missed")[1], f"momentum: 2 % or 2 standard errors ({momentum})")
+check("nearest its limit +3.00 ± 1.00 % at I = 0.5" in momentum, "momentum: the point furthest beyond its allowance is named")
+check("met at 4 of 5" in eq6 and "I = 0.5 (-2.50 ± 1.20 %)" in eq6, f"Eq. 6: a 2.08-sigma miss of 2.5 % ({eq6})")
+check(fm.meets(0.0211, 0.0105, 0.02, 2.0) is False and fm.meets(0.0209, 0.0105, 0.02, 2.0) is True,
+      "the edge: 2.11 % against 2 x 1.05 % misses, 2.09 % meets")
+old = [{"I": "0.1", "steady": "1"}]
+check(fm.targets(old).count("not measured") == 3, "a table before the balance columns: not measured, not met")
+check(fm.targets([row(0.1, steady=0)]) == "No steady points.\n", "no steady points: said")
+check.finish()
