@@ -42,6 +42,11 @@ if [[ $stages == *sweeps* ]]; then
   tail -n 0 -f runs/ds1-fast.out runs/ds2-fast.out --pid=$p2 &
   wait $p1 || echo "make-results-fast.sh: the DS1 sweep did not finish every point (runs/ds1-fast.out)"
   wait $p2 || echo "make-results-fast.sh: the DS2 sweep did not finish every point (runs/ds2-fast.out)"
+  # at I >= 0.3 the grain gas breathes over tens of t_P and the walls' shear
+  # relaxes over ~100 t_P: DS1's points there average over 300 t_P at least
+  # (docs/friction-measures.md, "Targets")
+  $py tools/sweep.py run ds1 --preset fast --np 1 --points 21,22,23,24,25 --min-tP 300 >> runs/ds1-fast.out 2>&1 \
+    || echo "make-results-fast.sh: a DS1 point at I >= 0.3 was not continued to 300 t_P (runs/ds1-fast.out)"
   $py tools/sweep_state.py save ds1 --preset fast
   $py tools/sweep_state.py save ds2 --preset fast
 fi
@@ -51,6 +56,10 @@ if [[ $stages == *paper* ]]; then
   $py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points "${PAPER_POINTS:-4,21,25}" \
     --work "$paper_work" --csv results/ds1-paper-balances.csv \
     || echo "make-results-fast.sh: a paper-size point did not finish"
+  # the high-I points averaged over 300 t_P, as the fast ones (docs/friction-measures.md)
+  $py tools/sweep.py run ds1 --preset paper --np "$(nproc)" --points 21,25 --min-tP 300 \
+    --work "$paper_work" --csv results/ds1-paper-balances.csv \
+    || echo "make-results-fast.sh: a paper-size point at high I was not continued to 300 t_P"
   $py tools/sweep_state.py save ds1 --preset paper --work "$paper_work" --state "$paper_state"
 fi
 

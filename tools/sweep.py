@@ -423,6 +423,7 @@ class Sweep:
         os.makedirs(pdir, exist_ok=True)
         done_path = os.path.join(pdir, "point.json")
         plan = self.point_plan(k, pack)
+        kept = None  # --recheck / --min-tP: the finished row, kept until a new one replaces it
         if os.path.exists(done_path):
             try:
                 row = read_json(done_path)
@@ -434,7 +435,7 @@ class Sweep:
                 if status == "ok" and not self.recheck:
                     return row
                 if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
-                    os.remove(done_path)
+                    kept = row
                     status = ""
                 if status:
                     self.say(f"point {k}: retrying it (before: {status})")
@@ -444,10 +445,15 @@ class Sweep:
         except BadFile as e:
             raise PointSkipped(f"{e}: delete {pdir} to compute the point again") from None
         natoms = pack_atoms(pack)
+        if kept is not None and len(segs) < int(kept.get("n_segments", 0) or 0):
+            raise PointSkipped(f"its row counts {kept['n_segments']} segments but {pdir} holds {len(segs)}: the "
+                               "others are lost, so it cannot be judged again or continued; its row is kept")
 
         def failed(n, msg):
             row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
-            write_json(done_path, row)
+            # a finished point that failed while being continued keeps its row (its segments stay: the
+            # same command continues it)
+            write_json(done_path, kept if kept is not None else row)
             self.say(f"point {k} FAILED in segment {n}: {msg}")
             return row
 
@@ -464,6 +470,9 @@ class Sweep:
                            steps_per_segment=plan["nseg"])
                 write_json(done_path, row)
                 return row
+            if problem and kept is not None:
+                raise PointSkipped(f"{last} {problem}, so it cannot be continued (a state saved before finished "
+                                   "points kept their last restart); its row is kept")
             if problem:
                 raise PointSkipped(f"{last} {problem}; no earlier restart file is kept: delete {pdir} to compute "
                                    "the point again")

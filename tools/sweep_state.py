@@ -9,8 +9,10 @@ copies it back into an empty or missing work directory.
   /usr/bin/python3 tools/sweep.py run ds1 --preset fast --np 1     # continues
 
 Saved: pack.json, restitution.json, pack.restart (the shared packing), every
-point's seg_KK.json and point.json, and for a point that is not finished its
-last segment's restart file (what the next segment starts from). Not saved:
+point's seg_KK.json (any number of them) and point.json, and its last
+segment's restart file where the work directory has it (what the next segment
+starts from: an unfinished point resumes from it, a finished one is continued
+from it by `sweep.py run --min-tP` or `--recheck`). Not saved:
 logs and the snapshot of inputs and executables (sweep.py makes a new one from
 the current build). A resumed point continues compute dissipation's
 statistics from its restart file, so it needs the same version of the compute
@@ -33,13 +35,13 @@ def wanted(work):
         pdir = os.path.join(work, d)
         if not (d.startswith("point_") and os.path.isdir(pdir)):
             continue
-        files = sorted(os.listdir(pdir))
-        segs = [f for f in files if re.fullmatch(r"seg_\d\d\.json", f)]
+        files = os.listdir(pdir)
+        # seg_00.json .. seg_99.json, seg_100.json ..: in the order of their numbers
+        segs = sorted((f for f in files if re.fullmatch(r"seg_\d{2,}\.json", f)), key=lambda f: int(f[4:-5]))
         out += [os.path.join(d, f) for f in segs]
-        finished = "point.json" in files
-        if finished:
+        if "point.json" in files:
             out.append(os.path.join(d, "point.json"))
-        elif segs:
+        if segs:  # what the next segment starts from (a finished point: what --min-tP continues)
             last = segs[-1].replace(".json", ".restart")
             if last in files:
                 out.append(os.path.join(d, last))

@@ -158,6 +158,26 @@ def main():
           f"--min-tP {target:.3g}: every point continued from {max(before.values(), default=0):.3g} t_P at most to "
           f"{min(after.values(), default=0):.3g} at least (segments {[r[k]['n_segments'] for k in sorted(r)]} -> "
           f"{[r2[k]['n_segments'] for k in sorted(r2)]}; rc {rc})")
+    # a finished point that cannot be continued keeps its row: its last restart missing (a state saved
+    # before finished points kept it), its segments fewer than its row counts (lost), an extension that fails
+    w = e.work("keep")
+    e.sweep("run", w)
+    r0 = rows(w + ".csv")
+    nseg = {k: int(x["n_segments"]) for k, x in r0.items()}
+    os.remove(os.path.join(w, "point_00", f"seg_{nseg[0] - 1:02d}.restart"))
+    os.remove(os.path.join(w, "point_01", f"seg_{nseg[1] - 1:02d}.json"))
+    rc, out = e.sweep("run", w, "--min-tP", f"{target:.6g}", rules=[dict(script="segment", point=2, mode="error",
+                                                                        times=99)])
+    r = rows(w + ".csv")
+    check(rc != 0 and "Traceback" not in out and sorted(r) == [0, 1, 2]
+          and all(r[k] == r0[k] for k in r) and all(os.path.exists(os.path.join(w, f"point_{k:02d}", "point.json"))
+                                                    for k in range(3)),
+          f"--min-tP on points that cannot be continued: every row kept as it was (rc {rc})")
+    check("point 0 SKIPPED" in out and "cannot be continued" in out and "its row is kept" in out,
+          "... the missing restart is named, and that the row is kept")
+    check(f"its row counts {nseg[1]} segments but" in out, "... the lost segments are named")
+    check("point 2 FAILED" in out, "... the failed extension is said")
+
     for bad in ("-1", "nan"):
         rc, out = e.sweep("run", w_clean, "--min-tP", bad)
         check(clean_error(rc, out, f"--min-tP {bad}", "pressure times >= 0"), f"--min-tP {bad}: {last_line(out)}")

@@ -45,11 +45,20 @@ for k in range(2):
     put(os.path.join(work, "point_01", f"seg_{k:02d}.json"))
 put(os.path.join(work, "point_01", "seg_01.restart"))
 put(os.path.join(work, "point_01", "log.seg_01"))
+for k in range(101):  # point 2 finished after 101 segments (high I): seg_100 is its last
+    put(os.path.join(work, "point_02", f"seg_{k:02d}.json"))
+put(os.path.join(work, "point_02", "seg_100.restart"))
+put(os.path.join(work, "point_02", "point.json"))
 r = tool("save", "ds1", "--work", work, "--state", state)
 expect = ["pack.json", "pack.restart", "point_00/point.json", "point_00/seg_00.json", "point_00/seg_01.json",
-          "point_00/seg_02.json", "point_01/seg_00.json", "point_01/seg_01.json", "point_01/seg_01.restart",
-          "restitution.json"]
-check(r.returncode == 0 and files(state) == expect, f"save: {files(state)}")
+          "point_00/seg_02.json", "point_00/seg_02.restart", "point_01/seg_00.json", "point_01/seg_01.json",
+          "point_01/seg_01.restart", "restitution.json"]
+saved = files(state)
+p2 = [f for f in saved if f.startswith("point_02/")]
+check(r.returncode == 0 and [f for f in saved if not f.startswith("point_02/")] == expect,
+      f"save: segments, rows and the last restart of each point, finished or not ({saved[:12]})")
+check(len(p2) == 103 and "point_02/seg_100.json" in p2 and "point_02/seg_100.restart" in p2,
+      f"save: a point's 101 segments, seg_100 and its restart included ({len(p2)} files)")
 # point 1 runs one more segment: its old restart leaves the state
 os.remove(os.path.join(work, "point_01", "seg_01.restart"))
 put(os.path.join(work, "point_01", "seg_02.json"))
