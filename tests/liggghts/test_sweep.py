@@ -77,7 +77,8 @@ def main():
                         "figures.py"),
                        ([os.path.join(tools, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv",
                          "--paper-size", a + ".csv"], "paper_table.py"),
-                       ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py")):
+                       ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py"),
+                       ([os.path.join(tools, "balance_drift.py"), a, "0", "--preset", "tiny"], "balance_drift.py")):
         proc = subprocess.run([sys.executable] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                               errors="replace", env=dict(os.environ, MPLBACKEND="Agg"))
         made = what != "figures.py" or all(os.path.exists(os.path.join(figs, f"fig{n}.png"))
