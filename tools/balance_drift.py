@@ -69,10 +69,14 @@ def main(argv=None):
         raise SystemExit(f"balance_drift.py: {pdir}: its segments predate the balance columns")
     block_tP = segs[-1]["steps"] * num["dt"] / num["tP"]
     min_block = math.ceil(cfg.PRESETS[preset].get("balance_block_tP", 0) / block_tP)
-    start = None
+    start, note = None, ""
     if os.path.exists(os.path.join(pdir, "point.json")):
-        start = sweep.read_json(os.path.join(pdir, "point.json")).get("window_start")
-    print(f"{pdir}: {len(segs)} segments of {block_tP:.3g} t_P; errors over super-blocks of {min_block} "
+        row = sweep.read_json(os.path.join(pdir, "point.json"))
+        start = row.get("window_start")
+        if int(row.get("n_segments", 0) or 0) > len(segs):
+            note = (f" (its row counts {row['n_segments']} segments: the later ones are lost here, so the window "
+                    "lines below are not the table's)")
+    print(f"{pdir}: {len(segs)} segments of {block_tP:.3g} t_P{note}; errors over super-blocks of {min_block} "
           f"segments\n\n| t/t_P from the start | r_momentum % | r_shear % | r_normal % |\n|---|---|---|---|")
     for t0, t1, b in spans(blocks[1:], block_tP, a.span, min_block):  # segment 0 starts from rest
         print(f"| {t0 + block_tP:.0f} .. {t1 + block_tP:.0f} | {fmt(b)} |")
@@ -84,7 +88,7 @@ def main(argv=None):
             if len(part) >= 2:
                 b = sweep.window_balances(part, min_block)
                 print(f"| {name}: {t0 * block_tP:.0f} .. {(t0 + len(part)) * block_tP:.0f} | {fmt(b)} |")
-        print(f"| window (the table's row): {start * block_tP:.0f} .. {len(blocks) * block_tP:.0f} | "
+        print(f"| window{'' if note else ' (the table' + chr(39) + 's row)'}: {start * block_tP:.0f} .. {len(blocks) * block_tP:.0f} | "
               f"{fmt(sweep.window_balances(w, min_block))} |")
 
 

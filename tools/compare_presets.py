@@ -25,6 +25,20 @@ def value(row, key):
         return float("nan")
 
 
+def at_I(table, I, keys):
+    """A row of the cheap table interpolated, linearly in log I between its
+    two neighbouring steady points, to the measured I of a reference point
+    (values and errors alike); None outside the table's range."""
+    pts = sorted((value(r, "I"), r) for r in table.values() if r["steady"] == "1" and value(r, "I") > 0)
+    for (I0, r0), (I1, r1) in zip(pts, pts[1:]):
+        if I0 <= I <= I1:
+            w = math.log(I / I0) / math.log(I1 / I0) if I1 > I0 else 0.0
+            out = {k: str((1 - w) * value(r0, k) + w * value(r1, k)) for k in keys}
+            out.update(steady="1", I=str(I), wall_time=str((1 - w) * value(r0, "wall_time") + w * value(r1, "wall_time")))
+            return out
+    return None
+
+
 def rows(path):
     with open(path) as f:
         return {int(r["point"]): r for r in csv.DictReader(f) if r["status"] == "ok"}
@@ -69,11 +83,19 @@ def main(argv=None):
     ap.add_argument("--quantities", nargs="+", default=QUANTITIES, metavar="COLUMN",
                     help="the columns to compare (default: %(default)s)")
     ap.add_argument("--no-cost", action="store_true", help="leave out the cost column (wall times)")
+    ap.add_argument("--at-equal-I", action="store_true",
+                    help="compare at the reference point's measured I: the cheap table interpolated in log I "
+                         "between its neighbouring steady points (the same target I can give a few per cent "
+                         "different measured I in the two cells)")
     args = ap.parse_args(argv)
     if args.plot:
         plot([args.reference, args.cheap] + args.also, args.plot)
     a, b = rows(args.cheap), rows(args.reference)
     common = sorted(set(a) & set(b))
+    if args.at_equal_I:
+        keys = [k for q in args.quantities for k in (q, q + "_err")]
+        a = {k: at_I(a, value(b[k], "I"), keys) for k in b}
+        common = sorted(k for k in b if a[k] is not None)
     qs = args.quantities
     cost_head = "" if args.no_cost else " cost ratio (wall time, at each run's own machine load) |"
     head = "| point | I (ref) | " + " | ".join(qs) + " |" + cost_head

@@ -1,0 +1,53 @@
+"""tools/compare_presets.py: the relative difference of two tables at their
+common points, with the combined error; --at-equal-I interpolates the cheap
+table to the reference's measured I (linear in log I), so that a cheap table
+on the same law as the reference, sampled at other I, differs by nothing;
+missing columns read '-', and a reference outside the cheap range is left out."""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checklist import Checklist  # noqa: E402
+
+check = Checklist("test_compare_presets")
+
+
+def law(I):  # mu(I), linear in log I so that interpolation in log I is exact
+    return 0.4 + 0.05 * math.log(I / 0.01)
+
+
+def write(path, points):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["point", "status", "steady", "I", "I_err", "mu7_of_means", "mu7_of_means_err", "wall_time"])
+        for k, I, mu in points:
+            w.writerow([k, "ok", 1, I, 0.0, mu, 0.001, 100.0])
+
+
+def run(*args):
+    p = subprocess.run([sys.executable, os.path.join(TOOLS, "compare_presets.py"), *args], capture_output=True,
+                       text=True, errors="replace")
+    return p.returncode, p.stdout, p.stderr
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    cheap, ref = os.path.join(tmp, "cheap.csv"), os.path.join(tmp, "ref.csv")
+    # the cheap cell measures a 3 % higher I at the same target (point index), on the same law
+    write(cheap, [(k, 1.03 * I, law(1.03 * I)) for k, I in enumerate((0.01, 0.03, 0.1, 0.3))])
+    write(ref, [(k, I, law(I)) for k, I in ((1, 0.03), (2, 0.1), (3, 0.3), (9, 0.001))])
+    rc, out, err = run(cheap, ref, "--quantities", "mu7_of_means", "phi", "--no-cost")
+    lines = [ln for ln in out.splitlines() if ln.startswith("| 1 ")]
+    want = law(1.03 * 0.03) / law(0.03) - 1
+    check(rc == 0 and lines and f"{want:+.3f} ± " in lines[0] and lines[0].rstrip().endswith("| - |"),
+          f"same point index: the difference the I shift makes ({want:+.3f}); a missing column '-' ({lines})")
+    rc, out, err = run(cheap, ref, "--quantities", "mu7_of_means", "--no-cost", "--at-equal-I")
+    body = [ln for ln in out.splitlines() if ln.startswith("| ") and not ln.startswith("| point")]
+    check(rc == 0 and [ln.split(" | ")[0] for ln in body] == ["| 1", "| 2", "| 3"]
+          and all(abs(float(ln.split(" | ")[2].split(" ± ")[0])) < 5e-4 for ln in body),
+          f"--at-equal-I: no difference on the same law; point 9 (I = 0.001, below the cheap range) left out ({body})")
+check.finish()
