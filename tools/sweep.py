@@ -237,6 +237,7 @@ class Sweep:
         self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
         self.recheck = False   # run --recheck: finished points judged again by today's rule
         self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
+        self.reopened = set()  # finished points being continued (their point.json stays until replaced)
         probe_writable(self.work, "the work directory", "choose another with --work")
         self.snapshot()
         self.t0 = time.time()
@@ -436,6 +437,7 @@ class Sweep:
                     return row
                 if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
                     kept = row
+                    self.reopened.add(k)
                     status = ""
                 if status:
                     self.say(f"point {k}: retrying it (before: {status})")
@@ -575,8 +577,11 @@ class Sweep:
 
         def progress(k, nseg, row):
             left_min = left_max = 0
+            def is_done(j):
+                return j not in self.reopened and os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json"))
+
             for j in todo:
-                if os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json")):
+                if is_done(j):
                     continue
                 try:
                     done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
@@ -592,7 +597,7 @@ class Sweep:
             self.say(f"point {k} I={plans[k]['I']:.3g} segment {nseg - 1}: mu_wall {row['mu_wall']:.4f} "
                      f"+- {row['mu_wall_err']:.4f} mu7 {row['mu7']:.4f} phi {row['phi']:.4f} "
                      f"steady {row['steady']} window {row['window_start']}..{nseg - 1} | "
-                     f"{sum(os.path.exists(os.path.join(self.work, f'point_{j:02d}', 'point.json')) for j in todo)}"
+                     f"{sum(is_done(j) for j in todo)}"
                      f"/{len(todo)} points done, elapsed {fmt_time(time.time() - self.t0)}, {eta}")
 
         unfinished = []

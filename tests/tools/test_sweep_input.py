@@ -178,6 +178,11 @@ def main():
     check(f"its row counts {nseg[1]} segments but" in out, "... the lost segments are named")
     check("point 2 FAILED" in out, "... the failed extension is said")
 
+    rc, out = e.sweep("run", e.work("progress"))
+    rc, out = e.sweep("run", os.path.join(tmp, "progress"), "--min-tP", f"{target:.6g}")
+    check(rc == 0 and "| 0/3 points done" in out and "| 3/3 points done" not in out.split("point 0 done")[0],
+          "--min-tP: the progress lines count a point being continued as not done")
+
     for bad in ("-1", "nan"):
         rc, out = e.sweep("run", w_clean, "--min-tP", bad)
         check(clean_error(rc, out, f"--min-tP {bad}", "pressure times >= 0"), f"--min-tP {bad}: {last_line(out)}")
