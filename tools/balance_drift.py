@@ -50,7 +50,11 @@ def main(argv=None):
     ap.add_argument("--preset", default=None, help="the preset (default: from the work directory's name)")
     ap.add_argument("--span", type=float, default=40.0, help="pressure times per line (default 40)")
     a = ap.parse_args(argv)
-    preset = a.preset or os.path.basename(os.path.normpath(a.work)).split("-")[1]
+    parts = os.path.basename(os.path.normpath(a.work)).split("-")
+    preset = a.preset or (parts[1] if len(parts) > 1 else "")
+    if not preset:
+        raise SystemExit(f"balance_drift.py: {a.work}: its name does not say the preset (<dataset>-<preset>): "
+                         "give --preset")
     if preset not in cfg.PRESETS:
         raise SystemExit(f"balance_drift.py: --preset {preset}: not one of {', '.join(cfg.PRESETS)}")
     if not a.span > 0:

@@ -40,8 +40,13 @@ def at_I(table, I, keys):
 
 
 def rows(path):
-    with open(path) as f:
-        return {int(r["point"]): r for r in csv.DictReader(f) if r["status"] == "ok"}
+    try:
+        with open(path) as f:
+            return {int(r["point"]): r for r in csv.DictReader(f) if r["status"] == "ok"}
+    except OSError as e:
+        raise SystemExit(f"compare_presets.py: cannot read the table {path} ({e.strerror or e})") from None
+    except (KeyError, ValueError) as e:
+        raise SystemExit(f"compare_presets.py: {path} is not a sweep table (no point/status columns: {e})") from None
 
 
 def plot(paths, out):

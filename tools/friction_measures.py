@@ -136,8 +136,11 @@ def main(argv=None):
     ap.add_argument("--md", default=None, help="write the table to this file too")
     ap.add_argument("--targets", action="store_true", help="print the issue 12 targets over the points instead")
     a = ap.parse_args(argv)
-    with open(a.table) as f:
-        rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
+    try:
+        with open(a.table) as f:
+            rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
+    except OSError as e:
+        raise SystemExit(f"friction_measures.py: cannot read the table {a.table} ({e.strerror or e})") from None
     text = f"From `{os.path.relpath(a.table)}` ({len(rows)} points):\n\n" + (targets(rows) if a.targets else table(rows))
     sys.stdout.write(text)
     if a.md:

@@ -44,4 +44,19 @@ const = bd.spans(blocks(lambda t: 0.02), 2.0, 40.0, 5)
 check(all(abs(b["r_momentum"] - 0.02) < 1e-12 and abs(b["r_normal"]) < 1e-12 for _, _, b in const),
       "a constant residual of 2 %: the same in every span, r_normal 0")
 check(len(bd.spans(blocks(relax, n=21), 2.0, 40.0, 5)) == 1, "a last span of 1 block is left out, not shown alone")
+# misuse: one line naming the option or the directory, no traceback
+import subprocess  # noqa: E402
+import tempfile  # noqa: E402
+
+with tempfile.TemporaryDirectory() as tmp:
+    work = os.path.join(tmp, "ds1-fast")
+    os.makedirs(os.path.join(work, "point_03"))
+    for args, needle in (([work, "3"], "has 0 segments"), ([tmp, "3"], "give --preset"),
+                         ([work, "3", "--preset", "bogus"], "--preset bogus: not one of"),
+                         ([work, "3", "--span", "0"], "--span 0: give a positive"),
+                         ([work, "3", "--span", "nan"], "--span nan: give a positive")):
+        p = subprocess.run([sys.executable, os.path.join(TOOLS, "balance_drift.py"), *args], capture_output=True,
+                           text=True, errors="replace")
+        check(p.returncode != 0 and "Traceback" not in p.stderr and needle in p.stderr,
+              f"misuse {args[1:]}: {p.stderr.strip()}")
 check.finish()

@@ -50,4 +50,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and [ln.split(" | ")[0] for ln in body] == ["| 1", "| 2", "| 3"]
           and all(abs(float(ln.split(" | ")[2].split(" ± ")[0])) < 5e-4 for ln in body),
           f"--at-equal-I: no difference on the same law; point 9 (I = 0.001, below the cheap range) left out ({body})")
+    for args, needle in (([cheap, os.path.join(tmp, "nosuch.csv")], "cannot read the table"),
+                         ([cheap, os.path.join(TOOLS, "sweep.py")], "is not a sweep table")):
+        rc, out, err = run(*args)
+        check(rc != 0 and "Traceback" not in err and needle in err, f"misuse: {err.strip()[:120]}")
+    p = subprocess.run([sys.executable, os.path.join(TOOLS, "friction_measures.py"), os.path.join(tmp, "x.csv"),
+                        "--targets"], capture_output=True, text=True, errors="replace")
+    check(p.returncode != 0 and "Traceback" not in p.stderr and "cannot read the table" in p.stderr,
+          f"friction_measures.py on a missing table: {p.stderr.strip()[:120]}")
 check.finish()
