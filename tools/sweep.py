@@ -237,7 +237,7 @@ class Sweep:
         self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
         self.recheck = False   # run --recheck: finished points judged again by today's rule
         self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
-        self.reopened = set()  # finished points being continued (their point.json stays until replaced)
+        self.judged = set()    # with --recheck / --min-tP: the points this run has judged (or continued) already
         probe_writable(self.work, "the work directory", "choose another with --work")
         self.snapshot()
         self.t0 = time.time()
@@ -437,7 +437,6 @@ class Sweep:
                     return row
                 if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
                     kept = row
-                    self.reopened.add(k)
                     status = ""
                 if status:
                     self.say(f"point {k}: retrying it (before: {status})")
@@ -577,8 +576,9 @@ class Sweep:
 
         def progress(k, nseg, row):
             left_min = left_max = 0
-            def is_done(j):
-                return j not in self.reopened and os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json"))
+            def is_done(j):  # a finished point that --recheck / --min-tP has not judged yet is not done
+                return (not self.recheck or j in self.judged) and \
+                    os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json"))
 
             for j in todo:
                 if is_done(j):
@@ -608,6 +608,8 @@ class Sweep:
                 self.say(f"point {k} SKIPPED: {e}")
                 unfinished.append((k, f"skipped: {e}"))
                 continue
+            finally:
+                self.judged.add(k)
             self.write_table()
             if row.get("status") == "ok":
                 self.say(f"point {k} done: I {row['I']:.4g} mu_wall {row['mu_wall']:.4f} mu7 {row['mu7']:.4f} "

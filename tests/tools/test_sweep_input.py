@@ -182,6 +182,8 @@ def main():
     rc, out = e.sweep("run", os.path.join(tmp, "progress"), "--min-tP", f"{target:.6g}")
     check(rc == 0 and "| 0/3 points done" in out and "| 3/3 points done" not in out.split("point 0 done")[0],
           "--min-tP: the progress lines count a point being continued as not done")
+    check("| 1/3 points done" in out.split("point 1 done")[0].split("point 0 done")[-1],
+          "--min-tP: ... and as done once its new row is written")
 
     for bad in ("-1", "nan"):
         rc, out = e.sweep("run", w_clean, "--min-tP", bad)
