@@ -4,7 +4,9 @@ normal stress equals the bulk's, so r_momentum = r_shear), the spans tile
 the run, and a constant residual reads the same in every span."""
 import math
 import os
+import subprocess
 import sys
+import tempfile
 
 TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
 sys.path.insert(0, TOOLS)
@@ -45,8 +47,6 @@ check(all(abs(b["r_momentum"] - 0.02) < 1e-12 and abs(b["r_normal"]) < 1e-12 for
       "a constant residual of 2 %: the same in every span, r_normal 0")
 check(len(bd.spans(blocks(relax, n=21), 2.0, 40.0, 5)) == 1, "a last span of 1 block is left out, not shown alone")
 # misuse: one line naming the option or the directory, no traceback
-import subprocess  # noqa: E402
-import tempfile  # noqa: E402
 
 with tempfile.TemporaryDirectory() as tmp:
     work = os.path.join(tmp, "ds1-fast")
