@@ -14,27 +14,25 @@ table lacks (one older than it) reads '-'.
 import argparse
 import csv
 import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from friction_measures import num  # noqa: E402
 
 QUANTITIES = ["mu7_of_means", "mu6_of_means", "mu_wall", "phi", "Z", "mu_n", "mu_s", "gn_norm", "gs_norm", "I"]
-
-
-def value(row, key):
-    try:
-        return float(row.get(key) or "nan")
-    except ValueError:
-        return float("nan")
 
 
 def at_I(table, I, keys):
     """A row of the cheap table interpolated, linearly in log I between its
     two neighbouring steady points, to the measured I of a reference point
     (values and errors alike); None outside the table's range."""
-    pts = sorted((value(r, "I"), r) for r in table.values() if r["steady"] == "1" and value(r, "I") > 0)
+    pts = sorted((num(r, "I"), r) for r in table.values() if r["steady"] == "1" and num(r, "I") > 0)
     for (I0, r0), (I1, r1) in zip(pts, pts[1:]):
         if I0 <= I <= I1:
             w = math.log(I / I0) / math.log(I1 / I0) if I1 > I0 else 0.0
-            out = {k: str((1 - w) * value(r0, k) + w * value(r1, k)) for k in keys}
-            out.update(steady="1", I=str(I), wall_time=str((1 - w) * value(r0, "wall_time") + w * value(r1, "wall_time")))
+            out = {k: str((1 - w) * num(r0, k) + w * num(r1, k)) for k in keys}
+            out.update(steady="1", I=str(I), wall_time=str((1 - w) * num(r0, "wall_time") + w * num(r1, "wall_time")))
             return out
     return None
 
@@ -99,7 +97,7 @@ def main(argv=None):
     common = sorted(set(a) & set(b))
     if args.at_equal_I:
         keys = [k for q in args.quantities for k in (q, q + "_err")]
-        a = {k: at_I(a, value(b[k], "I"), keys) for k in b}
+        a = {k: at_I(a, num(b[k], "I"), keys) for k in b}
         common = sorted(k for k in b if a[k] is not None)
     qs = args.quantities
     cost_head = "" if args.no_cost else " cost ratio (wall time, at each run's own machine load) |"
@@ -109,12 +107,12 @@ def main(argv=None):
         ra, rb = a[k], b[k]
         cells = []
         for q in qs:
-            va, vb = value(ra, q), value(rb, q)
-            ea, eb = value(ra, q + "_err"), value(rb, q + "_err")
+            va, vb = num(ra, q), num(rb, q)
+            ea, eb = num(ra, q + "_err"), num(rb, q + "_err")
             rel = va / vb - 1
             err = math.hypot(ea / vb, va * eb / vb ** 2)
             cells.append(f"{rel:+.3f} ± {err:.3f}" if math.isfinite(rel) else "-")
-        cost = "" if args.no_cost else f" {value(ra, 'wall_time') / value(rb, 'wall_time'):.3f} |"
+        cost = "" if args.no_cost else f" {num(ra, 'wall_time') / num(rb, 'wall_time'):.3f} |"
         flag = "" if ra["steady"] == rb["steady"] == "1" else " (not steady)"
         lines.append(f"| {k}{flag} | {float(rb['I']):.3g} | " + " | ".join(cells) + " |" + cost)
     text = "\n".join(lines)

@@ -42,11 +42,11 @@ import sweep_config as cfg  # noqa: E402
 
 
 def num(row, key):
+    """A table cell as a float; NaN when it is missing, empty or not a number."""
     try:
-        v = float(row.get(key, ""))
+        return float(row.get(key) or "nan")
     except ValueError:
         return float("nan")
-    return v
 
 
 def fmt(v, spec=".3f"):
