@@ -17,8 +17,12 @@ steady I is above the paper's quasi-static end (I < 0.005).
 The cause column gives measured terms, not guesses:
 - preset: with --paper-size TABLE (DS1 points of the `paper` preset, 10,000
   grains), the same number taken from our table and from the paper-size one
-  at the points both ran (same point index), cheap minus paper-size, with its
-  error. Where a row differs from the paper, it says whether this term can
+  at the points both ran, cheap minus paper-size, with its error. Levels
+  (phi, Z, mu) are compared at equal measured I: our table interpolated,
+  linearly in log I between its steady neighbours, to the paper-size point's
+  I (the same wall speed gives a ~3 % higher I in the narrow cell); outside
+  our steady range, at the same point index, which the cause names. Exponents
+  and slopes are each table's own fit against its own I. Where a row differs from the paper, it says whether this term can
   account for the difference (same sign, |term| + 2 err >= |difference| - the
   paper's precision) or not. The term is measured only over the paper-size
   points' I range, which it names.
@@ -127,6 +131,33 @@ def _diff(cheap, ref, i, j, key):
     return float(cheap[key][i] - ref[key][j]), e
 
 
+def _at_I(d, I, key):
+    """d's value of key and its error at inertial number I, linear in log I
+    between d's two steady neighbours; None outside d's steady range."""
+    s = (d["steady"] == 1) & np.isfinite(d[key]) & (d["I"] > 0)
+    Is, order = d["I"][s], np.argsort(d["I"][s])
+    if len(Is) < 2 or not Is.min() <= I <= Is.max():
+        return None
+    x = np.log(Is[order])
+    err = d.get(key + "_err", np.full(len(d["I"]), np.nan))[s][order]
+    return float(np.interp(math.log(I), x, d[key][s][order])), float(np.interp(math.log(I), x, err))
+
+
+def _level(cheap, ref, i, j, key):
+    """Cheap minus ref in key at ref's measured I (see _at_I); at the same
+    point index where ref's I is outside cheap's steady range.
+    -> (term, err, at_equal_I)."""
+    at = _at_I(cheap, float(ref["I"][j]), key)
+    if at is None:
+        return _diff(cheap, ref, i, j, key) + (False,)
+    e_ref = ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[j]
+    return at[0] - float(ref[key][j]), math.hypot(at[1], e_ref), True
+
+
+def _at_text(*flags):
+    return "at equal I" if all(flags) else "same point, I outside the fast steady range"
+
+
 def _alpha(d, idx, key):
     f = fit_or_none(fits.power_law, d["I"][idx], d[key][idx], d[key + "_err"][idx])
     return (f["params"]["alpha"], f["errors"]["alpha"]) if f else (float("nan"), float("nan"))
@@ -168,9 +199,15 @@ def preset_terms(cheap, ref):
     where = (f"fast - paper-size over I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[-1]]:.2g}, {len(i)} points"
              + ("" if np.all(ref["steady"][j] == 1) else f", {int(np.sum(ref['steady'][j] != 1))} paper-size not steady"))
     t = {}
-    dphi = [_diff(cheap, ref, a, b, "phi") for a, b in zip(i, j)]
-    t["phi"] = (float(np.mean([x for x, _ in dphi])), math.sqrt(sum(e * e for _, e in dphi)) / len(dphi), where)
-    t["Z"] = _diff(cheap, ref, i[0], j[0], "Z") + (f"fast - paper-size at I = {ref['I'][j[0]]:.2g}",)
+    dphi = [_level(cheap, ref, a, b, "phi") for a, b in zip(i, j)]
+    t["phi"] = (float(np.mean([x for x, _, _ in dphi])), math.sqrt(sum(e * e for _, e, _ in dphi)) / len(dphi),
+                f"{where}, {_at_text(*[f for _, _, f in dphi])}")
+
+    def level_at(n, key, what):
+        x, e, eq = _level(cheap, ref, i[n], j[n], key)
+        return x, e, f"{what}fast - paper-size at I = {ref['I'][j[n]]:.2g}, {_at_text(eq)}"
+
+    t["Z"] = level_at(0, "Z", "")
     for key, name in (("gn_norm", "gn"), ("gs_norm", "gs")):
         (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
         t[name] = (ac - ar, math.hypot(ec, er), where)
@@ -179,8 +216,8 @@ def preset_terms(cheap, ref):
                    f"local slope, fast - paper-size, I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[1]]:.2g}")
         t["s2"] = (_slope(cheap, i[-2], i[-1]) - _slope(ref, j[-2], j[-1]), float("nan"),
                    f"local slope, fast - paper-size, I = {ref['I'][j[-2]]:.2g} .. {ref['I'][j[-1]]:.2g}")
-    t["mu1"] = _diff(cheap, ref, i[0], j[0], "mu7_of_means") + (f"mu (Eq. 7) fast - paper-size at I = {ref['I'][j[0]]:.2g}",)
-    t["mu2"] = _diff(cheap, ref, i[-1], j[-1], "mu7_of_means") + (f"mu (Eq. 7) fast - paper-size at I = {ref['I'][j[-1]]:.2g}",)
+    t["mu1"] = level_at(0, "mu7_of_means", "mu (Eq. 7) ")
+    t["mu2"] = level_at(-1, "mu7_of_means", "mu (Eq. 7) ")
     return t
 
 

@@ -79,6 +79,35 @@ other = table(2.4, 1.7, 0.0, 3.6, 0.39)
 other["point"] = np.array([1, 2, 3])
 check(pt.preset_terms(table(2.5, 1.8, 0.0, 3.5, 0.40), other) == {}, "no common points: no terms")
 
+# preset_terms() at equal measured I: the cheap table's points sit 3 % higher in I than the
+# paper-size ones of the same index; levels linear in log I are interpolated exactly to the
+# paper-size I, so the terms are the offsets alone, not the offset plus the I shift.
+Ic = np.array([0.01, 0.03, 0.1, 0.3, 1.0]) * 1.03
+Ir = np.array([0.03, 0.1, 0.3])
+
+
+def loglin(I, pts, off):
+    n = len(I)
+    t = {"I": I.copy(), "point": np.array(pts), "steady": np.full(n, 1),
+         "phi": 0.55 - 0.02 * np.log(I) + off, "Z": 4.0 + 0.3 * np.log(I) + off,
+         "mu7_of_means": 0.5 + 0.05 * np.log(I) + off,
+         "gn_norm": 0.5 * I ** 2.4, "gs_norm": 0.3 * I ** 1.8, "zphi_over_i": 2.0 * I ** -1.5}
+    for k in list(t):
+        if k not in ("point", "steady"):
+            t[k + "_err"] = 0.01 * np.abs(t[k]) + 1e-12
+    return t
+
+
+terms = pt.preset_terms(loglin(Ic, [7, 12, 17, 21, 25], 0.002), loglin(Ir, [12, 17, 21], 0.0))
+for k in ("phi", "Z", "mu1", "mu2"):
+    check(abs(terms[k][0] - 0.002) < 1e-12 and "at equal I" in terms[k][2],
+          f"{k}: term at equal I = the offset 0.002 ({terms[k][0]:.6g}; {terms[k][2]})")
+same = pt.preset_terms(loglin(Ic[1:4], [12, 17, 21], 0.002), loglin(Ir, [12, 17, 21], 0.0))
+check(abs(same["mu1"][0] - (0.002 + 0.05 * math.log(1.03))) < 1e-12 and "outside" in same["mu1"][2],
+      f"paper-size I below the cheap steady range: same point, named ({same['mu1'][0]:.6g}; {same['mu1'][2]})")
+check(abs(same["mu2"][0] - 0.002) < 1e-12 and "at equal I" in same["mu2"][2],
+      f"inside the range at the top end: at equal I ({same['mu2'][0]:.6g})")
+
 # merge(): the rows of two paper-size tables, a point in both from the second; a missing column is NaN
 ta, tb = table(2.4, 1.7, 0.0, 3.6, 0.39), table(2.4, 1.7, 0.0, 3.6, 0.39)
 tb["point"] = np.array([21, 25, 4])
