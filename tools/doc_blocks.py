@@ -13,8 +13,8 @@ A block is written in a markdown file as
 
 The command is one of the repository's tools/*.py scripts with its arguments
 (paths relative to the repository), run with this Python from the repository
-root; nothing else is run. Files scanned: README.md and docs/*.md (or the
-files given with --files).
+root; nothing else is run. Files scanned: README.md, docs/*.md and
+benchmarks/RESULTS.md (or the files given with --files).
 """
 import argparse
 import glob
@@ -90,10 +90,11 @@ def process(path, write, root=ROOT):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("action", choices=["update", "check"])
-    ap.add_argument("--files", nargs="+", default=None, help="markdown files (default README.md, docs/*.md)")
+    ap.add_argument("--files", nargs="+", default=None, help="markdown files (default README.md, docs/*.md, benchmarks/RESULTS.md)")
     ap.add_argument("--root", default=ROOT, help=argparse.SUPPRESS)  # the tests' fixture repository
     a = ap.parse_args(argv)
-    files = a.files or [os.path.join(a.root, "README.md")] + sorted(glob.glob(os.path.join(a.root, "docs", "*.md")))
+    files = a.files or ([os.path.join(a.root, "README.md")] + sorted(glob.glob(os.path.join(a.root, "docs", "*.md")))
+                        + [p for p in [os.path.join(a.root, "benchmarks", "RESULTS.md")] if os.path.exists(p)])
     bad = 0
     try:
         for path in files:

@@ -49,6 +49,13 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0 and not r.stderr, f"after update: check passes ({r.stderr.strip()})")
     r = doc_blocks("update", root=tmp)
     check(r.returncode == 0 and not r.stdout and open(page).read() == text, "a current block is not rewritten")
+    os.makedirs(os.path.join(tmp, "benchmarks"))
+    with open(os.path.join(tmp, "benchmarks", "RESULTS.md"), "w") as f:
+        f.write("<!-- BEGIN generated: tools/table.py 3 -->\n<!-- END generated -->\n")
+    r = doc_blocks("check", root=tmp)
+    check(r.returncode == 1 and "benchmarks/RESULTS.md:1: stale block" in r.stderr,
+          f"benchmarks/RESULTS.md is scanned too ({r.stderr.strip()})")
+    doc_blocks("update", root=tmp)
 
     cases = [
         ("<!-- BEGIN generated: tools/table.py 1 -->\n| n |\n", "docs/page.md:1: BEGIN generated without"),
