@@ -21,8 +21,11 @@ The cause column gives measured terms, not guesses:
   (phi, Z, mu) are compared at equal measured I: our table interpolated,
   linearly in log I between its steady neighbours, to the paper-size point's
   I (the same wall speed gives a ~3 % higher I in the narrow cell); outside
-  our steady range, at the same point index, which the cause names. Exponents
-  and slopes are each table's own fit against its own I. Where a row differs from the paper, it says whether this term can
+  our steady range, at the same point index, which the cause names. The
+  exponents' term is the exponent of the ratio fast / paper-size at equal I
+  (the two tables' rates share their curvature in I, which a difference of
+  two separate fits would count as error); the Z phi/I slopes' term, each
+  table's local slope against its own I. Where a row differs from the paper, it says whether this term can
   account for the difference (same sign, |term| + 2 err >= |difference| - the
   paper's precision) or not. The term is measured only over the paper-size
   points' I range, which it names.
@@ -158,6 +161,32 @@ def _at_text(*flags):
     return "at equal I" if all(flags) else "same point, I outside the fast steady range"
 
 
+def _ratio_alpha(cheap, ref, j, key):
+    """The exponent of cheap / ref in I, fitted over ref's points j with cheap
+    interpolated to each one's I (_at_I): the difference of the two tables'
+    exponents, free of the curvature they share (neither is one power law, so
+    each own fit's error is mostly misfit). Its error is the larger of the
+    fit's scatter-scaled one and the one the points' own errors give (with a
+    few points the scatter can be small by chance). None with fewer than 3
+    such points."""
+    I, ratio, err = [], [], []
+    for n in j:
+        at = _at_I(cheap, float(ref["I"][n]), key)
+        r, er = float(ref[key][n]), float(ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[n])
+        if at is None or not (r > 0 and at[0] > 0 and math.isfinite(er) and math.isfinite(at[1])):
+            continue
+        I.append(float(ref["I"][n]))
+        ratio.append(at[0] / r)
+        err.append(at[0] / r * math.hypot(at[1] / at[0], er / r))
+    f = fit_or_none(fits.power_law, np.array(I), np.array(ratio), np.array(err)) if len(I) >= 3 else None
+    if not f:
+        return None
+    x, w = np.log(I), (np.array(ratio) / np.array(err)) ** 2  # weights 1 / sigma_log^2
+    e_abs = 1.0 / math.sqrt(float(np.sum(w * (x - np.sum(w * x) / np.sum(w)) ** 2)))
+    e_fit = f["errors"]["alpha"]
+    return f["params"]["alpha"], max(e_abs, e_fit if math.isfinite(e_fit) else 0.0), len(I)
+
+
 def _alpha(d, idx, key):
     f = fit_or_none(fits.power_law, d["I"][idx], d[key][idx], d[key + "_err"][idx])
     return (f["params"]["alpha"], f["errors"]["alpha"]) if f else (float("nan"), float("nan"))
@@ -209,8 +238,12 @@ def preset_terms(cheap, ref):
 
     t["Z"] = level_at(0, "Z", "")
     for key, name in (("gn_norm", "gn"), ("gs_norm", "gs")):
-        (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
-        t[name] = (ac - ar, math.hypot(ec, er), where)
+        ra = _ratio_alpha(cheap, ref, j, key)
+        if ra is not None:
+            t[name] = (ra[0], ra[1], f"{where}; exponent of fast / paper-size at equal I, {ra[2]} points")
+        else:
+            (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
+            t[name] = (ac - ar, math.hypot(ec, er), f"{where}; difference of the two fits")
     if len(i) >= 3:
         t["s1"] = (_slope(cheap, i[0], i[1]) - _slope(ref, j[0], j[1]), float("nan"),
                    f"local slope, fast - paper-size, I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[1]]:.2g}")

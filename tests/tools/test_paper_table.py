@@ -108,6 +108,26 @@ check(abs(same["mu1"][0] - (0.002 + 0.05 * math.log(1.03))) < 1e-12 and "outside
 check(abs(same["mu2"][0] - 0.002) < 1e-12 and "at equal I" in same["mu2"][2],
       f"inside the range at the top end: at equal I ({same['mu2'][0]:.6g})")
 
+# the exponents' term: two curved rate laws (local exponent rising with I, as measured)
+# whose ratio is I^0.05 up to a 1 % alternating scatter; the term is the ratio's exponent,
+# with an error set by that scatter, not by the shared curvature
+Iq = np.array([0.003, 0.03, 0.1, 0.3, 0.86])
+ref5 = loglin(Iq, [4, 12, 17, 21, 25], 0.0)
+ref5["gn_norm"] = 0.5 * np.exp(1.8 * np.log(Iq) + 0.08 * np.log(Iq) ** 2)
+ref5["gn_norm_err"] = 0.01 * ref5["gn_norm"]
+cheap5 = loglin(Iq, [4, 12, 17, 21, 25], 0.0)
+cheap5["gn_norm"] = ref5["gn_norm"] * Iq ** 0.05 * (1 + 0.01 * np.array([1, -1, 1, -1, 1]))
+cheap5["gn_norm_err"] = 0.01 * cheap5["gn_norm"]
+terms = pt.preset_terms(cheap5, ref5)
+old_err = math.hypot(pt._alpha(cheap5, np.arange(5), "gn_norm")[1], pt._alpha(ref5, np.arange(5), "gn_norm")[1])
+check(abs(terms["gn"][0] - 0.05) < 2 * terms["gn"][1] < 0.02 and "exponent of fast / paper-size" in terms["gn"][2],
+      f"exponent term from the ratio: {terms['gn'][0]:.4f} ± {terms['gn'][1]:.4f}, true 0.05 ({terms['gn'][2]})")
+lx = np.log(Iq)
+e_abs = 1 / math.sqrt(np.sum((lx - lx.mean()) ** 2) / (2 * 0.01 ** 2))  # equal sigma_log = sqrt(2) %
+check(terms["gn"][1] >= e_abs * (1 - 1e-9), f"the error is at least the points' own ({terms['gn'][1]:.4f} >= {e_abs:.4f})")
+check(terms["gn"][1] < old_err / 3,
+      f"its error is the ratio's scatter, not the shared curvature ({terms['gn'][1]:.4f} against {old_err:.4f})")
+
 # merge(): the rows of two paper-size tables, a point in both from the second; a missing column is NaN
 ta, tb = table(2.4, 1.7, 0.0, 3.6, 0.39), table(2.4, 1.7, 0.0, 3.6, 0.39)
 tb["point"] = np.array([21, 25, 4])
