@@ -125,7 +125,7 @@ set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECOD
 add_test(NAME test_paper_table COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_paper_table.py)
 set_tests_properties(test_paper_table PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
                      TIMEOUT 120 LABELS "tools")
-foreach(t test_friction_measures test_balance_drift test_compare_presets)
+foreach(t test_friction_measures test_balance_drift test_compare_presets test_breathing)
   add_test(NAME ${t} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/${t}.py)
   set_tests_properties(${t} PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 120 LABELS "tools")

@@ -54,7 +54,8 @@ def main():
         kind, point, seg = "pack", None, None
         lines = ["sweep pack: gap 0.01 lx 0.005 lz 0.005 dt 3e-06 walls_bottom 2 walls_top 2 flowing 6"]
     else:
-        kind, point, seg = "segment", int(os.path.basename(os.getcwd())[6:]), int(out[4:6])
+        here = os.path.basename(os.getcwd())  # a sweep's point_KK (tools/breathing.py: any directory)
+        kind, point, seg = "segment", int(here[6:]) if here.startswith("point_") else None, int(out[4:6])
         nseg = int(var["nseg"])
         diss = {m: 1.0 for m in sweep.COMPUTE_MEANS}
         diss.update({m + "_std": 0.01 for m in sweep.COMPUTE_MEANS})

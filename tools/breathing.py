@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Does the servo wall's breathing drive the normal dissipation? Continues a
+finished sweep point from its last restart with the piston's dashpot `zeta`
+of fix pressure/wall changed (docs/fix-pressure-wall.md; the sweeps use 1),
+for a few segments of the point's own length, and prints each new segment's
+block (mu_n, Gamma_n/Gamma~, mu7, Z, phi, the piston's rms velocity) next to
+the point's own steady-window mean at zeta = 1.
+
+  /usr/bin/python3 tools/breathing.py ds1 --preset fast --point 4 --zeta 10 --segments 2 \\
+      --work runs/ds1-fast --out runs/breathing/z10
+
+The point's directory is only read: the new segments go to --out (their
+logs, seg_KK.json numbered on from the point's own, restarts). Resumable:
+segments already in --out are kept.
+Blocks are recovered as in the sweep (sweep.py decumulate: the compute's
+statistics continue from the restart), so the first new block is a block of
+the new zeta alone. The piston's rms velocity is in units of sqrt(P/rho).
+"""
+import argparse
+import math
+import os
+import re
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep  # noqa: E402
+
+KEYS = ("mu_n", "gn_norm", "mu7_of_means", "Z", "phi", "piston_vy_rms")
+
+
+def patched_inputs(src, dst, zeta):
+    """A copy of the snapshot's inputs whose restart script gives fix walls `zeta`."""
+    if os.path.isdir(dst):
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst)
+    path = os.path.join(dst, "shear_restart.lmp")
+    text = open(path).read()
+    new, n = re.subn(r"^(fix walls all pressure/wall .*)$", rf"\1 zeta {zeta!r}", text, count=1, flags=re.M)
+    if n != 1:
+        raise SystemExit(f"breathing.py: {path} has no `fix walls all pressure/wall` line to give zeta")
+    open(path, "w").write(new)
+    return dst
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dataset")
+    ap.add_argument("--preset", required=True)
+    ap.add_argument("--point", type=int, required=True)
+    ap.add_argument("--zeta", type=float, required=True, help="the piston's dashpot, units A sqrt(rho P) (sweeps: 1)")
+    ap.add_argument("--segments", type=int, default=2)
+    ap.add_argument("--work", required=True, help="the sweep's work directory (read only)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--launcher", default="mpirun -np {np}", help="MPI launcher; {np} is replaced")
+    a = ap.parse_args(argv)
+    if a.zeta < 0 or not math.isfinite(a.zeta):
+        raise SystemExit(f"breathing.py: --zeta {a.zeta}: must be >= 0")
+    if a.segments < 1:
+        raise SystemExit(f"breathing.py: --segments {a.segments}: must be >= 1")
+    if not os.path.isdir(a.work):
+        raise SystemExit(f"breathing.py: --work {a.work}: no such sweep work directory")
+    sw = sweep.Sweep(a.dataset, a.preset, a.np, a.work, launcher=a.launcher, quiet=True)
+    pdir = os.path.join(sw.work, f"point_{a.point:02d}")
+    done = os.path.join(pdir, "point.json")
+    if not os.path.exists(done):
+        raise SystemExit(f"breathing.py: {done} is missing: --point {a.point} is not a finished point of {sw.work}")
+    own = sweep.read_segments(pdir)
+    last = os.path.join(pdir, f"seg_{len(own) - 1:02d}.restart")
+    if not os.path.exists(last):
+        raise SystemExit(f"breathing.py: {last} is missing: the point's last restart is needed")
+    row = sweep.read_json(done)
+    a.out = os.path.abspath(a.out)
+    os.makedirs(a.out, exist_ok=True)
+    sw.inputs = patched_inputs(sw.inputs, os.path.join(a.out, "inputs"), a.zeta)
+    # the new segments are numbered on from the point's own (seg_KK, KK >= its segment count)
+    new = []
+    while os.path.exists(os.path.join(a.out, f"seg_{len(own) + len(new):02d}.json")):
+        new.append(sweep.read_json(os.path.join(a.out, f"seg_{len(own) + len(new):02d}.json")))
+    while len(new) < a.segments:
+        k = len(own) + len(new)
+        restart_in = last if not new else os.path.join(a.out, f"seg_{k - 1:02d}.restart")
+        rc, text, elapsed = sw.liggghts("sweep_segment.lmp", a.out, dict(
+            restart_file=restart_in, vwall=repr(row["vwall"]), nseg=row["steps_per_segment"], every=row["every"],
+            restart_out=f"seg_{k:02d}.restart", nthermo=max(1, row["steps_per_segment"] // 5)), f"log.seg_{k:02d}")
+        if rc != 0:
+            raise SystemExit(f"breathing.py: segment {k} failed (log {a.out}/log.seg_{k:02d}): "
+                             f"{' | '.join(sweep.errors(text)[:2]) or f'exit {rc}'}")
+        seg = sweep.block_from_log(text)
+        seg.update(wall_time=elapsed, steps=row["steps_per_segment"])
+        sweep.write_json(os.path.join(a.out, f"seg_{k:02d}.json"), seg)
+        new.append(seg)
+        print(f"breathing.py: zeta {a.zeta:g} segment {k} done ({elapsed:.0f} s)", flush=True)
+    vref = sw.num["vref"]  # sqrt(P/rho) [m/s]
+    blocks = sweep.decumulate(own + new)[len(own):]
+    start = int(row["window_start"])
+    window = sweep.decumulate(own)[start:]
+    for b in blocks + window:
+        b["piston_vy_rms"] /= vref
+    print(f"# {a.dataset} {a.preset} point {a.point} (I = {row['I']:.4g}): zeta {a.zeta:g} after its segment "
+          f"{len(own) - 1}, against its window (segments {start}..{len(own) - 1}) at zeta 1")
+    print("| block | " + " | ".join(KEYS) + " |")
+    print("|---|" + "---|" * len(KEYS))
+    mean = {k: sum(b[k] for b in window) / len(window) for k in KEYS}
+    sd = {k: math.sqrt(sum((b[k] - mean[k]) ** 2 for b in window) / max(1, len(window) - 1)) for k in KEYS}
+    print("| zeta 1: window mean (block sd) | " + " | ".join(f"{mean[k]:.5g} ({sd[k]:.2g})" for k in KEYS) + " |")
+    for n, b in enumerate(blocks):
+        print(f"| zeta {a.zeta:g}: segment {len(own) + n} | " + " | ".join(f"{b[k]:.5g}" for k in KEYS) + " |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
