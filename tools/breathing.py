@@ -29,6 +29,17 @@ import sweep  # noqa: E402
 KEYS = ("mu_n", "gn_norm", "mu7_of_means", "Z", "phi", "piston_vy_rms")
 
 
+def mean_se(blocks):
+    """Table cells: each key's mean over the blocks ± its standard error (block scatter / sqrt(n))."""
+    cells = []
+    for k in KEYS:
+        v = [b[k] for b in blocks]
+        m = sum(v) / len(v)
+        se = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else math.nan
+        cells.append(f"{m:.4g} ± {se:.2g}")
+    return " | ".join(cells)
+
+
 def patched_inputs(src, dst, zeta):
     """A copy of the snapshot's inputs whose restart script gives fix walls `zeta`."""
     if os.path.isdir(dst):
@@ -102,11 +113,10 @@ def main(argv=None):
           f"{len(own) - 1}, against its window (segments {start}..{len(own) - 1}) at zeta 1")
     print("| block | " + " | ".join(KEYS) + " |")
     print("|---|" + "---|" * len(KEYS))
-    mean = {k: sum(b[k] for b in window) / len(window) for k in KEYS}
-    sd = {k: math.sqrt(sum((b[k] - mean[k]) ** 2 for b in window) / max(1, len(window) - 1)) for k in KEYS}
-    print("| zeta 1: window mean (block sd) | " + " | ".join(f"{mean[k]:.5g} ({sd[k]:.2g})" for k in KEYS) + " |")
+    print(f"| zeta 1: window mean ± se ({len(window)} blocks) | {mean_se(window)} |")
     for n, b in enumerate(blocks):
         print(f"| zeta {a.zeta:g}: segment {len(own) + n} | " + " | ".join(f"{b[k]:.5g}" for k in KEYS) + " |")
+    print(f"| zeta {a.zeta:g}: mean ± se ({len(blocks)} blocks) | {mean_se(blocks)} |")
     return 0
 
 

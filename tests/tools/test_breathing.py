@@ -80,7 +80,7 @@ with tempfile.TemporaryDirectory() as tmp:
           f"two new segments, numbered on from the point's {own} ({sorted(os.listdir(out))}; exit {p.returncode} "
           f"{p.stderr.strip()[-300:]})")
     check(f"| zeta 10: segment {own} |" in p.stdout and f"| zeta 10: segment {own + 1} |" in p.stdout
-          and "| zeta 1: window mean" in p.stdout, "the table: the point's window, then each new segment")
+          and "| zeta 1: window mean" in p.stdout and "| zeta 10: mean ± se (2 blocks) |" in p.stdout, "the table: the point's window, then each new segment")
     check(tree(os.path.join(work, "point_00")) == before, "the point's own directory is untouched")
     patched = open(os.path.join(out, "inputs", "shear_restart.lmp")).read()
     snap = open(os.path.join(work, "snapshot", "inputs", "shear_restart.lmp")).read()
