@@ -115,6 +115,12 @@ def main(argv=None):
         cost = "" if args.no_cost else f" {num(ra, 'wall_time') / num(rb, 'wall_time'):.3f} |"
         flag = "" if ra["steady"] == rb["steady"] == "1" else " (not steady)"
         lines.append(f"| {k}{flag} | {float(rb['I']):.3g} | " + " | ".join(cells) + " |" + cost)
+    if args.at_equal_I:
+        left = sorted(k for k in b if a[k] is None)
+        if left:  # said, not dropped silently: the table would look complete
+            lines.append(f"\nNot compared (I outside the steady range of {os.path.basename(args.cheap)}, which "
+                         f"needs steady points on both sides): point{'s' if len(left) > 1 else ''} "
+                         + ", ".join(f"{k} (I = {num(b[k], 'I'):.3g})" for k in left) + ".")
     text = "\n".join(lines)
     print(text)
     if args.md:

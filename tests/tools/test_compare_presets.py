@@ -50,6 +50,8 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and [ln.split(" | ")[0] for ln in body] == ["| 1", "| 2", "| 3"]
           and all(abs(float(ln.split(" | ")[2].split(" ± ")[0])) < 5e-4 for ln in body),
           f"--at-equal-I: no difference on the same law; point 9 (I = 0.001, below the cheap range) left out ({body})")
+    check("Not compared" in out and "point 9 (I = 0.001)" in out,
+          f"--at-equal-I: the point left out is named after the table ({out.splitlines()[-1]})")
     for args, needle in (([cheap, os.path.join(tmp, "nosuch.csv")], "cannot read the table"),
                          ([cheap, os.path.join(TOOLS, "sweep.py")], "is not a sweep table")):
         rc, out, err = run(*args)
