@@ -76,3 +76,53 @@ def scene_numbers(preset):
     vref = math.sqrt(P / rho)
     tc = 2.48 * d * math.sqrt(rho / kn) * (vref * math.sqrt(rho / kn)) ** (-0.2)
     return dict(kn=kn, dt=p["dtfrac"] * tc, vref=vref, tP=d * math.sqrt(rho / P))
+
+
+# What each preset is for (the docs' preset table, `sweep_config.py presets`).
+PRESET_USE = {
+    "paper": "the paper's cell; the reference",
+    "reduced": "the first committed sweeps (`results/*-reduced.csv`); softer grains",
+    "fast": "the paper's grains in a 1,000-grain cell: the sweeps of `results/*-fast.csv`",
+    "mid": "the cell-size study (docs/friction-measures.md)",
+    "tiny": "CI only",
+}
+
+
+def _num(x):
+    if isinstance(x, int):
+        return f"{x:,}"
+    e = math.log10(x) if x > 0 else 0.5
+    return f"1e{int(round(e))}" if x >= 1000 and abs(e - round(e)) < 1e-12 else f"{x:g}"
+
+
+def presets_markdown():
+    """The presets as a markdown table (docs/sweeps.md's generated block)."""
+    lines = ["| preset | grains | h/d | (k_n/P)^(2/3) | dt | segment | steady window | use |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, p in PRESETS.items():
+        window = (f">= {p['min_segments']} segments, >= {p['min_blocks']} drift-free blocks, "
+                  f">= {_num(p['min_window_tP'])} t_P, rel. error of mu <= {_num(100 * p['rel_err'])} %")
+        if p.get("momentum_tol") is not None:
+            window += f", walls' shear = bulk's within {_num(100 * p['momentum_tol'])} % or 2 se"
+        lines.append(f"| `{name}` | {_num(p['N'])} | {_num(p['hd'])} | {_num(p['stiff'])} | t_c/{_num(1 / p['dtfrac'])} "
+                     f"| {_num(p['seg_strain'])} strain, >= {_num(p['min_seg_time'])} t_P | {window} "
+                     f"| {PRESET_USE.get(name, '')} |")
+    return "\n".join(lines)
+
+
+def datasets_markdown():
+    """The data sets as a markdown table (docs/sweeps.md's generated block)."""
+    lines = ["| data set | points | I | restitution | mu_p |", "|---|---|---|---|---|"]
+    for name, d in DATASETS.items():
+        I = d["I"]
+        lines.append(f"| `{name}` | {len(I)} | {min(I):.3g} .. {max(I):.3g} | e = {_num(d['e_ref'])} at v = sqrt(P/rho) "
+                     f"| {_num(d['mu_p'])} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    import sys
+    what = sys.argv[1:] or ["presets"]
+    if what not in (["presets"], ["datasets"]):
+        raise SystemExit("sweep_config.py: give `presets` or `datasets` (the docs' tables, markdown)")
+    print(presets_markdown() if what == ["presets"] else datasets_markdown())
