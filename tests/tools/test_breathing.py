@@ -62,7 +62,7 @@ with tempfile.TemporaryDirectory() as tmp:
                      dict(gstar=1.0, gamman=1e8, e_ref=0.5, v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
     p = subprocess.run([PY, os.path.join(TOOLS, "sweep.py"), "run", "tiny", "--preset", "tiny", "--work", work,
                         "--csv", work + ".csv", "--points", "0", "--launcher", LAUNCHER],
-                       capture_output=True, text=True, env=env, timeout=300)
+                       capture_output=True, text=True, errors="replace", env=env, timeout=300)
     check(p.returncode == 0 and os.path.exists(os.path.join(work, "point_00", "point.json")),
           f"the fake sweep finishes point 0 (exit {p.returncode})")
     own = len(sweep.read_segments(os.path.join(work, "point_00")))
@@ -72,7 +72,7 @@ with tempfile.TemporaryDirectory() as tmp:
     def breathing(*args, point="0", zeta="10", segments="2", work_dir=work):
         return subprocess.run([PY, os.path.join(TOOLS, "breathing.py"), "tiny", "--preset", "tiny", "--point", point,
                                "--zeta", zeta, "--segments", segments, "--work", work_dir, "--out", out,
-                               "--launcher", LAUNCHER, *args], capture_output=True, text=True, env=env, timeout=300)
+                               "--launcher", LAUNCHER, *args], capture_output=True, text=True, errors="replace", env=env, timeout=300)
 
     p = breathing()
     names = [f"seg_{own:02d}.json", f"seg_{own + 1:02d}.json"]
