@@ -72,7 +72,8 @@ with tempfile.TemporaryDirectory() as tmp:
     def breathing(*args, point="0", zeta="10", segments="2", work_dir=work):
         return subprocess.run([PY, os.path.join(TOOLS, "breathing.py"), "tiny", "--preset", "tiny", "--point", point,
                                "--zeta", zeta, "--segments", segments, "--work", work_dir, "--out", out,
-                               "--launcher", LAUNCHER, *args], capture_output=True, text=True, errors="replace", env=env, timeout=300)
+                               "--launcher", LAUNCHER, *args],
+                              capture_output=True, text=True, errors="replace", env=env, timeout=300)
 
     p = breathing()
     names = [f"seg_{own:02d}.json", f"seg_{own + 1:02d}.json"]
