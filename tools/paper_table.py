@@ -25,8 +25,8 @@ The cause column gives measured terms, not guesses:
   exponents' term is the exponent of the ratio fast / paper-size at equal I
   (the two tables' rates share their curvature in I, which a difference of
   two separate fits would count as error); the Z phi/I slopes' term, each
-  table's local slope against its own I. Where a row differs from the paper, it says whether this term can
-  account for the difference (same sign, |term| + 2 err >= |difference| - the
+  table's local slope against its own I. Where a row differs from the paper,
+  it says whether this term can account for the difference (same sign, |term| + 2 err >= |difference| - the
   paper's precision) or not. The term is measured only over the paper-size
   points' I range, which it names.
 - definition: for phi, the paper's "maximum quasi-static value" is a measured
@@ -128,22 +128,29 @@ def _common(cheap, ref):
     return np.array([pc.index(k) for k in both], int), np.array([pr.index(k) for k in both], int)
 
 
+def _err(d, key):
+    """The errors of key in table d; NaN where the table has none."""
+    return d.get(key + "_err", np.full(len(d["I"]), np.nan))
+
+
 def _diff(cheap, ref, i, j, key):
-    e = math.hypot(cheap.get(key + "_err", np.full(len(cheap["I"]), np.nan))[i],
-                   ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[j])
+    e = math.hypot(_err(cheap, key)[i], _err(ref, key)[j])
     return float(cheap[key][i] - ref[key][j]), e
 
 
 def _at_I(d, I, key):
     """d's value of key and its error at inertial number I, linear in log I
     between d's two steady neighbours; None outside d's steady range."""
-    s = (d["steady"] == 1) & np.isfinite(d[key]) & (d["I"] > 0)
-    Is, order = d["I"][s], np.argsort(d["I"][s])
-    if len(Is) < 2 or not Is.min() <= I <= Is.max():
+    Is, v = steady(d, "I", key)
+    if len(Is):
+        e = _err(d, key)[d["steady"] == 1]
+        keep = np.isfinite(v) & (Is > 0)
+        order = np.argsort(Is[keep])
+        Is, v, e = Is[keep][order], v[keep][order], e[keep][order]
+    if len(Is) < 2 or not Is[0] <= I <= Is[-1]:
         return None
-    x = np.log(Is[order])
-    err = d.get(key + "_err", np.full(len(d["I"]), np.nan))[s][order]
-    return float(np.interp(math.log(I), x, d[key][s][order])), float(np.interp(math.log(I), x, err))
+    x = np.log(Is)
+    return float(np.interp(math.log(I), x, v)), float(np.interp(math.log(I), x, e))
 
 
 def _level(cheap, ref, i, j, key):
@@ -153,8 +160,7 @@ def _level(cheap, ref, i, j, key):
     at = _at_I(cheap, float(ref["I"][j]), key)
     if at is None:
         return _diff(cheap, ref, i, j, key) + (False,)
-    e_ref = ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[j]
-    return at[0] - float(ref[key][j]), math.hypot(at[1], e_ref), True
+    return at[0] - float(ref[key][j]), math.hypot(at[1], _err(ref, key)[j]), True
 
 
 def _at_text(*flags):
@@ -172,7 +178,7 @@ def _ratio_alpha(cheap, ref, j, key):
     I, ratio, err = [], [], []
     for n in j:
         at = _at_I(cheap, float(ref["I"][n]), key)
-        r, er = float(ref[key][n]), float(ref.get(key + "_err", np.full(len(ref["I"]), np.nan))[n])
+        r, er = float(ref[key][n]), float(_err(ref, key)[n])
         if at is None or not (r > 0 and at[0] > 0 and math.isfinite(er) and math.isfinite(at[1])):
             continue
         I.append(float(ref["I"][n]))

@@ -52,17 +52,15 @@ PRESETS = {
                  max_segments=12, min_blocks=4, rel_err=0.02,
                  min_window_tP=40, max_tP=400, wall_tol=0.05, samples_per_segment=400, momentum_tol=0.02,
                  balance_block_tP=10),
-    # the cross-section between them: `fast` with 3,000 grains (an 11 x 11 d
-    # cell), for the cell-size term of docs/friction-measures.md
-    "mid": dict(N=3000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
-                max_segments=12, min_blocks=4, rel_err=0.02,
-                min_window_tP=40, max_tP=400, wall_tol=0.05, samples_per_segment=400, momentum_tol=0.02,
-                balance_block_tP=10),
     # CI: a few hundred grains, short segments
     "tiny": dict(N=300, hd=6, stiff=1e3, dtfrac=0.05, seg_strain=0.25, min_seg_time=0.5, min_segments=3,
                  max_segments=3, min_blocks=2, rel_err=1.0,
                  min_window_tP=0, max_tP=0, wall_tol=10.0, samples_per_segment=50),
 }
+
+# the cross-section between `fast` and `paper`: `fast` with 3,000 grains (an
+# 11 x 11 d cell), for the cell-size term of docs/friction-measures.md
+PRESETS["mid"] = dict(PRESETS["fast"], N=3000)
 
 # Fixed scene parameters (shear_params.lmp defaults).
 SCENE = dict(d=1e-3, rho=2500.0, P=1000.0)
