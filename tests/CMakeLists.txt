@@ -14,8 +14,11 @@ add_executable(core_tests
   core/test_timestep_guard.cpp
   core/test_layer_geometry.cpp
   core/test_kinetic_stress.cpp
-  core/test_dissipation_sample.cpp)
+  core/test_dissipation_sample.cpp
+  core/test_output_layout.cpp
+  core/test_sample_sums.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
+target_compile_definitions(core_tests PRIVATE FRICTION_LAYOUT1_KEYS="${CMAKE_CURRENT_SOURCE_DIR}/core/layout1_keys.txt")
 include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS core)
 

@@ -22,6 +22,7 @@
 #include "core/arg_error.h"
 #include "style_error.h"
 #include "core/columns.h"
+#include "core/output_layout.h"
 
 using namespace LAMMPS_NS;
 
@@ -31,10 +32,19 @@ void ComputeDissipation::construct(const std::vector<std::string>& tokens, frict
   } catch (const friction::ArgError& e) {
     fail(e.what());
   }
+  // the published outputs: the full layout, or the keys of keyword values / profile_values
+  try {
+    vector_at_ = args_.values.empty() ? std::vector<int>() : friction::diss::vector_layout().layout.select(args_.values, "values");
+    profile_at_ = args_.profile_values.empty() ? std::vector<int>()
+                                               : friction::profile_layout().select(args_.profile_values, "profile_values");
+  } catch (const friction::ArgError& e) {
+    fail(e.what());
+  }
   vector_flag = 1;
-  size_vector = friction::diss::kVectorSize;
+  size_vector = vector_at_.empty() ? friction::diss::kVectorSize : static_cast<int>(vector_at_.size());
   extvector = 0;
   vector = new double[size_vector]();
+  full_vector_.assign(friction::diss::kVectorSize, 0.0);
   stats_ = friction::DissipationStatistics(args_.profile_bins);
   char bounds[96];
   std::snprintf(bounds, sizeof bounds, ", layer %.17g %.17g", args_.layer_lo, args_.layer_hi);
@@ -47,10 +57,10 @@ void ComputeDissipation::construct(const std::vector<std::string>& tokens, frict
   if (args_.profile_bins > 0) {
     array_flag = 1;
     size_array_rows = args_.profile_bins;
-    size_array_cols = friction::profile::kNumColumns;
+    size_array_cols = profile_at_.empty() ? friction::profile::kNumColumns : static_cast<int>(profile_at_.size());
     extarray = 0;
     memory->create(array, size_array_rows, size_array_cols, "dissipation:array");
-    stats_.profile.columns(array);
+    stats_.profile.columns(array, profile_at_);
   }
 
   // The sampler fix: post_force of sample steps calls sample().
@@ -118,6 +128,7 @@ void ComputeDissipation::init() {
            std::to_string(domain->boxhi[1]) + ")");
   }
   find_gran_walls();
+  print_output_map();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
 }
 
@@ -167,17 +178,35 @@ void ComputeDissipation::end_of_run() {
 
 void ComputeDissipation::compute_vector() {
   invoked_vector = update->ntimestep;
-  stats_.vector(vector);
+  double* full = full_vector_.data();
+  stats_.vector(full);
   // the same value on every rank (scripts may branch on it): the slowest rank's share
   const double elapsed = first_sample_wall_ >= 0 ? MPI_Wtime() - first_sample_wall_ : 0.0;
   const double share = elapsed > 0 ? sample_time_ / elapsed : 0.0;
-  MPI_Allreduce(&share, &vector[2 * friction::diss::kNumSample + friction::diss::kTimeShare], 1, MPI_DOUBLE,
+  MPI_Allreduce(&share, &full[friction::diss::vector_layout().extra_at[friction::diss::kTimeShare]], 1, MPI_DOUBLE,
                 MPI_MAX, world);
+  for (int k = 0; k < size_vector; ++k) vector[k] = full[vector_at_.empty() ? k : vector_at_[k]];
 }
 
 void ComputeDissipation::compute_array() {
   invoked_array = update->ntimestep;
-  stats_.profile.columns(array);
+  stats_.profile.columns(array, profile_at_);
+}
+
+void ComputeDissipation::print_output_map() {
+  if (map_printed_) return;
+  map_printed_ = true;
+  if (comm->me != 0) return;
+  const std::string c = "c_" + std::string(id);
+  std::string text = "compute dissipation " + std::string(id) + ": vector of " + std::to_string(size_vector) +
+                     " values" + (vector_at_.empty() ? " (layout 1, docs/compute-dissipation.md)" : " (keyword values)") +
+                     ":\n" + friction::diss::vector_layout().layout.map_text(c, vector_at_);
+  if (array_flag)
+    text += "compute dissipation " + std::string(id) + ": array of " + std::to_string(size_array_rows) +
+            " bins x " + std::to_string(size_array_cols) + " columns:\n" +
+            friction::profile_layout().map_text(c + "[bin]", profile_at_);
+  if (screen) std::fputs(text.c_str(), screen);
+  if (logfile) std::fputs(text.c_str(), logfile);
 }
 
 std::vector<double> ComputeDissipation::statistics() const { return stats_.to_array(); }

@@ -4,6 +4,7 @@
 //
 //   compute ID group-ID dissipation [wall FIX_ID] [start N] [every N] [profile N]
 //                                   [tangential_damping on|off] [limitForce on|off]
+//                                   [values KEY ...] [profile_values KEY ...] (core/dissipation_args.h)
 //
 // group-ID is the flowing layer. On sample steps (start, start+every, ...) an
 // internal fix (style dissipation/sampler, created by this compute) calls
@@ -40,6 +41,7 @@
 #include "core/dissipation_sample.h"
 #include "core/dissipation_statistics.h"
 #include "core/restitution.h"
+#include "core/sample_sums.h"
 
 namespace LAMMPS_NS {
 
@@ -153,7 +155,8 @@ class ComputeDissipation : public Compute {
   void check_group_without_walls() const;
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
-  void gather_second_stage(const friction::SampleGeometry& g, std::vector<double>& buf) const;
+  void gather_second_stage(friction::SecondStageSums& sums) const;  // stage 2, contacts and grains
+  void check_finite(const std::vector<double>& sums, const char* what) const;  // ERROR on a blow-up
 
   std::string sampler_id_;
   class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
@@ -162,12 +165,17 @@ class ComputeDissipation : public Compute {
 
   std::vector<StoredContact> stored_;  // contacts of the pending sample
   friction::SampleInput force_pass_;   // this rank's part of stage 1 from the force pass
-  // buffers of the sample, kept between samples (no allocation per sample)
-  mutable std::vector<friction::MomentumSums> kin_all_, kin_edge_, prof_mom_;
-  std::vector<double> stage2_local_, stage2_global_;
+  // reduction buffers of the sample, kept between samples
+  std::vector<double> stage1_local_, stage1_global_, stage2_local_, stage2_global_;
   bool pending_ = false;
 
   friction::DissipationStatistics stats_;
+  // published outputs: positions in the full layouts of keyword values /
+  // profile_values (output_layout.h); empty: the full layout
+  std::vector<int> vector_at_, profile_at_;
+  std::vector<double> full_vector_;  // the full vector, from which `vector` is selected
+  bool map_printed_ = false;
+  void print_output_map();  // the key of each c_ID[n] in the log, at the first init
   double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
   double run_phi_sum_ = 0;
   friction::LayerSpec layer_;  // where the layer comes from (init)

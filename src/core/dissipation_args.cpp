@@ -1,7 +1,10 @@
 #include "dissipation_args.h"
 
+#include <algorithm>
+
 #include "arg_error.h"
 #include "arg_parse.h"
+#include "output_layout.h"
 
 namespace friction {
 
@@ -12,6 +15,17 @@ bool parse_on_off(const std::string& key, const std::string& v) {
   throw ArgError(key, "expected 'on' or 'off', got '" + v + "'");
 }
 
+// The keywords of the style: a list of keys (values, profile_values) ends at the next one.
+const char* const kKeywords[] = {"wall", "wall_groups", "layer", "start", "every", "tangential_damping",
+                                 "limitForce", "limit_damping", "profile", "impact_velocity", "values",
+                                 "profile_values", "timestep_check"};
+}  // namespace
+
+bool is_dissipation_keyword(const std::string& s) {
+  return std::find(std::begin(kKeywords), std::end(kKeywords), s) != std::end(kKeywords);
+}
+
+namespace {
 // the n-th value after keyword args[i] (n = 1, 2)
 const std::string& nth_value(const std::vector<std::string>& args, std::size_t i, std::size_t n) {
   if (i + n >= args.size())
@@ -75,11 +89,23 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args, Dis
     } else if (key == "impact_velocity") {
       out.impact_velocity = parse_number(key, value_after(args, i));
       if (!(out.impact_velocity > 0.0)) throw ArgError(key, "must be > 0, got " + value_after(args, i));
+    } else if (key == "values" || key == "profile_values") {
+      const bool vec = key == "values";
+      std::vector<std::string>& list = vec ? out.values : out.profile_values;
+      if (!list.empty()) throw ArgError(key, "given twice");
+      list = (vec ? diss::vector_layout().layout : profile_layout()).keys_after(args, i, is_dissipation_keyword);
+      used = 1 + list.size();
+    } else if (key == "timestep_check") {
+      const std::string& v = value_after(args, i);
+      if (v != "warn" && v != "error") throw ArgError(key, "expected 'warn' or 'error', got '" + v + "'");
+      out.timestep_error = v == "error";
     } else {
       throw ArgError(key, "unknown keyword");
     }
     i += used;
   }
+  if (!out.profile_values.empty() && out.profile_bins == 0)
+    throw ArgError("profile_values", "needs keyword profile N (the number of bins)");
   return out;
 }
 

@@ -3,6 +3,7 @@
 //   [wall FIX_ID | wall_groups BOTTOM TOP | layer YLO YHI] [start N] [every N]
 //   [profile N] [impact_velocity V] [tangential_damping on|off]
 //   [limitForce on|off] (LIGGGHTS) or [limit_damping on|off] (LAMMPS)
+//   [values KEY ...] [profile_values KEY ...] [timestep_check warn|error]
 #pragma once
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@ struct DissipationArgs {
   bool limit_force = false;
   int profile_bins = 0;            // bins of the profile array across the layer; 0: no array
   double impact_velocity = 0.0;    // the time-step guard's impact speed [length/time]; 0: from the scene
+  // keyword values: the vector's keys in the user's order (output_layout.h); empty: the full layout
+  std::vector<std::string> values;
+  std::vector<std::string> profile_values;  // keyword profile_values: the array's columns; empty: all
+  // keyword timestep_check: a time step beyond velocity Verlet's stability for
+  // the law is a WARNING (default) or, with `error`, stops the run
+  bool timestep_error = false;
   bool has_walls() const { return !wall_fix.empty() || !wall_bottom.empty(); }
 };
 inline constexpr int kMaxProfileBins = 10000;
@@ -30,6 +37,9 @@ inline constexpr int kMaxProfileBins = 10000;
 // Which engine's pair style the compute reads: the keyword that declares the
 // clipping of an attractive normal force is the pair style's own name for it.
 enum class DissipationEngine { kLiggghts, kLammps };
+
+// A keyword of the style (a list of keys after `values` ends at one).
+bool is_dissipation_keyword(const std::string& s);
 
 // Throws ArgError naming the offending keyword.
 DissipationArgs parse_dissipation_args(const std::vector<std::string>& args,

@@ -38,49 +38,49 @@ void ProfileAccumulator::add_sample(const double* raw, const SampleGeometry& g) 
   height_sum_ += g.layer.length();
 }
 
-void ProfileAccumulator::columns(double** out) const {
+void ProfileAccumulator::columns(double** out, const std::vector<int>& cols) const {
   using namespace profile;
-  for (int b = 0; b < n_; ++b)
-    for (int k = 0; k < kNumColumns; ++k) out[b][k] = 0.0;
-  if (!(samples_ > 0.0)) {  // no sample yet: nothing measured
-    for (int b = 0; b < n_; ++b) {
-      for (int k = 0; k < kNumColumns; ++k) out[b][k] = std::nan("");
-      out[b][kY] = (b + 0.5) / n_;
-    }
-    return;
-  }
-  auto mean = [&](int b, int m) { return sums_[b * kNumMeans + m] / samples_; };
-  auto ratio = [](double a, double c) { return c > 0.0 ? a / c : 0.0; };
-  std::vector<double> vx(n_);
-  for (int b = 0; b < n_; ++b) vx[b] = ratio(mean(b, mPx), mean(b, mMass));
-  const double dy = height_sum_ / samples_ / n_;
+  const int ncols = cols.empty() ? kNumColumns : static_cast<int>(cols.size());
+  double row[kNumColumns];
   for (int b = 0; b < n_; ++b) {
-    double* o = out[b];
-    const double v = mean(b, mVolume);
-    o[kY] = (b + 0.5) / n_;
-    o[kGrains] = mean(b, mGrains);
-    o[kPhi] = ratio(mean(b, mSolid), v);
-    o[kVx] = vx[b];
-    if (n_ > 1 && dy > 0.0) {
-      const int lo = b > 0 ? b - 1 : 0, hi = b < n_ - 1 ? b + 1 : n_ - 1;
-      o[kShearRate] = (vx[hi] - vx[lo]) / ((hi - lo) * dy);
-    }
-    o[kTemperature] = ratio(mean(b, mKinTrace), 3.0 * mean(b, mMass));
-    o[kSigmaYYContact] = ratio(mean(b, mLfYY), v);
-    o[kSigmaYXContact] = ratio(mean(b, mLfYX), v);
-    o[kSigmaYYKin] = ratio(mean(b, mKinYY), v);
-    o[kSigmaYXKin] = ratio(mean(b, mKinYX), v);
-    o[kSigmaYYTotal] = o[kSigmaYYContact] + o[kSigmaYYKin];
-    o[kSigmaYXTotal] = o[kSigmaYXContact] + o[kSigmaYXKin];
-    o[kMuTotal] = ratio(o[kSigmaYXTotal], o[kSigmaYYTotal]);
-    o[kZ] = ratio(2.0 * mean(b, mContacts), mean(b, mGrains));
-    o[kDissN] = ratio(mean(b, mGammaN), v);
-    o[kDissS] = ratio(mean(b, mGammaS), v);
-    o[kDissT] = ratio(mean(b, mGammaT), v);
-    o[kStick] = ratio(mean(b, mStick), v);
-    o[kWork] = o[kDissN] + o[kDissS] + o[kDissT] + o[kStick];
-    o[kMu6Local] = ratio(o[kWork], o[kSigmaYYTotal] * std::fabs(o[kShearRate]));
+    bin_columns(b, row);
+    for (int k = 0; k < ncols; ++k) out[b][k] = row[cols.empty() ? k : cols[k]];
   }
+}
+
+void ProfileAccumulator::bin_columns(int b, double* o) const {
+  using namespace profile;
+  const double nan = std::nan("");
+  for (int k = 0; k < kNumColumns; ++k) o[k] = nan;
+  o[kY] = (b + 0.5) / n_;
+  if (!(samples_ > 0.0)) return;  // no sample yet: nothing measured
+  auto mean = [&](int bin, int m) { return sums_[bin * kNumMeans + m] / samples_; };
+  auto ratio = [nan](double a, double c) { return c > 0.0 ? a / c : nan; };
+  auto vx = [&](int bin) { return ratio(mean(bin, mPx), mean(bin, mMass)); };
+  const double dy = height_sum_ / samples_ / n_;
+  const double v = mean(b, mVolume);
+  o[kGrains] = mean(b, mGrains);
+  o[kPhi] = ratio(mean(b, mSolid), v);
+  o[kVx] = vx(b);
+  if (n_ > 1 && dy > 0.0) {
+    const int lo = b > 0 ? b - 1 : 0, hi = b < n_ - 1 ? b + 1 : n_ - 1;
+    o[kShearRate] = (vx(hi) - vx(lo)) / ((hi - lo) * dy);
+  }
+  o[kTemperature] = ratio(mean(b, mKinTrace), 3.0 * mean(b, mMass));
+  o[kSigmaYYContact] = ratio(mean(b, mLfYY), v);
+  o[kSigmaYXContact] = ratio(mean(b, mLfYX), v);
+  o[kSigmaYYKin] = ratio(mean(b, mKinYY), v);
+  o[kSigmaYXKin] = ratio(mean(b, mKinYX), v);
+  o[kSigmaYYTotal] = o[kSigmaYYContact] + o[kSigmaYYKin];
+  o[kSigmaYXTotal] = o[kSigmaYXContact] + o[kSigmaYXKin];
+  o[kMuTotal] = ratio(o[kSigmaYXTotal], o[kSigmaYYTotal]);
+  o[kZ] = ratio(2.0 * mean(b, mContacts), mean(b, mGrains));
+  o[kDissN] = ratio(mean(b, mGammaN), v);
+  o[kDissS] = ratio(mean(b, mGammaS), v);
+  o[kDissT] = ratio(mean(b, mGammaT), v);
+  o[kStick] = ratio(mean(b, mStick), v);
+  o[kWork] = o[kDissN] + o[kDissS] + o[kDissT] + o[kStick];
+  o[kMu6Local] = ratio(o[kWork], o[kSigmaYYTotal] * std::fabs(o[kShearRate]));
 }
 
 std::vector<double> ProfileAccumulator::to_array() const {

@@ -52,12 +52,15 @@ class ProfileAccumulator {
   double samples() const { return samples_; }
   // raw[b * kNumRawFields + field]; g: the sample's geometry (bins over g.layer)
   void add_sample(const double* raw, const SampleGeometry& g);
-  // out[b][profile::kNumColumns]: bin b's columns from the running means (0 before any sample)
-  void columns(double** out) const;
+  // out[b][k]: bin b's column cols[k] (profile_columns.def; cols empty: every
+  // column in order) from the running means; NaN where undefined (no grains
+  // in a bin: no velocity, Z, temperature) and before any sample
+  void columns(double** out, const std::vector<int>& cols = {}) const;
   std::vector<double> to_array() const;
   bool from_array(const double* in, int n);  // false if the size or the bin count differs
 
  private:
+  void bin_columns(int b, double* out) const;  // every column of bin b
   enum Mean : int { mGrains = 0, mSolid, mMass, mPx, mKinYY, mKinYX, mKinTrace, mLfYY, mLfYX, mContacts,
                     mGammaN, mGammaS, mGammaT, mStick, mVolume, kNumMeans };
   int n_ = 0;

@@ -43,24 +43,10 @@ SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, con
   g.volume = area * h;
   g.d = mean_diameter(in.grains.solid_volume, in.grains.n);
   g.slab = inner_slab(g.layer, g.d, walls);
-  const GrainSums& s = in.grains;
-  if (s.n > 0.0) {
-    const double y_mid = s.y / s.n;
-    const double y_var = s.yy / s.n - y_mid * y_mid;
-    g.gammadot_profile = y_var > 0 ? (s.yvx / s.n - y_mid * s.vx / s.n) / y_var : 0.0;
-  }
-  g.shear_rate = walls ? (g.v_top - g.v_bottom) / h : g.gammadot_profile;
+  g.walls = walls;
+  g.shear_rate = walls ? (g.v_top - g.v_bottom) / h : 0.0;  // without walls: set_profile_slope() in stage 2
   g.kinetic_bins = {g.layer.lo, g.layer.hi, bins_of_diameter(h, g.d)};
   return g;
-}
-
-StressWeights stress_weights(const SampleGeometry& g, const LayerSpec& spec, double y_i, double y_j) {
-  StressWeights w;
-  if (spec.kind != LayerKind::kBox) {
-    w.slab = branch_fraction(y_i, y_j, g.slab.lo, g.slab.hi);
-    w.layer = branch_fraction(y_i, y_j, g.layer.lo, g.layer.hi);
-  }
-  return w;
 }
 
 SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const ContactSums& c,
@@ -101,21 +87,28 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   out.contact_work = fq.total_dissipation + c.stick;
   out.gdot_v = std::fabs(fs.shear_rate) * g.volume;  // (v_top - v_bottom) A between walls
   double* q = out.column;
-  q[kMu7] = fq.mu_stress;
-  q[kMu6] = fq.mu_eq4_work;
-  q[kMu6Paper] = fq.mu_eq6_paper;
-  q[kMuN] = fq.mu_n;
-  q[kMuS] = fq.mu_s_paper;
-  q[kMuSActual] = fq.mu_s_actual;
-  q[kZ] = fq.z;
-  q[kPhi] = fq.phi;
-  q[kI] = fq.inertial_number;
+  // A ratio whose denominator is not positive is undefined in this sample:
+  // NaN, left out of that column's statistics (dissipation_statistics.h).
+  const double nan = std::nan("");
+  auto defined = [nan](bool ok, double x) { return ok ? x : nan; };
+  const bool stress = fq.pressure > 0.0 && fs.density > 0.0;  // sigma_yy and rho: I, Gamma~, Eq. 7
+  const bool rate = fs.shear_rate != 0.0 && g.volume > 0.0;   // Eq. 4's |gammadot| V
+  const bool eq6 = fq.inertial_number > 0.0 && fq.gamma_tilde > 0.0;  // Eq. 6's Z phi / I and Gamma~
+  q[kMu7] = defined(fq.pressure > 0.0, fq.mu_stress);
+  q[kMu6] = defined(fq.pressure > 0.0 && rate, fq.mu_eq4_work);
+  q[kMu6Paper] = defined(eq6, fq.mu_eq6_paper);
+  q[kMuN] = defined(eq6, fq.mu_n);
+  q[kMuS] = defined(eq6, fq.mu_s_paper);
+  q[kMuSActual] = defined(eq6, fq.mu_s_actual);
+  q[kZ] = defined(fs.n_grains > 0.0, fq.z);
+  q[kPhi] = defined(g.volume > 0.0, fq.phi);
+  q[kI] = defined(stress, fq.inertial_number);
   q[kGammadot] = fs.shear_rate;
-  q[kGnNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_n / fq.gamma_tilde : 0.0;
-  q[kGsNorm] = fq.gamma_tilde > 0 ? fq.mean_gamma_s_paper / fq.gamma_tilde : 0.0;
-  q[kGammaTilde] = fq.gamma_tilde;
-  q[kZphiOverI] = fq.zphi_over_i;
-  q[kSlidingFrac] = fq.sliding_fraction;
+  q[kGnNorm] = defined(fq.gamma_tilde > 0, fq.mean_gamma_n / fq.gamma_tilde);
+  q[kGsNorm] = defined(fq.gamma_tilde > 0, fq.mean_gamma_s_paper / fq.gamma_tilde);
+  q[kGammaTilde] = defined(fq.pressure >= 0.0 && fs.density > 0.0, fq.gamma_tilde);
+  q[kZphiOverI] = defined(eq6, fq.zphi_over_i);
+  q[kSlidingFrac] = defined(in.n_contacts > 0.0, fq.sliding_fraction);
   q[kSigmaYY] = fq.pressure;
   q[kSigmaYX] = fq.shear_stress;
   q[kDissTotal] = fq.total_dissipation;
@@ -135,18 +128,18 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kSigmaYXKin] = fq.shear_kinetic;
   q[kSigmaYYTotal] = fq.pressure_total;
   q[kSigmaYXTotal] = fq.shear_total;
-  q[kMuTotal] = fq.mu_total;
-  q[kMu6Total] = fq.mu_eq4_total;
+  q[kMuTotal] = defined(fq.pressure_total > 0.0, fq.mu_total);
+  q[kMu6Total] = defined(fq.pressure_total > 0.0 && rate, fq.mu_eq4_total);
   double layer_sigma[3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) layer_sigma[a][b] = g.volume > 0 ? c.layer_lf[a][b] / g.volume : 0.0;
   q[kSigmaYYLayer] = layer_sigma[1][1];
   q[kSigmaYXLayer] = shear_in_flow_sense(layer_sigma, fs.shear_rate);
-  q[kMu7Layer] = layer_sigma[1][1] > 0 ? q[kSigmaYXLayer] / layer_sigma[1][1] : 0.0;
-  q[kTemperature] = slab_mass > 0 ? (fluct[kXX] + fluct[kYY] + fluct[kZZ]) / (3.0 * slab_mass) : 0.0;
+  q[kMu7Layer] = defined(layer_sigma[1][1] > 0, q[kSigmaYXLayer] / layer_sigma[1][1]);
+  q[kTemperature] = defined(slab_mass > 0, (fluct[kXX] + fluct[kYY] + fluct[kZZ]) / (3.0 * slab_mass));
   const GranWallSums& w = in.gran_walls;
   q[kWgNc] = w.n_contacts;
-  q[kWgSlidingFrac] = w.n_contacts > 0 ? w.n_sliding / w.n_contacts : 0.0;
+  q[kWgSlidingFrac] = defined(w.n_contacts > 0, w.n_sliding / w.n_contacts);
   q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t;
   q[kWgGammaNSum] = w.gamma_n;
   q[kWgGammaSSum] = w.gamma_s_paper;

@@ -29,7 +29,6 @@ struct GrainSums {
   double n = 0.0;             // grains
   double solid_volume = 0.0;  // sum 4/3 pi r^3
   double mass = 0.0;
-  double y = 0.0, vx = 0.0, yy = 0.0, yvx = 0.0;  // sums of y, v_x, y^2, y v_x
   double kinetic = 0.0;       // translational + rotational kinetic energy
 };
 
@@ -73,9 +72,16 @@ struct SampleGeometry {
   double v_top = 0.0, v_bottom = 0.0;  // walls' x velocities (0 without walls)
   bool detached = false;   // a wall touched no grain of the group
   bool top_touched = false, bottom_touched = false;
+  bool walls = false;      // the layer is bounded by walls of grains
   double shear_rate = 0.0;        // (v_top - v_bottom) / h between walls, else the profile slope
-  double gammadot_profile = 0.0;  // least-squares slope of v_x(y) over the group's grains
+  double gammadot_profile = 0.0;  // least-squares slope of v_x(y) over the group's grains (stage 2)
   BinGrid kinetic_bins;    // the velocity profile the kinetic stress subtracts
+  // Stage 2's slope of v_x(y) (sample_sums.h): gammadot_profile, and the
+  // shear rate where no walls give one.
+  void set_profile_slope(double slope) {
+    gammadot_profile = slope;
+    if (!walls) shear_rate = slope;
+  }
 };
 
 // Where the layer comes from: the box (no keyword; V is the whole box), fixed
@@ -102,12 +108,22 @@ struct ContactSums {
 };
 
 // Weights of one contact whose branch vector runs from y_i to y_j: its
-// fraction inside the slab and inside the layer (1 and 1 for the box, where a
-// periodic y would make fractions meaningless).
+// fraction inside the slab and inside the layer (branch_fraction; 1 and 1
+// without `fractions`, for the box, where a periodic y would make fractions
+// meaningless). A contact wholly inside the slab, most of them, has 1 and 1
+// without a division.
 struct StressWeights {
   double slab = 1.0, layer = 1.0;
 };
-StressWeights stress_weights(const SampleGeometry& g, const LayerSpec& spec, double y_i, double y_j);
+inline StressWeights stress_weights(const SampleGeometry& g, bool fractions, double y_i, double y_j) {
+  StressWeights w;
+  const bool inside = y_i >= g.slab.lo && y_i <= g.slab.hi && y_j >= g.slab.lo && y_j <= g.slab.hi;
+  if (fractions && !inside) {
+    w.slab = branch_fraction(y_i, y_j, g.slab.lo, g.slab.hi);
+    w.layer = branch_fraction(y_i, y_j, g.layer.lo, g.layer.hi);
+  }
+  return w;
+}
 
 struct SampleValues {
   double column[diss::kNumSample] = {};

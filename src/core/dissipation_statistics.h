@@ -20,7 +20,7 @@ class DissipationStatistics {
   explicit DissipationStatistics(int profile_bins = 0);
 
   void add(const SampleValues& v, bool detached);
-  double samples() const { return stats_[0].count(); }
+  double samples() const { return samples_; }
   const double* last() const { return last_; }  // columns of the last sample (0 before any)
 
   // The kVectorSize values of the vector; kTimeShare is left 0 (the adapter's).
@@ -35,7 +35,11 @@ class DissipationStatistics {
   std::string label;
 
   // Restart data: a header {layout version, kNumSample, kNumExtra, profile bins,
-  // label length, label characters} and the statistics. from_array() returns "" on success, else why not.
+  // label length, keys length, label characters, the per-sample keys} and the
+  // statistics, restored by key (a file without a key this version has, or
+  // with one it does not know, is refused by name). Version 3 files (layout
+  // 1, no keys) are read as layout 1. from_array() returns "" on success,
+  // else why not; it checks every count against `n` before reading.
   std::vector<double> to_array() const;
   std::string from_array(const double* in, int n);
 
@@ -47,6 +51,7 @@ class DissipationStatistics {
   RunningCovariance corr_lhs_;  // gammadot and the contact shear stress (Eq. 3 left side)
   RunningCovariance corr_rhs_;  // N_c and <Gamma_c> (Eq. 3 right side)
   double last_[diss::kNumSample] = {};
+  double samples_ = 0.0;  // samples taken (a quantity's own count may be lower: NaN samples are left out)
 };
 
 }  // namespace friction

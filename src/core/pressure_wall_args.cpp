@@ -1,14 +1,23 @@
 #include "pressure_wall_args.h"
 
+#include <algorithm>
+
 #include "arg_error.h"
+#include "output_layout.h"
 
 namespace friction {
+
+bool is_pressure_wall_keyword(const std::string& s) {
+  static const char* const kKeywords[] = {"bottom", "top", "pressure", "vx", "shear", "mass", "zeta", "values"};
+  return std::find(std::begin(kKeywords), std::end(kKeywords), s) != std::end(kKeywords);
+}
 
 PressureWallArgs parse_pressure_wall_args(const std::vector<std::string>& args) {
   PressureWallArgs out;
   bool have_pressure = false;
-  for (std::size_t i = 0; i < args.size(); i += 2) {
+  for (std::size_t i = 0; i < args.size();) {
     const std::string& key = args[i];
+    std::size_t used = 2;
     if (key == "bottom") {
       out.bottom_group = value_after(args, i);
     } else if (key == "top") {
@@ -36,9 +45,14 @@ PressureWallArgs parse_pressure_wall_args(const std::vector<std::string>& args) 
       const double z = parse_number(key, value_after(args, i));
       if (!(z >= 0.0)) throw ArgError(key, "must be >= 0, got " + value_after(args, i));
       out.zeta = z;
+    } else if (key == "values") {
+      if (!out.values.empty()) throw ArgError(key, "given twice");
+      out.values = pressure_wall_layout().keys_after(args, i, is_pressure_wall_keyword);
+      used = 1 + out.values.size();
     } else {
       throw ArgError(key, "unknown keyword");
     }
+    i += used;
   }
   if (out.bottom_group.empty()) throw ArgError("bottom", "required keyword is missing");
   if (out.top_group.empty()) throw ArgError("top", "required keyword is missing");

@@ -45,30 +45,32 @@ TEST(DissipationSample, GeometryBetweenWalls) {
   EXPECT_FALSE(g.detached);
   EXPECT_EQ(g.kinetic_bins.n, 20);
   EXPECT_NEAR(mem.top_offset, -0.0005, 1e-15);
-  // without walls: the box, no slab, the profile's slope as the shear rate
-  SampleInput in = cell();
-  in.grains.y = 1000 * 0.01, in.grains.yy = 1000 * (0.01 * 0.01 + 1e-6);  // var y = 1e-6
-  in.grains.vx = 0, in.grains.yvx = 1000 * 30 * 1e-6;                      // cov(y, vx) = 30e-6
-  const SampleGeometry b = sample_geometry(in, kBox, {-0.01, 0.05}, 1e-4, mem);
+  // without walls: the box, no slab, the profile's slope (stage 2) as the shear rate
+  SampleGeometry b = sample_geometry(cell(), kBox, {-0.01, 0.05}, 1e-4, mem);
   EXPECT_DOUBLE_EQ(b.layer.length(), 0.06);
   EXPECT_DOUBLE_EQ(b.slab.length(), 0.06);
-  EXPECT_NEAR(b.shear_rate, 30.0, 1e-9);
-  EXPECT_NEAR(b.gammadot_profile, 30.0, 1e-9);
+  EXPECT_EQ(b.shear_rate, 0.0);
+  b.set_profile_slope(30.0);
+  EXPECT_EQ(b.shear_rate, 30.0);
+  EXPECT_EQ(b.gammadot_profile, 30.0);
+  SampleGeometry w = g;
+  w.set_profile_slope(30.0);  // between walls the walls give the shear rate
+  EXPECT_NEAR(w.shear_rate, 100.0, 1e-10);
+  EXPECT_EQ(w.gammadot_profile, 30.0);
 }
 
 TEST(DissipationSample, GeometryOfAFixedLayer) {
   LayerMemory mem;
   SampleInput in = cell();
   const LayerSpec fixed{LayerKind::kFixed, {0.002, 0.012}};
-  in.grains.y = 1000 * 0.007, in.grains.yy = 1000 * (0.007 * 0.007 + 1e-6);
-  in.grains.vx = 0, in.grains.yvx = 1000 * 20 * 1e-6;
-  const SampleGeometry g = sample_geometry(in, fixed, {-0.01, 0.05}, 1e-4, mem);
+  SampleGeometry g = sample_geometry(in, fixed, {-0.01, 0.05}, 1e-4, mem);
+  g.set_profile_slope(20.0);
   EXPECT_DOUBLE_EQ(g.layer.lo, 0.002);
   EXPECT_DOUBLE_EQ(g.layer.hi, 0.012);
   EXPECT_DOUBLE_EQ(g.slab.length(), 0.01);    // no wall grains: the slab is the layer
   EXPECT_NEAR(g.volume, 1e-6, 1e-20);
   EXPECT_NEAR(g.shear_rate, 20.0, 1e-9);      // the profile's slope
-  const StressWeights w = stress_weights(g, fixed, 0.0115, 0.0125);
+  const StressWeights w = stress_weights(g, true, 0.0115, 0.0125);
   EXPECT_NEAR(w.layer, 0.5, 1e-12);           // half of it above the layer
   EXPECT_NEAR(w.slab, 0.5, 1e-12);
 }
@@ -87,12 +89,15 @@ TEST(DissipationSample, StressWeights) {
   LayerMemory mem;
   const SampleGeometry g = sample_geometry(cell(), kWalls, {-0.01, 0.05}, 1e-4, mem);
   // a wall contact from y = 0.0195 (inside) to 0.0205 (beyond the top bound 0.02)
-  const StressWeights w = stress_weights(g, kWalls, 0.0195, 0.0205);
+  const StressWeights w = stress_weights(g, true, 0.0195, 0.0205);
   EXPECT_NEAR(w.layer, 0.5, 1e-12);
   EXPECT_NEAR(w.slab, 0.0, 1e-12);  // the slab ends at 0.019
-  const StressWeights n = stress_weights(g, kBox, 0.0195, 0.0205);
+  const StressWeights n = stress_weights(g, false, 0.0195, 0.0205);  // the box: no fractions
   EXPECT_EQ(n.layer, 1.0);
   EXPECT_EQ(n.slab, 1.0);
+  const StressWeights in_slab = stress_weights(g, true, 0.01, 0.0105);  // wholly inside the slab
+  EXPECT_EQ(in_slab.layer, 1.0);
+  EXPECT_EQ(in_slab.slab, 1.0);
 }
 
 TEST(DissipationSample, ValuesTotalStressAndLayer) {
@@ -160,7 +165,9 @@ TEST(DissipationSample, GranWallColumnsApartFromThePairs) {
   EXPECT_EQ(back.n_sliding, 10.0);
   const SampleValues with = sample_values(in, g, c, none, none, 0.0);
   using namespace diss;
-  for (int k = 0; k < kWgNc; ++k) EXPECT_EQ(with.column[k], without.column[k]) << kSampleInfo[k].key;
+  for (int k = 0; k < kWgNc; ++k)
+    if (!(std::isnan(with.column[k]) && std::isnan(without.column[k])))  // NaN: undefined in both
+      EXPECT_EQ(with.column[k], without.column[k]) << kSampleInfo[k].key;
   EXPECT_EQ(with.contact_work, without.contact_work);
   EXPECT_EQ(with.column[kWgNc], 40.0);
   EXPECT_EQ(with.column[kWgSlidingFrac], 0.25);
@@ -170,7 +177,11 @@ TEST(DissipationSample, GranWallColumnsApartFromThePairs) {
   EXPECT_EQ(with.column[kWgElastic], 3e-6);
   EXPECT_EQ(with.column[kWgPowerIn], 0.9);
   EXPECT_EQ(with.column[kWgFy], -2.0);
-  for (int k = kWgNc; k < kNumSample; ++k) EXPECT_EQ(without.column[k], 0.0) << kSampleInfo[k].key;
+  for (int k = kWgNc; k < kNumSample; ++k)  // none, but the ratio without contacts: undefined
+    if (k == kWgSlidingFrac)
+      EXPECT_TRUE(std::isnan(without.column[k]));
+    else
+      EXPECT_EQ(without.column[k], 0.0) << kSampleInfo[k].key;
 }
 
 TEST(DissipationProfile, ContactWeights) {
@@ -271,11 +282,15 @@ TEST(DissipationStatistics, VectorAndRestart) {
   EXPECT_EQ(back.from_array(a.data(), static_cast<int>(a.size())), "");
   std::vector<double> vb(diss::kVectorSize);
   back.vector(vb.data());
-  EXPECT_EQ(vb, vec);
+  for (int k = 0; k < kVectorSize; ++k)
+    if (!(std::isnan(vb[k]) && std::isnan(vec[k]))) EXPECT_EQ(vb[k], vec[k]) << k;
   EXPECT_NE(other_profile.from_array(a.data(), static_cast<int>(a.size())).find("profile"), std::string::npos);
   std::vector<double> old = a;
-  old[1] = 30;  // another column count
+  old[0] = 2;  // an unknown layout version
   EXPECT_NE(back.from_array(old.data(), static_cast<int>(old.size())).find("version"), std::string::npos);
+  old = a;
+  old[1] = 30;  // a header that disagrees with its key list
+  EXPECT_NE(back.from_array(old.data(), static_cast<int>(old.size())).find("corrupt"), std::string::npos);
   EXPECT_NE(back.from_array(a.data(), 10).find("truncated"), std::string::npos);
 }
 

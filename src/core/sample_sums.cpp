@@ -1,0 +1,195 @@
+#include "sample_sums.h"
+
+#include <cstring>
+
+namespace friction {
+
+// ---- stage 1
+
+void add_wall_grain(SampleInput& in, int side, double y, double vx) {
+  WallSums& w = side == 0 ? in.top_grains : in.bottom_grains;
+  w.count += 1.0;
+  w.y_sum += y;
+  w.vx_sum += vx;
+}
+
+void add_group_grain(SampleInput& in, double mass, double radius, const double v[3], const double omega[3]) {
+  GrainSums& g = in.grains;
+  g.n += 1.0;
+  g.solid_volume += sphere_volume(radius);
+  g.mass += mass;
+  g.kinetic += grain_kinetic_energy(mass, radius, v, omega);
+}
+
+namespace {
+constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 3;
+}
+
+int stage1_size() { return kGrainFields + 4 * kWallFields + kTallyFields + GranWallSums::kSize; }
+
+void stage1_to_array(const SampleInput& in, double* out) {
+  const GrainSums& g = in.grains;
+  const double grains[kGrainFields] = {g.n, g.solid_volume, g.mass, g.kinetic};
+  std::memcpy(out, grains, sizeof(grains));
+  double* w = out + kGrainFields;
+  for (const WallSums* s : {&in.top_grains, &in.bottom_grains, &in.top_contacts, &in.bottom_contacts}) {
+    w[0] = s->count;
+    w[1] = s->y_sum;
+    w[2] = s->vx_sum;
+    w += kWallFields;
+  }
+  w[0] = in.n_contacts;
+  w[1] = in.n_sliding;
+  w[2] = in.elastic;
+  in.gran_walls.to_array(w + kTallyFields);
+}
+
+SampleInput stage1_from_array(const double* in) {
+  SampleInput s;
+  GrainSums& g = s.grains;
+  g.n = in[0], g.solid_volume = in[1], g.mass = in[2], g.kinetic = in[3];
+  const double* w = in + kGrainFields;
+  for (WallSums* t : {&s.top_grains, &s.bottom_grains, &s.top_contacts, &s.bottom_contacts}) {
+    *t = {w[0], w[1], w[2]};
+    w += kWallFields;
+  }
+  s.n_contacts = w[0];
+  s.n_sliding = w[1];
+  s.elastic = w[2];
+  s.gran_walls = GranWallSums::from_array(w + kTallyFields);
+  return s;
+}
+
+// ---- stage 2
+
+double SlopeSums::slope() const {
+  if (!(n > 0.0)) return 0.0;
+  const double y_mid = y / n;
+  const double y_var = yy / n - y_mid * y_mid;
+  return y_var > 0 ? (yvx / n - y_mid * vx / n) / y_var : 0.0;
+}
+
+namespace {
+constexpr int kRates = 5, kTensor = 9, kSlopeFields = 5;
+constexpr int kMom = MomentumSums::kSize;
+}  // namespace
+
+SecondStageSums::SecondStageSums(const SampleGeometry& g, bool fractions, int profile_bins)
+    : g_(g),
+      fractions_(fractions),
+      nprof_(profile_bins > 0 ? profile_bins : 0),
+      prof_grid_{g.layer.lo, g.layer.hi, profile_bins > 0 ? profile_bins : 1},
+      kin_index_(g.kinetic_bins),
+      kin_all_(g.kinetic_bins.n),
+      kin_edge_(g.kinetic_bins.n),
+      profile_(static_cast<std::size_t>(nprof_) * kNumRawFields, 0.0) {}
+
+void SecondStageSums::add_contact(const ContactRates& r, double y_i, const double delta[3], const double f[3]) {
+  rates_[0] += r.gamma_n;
+  rates_[1] += r.gamma_s_paper;
+  rates_[2] += r.gamma_s_actual;
+  rates_[3] += r.gamma_t_damp;
+  rates_[4] += r.sticking_spring_power;
+  const double y_j = y_i - delta[1];
+  const StressWeights w = stress_weights(g_, fractions_, y_i, y_j);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) slab_lf_[3 * a + b] += (w.slab * delta[a]) * f[b];
+  if (w.slab != 1.0) {  // near a wall: the layer's weight differs
+    const double dw = w.layer - w.slab;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) layer_extra_[3 * a + b] += (dw * delta[a]) * f[b];
+  }
+  if (nprof_ == 0) return;
+  contact_bin_weights(prof_grid_, y_i, y_j, [&](int bin, double w_true, double w_norm) {
+    double* p = profile_.data() + bin * kNumRawFields;
+    p[kRawLfYY] += (w_true * delta[1]) * f[1];
+    p[kRawLfYX] += (w_true * delta[1]) * f[0];
+    p[kRawContacts] += w_norm;
+    p[kRawGammaN] += w_norm * r.gamma_n;
+    p[kRawGammaS] += w_norm * r.gamma_s_actual;
+    p[kRawGammaT] += w_norm * r.gamma_t_damp;
+    p[kRawStick] += w_norm * r.sticking_spring_power;
+  });
+}
+
+void SecondStageSums::add_grain(double y, double mass, double radius, const double v[3]) {
+  const int b = kin_index_(y);
+  kin_all_[b].add(mass, v);
+  if (!(y >= g_.slab.lo && y <= g_.slab.hi)) kin_edge_[b].add(mass, v);
+  const double yc = y - 0.5 * (g_.layer.lo + g_.layer.hi);
+  slope_.n += 1.0;
+  slope_.y += yc;
+  slope_.vx += v[0];
+  slope_.yy += yc * yc;
+  slope_.yvx += yc * v[0];
+  if (nprof_ == 0) return;
+  double* p = profile_.data() + prof_grid_.index(y) * kNumRawFields;
+  p[kRawGrains] += 1.0;
+  p[kRawSolidVolume] += sphere_volume(radius);
+  MomentumSums m = MomentumSums::from_array(p + kRawMomentum);
+  m.add(mass, v);
+  m.to_array(p + kRawMomentum);
+}
+
+int SecondStageSums::size() const {
+  return kRates + 2 * kTensor + kSlopeFields + 2 * g_.kinetic_bins.n * kMom + static_cast<int>(profile_.size());
+}
+
+void SecondStageSums::to_array(double* out) const {
+  double* o = out;
+  std::memcpy(o, rates_, sizeof(rates_));
+  o += kRates;
+  std::memcpy(o, slab_lf_, sizeof(slab_lf_));
+  o += kTensor;
+  std::memcpy(o, layer_extra_, sizeof(layer_extra_));
+  o += kTensor;
+  const double slope[kSlopeFields] = {slope_.n, slope_.y, slope_.vx, slope_.yy, slope_.yvx};
+  std::memcpy(o, slope, sizeof(slope));
+  o += kSlopeFields;
+  const int nkin = g_.kinetic_bins.n;
+  for (int b = 0; b < nkin; ++b) {
+    kin_all_[b].to_array(o + b * kMom);
+    kin_edge_[b].to_array(o + (nkin + b) * kMom);
+  }
+  o += 2 * nkin * kMom;
+  std::memcpy(o, profile_.data(), profile_.size() * sizeof(double));
+}
+
+void SecondStageSums::from_array(const double* in) {
+  const double* p = in;
+  std::memcpy(rates_, p, sizeof(rates_));
+  p += kRates;
+  std::memcpy(slab_lf_, p, sizeof(slab_lf_));
+  p += kTensor;
+  std::memcpy(layer_extra_, p, sizeof(layer_extra_));
+  p += kTensor;
+  slope_ = {p[0], p[1], p[2], p[3], p[4]};
+  p += kSlopeFields;
+  const int nkin = g_.kinetic_bins.n;
+  for (int b = 0; b < nkin; ++b) {
+    kin_all_[b] = MomentumSums::from_array(p + b * kMom);
+    kin_edge_[b] = MomentumSums::from_array(p + (nkin + b) * kMom);
+  }
+  p += 2 * nkin * kMom;
+  std::memcpy(profile_.data(), p, profile_.size() * sizeof(double));
+}
+
+ContactSums SecondStageSums::contacts() const {
+  ContactSums c;
+  c.gamma_n = rates_[0], c.gamma_s_paper = rates_[1], c.gamma_s_actual = rates_[2], c.gamma_t = rates_[3];
+  c.stick = rates_[4];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      c.slab_lf[a][b] = slab_lf_[3 * a + b];
+      c.layer_lf[a][b] = slab_lf_[3 * a + b] + layer_extra_[3 * a + b];
+    }
+  return c;
+}
+
+std::vector<MomentumSums> SecondStageSums::kinetic_slab() const {
+  std::vector<MomentumSums> slab = kin_all_;
+  for (std::size_t b = 0; b < slab.size(); ++b) slab[b].subtract(kin_edge_[b]);
+  return slab;
+}
+
+}  // namespace friction
