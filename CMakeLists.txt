@@ -51,7 +51,8 @@ add_library(friction_core STATIC
   src/core/dissipation_profile.cpp
   src/core/dissipation_statistics.cpp
   src/core/output_layout.cpp
-  src/core/sample_sums.cpp)
+  src/core/sample_sums.cpp
+  src/core/pressure_wall_outputs.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -16,7 +16,8 @@ add_executable(core_tests
   core/test_kinetic_stress.cpp
   core/test_dissipation_sample.cpp
   core/test_output_layout.cpp
-  core/test_sample_sums.cpp)
+  core/test_sample_sums.cpp
+  core/test_pressure_wall_outputs.cpp)
 target_link_libraries(core_tests PRIVATE friction_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE FRICTION_LAYOUT1_KEYS="${CMAKE_CURRENT_SOURCE_DIR}/core/layout1_keys.txt")
 include(GoogleTest)

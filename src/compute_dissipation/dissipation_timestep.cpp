@@ -45,30 +45,21 @@ bool ComputeDissipation::check_timestep() {
   friction::CollisionSetup grains = stiffest_pair_;
   const bool stiffness_law = friction::stiffness_law(grains.law);
   const double kn = stiffness_law ? grains.k_n : grains.y_eff;
-  // The impact speed scale, in this order: keyword impact_velocity; the wall
-  // fix's pressure velocity sqrt(P/rho) and the walls' relative speed 2|vx|
-  // (an upper bound of relative grain speeds in the layer); under gravity
-  // sqrt(g d), the speed of a fall over one grain diameter (it does not vanish
-  // for a scene at rest); else twice the fastest grain of the group (0 at rest:
-  // then no advice).
-  double v_p = 0.0, v_max = 2.0 * vmax_group;
-  std::string source = "twice the fastest grain of the group";
-  const double g_mag = gravity_magnitude();
-  if (args_.impact_velocity > 0.0) {
-    v_p = v_max = args_.impact_velocity;
-    source = "keyword impact_velocity";
-  } else if (wall_) {
-    v_p = std::sqrt(std::max(0.0, wall_->compute_vector(friction::wall::kTarget)) / g[1]);
-    const double v_walls = 2.0 * std::fabs(wall_->compute_vector(friction::wall::kVxTop));
-    v_max = std::max(v_p, v_walls);
-    source = v_walls > v_p ? "the walls' relative speed 2|vx|" : "the pressure velocity sqrt(P/rho)";
-  } else if (g_mag > 0.0) {
-    v_p = std::sqrt(g_mag * 2.0 * g[0]);
-    if (v_p >= v_max) {
-      v_max = v_p;
-      source = "sqrt(g d) under gravity";
-    }
+  // the impact speeds (src/core/timestep_guard.h's rule)
+  friction::ImpactScene scene;
+  scene.keyword = args_.impact_velocity;
+  scene.wall = wall_ != nullptr;
+  if (wall_) {
+    scene.pressure = wall_->compute_vector(friction::wall::kTarget);
+    scene.wall_vx = wall_->compute_vector(friction::wall::kVxTop);
   }
+  scene.rho_min = g[1];
+  scene.d_min = 2.0 * g[0];
+  scene.gravity = gravity_magnitude();
+  scene.fastest_grain = vmax_group;
+  const friction::ImpactSpeeds speeds = friction::impact_speeds(scene);
+  const double v_p = speeds.v_p, v_max = speeds.v_max;
+  const std::string source = speeds.source;
   if (!(v_max > 0.0) || !(kn > 0.0) || g[0] >= 1e300) {  // nothing moves yet: no velocity scale
     if (comm->me == 0 && kn > 0.0) {
       const char* line = "compute dissipation: no time-step advice: the grains are at rest and there is no wall "
@@ -84,6 +75,7 @@ bool ComputeDissipation::check_timestep() {
     grains.rho = g[1];
     a = friction::timestep_advice(grains, v_p, v_max, update->dt);
   } catch (const friction::ArgError& e) {
+    if (e.keyword() == "impact_velocity" && args_.impact_velocity > 0.0) fail(e.what());
     return true;  // degenerate state (e.g. dt = 0): nothing to advise
   }
   char buf[512];
@@ -101,8 +93,10 @@ bool ComputeDissipation::check_timestep() {
     std::snprintf(buf, sizeof(buf),
                   "the timestep (command 'timestep') %.4g is beyond the stability of velocity Verlet for this "
                   "contact law: above 0.3 t_c = %.4g at the slowest expected impact %.4g collisions create energy; use "
-                  "dt <= %.4g", update->dt, a.stability_dt, v_p, a.recommended_dt);
-    fail(buf);
+                  "dt <= %.4g%s", update->dt, a.stability_dt, v_p, a.recommended_dt,
+                  args_.timestep_error ? "" : " (keyword timestep_check error makes this an ERROR)");
+    if (args_.timestep_error) fail(buf);
+    warn(buf);
   }
   if (a.coarse) {
     std::snprintf(buf, sizeof(buf),

@@ -11,7 +11,10 @@ namespace friction {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-inline double sphere_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
+// 4/3 pi r^3 with pow(r, 3), which fix pressure/wall has always used for its
+// mean density (the servo's dashpot): r * r * r differs in the last bit for
+// many radii, and with it the wall motion of a run.
+inline double sphere_volume(double radius) { return 4.0 / 3.0 * kPi * std::pow(radius, 3); }
 
 // d such that N (4/3) pi d^3 / 8 = V_s (the paper's definition; the
 // volume-equivalent mean diameter of a polydisperse group). 0 unless both > 0.

@@ -162,7 +162,10 @@ double collision_max_overlap(const CollisionSetup& s, double v) {
   const double meff = pair_of(s).meff, K = elastic_constant(s);
   // meff x'' = -K x^(3/2) (Hertz) or -K x (Hooke)
   if (normal_law_exponent(s.law) == 1.0) return v * std::sqrt(meff / K);
-  return std::pow(5.0 * meff * v * v / (4.0 * K), 0.4);
+  const double v2 = v * v;
+  if (std::isnormal(v2) && std::isfinite(5.0 * meff * v2)) return std::pow(5.0 * meff * v2 / (4.0 * K), 0.4);
+  // v^2 over- or underflows (v beyond ~1e154 or below ~1e-154): the same in two factors
+  return std::pow(5.0 * meff / (4.0 * K), 0.4) * std::pow(v, 0.8);
 }
 
 double collision_time(const CollisionSetup& s, double v) {

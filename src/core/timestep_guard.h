@@ -38,7 +38,32 @@ constexpr double kStabilityDtFraction = 0.3;
 // Throws ArgError for non-positive d_min, rho_min, k_n_max, v_max, dt.
 TimestepAdvice timestep_advice(double d_min, double rho_min, double k_n_max, double v_p, double v_max, double dt);
 // The same for any law: `grains` gives the law, its stiffness and the two
-// grains (d_i = d_j = d_min, rho = rho_min); its dt is ignored.
+// grains (d_i = d_j = d_min, rho = rho_min); its dt is ignored. Throws
+// ArgError("impact_velocity", ...) when a speed gives no finite, positive
+// collision time (a speed near the limits of double precision).
 TimestepAdvice timestep_advice(const CollisionSetup& grains, double v_p, double v_max, double dt);
+
+// The impact speeds of the advice: v_p, the slowest relevant impact (the
+// longest contact, for the stability verdict; 0: none), and v_max, the
+// fastest expected (for the accuracy bound), taken in this order: keyword
+// impact_velocity (both); with a fix pressure/wall its pressure velocity
+// sqrt(P / rho) and the walls' relative speed 2 |vx| (an upper bound of the
+// relative grain speeds in the layer); under gravity sqrt(g d), the speed of
+// a fall over one grain diameter (it does not vanish for a scene at rest);
+// else twice the fastest grain of the group (0 at rest: then no advice).
+// Speeds [length/time], P [force/area], rho [mass/length^3], g [length/time^2].
+struct ImpactScene {
+  double keyword = 0.0;  // impact_velocity; 0: not given
+  bool wall = false;     // a fix pressure/wall (keyword wall)
+  double pressure = 0.0, wall_vx = 0.0;
+  double rho_min = 0.0, d_min = 0.0;
+  double gravity = 0.0;        // |g| of the fix gravity styles; 0: none
+  double fastest_grain = 0.0;  // |v| of the group's fastest grain
+};
+struct ImpactSpeeds {
+  double v_p = 0.0, v_max = 0.0;
+  const char* source = "";  // which rule gave v_max, for the printed advice
+};
+ImpactSpeeds impact_speeds(const ImpactScene& scene);
 
 }  // namespace friction

@@ -22,6 +22,7 @@
 #include "style_error.h"
 #include "core/columns.h"
 #include "core/layer_geometry.h"
+#include "core/output_layout.h"
 
 using namespace LAMMPS_NS;
 
@@ -30,12 +31,6 @@ namespace {
 // Output columns: src/core/pressure_wall_columns.def (0-based here, f_ID[n] is n+1).
 using namespace friction::wall;
 constexpr int kRestartVersion = 1;
-
-// Grain volume 4/3 pi r^3 as the fix has always summed it for the mean density
-// (the servo's dashpot): with pow(r, 3), which differs in the last bit from
-// friction::sphere_volume (r * r * r) for many radii; kept so that the
-// density, hence the wall motion, stays the same to the bit.
-double grain_volume(double r) { return 4.0 / 3.0 * friction::kPi * std::pow(r, 3); }
 
 // What init() sums over all grains: the walls' centroids and the mean density.
 struct GrainTotals {
@@ -84,8 +79,15 @@ FixPressureWall::FixPressureWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
   bottom_bit_ = group->bitmask[ib];
   top_bit_ = group->bitmask[it];
 
+  if (!args_.values.empty()) {
+    try {
+      values_at_ = friction::pressure_wall_layout().select(args_.values, "values");
+    } catch (const friction::ArgError& e) {
+      fail(e.what());
+    }
+  }
   vector_flag = 1;
-  size_vector = kNumColumns;
+  size_vector = values_at_.empty() ? kNumColumns : static_cast<int>(values_at_.size());
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -176,7 +178,7 @@ void FixPressureWall::init() {
     if (m & top_bit_) local.top_y += atom->x[i][1];
     if (m & bottom_bit_) local.bottom_y += atom->x[i][1];
     local.mass += atom->rmass[i];
-    local.volume += grain_volume(atom->radius[i]);
+    local.volume += friction::sphere_volume(atom->radius[i]);
     if (atom->radius[i] < local_min_r) local_min_r = atom->radius[i];
   }
   int overlap = 0;
@@ -212,7 +214,8 @@ void FixPressureWall::init() {
   pressure_var_ = find_variable(args_.pressure, "pressure");
   vx_var_ = find_variable(args_.vx, "vx");
   density_ = totals.mass / totals.volume;
-  mean_diameter_ = 2.0 * std::cbrt(totals.volume / atom->natoms * 3.0 / (4.0 * friction::kPi));
+  mean_diameter_ = friction::mean_diameter(totals.volume, static_cast<double>(atom->natoms));
+  print_output_map();
 }
 
 void FixPressureWall::setup_servo() {
@@ -243,23 +246,8 @@ void FixPressureWall::set_wall_velocities() {
   pressure_ = evaluate(args_.pressure, "pressure");
 }
 
-void FixPressureWall::WallSums::to_array(double* out) const {
-  static_assert(sizeof(WallSums) == kSize * sizeof(double), "WallSums::kSize");
-  for (int k = 0; k < 3; ++k) {
-    out[k] = top_force[k];
-    out[3 + k] = bottom_force[k];
-  }
-  out[6] = top_y;
-  out[7] = bottom_y;
-  out[8] = escaped;
-}
-
-FixPressureWall::WallSums FixPressureWall::WallSums::from_array(const double* in) {
-  return {{in[0], in[1], in[2]}, {in[3], in[4], in[5]}, in[6], in[7], in[8]};
-}
-
-FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
-  WallSums local;
+friction::WallForceSums FixPressureWall::reduce_wall_sums() const {
+  friction::WallForceSums local;
   double** f = atom->f;
   double** x = atom->x;
   // Grain centres beyond the walls' outermost centres have passed through.
@@ -276,10 +264,10 @@ FixPressureWall::WallSums FixPressureWall::reduce_wall_sums() const {
       local.bottom_y += x[i][1];
     }
   }
-  double l[WallSums::kSize], g[WallSums::kSize];
+  double l[friction::WallForceSums::kSize], g[friction::WallForceSums::kSize];
   local.to_array(l);
-  MPI_Allreduce(l, g, WallSums::kSize, MPI_DOUBLE, MPI_SUM, world);
-  return WallSums::from_array(g);
+  MPI_Allreduce(l, g, friction::WallForceSums::kSize, MPI_DOUBLE, MPI_SUM, world);
+  return friction::WallForceSums::from_array(g);
 }
 
 void FixPressureWall::setup(int) {
@@ -345,30 +333,12 @@ void FixPressureWall::final_integrate() {
 }
 
 void FixPressureWall::measure(bool accumulate) {
-  const double area = servo_.params().area;
-  const WallSums& s = sums_;
-  const double vy = servo_.velocity();
-  top_centroid_ = s.top_y / top_count_;
-  bottom_centroid_ = s.bottom_y / bottom_count_;
-  const double gap = top_centroid_ - bottom_centroid_;
-  out_[kSigmaTop] = s.top_force[1] / area;
-  out_[kTarget] = pressure_;
-  out_[kSigmaBottom] = -s.bottom_force[1] / area;
-  out_[kShear] = (s.bottom_force[0] - s.top_force[0]) / (2.0 * area);
-  out_[kGap] = gap;
-  out_[kVy] = vy;
-  const double power = -(s.top_force[0] * vx_top_ + s.top_force[1] * vy + s.bottom_force[0] * vx_bottom_);
-  out_[kShearTop] = -s.top_force[0] / area;
-  out_[kShearBottom] = s.bottom_force[0] / area;
-  out_[kPowerShear] = -(s.top_force[0] * vx_top_ + s.bottom_force[0] * vx_bottom_);
-  out_[kPowerPiston] = -s.top_force[1] * vy;
-  if (accumulate && have_power_) work_ += 0.5 * update->dt * (power + last_power_);
-  last_power_ = power;
-  have_power_ = true;
-  out_[kPower] = power;
-  out_[kWork] = work_;
-  out_[kVxTop] = vx_top_;
-  out_[kShearRate] = (vx_top_ - vx_bottom_) / gap;
+  const friction::WallMotion motion{vx_top_, vx_bottom_, servo_.velocity()};
+  work_.add(friction::wall_power(sums_, motion), update->dt, accumulate);
+  friction::pressure_wall_columns(sums_, top_count_, bottom_count_, motion, servo_.params().area, pressure_, work_,
+                                  out_, &top_centroid_, &bottom_centroid_);
+  const double gap = out_[kGap];
+  const friction::WallForceSums& s = sums_;
   if (top_centroid_ + top_extent_ > domain->boxhi[1])
     fail("the top wall reached the upper y boundary of the box at step " + std::to_string(update->ntimestep) +
          " (the grains dilated or the pressure is too low): enlarge the box in y");
@@ -379,12 +349,23 @@ void FixPressureWall::measure(bool accumulate) {
          ": the walls are too thin or porous; take thicker wall layers");
 }
 
-double FixPressureWall::compute_vector(int n) { return out_[n]; }
+double FixPressureWall::compute_vector(int n) { return out_[values_at_.empty() ? n : values_at_[n]]; }
+
+void FixPressureWall::print_output_map() {
+  if (map_printed_) return;
+  map_printed_ = true;
+  if (comm->me != 0) return;
+  const std::string text = "fix pressure/wall " + std::string(id) + ": vector of " + std::to_string(size_vector) +
+                           " values" + (values_at_.empty() ? " (layout 1, docs/fix-pressure-wall.md)" : " (keyword values)") +
+                           ":\n" + friction::pressure_wall_layout().map_text("f_" + std::string(id), values_at_);
+  if (screen) std::fputs(text.c_str(), screen);
+  if (logfile) std::fputs(text.c_str(), logfile);
+}
 
 void FixPressureWall::write_restart(FILE* fp) {
   const friction::ServoState& st = servo_.state();
-  const RestartRecord rec{static_cast<double>(kRestartVersion), st.velocity, st.acceleration, work_, last_power_,
-                          have_power_ ? 1.0 : 0.0};
+  const RestartRecord rec{static_cast<double>(kRestartVersion), st.velocity, st.acceleration, work_.work,
+                          work_.last_power, work_.have_power ? 1.0 : 0.0};
   const double list[RestartRecord::kSize] = {rec.version, rec.velocity, rec.acceleration, rec.work, rec.last_power,
                                      rec.have_power};
   if (comm->me == 0) {
@@ -405,9 +386,9 @@ void FixPressureWall::restart(char* buf) {
   st.velocity = rec.velocity;
   st.acceleration = rec.acceleration;
   servo_.set_state(st);
-  work_ = rec.work;
-  last_power_ = rec.last_power;
-  have_power_ = rec.have_power != 0.0;
+  work_.work = rec.work;
+  work_.last_power = rec.last_power;
+  work_.have_power = rec.have_power != 0.0;
 }
 
 void* FixPressureWall::extract(const char* name, int& dim) {

@@ -2,7 +2,7 @@
 // constant-pressure simple shear (Hurley & Andrade 2015, Sect. 3.1).
 //
 //   fix ID group-ID pressure/wall bottom Gb top Gt pressure P [vx V] [shear both|top]
-//                                 [mass M] [zeta Z]
+//                                 [mass M] [zeta Z] [values KEY ...]
 //
 // The bottom wall is fixed in y; the top wall is a piston servo-controlled so
 // that the time-averaged y force of the grains on it equals P times the
@@ -14,10 +14,13 @@
 // (docs/fix-pressure-wall.md).
 #pragma once
 
+#include <vector>
+
 #include "fix.h"
 #include "core/columns.h"
 #include "core/pressure_servo.h"
 #include "core/pressure_wall_args.h"
+#include "core/pressure_wall_outputs.h"
 
 namespace LAMMPS_NS {
 
@@ -41,17 +44,7 @@ class FixPressureWall : public Fix {
 
  private:
   // Sums over the wall grains of this rank, reduced over all ranks.
-  struct WallSums {
-    double top_force[3] = {0, 0, 0};     // force of everything else on the top wall grains
-    double bottom_force[3] = {0, 0, 0};  // same for the bottom wall
-    double top_y = 0.0;                  // sum of y of top wall grains
-    double bottom_y = 0.0;
-    double escaped = 0.0;  // other grains above the top wall or below the bottom wall
-    static constexpr int kSize = 9;  // doubles, for the MPI reduction
-    void to_array(double* out) const;  // kSize doubles
-    static WallSums from_array(const double* in);
-  };
-  WallSums reduce_wall_sums() const;
+  friction::WallForceSums reduce_wall_sums() const;
   double evaluate(const friction::NumberOrVariable& v, const char* keyword) const;
   int find_variable(const friction::NumberOrVariable& v, const char* keyword) const;
   void check_other_integrators() const;
@@ -59,6 +52,7 @@ class FixPressureWall : public Fix {
   void setup_servo();           // piston parameters from the current pressure
   void apply_velocities();      // wall grains: v = wall velocity, omega = 0
   void measure(bool accumulate);  // output columns from the last force pass
+  void print_output_map();        // the key of each f_ID[n] in the log, at the first init
   [[noreturn]] void fail(const std::string& msg) const;
 
   friction::PressureWallArgs args_;
@@ -74,7 +68,7 @@ class FixPressureWall : public Fix {
   double density_ = 0.0;     // mean grain density [mass/length^3], for the dashpot
   double mean_diameter_ = 0.0;  // for the printed pressure time scale [length]
   friction::PistonServo servo_;
-  WallSums sums_{};          // from the last force pass
+  friction::WallForceSums sums_{};  // from the last force pass
 
   // Wall velocities in x for this step [length/time].
   double vx_top_ = 0.0, vx_bottom_ = 0.0;
@@ -82,9 +76,9 @@ class FixPressureWall : public Fix {
 
   // Output, refreshed after each force pass (see compute_vector).
   double out_[friction::wall::kNumColumns] = {};
-  double work_ = 0.0;        // accumulated work of the walls on the grains [energy]
-  double last_power_ = 0.0;  // power of the previous step, for the trapezoid rule
-  bool have_power_ = false;
+  friction::TrapezoidWork work_;  // the walls' work on the grains [energy]
+  std::vector<int> values_at_;    // keyword values: positions in the full layout; empty: all
+  bool map_printed_ = false;
 };
 
 }  // namespace LAMMPS_NS

@@ -65,4 +65,56 @@ TEST(TimestepGuard, Verdicts) {
   EXPECT_THROW(friction::timestep_advice(1e-3, 2500, 3.16e7, 0.632, 5.0, -1), friction::ArgError);
 }
 
+TEST(TimestepGuard, ExtremeSpeedsGiveAFiniteAdviceOrANamedError) {
+  // v^2 overflows above ~1e154 and underflows below ~1e-154: the collision
+  // time t_c ~ v^(-1/5) must stay finite and positive (it used to print
+  // "recommended dt <= inf" at 1e308 and a false "use dt <= 0" at 1e-300)
+  const friction::CollisionSetup s = grains();
+  for (double v : {1e-300, 1e-200, 1e-160, 1e160, 1e200, 1e308}) {
+    const double t = friction::collision_time(s, v);
+    EXPECT_TRUE(std::isfinite(t) && t > 0.0) << v;
+    // Hertz: t_c scales as v^(-1/5) exactly
+    EXPECT_NEAR(std::log(t / friction::collision_time(s, 1.0)), -0.2 * std::log(v), 1e-9 * std::fabs(std::log(v)))
+        << v;
+  }
+  const auto slow = friction::timestep_advice(1e-3, 2500, 3.16e7, 1e-300, 1e-300, 1e-6);
+  EXPECT_FALSE(slow.unstable);  // the slowest collisions are the longest: any sane dt resolves them
+  EXPECT_GT(slow.recommended_dt, 1e-6);
+  const auto fast = friction::timestep_advice(1e-3, 2500, 3.16e7, 1e308, 1e308, 1e-6);
+  EXPECT_TRUE(std::isfinite(fast.recommended_dt) && fast.recommended_dt > 0.0);
+  EXPECT_TRUE(fast.coarse);
+}
+
+TEST(TimestepGuard, ImpactSpeedRule) {
+  friction::ImpactScene s;
+  s.fastest_grain = 0.5;
+  s.rho_min = 2500;
+  s.d_min = 1e-3;
+  auto v = friction::impact_speeds(s);  // nothing else: twice the fastest grain, no stability speed
+  EXPECT_EQ(v.v_max, 1.0);
+  EXPECT_EQ(v.v_p, 0.0);
+  s.gravity = 9.81;  // under gravity sqrt(g d) gives v_p; v_max stays the grains' when larger
+  v = friction::impact_speeds(s);
+  EXPECT_DOUBLE_EQ(v.v_p, std::sqrt(9.81e-3));
+  EXPECT_EQ(v.v_max, 1.0);
+  s.fastest_grain = 0.0;  // at rest: sqrt(g d) for both
+  v = friction::impact_speeds(s);
+  EXPECT_DOUBLE_EQ(v.v_max, std::sqrt(9.81e-3));
+  EXPECT_STREQ(v.source, "sqrt(g d) under gravity");
+  s.wall = true;  // a wall fix: the pressure velocity and the walls' relative speed
+  s.pressure = 1000;
+  s.wall_vx = 0.2;
+  v = friction::impact_speeds(s);
+  EXPECT_DOUBLE_EQ(v.v_p, std::sqrt(1000.0 / 2500));
+  EXPECT_DOUBLE_EQ(v.v_max, std::sqrt(1000.0 / 2500));
+  s.wall_vx = 1.0;
+  v = friction::impact_speeds(s);
+  EXPECT_EQ(v.v_max, 2.0);
+  EXPECT_STREQ(v.source, "the walls' relative speed 2|vx|");
+  s.keyword = 3.0;  // the keyword overrides all
+  v = friction::impact_speeds(s);
+  EXPECT_EQ(v.v_p, 3.0);
+  EXPECT_EQ(v.v_max, 3.0);
+}
+
 }  // namespace
