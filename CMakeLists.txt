@@ -83,13 +83,13 @@ endfunction()
 if(LIGGGHTS_FOUND)
   # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own
   friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
-                  src/liggghts/compute_dissipation_liggghts.cpp src/liggghts/dissipation_wall_pass_liggghts.cpp
+                  src/liggghts/dissipation_seam_liggghts.cpp src/liggghts/dissipation_wall_pass_liggghts.cpp
                   src/register_styles.cpp)
 endif()
 if(FRICTION_HAVE_LAMMPS)
   # src/lammps/: what is LAMMPS' own, and its registration
   friction_engine(lammps-friction friction_lammps_styles LAMMPS::lammps
-                  src/lammps/compute_dissipation_lammps.cpp src/lammps/register_styles_lammps.cpp)
+                  src/lammps/dissipation_seam_lammps.cpp src/lammps/register_styles_lammps.cpp)
   target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
 endif()
 

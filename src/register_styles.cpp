@@ -7,6 +7,7 @@
 #include "register_styles.h"
 
 #include <map>
+#include <memory>
 #include <string>
 
 #include "compute.h"
@@ -17,6 +18,7 @@
 #include "compute_dissipation/compute_dissipation.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
+#include "liggghts/dissipation_seam_liggghts.h"
 
 namespace {
 
@@ -51,10 +53,11 @@ Fix* make_fix(LAMMPS* lmp, int narg, char** arg) {
 }
 
 // LIGGGHTS' compute creator passes iarg by value; the Compute constructor
-// takes it by reference and advances it past the arguments it read.
-template <typename T>
-Compute* make_compute(LAMMPS* lmp, int iarg, int narg, char** arg) {
-  return new T(lmp, iarg, narg, arg);
+// takes it by reference and advances it past the arguments it read. The
+// compute talks to LIGGGHTS through its seam (engine_seam.h).
+Compute* make_compute_dissipation(LAMMPS* lmp, int iarg, int narg, char** arg) {
+  return new LAMMPS_NS::ComputeDissipation(std::make_unique<LAMMPS_NS::LiggghtsDissipationSeam>(lmp), lmp, iarg, narg,
+                                           arg);
 }
 
 }  // namespace
@@ -66,7 +69,7 @@ void register_styles(LAMMPS* lmp) {
   fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
   fixes["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
   std::map<std::string, ComputeCreator>& computes = *(lmp->modify->*member(ComputeMapTag{}));
-  computes["dissipation"] = &make_compute<LAMMPS_NS::ComputeDissipation>;
+  computes["dissipation"] = &make_compute_dissipation;
 }
 
 }  // namespace friction

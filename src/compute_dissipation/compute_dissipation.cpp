@@ -80,6 +80,10 @@ std::string ComputeDissipation::group_name_of(int igroup_index) const { return g
 
 void ComputeDissipation::fail(const std::string& msg) const { friction::style_error(error, "compute dissipation", msg); }
 
+DissipationSeam::Messages ComputeDissipation::messages() const {
+  return {[this](const std::string& m) { fail(m); }, [this](const std::string& m) { warn(m); }};
+}
+
 void ComputeDissipation::warn(const std::string& msg) const {
   if (comm->me == 0) friction::style_warning(error, "compute dissipation", msg);
 }
@@ -96,7 +100,8 @@ Fix* ComputeDissipation::find_wall_fix() const {
 
 void ComputeDissipation::init() {
   if (group->count(igroup) == 0) fail("group '" + std::string(group->names[igroup]) + "' has no atoms");
-  init_contact_law();  // the engine's: pair style, law, fix freeze / rigid bodies
+  if (!seam_) fail("created without its engine's seam (an internal error of the registration)");
+  law_ = seam_->init_contact_law(args_, messages());  // the engine's: pair style, law, fix freeze / rigid bodies
   if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
   if (modify->find_fix(sampler_id_.c_str()) < 0)
     fail("its internal fix " + sampler_id_ + " was removed (unfix); re-create the compute");
@@ -127,7 +132,7 @@ void ComputeDissipation::init() {
       fail("keyword 'layer': the bounds must lie inside the box in y (" + std::to_string(domain->boxlo[1]) + " .. " +
            std::to_string(domain->boxhi[1]) + ")");
   }
-  find_gran_walls();
+  seam_->find_gran_walls(args_, messages());
   print_output_map();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
 }

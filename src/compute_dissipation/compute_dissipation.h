@@ -19,11 +19,11 @@
 // sampled cost two integer tests. Columns: src/core/*_columns.def.
 //
 // This class uses only the API LIGGGHTS 3.8 and LAMMPS share and is compiled
-// once per engine. What differs (the Compute constructor's arguments, the pair
-// style, its contact law and the contact loop, gravity, ghost communication)
-// is a few member functions that each engine's file defines:
-// src/liggghts/compute_dissipation_liggghts.cpp and
-// src/lammps/compute_dissipation_lammps.cpp.
+// once per engine. What differs (the pair style, its contact law and loop,
+// the fix wall/gran walls, gravity) is the engine's DissipationSeam
+// (engine_seam.h), which the engine's registration file gives the compute;
+// the Compute constructor's argument conventions are the two overloads of
+// engine_construct() below.
 //
 // Files: compute_dissipation.cpp (the style: arguments, checks, output,
 // restart data), dissipation_sample_pass.cpp (the sample), dissipation_timestep.cpp
@@ -42,15 +42,66 @@
 #include "core/dissipation_statistics.h"
 #include "core/restitution.h"
 #include "core/sample_sums.h"
+#include "compute_dissipation/engine_seam.h"
 
 namespace LAMMPS_NS {
+
+// A contact of the pending sample (from the force pass to the end of the
+// step; tests compare their forces with the engine's).
+struct StoredContact {
+  int i, j;  // local / ghost indices, valid until the end of the step
+  friction::ContactForces forces;
+  double delta[3];  // branch vector x_i - x_j [length]
+  double f[3];      // total contact force on i [force]
+};
+
+// What the force pass gives the sample, filled by the seam's contact loop
+// (contact_loop.h) through record(): one rank's sums and stored contacts. A
+// local of sample_forces() (stores through the compute's members could alias
+// x, v and force reloads in the loop).
+class ContactRecorder {
+ public:
+  ContactRecorder(std::vector<StoredContact>& stored, int groupbit, int top_bit, int bottom_bit)
+      : stored_(stored), groupbit(groupbit), top_bit_(top_bit), bottom_bit_(bottom_bit) {}
+  double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;  // elastic: sum F_n^el deltan
+  double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
+  // One contact of the force pass: i local, j local or ghost; in_i, in_j: in the group.
+  void record(int i, int j, bool in_i, bool in_j, const friction::ContactForcePass& c,
+              const friction::ContactForces& forces, const double delta[3], double** x, double** v, const int* mask) {
+    n_contacts += 1.0;
+    n_sliding += c.sliding ? 1.0 : 0.0;
+    stored_.push_back({i, j, forces, {delta[0], delta[1], delta[2]},
+                       {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
+    elastic += c.fn_elastic * c.deltan;  // times the law's elastic factor in sample_forces()
+    if (in_i != in_j) {
+      const int w = in_i ? j : i;  // the partner outside the group
+      const int side = (mask[w] & top_bit_) ? 0 : (mask[w] & bottom_bit_) ? 1 : -1;
+      if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
+        wall_y[side] += x[w][1];
+        wall_vx[side] += v[w][0];
+        wall_n[side] += 1.0;
+      }
+    }
+  }
+
+ private:
+  std::vector<StoredContact>& stored_;
+
+ public:
+  const int groupbit;  // the compute's group
+
+ private:
+  const int top_bit_, bottom_bit_;  // the walls' groups (0 without)
+};
 
 class ComputeDissipation : public Compute {
  public:
   // The engine's Compute constructor arguments (LIGGGHTS 3.8: lmp, iarg, narg,
-  // arg; LAMMPS: lmp, narg, arg), passed on to its Compute and engine_construct.
+  // arg; LAMMPS: lmp, narg, arg), passed on to its Compute and to the
+  // engine_construct() of that convention; `seam` is the engine's.
   template <typename... EngineArgs>
-  explicit ComputeDissipation(class LAMMPS* lmp, EngineArgs&&... args) : Compute(lmp, args...) {
+  ComputeDissipation(std::unique_ptr<DissipationSeam> seam, class LAMMPS* lmp, EngineArgs&&... args)
+      : Compute(lmp, args...), seam_(std::move(seam)) {
     engine_construct(args...);
   }
   ~ComputeDissipation() override;
@@ -61,94 +112,46 @@ class ComputeDissipation : public Compute {
   // Called by the sampler fix: the contact forces in post_force, the rates
   // (with full-step velocities) and the rest of the sample in end_of_step.
   bool is_sample_step(bigint step) const;
-  // Prints the recommended dt; WARNING if coarse, ERROR if unstable. False (nothing
-  // done) while the wall fix has not set up yet.
+  // Prints the recommended dt; WARNING if coarse or unstable (ERROR with
+  // timestep_check error). False (nothing done) while the wall fix has not set up yet.
   bool check_timestep();
   void sample_forces();
   void finish_sample();
   void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
-  // The contacts of the pending sample (from sample_forces to the end of the
-  // step; tests compare their forces with the engine's).
-  struct StoredContact {
-    int i, j;  // local / ghost indices, valid until the end of the step
-    friction::ContactForces forces;
-    double delta[3];  // branch vector x_i - x_j [length]
-    double f[3];      // total contact force on i [force]
-  };
+  using StoredContact = LAMMPS_NS::StoredContact;
   const std::vector<StoredContact>& stored_contacts() const { return stored_; }
   // Running statistics as a flat array, for the sampler fix's restart data.
   std::vector<double> statistics() const;
   void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
 
  private:
-  // ---- the engine's part: each engine's file defines its own
-  // the style's tokens from the Compute arguments, then construct()
-  void engine_construct(int& iarg, int narg, char** arg);  // LIGGGHTS 3.8
-  void engine_construct(int narg, char** arg);             // LAMMPS
-  // Checks the pair style and reads its contact law (ERROR naming what is
-  // unsupported); sets stiffest_pair_, law_name_ and elastic_factor_. Called
-  // by init().
-  void init_contact_law();
-  // The force pass's sums on this rank, filled by contact_pass() through
-  // record_contact(): a local of the loop (stores through members could alias
-  // x, v and force reloads).
-  struct ContactTally {
-    double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;
-    double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
-  };
-  // Visits every contact with a grain of the group once over all ranks and
-  // calls record_contact() for it.
-  void contact_pass(ContactTally& tally);
-  // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
-  bool gravity_of(class Fix* gravity, double g[3]) const;
-  // The engine's fix wall/gran walls. init: find the walls whose contacts
-  // count, a WARNING naming each one that cannot (LIGGGHTS: primitive and mesh
-  // walls, src/liggghts/dissipation_wall_pass_liggghts.cpp; LAMMPS: none yet).
-  void find_gran_walls();
-  bool has_gran_walls() const;  // any wall counted (then the two calls below are made)
-  void save_half_step();        // post_force: the velocities the walls' force pass saw
-  void gather_gran_walls(friction::GranWallSums& out) const;  // end of step: this rank's wall contacts
-  struct EngineState;                    // the pair style and its law, defined by the engine's file
-  std::shared_ptr<EngineState> engine_;  // set by init_contact_law()
-
-  // ---- shared by the engines
-  void construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine);  // the style's arguments
-  // The contact loop of contact_pass() over the pair style's half neighbour
-  // list (src/compute_dissipation/contact_loop.h): every touching pair with a
-  // grain of the group, the history of (i, jj) at first_history[i][stride jj]
-  // (none: nullptr). A pair of a local and a ghost atom that is listed on both
-  // ranks (newton off) is kept where tag i < tag j. law(in, i, j, &forces)
-  // returns the force pass of a contact and sets its ContactForces.
-  template <class Law>
-  void visit_contacts(ContactTally& t, class NeighList* list, double** first_history, int stride,
-                      bool ghost_pairs_on_two_ranks, const Law& law);
-  // One contact of the force pass: i local, j local or ghost; in_i, in_j: in the group.
-  void record_contact(ContactTally& t, int i, int j, bool in_i, bool in_j, const friction::ContactForcePass& c,
-                      const friction::ContactForces& forces, const double delta[3], double** x, double** v,
-                      const int* mask) {
-    t.n_contacts += 1.0;
-    t.n_sliding += c.sliding ? 1.0 : 0.0;
-    stored_.push_back({i, j, forces, {delta[0], delta[1], delta[2]},
-                       {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
-    t.elastic += c.fn_elastic * c.deltan;  // times the law's elastic_factor_ in sample_forces()
-    if (in_i != in_j) {
-      const int w = in_i ? j : i;  // the partner outside the group
-      const int side = (mask[w] & wall_top_bit_) ? 0 : (mask[w] & wall_bottom_bit_) ? 1 : -1;
-      if (side >= 0) {  // a wall contact: where the wall meets the layer (each counts once)
-        t.wall_y[side] += x[w][1];
-        t.wall_vx[side] += v[w][0];
-        t.wall_n[side] += 1.0;
-      }
-    }
+  // ---- the engines' Compute constructor conventions
+  // LIGGGHTS 3.8: the style's arguments start at iarg (advanced past them);
+  // its computes can be updated at the end of a run (readable between runs)
+  void engine_construct(int& iarg, int narg, char** arg) {
+    const std::vector<std::string> tokens(arg + iarg, arg + narg);
+    iarg = narg;
+    mark_update_on_run_end(0);
+    construct(tokens, friction::DissipationEngine::kLiggghts);
   }
+  // LAMMPS: the style's arguments are arg[3..]
+  void engine_construct(int narg, char** arg) {
+    construct(std::vector<std::string>(arg + 3, arg + narg), friction::DissipationEngine::kLammps);
+  }
+  // Compute::update_on_run_end_ where the engine has it (LIGGGHTS 3.8)
+  template <class Self = ComputeDissipation>
+  auto mark_update_on_run_end(int) -> decltype(static_cast<Self*>(this)->update_on_run_end_ = true, void()) {
+    static_cast<Self*>(this)->update_on_run_end_ = true;
+  }
+  void mark_update_on_run_end(long) {}
+
+  std::unique_ptr<DissipationSeam> seam_;
+  DissipationSeam::Messages messages() const;  // fail() and warn() for the seam
+
+  void construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine);  // the style's arguments
   [[noreturn]] void fail(const std::string& msg) const;
   friction::DissipationArgs args_;
-  // the law as the shared code needs it, from init_contact_law():
-  // for the time-step advice the normal law and its stiffest type pair (k_n
-  // or Y* over nktv2p, char_vel; no grains yet), and the law's name
-  friction::CollisionSetup stiffest_pair_;
-  std::string law_name_;         // e.g. "model hertz/stiffness"
-  double elastic_factor_ = 0.4;  // U = factor F_el deltan (friction::elastic_energy_factor)
+  DissipationSeam::Law law_;  // from the seam's init_contact_law()
   void warn(const std::string& msg) const;
   std::string group_name_of(int igroup_index) const;
   double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
@@ -180,7 +183,6 @@ class ComputeDissipation : public Compute {
   double run_phi_sum_ = 0;
   friction::LayerSpec layer_;  // where the layer comes from (init)
   std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
-  std::vector<std::string> warned_walls_;  // fix wall/gran walls named in a WARNING already
   double sample_time_ = 0.0;          // wall time spent in the sample [s]
   double first_sample_wall_ = -1.0;   // MPI_Wtime() at the first sample
 };

@@ -1,6 +1,6 @@
-// compute dissipation: the contact loop of both engines' contact_pass()
-// (declared in compute_dissipation.h), over the pair style's half neighbour
-// list in the force pass's state. Included by the engines' files only.
+// compute dissipation: the contact loop of both engines' seams
+// (DissipationSeam::contact_pass, engine_seam.h), over the pair style's half
+// neighbour list in the force pass's state. Included by the seams' files only.
 #pragma once
 
 #include "atom.h"
@@ -10,9 +10,15 @@
 
 namespace LAMMPS_NS {
 
+// Every touching pair with a grain of the recorder's group, the history of
+// (i, jj) at first_history[i][stride jj] (none: nullptr). A pair of a local
+// and a ghost atom that is listed on both ranks (newton off) is kept where
+// tag i < tag j. law(in, i, j, &forces) returns the force pass of a contact
+// and sets its ContactForces.
 template <class Law>
-void ComputeDissipation::visit_contacts(ContactTally& t, NeighList* list, double** first_history, int stride,
-                                        bool ghost_pairs_on_two_ranks, const Law& law) {
+void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** first_history, int stride,
+                    bool ghost_pairs_on_two_ranks, const Law& law) {
+  const int groupbit = t.groupbit;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
   int* mask = atom->mask;
   const auto* tag = atom->tag;
@@ -52,7 +58,7 @@ void ComputeDissipation::visit_contacts(ContactTally& t, NeighList* list, double
       in.mj = rmass[j];
       const friction::ContactForcePass c = law(in, i, j, &forces);
       if (!c.in_contact) continue;
-      record_contact(t, i, j, in_i, in_j, c, forces, in.delta, x, v, mask);
+      t.record(i, j, in_i, in_j, c, forces, in.delta, x, v, mask);
     }
   }
 }

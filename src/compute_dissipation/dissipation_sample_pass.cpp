@@ -42,15 +42,15 @@ void ComputeDissipation::sample_forces() {
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
   stored_.clear();
   // ---- contacts: each once, from the engine's loop
-  ContactTally t;
-  contact_pass(t);
+  ContactRecorder t(stored_, groupbit, wall_top_bit_, wall_bottom_bit_);
+  seam_->contact_pass(t);
   force_pass_ = friction::SampleInput();
   force_pass_.n_contacts = t.n_contacts;
   force_pass_.n_sliding = t.n_sliding;
-  force_pass_.elastic = elastic_factor_ * t.elastic;
+  force_pass_.elastic = law_.elastic_factor * t.elastic;
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
   force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
-  if (has_gran_walls()) save_half_step();  // the engine's wall contacts are taken at the end of the step
+  if (seam_->has_gran_walls()) seam_->save_half_step();  // the engine's wall contacts are taken at the end of the step
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }
@@ -85,7 +85,7 @@ void ComputeDissipation::finish_sample() {
   // ---- stage 1: the force pass's sums and the grains, reduced
   friction::SampleInput local = force_pass_;
   gather_grains(local);
-  if (has_gran_walls()) gather_gran_walls(local.gran_walls);
+  if (seam_->has_gran_walls()) seam_->gather_gran_walls(groupbit, local.gran_walls);
   std::vector<double>& l1 = stage1_local_;
   std::vector<double>& g1 = stage1_global_;
   l1.resize(friction::stage1_size());

@@ -41,8 +41,8 @@ bool ComputeDissipation::check_timestep() {
   double g[2], vmax_group = 0.0;
   MPI_Allreduce(lo, g, 2, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&vmax_local, &vmax_group, 1, MPI_DOUBLE, MPI_MAX, world);
-  // the stiffest type pair (init_contact_law): largest k_n (stiffness laws) or Y* (hertz, hooke)
-  friction::CollisionSetup grains = stiffest_pair_;
+  // the stiffest type pair (the seam's init_contact_law): largest k_n (stiffness laws) or Y* (hertz, hooke)
+  friction::CollisionSetup grains = law_.stiffest_pair;
   const bool stiffness_law = friction::stiffness_law(grains.law);
   const double kn = stiffness_law ? grains.k_n : grains.y_eff;
   // the impact speeds (src/core/timestep_guard.h's rule)
@@ -83,7 +83,7 @@ bool ComputeDissipation::check_timestep() {
                 "compute dissipation: dt %.4g = t_c/%.1f, t_c %.4g the %s collision time of the smallest grains "
                 "(d %.4g, %s %.4g, %s) at the fastest expected impact %.4g (%s); recommended dt <= %.4g (t_c/20)",
                 update->dt, a.t_c_fast / update->dt, a.t_c_fast, friction::collision_time_name(grains.law),
-                2.0 * g[0], stiffness_law ? "k_n" : "Y*", kn, law_name_.c_str(), v_max, source.c_str(),
+                2.0 * g[0], stiffness_law ? "k_n" : "Y*", kn, law_.name.c_str(), v_max, source.c_str(),
                 a.recommended_dt);
   if (comm->me == 0) {
     if (screen) std::fprintf(screen, "%s\n", buf);
@@ -112,7 +112,7 @@ double ComputeDissipation::gravity_magnitude() const {
   double largest = 0.0;
   for (int k = 0; k < modify->nfix; ++k) {
     double g[3] = {0.0, 0.0, 0.0};
-    if (std::strcmp(modify->fix[k]->style, "gravity") != 0 || !gravity_of(modify->fix[k], g)) continue;
+    if (std::strcmp(modify->fix[k]->style, "gravity") != 0 || !seam_->gravity_of(modify->fix[k], g)) continue;
     largest = std::max(largest, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
   }
   return largest;

@@ -2,6 +2,8 @@
 // 20210929 has no `plugin load`). Its style tables Modify::fix_map and
 // Modify::compute_map are public: one line per style. Declared in
 // src/register_styles.h, like the LIGGGHTS registration (src/register_styles.cpp).
+#include <memory>
+
 #include "compute.h"
 #include "fix.h"
 #include "lammps.h"
@@ -10,6 +12,7 @@
 #include "compute_dissipation/compute_dissipation.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
+#include "lammps/dissipation_seam_lammps.h"
 #include "register_styles.h"
 
 namespace {
@@ -19,9 +22,9 @@ LAMMPS_NS::Fix* make_fix(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   return new T(lmp, narg, arg);
 }
 
-template <typename T>
-LAMMPS_NS::Compute* make_compute(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
-  return new T(lmp, narg, arg);
+// The compute talks to LAMMPS through its seam (engine_seam.h).
+LAMMPS_NS::Compute* make_compute_dissipation(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+  return new LAMMPS_NS::ComputeDissipation(std::make_unique<LAMMPS_NS::LammpsDissipationSeam>(lmp), lmp, narg, arg);
 }
 
 }  // namespace
@@ -31,7 +34,7 @@ namespace friction {
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
   (*lmp->modify->fix_map)["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
   (*lmp->modify->fix_map)["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
-  (*lmp->modify->compute_map)["dissipation"] = &make_compute<LAMMPS_NS::ComputeDissipation>;
+  (*lmp->modify->compute_map)["dissipation"] = &make_compute_dissipation;
 }
 
 }  // namespace friction

@@ -40,7 +40,7 @@
 #include "primitive_wall.h"
 #include "tri_mesh.h"
 
-#include "liggghts/engine_state_liggghts.h"
+#include "liggghts/dissipation_seam_liggghts.h"
 
 using namespace LAMMPS_NS;
 

@@ -60,7 +60,9 @@ def totals(res, keys, dt):
     e0 = table["etot"][0]
     s = t["samples"]
     out = {k: t[k] * s * dt for k in keys if k not in _COUNTS}
-    out.update(lost=e0 - t["etot"], e0=e0, contact_steps=t["nc"] * s, sliding_steps=t["sliding_fraction"] * s)
+    # sliding_fraction is the mean over the samples with contacts (undefined, NaN, in the others)
+    out.update(lost=e0 - t["etot"], e0=e0, contact_steps=t["nc"] * s,
+               sliding_steps=t["sliding_fraction"] * t["nc"] * s)
     out["err"] = out["diss"] / out["lost"] - 1
     return out
 

@@ -217,12 +217,18 @@ def case_limitforce(c):
 
 def case_timestep(c):
     """dt = 0.5 t_c: beyond the stability of the integration (collisions create
-    energy): compute dissipation stops at setup with an ERROR naming the
-    timestep. dt = 0.15 t_c: a WARNING (coarser than t_c/10), the run
-    completes with finite output."""
-    w = measure(dict(I=0.1), 0.2, 0.2, before="timestep $(10*v_dt)")  # 10 x 0.05 t_c
+    energy): with `timestep_check error` compute dissipation stops at setup
+    with an ERROR naming the timestep; by default it WARNs (naming the keyword
+    that makes it an ERROR) and the run goes on to blow up, stopped by fix
+    pressure/wall's own check. dt = 0.15 t_c: a WARNING (coarser than t_c/10),
+    the run completes with finite output."""
+    w = measure(dict(I=0.1), 0.2, 0.2, before="timestep $(10*v_dt)",
+                compute_opts="timestep_check error")  # 10 x 0.05 t_c
     c.check(not w.ok and any("compute dissipation" in e and "timestep" in e and "stability" in e for e in w.errors),
-            f"dt = 0.5 t_c: stopped with {w.errors[:1]}")
+            f"dt = 0.5 t_c, timestep_check error: stopped with {w.errors[:1]}")
+    w = measure(dict(I=0.1), 0.2, 0.2, before="timestep $(10*v_dt)")
+    c.check(any("beyond the stability" in x and "timestep_check error" in x for x in w.warnings),
+            f"dt = 0.5 t_c, by default: a WARNING naming timestep_check ({w.warnings[:1]})")
     # (the window's energy balance is not asserted here: it is computed with the scene's dt)
     w = measure(dict(I=0.1), 0.5, 0.5, before="timestep $(3*v_dt)")  # 0.15 t_c
     c.check(any("coarser than t_c/10" in x for x in w.warnings), f"dt = 0.15 t_c: warned ({w.warnings[:1]})")

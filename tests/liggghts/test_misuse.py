@@ -27,11 +27,16 @@ def has(res, kind, *parts):
 # 1. the time-step guard does not depend on the order of compute and fix
 # (before: the compute defined first read P = 0 and printed nothing)
 unstable = "timestep 1.2e-5"  # 0.5 t_c of the lattice cell's grains at sqrt(P/rho)
-for order, walls, extra in (("wall fix first", WALLS, f"compute d flow dissipation wall walls\n{unstable}"),
-                            ("compute first", "", f"compute d flow dissipation wall walls\n{WALLS}\n{unstable}")):
+# (an ERROR with keyword timestep_check error; by default a WARNING that names it)
+strict = "compute d flow dissipation wall walls timestep_check error"
+for order, walls, extra in (("wall fix first", WALLS, f"{strict}\n{unstable}"),
+                            ("compute first", "", f"{strict}\n{WALLS}\n{unstable}")):
     r = run(extra, walls=walls)
     ok, lines = has(r, "ERROR", "compute dissipation", "beyond the stability")
-    checks.check(r.returncode != 0 and ok, f"dt = 0.5 t_c, {order}: stability ERROR ({lines})")
+    checks.check(r.returncode != 0 and ok, f"dt = 0.5 t_c, {order}, timestep_check error: stability ERROR ({lines})")
+r = run(f"compute d flow dissipation wall walls\n{unstable}\nrun 0", walls=WALLS)
+ok, lines = has(r, "WARNING", "compute dissipation", "beyond the stability", "timestep_check error")
+checks.check(ok, f"dt = 0.5 t_c, by default: a stability WARNING naming timestep_check ({lines})")
 r = run(f"compute d flow dissipation wall walls\n{WALLS}", walls="")
 checks.check(r.returncode == 0 and "compute dissipation: dt " in r.output,
              "compute defined before the wall fix: the time-step advice is printed")
@@ -187,8 +192,10 @@ r = run(both)
 if checks.check(r.returncode == 0, f"wall and wall_groups side by side ({r.errors()[:1]})"):
     t = r.runs()[-1]
     cols = list(t)[1:]
+    def same(a, b):  # NaN: undefined in both (wg_sliding_fraction without fix wall/gran walls)
+        return a == b or (math.isnan(a) and math.isnan(b))
     diff = [harness.DISS_MEANS[k] for k in range(len(harness.DISS_MEANS))
-            if harness.DISS_MEANS[k] != "gammadot_wall" and t[cols[2 * k]][-1] != t[cols[2 * k + 1]][-1]]
+            if harness.DISS_MEANS[k] != "gammadot_wall" and not same(t[cols[2 * k]][-1], t[cols[2 * k + 1]][-1])]
     checks.check(not diff, f"wall_groups bot top = wall walls in every column but gammadot_wall (differ: {diff})")
 r = run("group few id <> 200 215\ngroup fewflow intersect few flow\ncompute d fewflow dissipation every 10", **nowall)
 ok, lines = has(r, "WARNING", "compute dissipation", "fills a solid fraction of only")

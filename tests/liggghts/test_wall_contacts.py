@@ -227,8 +227,9 @@ def collide(vn, vt, dt_fraction, moving=0.0):
     gained = t["etot"][-1] - t["etot"][0]
     work = (t["diss"][-1] + t["stick"][-1]) * samples * dt
     power = t["power"][-1] * samples * dt
+    # wg_sliding_fraction is the mean over the samples with a wall contact (NaN in the others)
     return dict(gained=gained, work=work, power=power, e0=t["etot"][0], contact=t["nc"][-1] * samples,
-                sliding=t["slide"][-1] * samples, gs=t["gs"][-1] * samples * dt,
+                sliding=t["slide"][-1] * t["nc"][-1] * samples, gs=t["gs"][-1] * samples * dt,
                 elastic=t["elastic"][-1], pair_nc=t["pair_nc"][-1]), res
 
 

@@ -1,7 +1,6 @@
-// compute dissipation on LAMMPS (Debian's 20210929): what is LAMMPS' own (the
-// shared part is src/compute_dissipation/). The law is `pair_style
-// gran/hertz/history` (src/core/lammps_hertz_history.h), one global set of
-// coefficients read from the pair; newton pair on and off.
+// compute dissipation on LAMMPS (Debian's 20210929): its seam (engine_seam.h,
+// dissipation_seam_lammps.h), what is LAMMPS' own; the shared part is
+// src/compute_dissipation/.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +17,7 @@
 
 #include "compute_dissipation/compute_dissipation.h"
 #include "compute_dissipation/contact_loop.h"
+#include "lammps/dissipation_seam_lammps.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "core/arg_error.h"
 #include "core/lammps_hertz_history.h"
@@ -28,17 +28,6 @@ namespace {
 constexpr const char* kLaw = "pair_style gran/hertz/history";
 constexpr int kHistoryValues = 3;  // gran/hertz/history's values per contact: the shear displacement
 }  // namespace
-
-struct ComputeDissipation::EngineState {
-  Pair* pair = nullptr;
-  FixNeighHistory* history = nullptr;  // the pair's contact history (fix NEIGH_HISTORY)
-  friction::LammpsHertzHistoryParams params;
-  bool newton = false;  // newton pair on: a pair of a local and a ghost atom is listed on one rank only
-};
-
-void ComputeDissipation::engine_construct(int narg, char** arg) {
-  construct(std::vector<std::string>(arg + 3, arg + narg), friction::DissipationEngine::kLammps);
-}
 
 namespace {
 // The coefficients are protected and the pair has no extract(): its restart
@@ -61,19 +50,21 @@ std::string read_settings(Pair* pair, friction::LammpsHertzHistoryParams* out) {
 }
 }  // namespace
 
-void ComputeDissipation::init_contact_law() {
+DissipationSeam::Law LammpsDissipationSeam::init_contact_law(const friction::DissipationArgs& args,
+                                                             const Messages& m) {
+  const auto& fail = m.fail;
   if (!force->pair) fail(std::string("no pair style is defined; needs ") + kLaw);
   if (std::strcmp(force->pair_style, "gran/hertz/history") != 0)
     fail(std::string("pair style '") + force->pair_style + "' is not supported; needs " + kLaw +
          " (not gran/hooke/history, granular or a hybrid style)");
-  engine_ = std::make_shared<EngineState>();
-  EngineState& e = *engine_;
+  State& e = state_;
+  e = State();
   e.pair = force->pair;
   const std::string why = read_settings(e.pair, &e.params);
   if (!why.empty()) fail(why);
-  e.params.limit_damping = args_.limit_force;  // not among the settings: declared by keyword limit_damping
-  if (args_.tangential_damping_given && args_.tangential_damping != e.params.tangential_damping())
-    fail(std::string("keyword 'tangential_damping': '") + (args_.tangential_damping ? "on" : "off") + "' but " +
+  e.params.limit_damping = args.limit_force;  // not among the settings: declared by keyword limit_damping
+  if (args.tangential_damping_given && args.tangential_damping != e.params.tangential_damping())
+    fail(std::string("keyword 'tangential_damping': '") + (args.tangential_damping ? "on" : "off") + "' but " +
          kLaw + " has " +
          (e.params.tangential_damping() ? "tangential damping (gammat " + std::to_string(e.params.gammat) + ")"
                                         : std::string("none (dampflag 0 or gammat 0)")) +
@@ -89,17 +80,18 @@ void ComputeDissipation::init_contact_law() {
   if (!e.history) fail(std::string("the contact history of ") + kLaw + " (fix NEIGH_HISTORY) was not found");
   e.newton = force->newton_pair != 0;
   // LAMMPS' Hertz law is LIGGGHTS' hertz/stiffness with one kn (already over nktv2p)
-  stiffest_pair_ = friction::CollisionSetup();
-  stiffest_pair_.law = friction::NormalLaw::kHertzStiffness;
-  stiffest_pair_.k_n = e.params.kn;
-  law_name_ = kLaw;
-  elastic_factor_ = friction::elastic_energy_factor(friction::NormalLaw::kHertzStiffness);
+  Law out;
+  out.stiffest_pair.law = friction::NormalLaw::kHertzStiffness;
+  out.stiffest_pair.k_n = e.params.kn;
+  out.name = kLaw;
+  out.elastic_factor = friction::elastic_energy_factor(friction::NormalLaw::kHertzStiffness);
+  return out;
 }
 
-void ComputeDissipation::contact_pass(ContactTally& tally) {
-  const EngineState& e = *engine_;
+void LammpsDissipationSeam::contact_pass(ContactRecorder& recorder) {
+  const State& e = state_;
   const friction::LammpsHertzHistoryParams p = e.params;
-  visit_contacts(tally, e.pair->list, e.history->firstvalue, kHistoryValues, !e.newton,
+  visit_contacts(atom, recorder, e.pair->list, e.history->firstvalue, kHistoryValues, !e.newton,
                  [&p](const friction::ContactInput& in, int, int, friction::ContactForces* f) {
                    const friction::ContactForcePass c = friction::lammps_hertz_history_force_pass(in, p);
                    if (c.in_contact) *f = friction::lammps_contact_forces(in, c);
@@ -107,7 +99,7 @@ void ComputeDissipation::contact_pass(ContactTally& tally) {
                  });
 }
 
-bool ComputeDissipation::gravity_of(Fix* gravity, double g[3]) const {
+bool LammpsDissipationSeam::gravity_of(Fix* gravity, double g[3]) const {
   int dim = 0;
   const auto* gvec = static_cast<const double*>(gravity->extract("gvec", dim));  // LAMMPS' fix gravity
   for (int k = 0; gvec && k < 3; ++k) g[k] = gvec[k];
@@ -122,18 +114,15 @@ int FixDissipationSampler::pack_forward_comm(int n, int* list, double* buf, int 
 void FixDissipationSampler::unpack_forward_comm(int n, int first, double* buf) { unpack_velocities(n, first, buf); }
 
 // ---- fix wall/gran walls: LAMMPS' are not counted yet; a WARNING names each one (once)
-void ComputeDissipation::find_gran_walls() {
+void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, const Messages& m) {
   for (int k = 0; k < modify->nfix; ++k) {
     const Fix* f = modify->fix[k];
     if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
     if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
     warned_walls_.push_back(f->id);
-    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
+    m.warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style +
          ") are not counted on LAMMPS: their dissipation, forces and contacts are missing from every column, and "
          "the energy balance of the group does not close while grains touch them");
   }
 }
 
-bool ComputeDissipation::has_gran_walls() const { return false; }
-void ComputeDissipation::save_half_step() {}
-void ComputeDissipation::gather_gran_walls(friction::GranWallSums&) const {}

@@ -1,8 +1,6 @@
-// compute dissipation on LIGGGHTS 3.8: what is LIGGGHTS' own (the shared part
-// is src/compute_dissipation/). The law is the pair style's, `pair_style gran
-// model M tangential T` (M: hertz/stiffness, hertz, hooke, hooke/stiffness; T:
-// history, no_history), per type pair from fix property/global
-// (src/core/contact_law.h); LIGGGHTS refuses newton on for it.
+// compute dissipation on LIGGGHTS 3.8: its seam (engine_seam.h,
+// dissipation_seam_liggghts.h), what is LIGGGHTS' own; the shared part is
+// src/compute_dissipation/.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -21,20 +19,13 @@
 #include "pair_gran.h"
 
 #include "compute_dissipation/compute_dissipation.h"
-#include "liggghts/engine_state_liggghts.h"
+#include "liggghts/dissipation_seam_liggghts.h"
 #include "compute_dissipation/contact_loop.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "core/contact_law.h"
 #include "core/contact_power.h"
 
 using namespace LAMMPS_NS;
-
-void ComputeDissipation::engine_construct(int& iarg, int narg, char** arg) {
-  std::vector<std::string> tokens(arg + iarg, arg + narg);
-  iarg = narg;
-  update_on_run_end_ = true;  // LIGGGHTS: readable between runs (print, variables)
-  construct(tokens, friction::DissipationEngine::kLiggghts);
-}
 
 namespace {
 
@@ -156,55 +147,55 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
 
 }  // namespace
 
-void ComputeDissipation::init_contact_law() {
+DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::DissipationArgs& args,
+                                                               const Messages& m) {
+  const auto& fail = m.fail;
   if (!force->pair) fail(std::string("no pair style is defined; ") + kSupportedLaws);
   auto* pair = dynamic_cast<PairGran*>(force->pair);
   if (!pair || std::strcmp(force->pair_style, "gran") != 0)
     fail(std::string("pair style '") + force->pair_style + "' is not supported; " + kSupportedLaws);
-  engine_ = std::make_shared<EngineState>();
-  EngineState& e = *engine_;
-  e.pair = pair;
+  pair_ = pair;
   const LawFound f = law_of(pair);
   if (!f.bad.empty())
     fail("the pair style's contact law is not supported: " + f.bad + " (pair_style gran " + f.found + "); " +
          kSupportedLaws);
-  e.law = f.law;
-  const friction::ContactLaw& law = e.law;
+  law_ = f.law;
+  const friction::ContactLaw& law = law_;
   const int expected = history_values(law);
   if (pair->dnum_pair() != expected)
     fail("unexpected contact history layout (" + std::to_string(pair->dnum_pair()) + " values per contact, expected " +
          std::to_string(expected) + " of tangential " + f.tangential +
          "): options such as computeElasticPotential are not supported");
-  e.shear_history = law.tangential == friction::TangentialLaw::kHistory;
-  e.kernel = friction::contact_kernel(law);
-  elastic_factor_ = friction::elastic_energy_factor(law.normal);
-  law_name_ = std::string("model ") + friction::normal_law_name(law.normal);
+  shear_history_ = law.tangential == friction::TangentialLaw::kHistory;
+  kernel_ = friction::contact_kernel(law);
+  Law out;
+  out.elastic_factor = friction::elastic_energy_factor(law.normal);
+  out.name = std::string("model ") + friction::normal_law_name(law.normal);
   if (pair->freeze_group_bit() || pair->fr_pair())
     fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
-  e.ntypes = atom->ntypes;
-  e.params = type_pair_laws(modify, force, e.ntypes, law, args_, [this](const std::string& m) { fail(m); });
+  ntypes_ = atom->ntypes;
+  params_ = type_pair_laws(modify, force, ntypes_, law, args, fail);
   // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)
   const bool stiffness = friction::stiffness_law(law.normal);
-  stiffest_pair_ = friction::CollisionSetup();
-  stiffest_pair_.law = law.normal;
+  out.stiffest_pair.law = law.normal;
   double stiffest = 0.0;
-  for (const friction::ContactLaw& p : e.params) {
+  for (const friction::ContactLaw& p : params_) {
     stiffest = std::max(stiffest, (stiffness ? p.k_n : p.y_eff) / p.nktv2p);
-    stiffest_pair_.char_vel = p.char_vel;
+    out.stiffest_pair.char_vel = p.char_vel;
   }
-  (stiffness ? stiffest_pair_.k_n : stiffest_pair_.y_eff) = stiffest;
+  (stiffness ? out.stiffest_pair.k_n : out.stiffest_pair.y_eff) = stiffest;
+  return out;
 }
 
-void ComputeDissipation::contact_pass(ContactTally& tally) {
+void LiggghtsDissipationSeam::contact_pass(ContactRecorder& recorder) {
   // newton off, LIGGGHTS' only setting for these laws: a pair (i, ghost j) is listed on both ranks
-  const EngineState& e = *engine_;
-  PairGran* pair = e.pair;
-  NeighList* hist = e.shear_history ? pair->listgranhistory : nullptr;  // none: tangential no_history
+  PairGran* pair = pair_;
+  NeighList* hist = shear_history_ ? pair->listgranhistory : nullptr;  // none: tangential no_history
   const int* type = atom->type;
-  const int nt = e.ntypes;
-  const friction::ContactLaw* params = e.params.data();
-  const friction::ContactKernel kernel = e.kernel;  // the law's force pass, chosen once (init_contact_law)
-  visit_contacts(tally, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), true,
+  const int nt = ntypes_;
+  const friction::ContactLaw* params = params_.data();
+  const friction::ContactKernel kernel = kernel_;  // the law's force pass, chosen once (init_contact_law)
+  visit_contacts(atom, recorder, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), true,
                  [type, nt, params, kernel](const friction::ContactInput& in, int i, int j,
                                             friction::ContactForces* f) {
                    const friction::ContactForcePass c =
@@ -214,7 +205,7 @@ void ComputeDissipation::contact_pass(ContactTally& tally) {
                  });
 }
 
-bool ComputeDissipation::gravity_of(Fix* gravity, double g[3]) const {
+bool LiggghtsDissipationSeam::gravity_of(Fix* gravity, double g[3]) const {
   FixGravity* fg = dynamic_cast<FixGravity*>(gravity);
   if (fg) fg->get_gravity(g);
   return fg != nullptr;
@@ -229,8 +220,8 @@ void FixDissipationSampler::unpack_comm(int n, int first, double* buf) { unpack_
 
 // ---- fix wall/gran walls: which count (init); their contacts are gathered in
 // dissipation_wall_pass_liggghts.cpp
-void ComputeDissipation::find_gran_walls() {
-  std::vector<GranWall>& walls = engine_->gran_walls;
+void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& args, const Messages& m) {
+  std::vector<GranWall>& walls = gran_walls_;
   walls.clear();
   for (int k = 0; k < modify->nfix; ++k) {
     Fix* f = modify->fix[k];
@@ -253,7 +244,7 @@ void ComputeDissipation::find_gran_walls() {
         why = "neither a primitive nor a mesh wall";
       if (why.empty()) {
         w.kernel = friction::wall_contact_kernel(law.law);
-        w.params = type_pair_laws(modify, force, atom->ntypes, law.law, args_, [this](const std::string& m) { fail(m); });
+        w.params = type_pair_laws(modify, force, atom->ntypes, law.law, args, m.fail);
         w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
         // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
         // know it: the model does not register its name), as for the pair style
@@ -278,18 +269,16 @@ void ComputeDissipation::find_gran_walls() {
     }
     if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
     warned_walls_.push_back(f->id);
-    warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style + ") are not counted: " + why +
+    m.warn(std::string("contacts with the walls of fix ") + f->id + " (" + f->style + ") are not counted: " + why +
          "; their dissipation, forces and contacts are missing from every column, and the energy balance of the group "
          "does not close while grains touch them (counted: fix wall/gran primitive and mesh walls with " +
          kSupportedWallLaws + ")");
   }
 }
 
-bool ComputeDissipation::has_gran_walls() const { return !engine_->gran_walls.empty(); }
-
-void ComputeDissipation::save_half_step() {
+void LiggghtsDissipationSeam::save_half_step() {
   const int n = atom->nlocal;
-  std::vector<double>& saved = engine_->half_step;
+  std::vector<double>& saved = half_step_;
   saved.resize(6 * static_cast<std::size_t>(n));
   double* h = saved.data();
   for (int i = 0; i < n; ++i, h += 6)
@@ -299,6 +288,6 @@ void ComputeDissipation::save_half_step() {
     }
 }
 
-void ComputeDissipation::gather_gran_walls(friction::GranWallSums& out) const {
-  for (const GranWall& w : engine_->gran_walls) gather_gran_wall(atom, groupbit, engine_->ntypes, w, engine_->half_step, out);
+void LiggghtsDissipationSeam::gather_gran_walls(int groupbit, friction::GranWallSums& out) const {
+  for (const GranWall& w : gran_walls_) gather_gran_wall(atom, groupbit, ntypes_, w, half_step_, out);
 }

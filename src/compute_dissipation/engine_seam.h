@@ -1,0 +1,68 @@
+// The seam between compute dissipation and an engine: everything the shared
+// adapter (src/compute_dissipation/) cannot do through the API LIGGGHTS 3.8
+// and LAMMPS have in common, as one interface. Each engine implements it once:
+//
+//   LIGGGHTS 3.8  src/liggghts/dissipation_seam_liggghts.cpp  LiggghtsDissipationSeam
+//   LAMMPS        src/lammps/dissipation_seam_lammps.cpp      LammpsDissipationSeam
+//
+// and its registration file (src/register_styles.cpp,
+// src/lammps/register_styles_lammps.cpp) creates the compute with it: the
+// engine a compute talks to is chosen there, by name, not by the linker.
+// The only other per-engine code of the styles is the sampler fix's ghost
+// communication, whose virtuals the engines name differently (pack_comm /
+// pack_forward_comm): each seam file defines that engine's pair.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/dissipation_args.h"
+#include "core/dissipation_sample.h"
+#include "core/restitution.h"
+
+namespace LAMMPS_NS {
+
+class Fix;
+class ContactRecorder;
+
+class DissipationSeam {
+ public:
+  virtual ~DissipationSeam() = default;
+
+  // What init() needs of the contact law, read from the pair style.
+  struct Law {
+    // for the time-step advice: the normal law and its stiffest type pair
+    // (k_n or Y* over nktv2p, char_vel; no grains yet)
+    friction::CollisionSetup stiffest_pair;
+    std::string name;              // e.g. "model hertz/stiffness", for messages
+    double elastic_factor = 0.4;   // U = factor F_el deltan (friction::elastic_energy_factor)
+  };
+  // How the seam stops a run or warns: the compute's ERROR / WARNING lines.
+  struct Messages {
+    std::function<void(const std::string&)> fail;  // does not return
+    std::function<void(const std::string&)> warn;
+  };
+
+  // init(): checks the pair style (ERROR naming what is not supported) and
+  // reads its law per type pair; then finds the fix wall/gran walls whose
+  // contacts count (a WARNING, once, naming each one that cannot).
+  virtual Law init_contact_law(const friction::DissipationArgs& args, const Messages& m) = 0;
+  virtual void find_gran_walls(const friction::DissipationArgs& args, const Messages& m) = 0;
+
+  // post_force of a sample step: every contact of the pair style with a grain
+  // of the group, once over all ranks, re-evaluated with the engine's law and
+  // handed to the recorder (the shared loop of contact_loop.h).
+  virtual void contact_pass(ContactRecorder& recorder) = 0;
+  // The counted fix wall/gran walls: any (then the two calls below are made),
+  // the velocities their force pass saw (post_force), and this rank's
+  // contacts of the group with them (end of step).
+  virtual bool has_gran_walls() const = 0;
+  virtual void save_half_step() = 0;
+  virtual void gather_gran_walls(int groupbit, friction::GranWallSums& out) const = 0;
+
+  // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
+  virtual bool gravity_of(Fix* gravity, double g[3]) const = 0;
+};
+
+}  // namespace LAMMPS_NS
