@@ -91,6 +91,12 @@ if(FRICTION_HAVE_LAMMPS)
   friction_engine(lammps-friction friction_lammps_styles LAMMPS::lammps
                   src/lammps/dissipation_seam_lammps.cpp src/lammps/register_styles_lammps.cpp)
   target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
+  if(LAMMPS_PLUGIN_HEADER_DIR)  # the lammpsplugin_init entry point (`plugin load` of a LAMMPS with PLUGIN)
+    target_include_directories(friction_lammps_styles SYSTEM PRIVATE ${LAMMPS_PLUGIN_HEADER_DIR})
+    target_compile_definitions(friction_lammps_styles PRIVATE FRICTION_LAMMPS_PLUGIN="${LAMMPS_VERSION_STRING}")
+  else()
+    message(STATUS "lammpsplugin.h not found (tools/install-deps.sh): libfriction_lammps_styles.so without lammpsplugin_init")
+  endif()
 endif()
 
 # Restitution of the contact law (binary head-on collision), for choosing gamma_n.

@@ -7,7 +7,8 @@
 #
 # In:  LAMMPS_VERSION (from find_package(LAMMPS), e.g. 20210929)
 # Out: LAMMPS_EXTRA_INCLUDE_DIR, LAMMPS_EXTRA_HEADERS_OK (TRUE when usable),
-#      LAMMPS_EXTRA_HEADERS_WHY (why not, for the message)
+#      LAMMPS_EXTRA_HEADERS_WHY (why not, for the message), LAMMPS_VERSION_STRING
+#      ("29 Sep 2021"), LAMMPS_PLUGIN_HEADER_DIR (plugin/lammpsplugin.h's, if there)
 set(LAMMPS_EXTRA_HEADERS_OK FALSE)
 # NO_DEFAULT_PATH: never Debian's libfmt-dev in /usr/include (another fmt major version)
 find_path(LAMMPS_EXTRA_INCLUDE_DIR NAMES fix_neigh_history.h
@@ -20,6 +21,7 @@ endif()
 # version of the headers' source (src/version.h: LAMMPS_VERSION "29 Sep 2021") against the library's
 file(STRINGS "${LAMMPS_EXTRA_INCLUDE_DIR}/check/version.h" _line REGEX "define LAMMPS_VERSION")
 string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _m "${_line}")
+set(LAMMPS_VERSION_STRING "${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3}")  # LAMMPS_VERSION, e.g. "29 Sep 2021"
 set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
 list(FIND _months "${CMAKE_MATCH_2}" _mi)
 math(EXPR _mi "${_mi} + 1")
@@ -46,5 +48,9 @@ if(DPKG_QUERY)
     set(LAMMPS_EXTRA_HEADERS_WHY "the headers in ${LAMMPS_EXTRA_INCLUDE_DIR} come from the source of lammps ${_fetched}, the installed liblammps0 is ${_installed}: run tools/install-deps.sh")
     return()
   endif()
+endif()
+set(LAMMPS_PLUGIN_HEADER_DIR "")
+if(EXISTS "${LAMMPS_EXTRA_INCLUDE_DIR}/plugin/lammpsplugin.h")
+  set(LAMMPS_PLUGIN_HEADER_DIR "${LAMMPS_EXTRA_INCLUDE_DIR}/plugin")
 endif()
 set(LAMMPS_EXTRA_HEADERS_OK TRUE)

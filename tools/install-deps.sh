@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages this project needs, only those missing, and
 # the LAMMPS headers that Debian's liblammps-dev does not ship (fmt/*.h,
-# fix_neigh_history.h), taken from the Debian source package of the installed
+# fix_neigh_history.h, lammpsplugin.h), taken from the Debian source package of the installed
 # LAMMPS into $FRICTION_LAMMPS_HEADERS (default
 # /usr/local/share/friction-lammps-headers), outside the repository.
 # Nothing of LAMMPS or fmt is copied into the repository.
@@ -28,7 +28,7 @@ fail() { echo "install-deps.sh: ERROR: $*" >&2; exit 1; }
 src_version=$(dpkg-query -W -f='${source:Version}' liblammps0 2>/dev/null) ||
   fail "liblammps0 is not installed"
 if [ -f "$dest/VERSION" ] && [ "$(cat "$dest/VERSION")" = "$src_version" ] &&
-   [ -f "$dest/fmt/format.h" ] && [ -f "$dest/fix_neigh_history.h" ]; then
+   [ -f "$dest/fmt/format.h" ] && [ -f "$dest/fix_neigh_history.h" ] && [ -f "$dest/plugin/lammpsplugin.h" ]; then
   exit 0  # already there, for this version
 fi
 echo "fetching the LAMMPS headers liblammps-dev lacks from Debian's source package lammps $src_version"
@@ -53,6 +53,7 @@ grep -q "^Version: $src_version\$" "$work"/lammps_*.dsc ||
   fail "the downloaded source is not version $src_version: $(grep '^Version:' "$work"/lammps_*.dsc)"
 mkdir "$work/x"
 tar -xf "$orig" -C "$work/x" --wildcards '*/src/fmt/*.h' '*/src/fix_neigh_history.h' '*/src/version.h' \
+  '*/src/lammpsplugin.h' \
   $(for h in /usr/include/lammps/*.h; do echo "*/src/$(basename "$h")"; done)
 srcdir=$(ls -d "$work"/x/*/src)
 # The source must be the one the headers and the library were built from:
@@ -62,9 +63,13 @@ for h in /usr/include/lammps/*.h; do
     fail "$h differs from $(basename "$h") of the source package lammps $src_version: not the installed version"
 done
 $sudo_cmd rm -rf "$dest"
-$sudo_cmd mkdir -p "$dest/fmt" "$dest/check"
+$sudo_cmd mkdir -p "$dest/fmt" "$dest/check" "$dest/plugin"
 $sudo_cmd cp "$srcdir"/fmt/*.h "$dest/fmt/"
 $sudo_cmd cp "$srcdir/fix_neigh_history.h" "$dest/"
 $sudo_cmd cp "$srcdir/version.h" "$dest/check/version.h"  # read by CMake to check the version, not included
+# the plugin interface (LAMMPS' PLUGIN package, not built into Debian's LAMMPS):
+# libfriction_lammps_styles.so has the lammpsplugin_init entry point of a
+# LAMMPS built with it (`plugin load`)
+$sudo_cmd cp "$srcdir/lammpsplugin.h" "$dest/plugin/lammpsplugin.h"
 echo "$src_version" | $sudo_cmd tee "$dest/VERSION" >/dev/null
 echo "LAMMPS headers for $src_version in $dest"

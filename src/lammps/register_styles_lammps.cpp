@@ -1,7 +1,10 @@
-// Registers this package's styles in a LAMMPS instance (Debian's LAMMPS
-// 20210929 has no `plugin load`). Its style tables Modify::fix_map and
-// Modify::compute_map are public: one line per style. Declared in
-// src/register_styles.h, like the LIGGGHTS registration (src/register_styles.cpp).
+// Adds this package's styles to a LAMMPS instance, two ways, from one list:
+//  - friction::register_styles(lmp) (src/register_styles.h): for Debian's
+//    LAMMPS 20210929, which has no `plugin load`; its style tables
+//    Modify::fix_map and Modify::compute_map are public, one entry per style;
+//  - lammpsplugin_init (with FRICTION_LAMMPS_PLUGIN, when CMake found
+//    lammpsplugin.h): the entry point of LAMMPS' PLUGIN package, so that a
+//    LAMMPS built with it can `plugin load build/libfriction_lammps_styles.so`.
 #include <memory>
 
 #include "compute.h"
@@ -15,6 +18,10 @@
 #include "lammps/dissipation_seam_lammps.h"
 #include "register_styles.h"
 
+#ifdef FRICTION_LAMMPS_PLUGIN
+#include "lammpsplugin.h"
+#endif
+
 namespace {
 
 template <typename T>
@@ -27,14 +34,56 @@ LAMMPS_NS::Compute* make_compute_dissipation(LAMMPS_NS::LAMMPS* lmp, int narg, c
   return new LAMMPS_NS::ComputeDissipation(std::make_unique<LAMMPS_NS::LammpsDissipationSeam>(lmp), lmp, narg, arg);
 }
 
+// The styles: the one list both ways of registering read.
+struct FixStyle {
+  const char* name;
+  LAMMPS_NS::Fix* (*create)(LAMMPS_NS::LAMMPS*, int, char**);
+  const char* info;
+};
+const FixStyle kFixes[] = {
+    {"pressure/wall", &make_fix<LAMMPS_NS::FixPressureWall>, "rough walls of grains at constant pressure"},
+    {"dissipation/sampler", &make_fix<LAMMPS_NS::FixDissipationSampler>, "internal to compute dissipation"},
+};
+struct ComputeStyle {
+  const char* name;
+  LAMMPS_NS::Compute* (*create)(LAMMPS_NS::LAMMPS*, int, char**);
+  const char* info;
+};
+const ComputeStyle kComputes[] = {
+    {"dissipation", &make_compute_dissipation, "dissipation rates and the friction decomposition (Hurley & Andrade 2015)"},
+};
+
 }  // namespace
 
 namespace friction {
 
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
-  (*lmp->modify->fix_map)["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
-  (*lmp->modify->fix_map)["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
-  (*lmp->modify->compute_map)["dissipation"] = &make_compute_dissipation;
+  for (const FixStyle& f : kFixes) (*lmp->modify->fix_map)[f.name] = f.create;
+  for (const ComputeStyle& c : kComputes) (*lmp->modify->compute_map)[c.name] = c.create;
 }
 
 }  // namespace friction
+
+#ifdef FRICTION_LAMMPS_PLUGIN
+extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
+  const auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+  plugin.version = FRICTION_LAMMPS_PLUGIN;  // the LAMMPS_VERSION this library was built against
+  plugin.author = "liggghts-friction";
+  plugin.handle = handle;
+  for (const FixStyle& f : kFixes) {
+    plugin.style = "fix";
+    plugin.name = f.name;
+    plugin.info = f.info;
+    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2*>(f.create);
+    register_plugin(&plugin, lmp);
+  }
+  for (const ComputeStyle& c : kComputes) {
+    plugin.style = "compute";
+    plugin.name = c.name;
+    plugin.info = c.info;
+    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2*>(c.create);
+    register_plugin(&plugin, lmp);
+  }
+}
+#endif
