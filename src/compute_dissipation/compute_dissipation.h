@@ -127,23 +127,20 @@ class ComputeDissipation : public Compute {
  private:
   // ---- the engines' Compute constructor conventions
   // LIGGGHTS 3.8: the style's arguments start at iarg (advanced past them);
-  // its computes can be updated at the end of a run (readable between runs)
+  // its computes can be updated at the end of a run (readable between runs:
+  // print, variables), a member only LIGGGHTS' Compute has (a template, so
+  // that only LIGGGHTS' build instantiates it)
+  template <class Self = ComputeDissipation>
   void engine_construct(int& iarg, int narg, char** arg) {
     const std::vector<std::string> tokens(arg + iarg, arg + narg);
     iarg = narg;
-    mark_update_on_run_end(0);
+    static_cast<Self*>(this)->update_on_run_end_ = true;
     construct(tokens, friction::DissipationEngine::kLiggghts);
   }
   // LAMMPS: the style's arguments are arg[3..]
   void engine_construct(int narg, char** arg) {
     construct(std::vector<std::string>(arg + 3, arg + narg), friction::DissipationEngine::kLammps);
   }
-  // Compute::update_on_run_end_ where the engine has it (LIGGGHTS 3.8)
-  template <class Self = ComputeDissipation>
-  auto mark_update_on_run_end(int) -> decltype(static_cast<Self*>(this)->update_on_run_end_ = true, void()) {
-    static_cast<Self*>(this)->update_on_run_end_ = true;
-  }
-  void mark_update_on_run_end(long) {}
 
   std::unique_ptr<DissipationSeam> seam_;
   DissipationSeam::Messages messages() const;  // fail() and warn() for the seam

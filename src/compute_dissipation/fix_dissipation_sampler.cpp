@@ -1,6 +1,8 @@
 #include "compute_dissipation/fix_dissipation_sampler.h"
 
 #include "compute_dissipation/compute_dissipation.h"
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "atom.h"
@@ -22,7 +24,9 @@ FixDissipationSampler::FixDissipationSampler(LAMMPS* lmp, int narg, char** arg) 
 int FixDissipationSampler::setmask() { return FixConst::POST_FORCE | FixConst::END_OF_STEP; }
 
 void FixDissipationSampler::post_run() {
-  if (compute_) compute_->end_of_run();
+  if (!compute_) return;
+  compute_->end_of_run();
+  compute_->compute_vector();  // current between runs (print, variables), with the run's last time share
 }
 
 void FixDissipationSampler::init() {
@@ -39,28 +43,61 @@ void FixDissipationSampler::setup(int) {
   // the advice needs the wall fix's pressure: if that fix sets up after this
   // one (the compute was defined first), check at the end of the first step
   timestep_check_pending_ = !compute_->check_timestep();
-  compute_->invoked_vector = update->ntimestep;  // current after `run 0` too (init resets it)
+  compute_->compute_vector();  // current after `run 0` too (init resets it), restored statistics included
   if (compute_->array_flag) compute_->compute_array();
 }
+
+// The record in a restart file: {kRecordMagic, n, the n values of the
+// statistics, their checksum}. Files written before the magic hold {n, the
+// values}. The engine does not tell a fix its record's size, so the count is
+// checked against the largest record a compute can write before anything is
+// read past it, and the checksum (or, for old files, the statistics' own
+// header) against the values.
+namespace {
+constexpr double kRecordMagic = -2.0260122e21;  // never a count
+constexpr double kMaxRecordValues = 4e6;        // far above any compute's statistics (profile 10000 bins: ~2e5)
+double checksum(const double* v, int n) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes, as a double below 2^53
+  const auto* b = reinterpret_cast<const unsigned char*>(v);
+  for (std::size_t k = 0; k < n * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+  return static_cast<double>(h >> 11);
+}
+}  // namespace
 
 void FixDissipationSampler::write_restart(FILE* fp) {
   const std::vector<double> data = compute_ ? compute_->statistics() : std::vector<double>();
   if (comm->me == 0) {
     const int n = static_cast<int>(data.size());
-    const int size = static_cast<int>((n + 1) * sizeof(double));
-    const double count = n;
+    const int size = static_cast<int>((n + 3) * sizeof(double));
+    const double head[2] = {kRecordMagic, static_cast<double>(n)};
+    const double sum = checksum(data.data(), n);
     std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(&count, sizeof(double), 1, fp);
+    std::fwrite(head, sizeof(double), 2, fp);
     std::fwrite(data.data(), sizeof(double), data.size(), fp);
+    std::fwrite(&sum, sizeof(double), 1, fp);
   }
 }
 
 void FixDissipationSampler::restart(char* buf) {
-  double count;
-  std::memcpy(&count, buf, sizeof(double));
+  double first;
+  std::memcpy(&first, buf, sizeof(double));
+  const bool tagged = first == kRecordMagic;
+  double count = first;
+  if (tagged) std::memcpy(&count, buf + sizeof(double), sizeof(double));
+  if (!(count >= 0.0 && count <= kMaxRecordValues && count == std::floor(count)))
+    error->all(FLERR, "fix dissipation/sampler: the restart file's record of compute dissipation is corrupt "
+                      "(its value count); give the compute another ID to start new statistics");
   const int n = static_cast<int>(count);
+  const char* values = buf + (tagged ? 2 : 1) * sizeof(double);
   pending_restart_.resize(n);
-  std::memcpy(pending_restart_.data(), buf + sizeof(double), n * sizeof(double));
+  std::memcpy(pending_restart_.data(), values, n * sizeof(double));
+  if (tagged) {
+    double sum;
+    std::memcpy(&sum, values + n * sizeof(double), sizeof(double));
+    if (sum != checksum(pending_restart_.data(), n))
+      error->all(FLERR, "fix dissipation/sampler: the restart file's record of compute dissipation is corrupt "
+                        "(checksum); give the compute another ID to start new statistics");
+  }
 }
 
 void FixDissipationSampler::post_force(int) {
@@ -68,8 +105,9 @@ void FixDissipationSampler::post_force(int) {
 }
 
 void FixDissipationSampler::end_of_step() {
-  // the running means are current at every step: lets scripts read c_ID[n]
-  // between runs (print, variables) whether or not the last step was sampled
+  // the running means are current at every step (refreshed at each sample,
+  // setup and the end of a run): lets scripts read c_ID[n] between runs
+  // whether or not the last step was sampled
   compute_->invoked_vector = update->ntimestep;
   if (compute_->array_flag) compute_->invoked_array = update->ntimestep;  // filled at each sample
   if (timestep_check_pending_) {
@@ -79,6 +117,7 @@ void FixDissipationSampler::end_of_step() {
   if (!compute_->is_sample_step(update->ntimestep)) return;
   comm->forward_comm_fix(this);
   compute_->finish_sample();
+  compute_->compute_vector();  // the statistics change only here: the vector is theirs until the next sample
 }
 
 void FixDissipationSampler::pack_velocities(int n, const int* list, double* buf, int pbc_flag, const int* pbc) const {
