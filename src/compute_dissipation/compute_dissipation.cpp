@@ -99,7 +99,9 @@ Fix* ComputeDissipation::find_wall_fix() const {
 }
 
 void ComputeDissipation::init() {
-  if (group->count(igroup) == 0) fail("group '" + std::string(group->names[igroup]) + "' has no atoms");
+  // an empty group is normal before the first insertion (computes are defined
+  // early in LIGGGHTS scripts): the group's checks wait for its first grains
+  group_checked_ = false;
   if (!seam_) fail("created without its engine's seam (an internal error of the registration)");
   law_ = seam_->init_contact_law(args_, messages());  // the engine's: pair style, law, fix freeze / rigid bodies
   if (!atom->radius || !atom->rmass || !atom->omega) fail("needs atom_style granular/sphere");
@@ -124,7 +126,6 @@ void ComputeDissipation::init() {
   }
   if (args_.has_walls()) {
     layer_.kind = friction::LayerKind::kWalls;
-    check_group_without_walls();
   } else if (args_.fixed_layer) {
     layer_.kind = friction::LayerKind::kFixed;
     layer_.fixed = {args_.layer_lo, args_.layer_hi};
@@ -132,9 +133,15 @@ void ComputeDissipation::init() {
       fail("keyword 'layer': the bounds must lie inside the box in y (" + std::to_string(domain->boxlo[1]) + " .. " +
            std::to_string(domain->boxhi[1]) + ")");
   }
+  if (group->count(igroup) > 0) check_group();
   seam_->find_gran_walls(args_, messages());
   print_output_map();
-  run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = 0;
+  run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = run_empty_samples_ = 0;
+}
+
+void ComputeDissipation::check_group() {
+  if (args_.has_walls()) check_group_without_walls();
+  group_checked_ = true;
 }
 
 int ComputeDissipation::find_wall_group(const std::string& name) const {
@@ -157,6 +164,10 @@ void ComputeDissipation::check_group_without_walls() const {
 }
 
 void ComputeDissipation::end_of_run() {
+  if (run_samples_ > 0 && run_empty_samples_ == run_samples_)
+    warn("group '" + std::string(group->names[igroup]) + "' had no grains in any of the " +
+         std::to_string(static_cast<long>(run_samples_)) + " samples of this run: its columns hold no measurement "
+         "of it (NaN, or the earlier runs' statistics)");
   if (run_samples_ == 0) {
     warn("no sample was taken in this run (start " + std::to_string(args_.start) + ", every " +
          std::to_string(args_.every) + ", last step " + std::to_string(update->ntimestep) +

@@ -153,6 +153,8 @@ class ComputeDissipation : public Compute {
   std::string group_name_of(int igroup_index) const;
   double gravity_magnitude() const;  // |g| of the fix gravity styles (0 if none) [length/time^2]
   void check_group_without_walls() const;
+  void check_group();  // the checks of the group's grains (at init, or at the first sample with grains)
+  bool group_checked_ = false;
   class Fix* find_wall_fix() const;
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
   void gather_second_stage(friction::SecondStageSums& sums) const;  // stage 2, contacts and grains
@@ -178,6 +180,7 @@ class ComputeDissipation : public Compute {
   void print_output_map();  // the key of each c_ID[n] in the log, at the first init
   double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
   double run_phi_sum_ = 0;
+  double run_empty_samples_ = 0;  // samples of this run with no grain in the group
   friction::LayerSpec layer_;  // where the layer comes from (init)
   std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
   double sample_time_ = 0.0;          // wall time spent in the sample [s]

@@ -94,6 +94,13 @@ void ComputeDissipation::finish_sample() {
   MPI_Allreduce(l1.data(), g1.data(), static_cast<int>(l1.size()), MPI_DOUBLE, MPI_SUM, world);
   check_finite(g1, "the grains and the force pass");
   const friction::SampleInput in = friction::stage1_from_array(g1.data());
+  if (!(in.grains.n > 0.0)) {  // the group is empty (no insertion yet): nothing to measure
+    run_samples_ += 1;
+    run_empty_samples_ += 1;
+    sample_time_ += MPI_Wtime() - t0;
+    return;
+  }
+  if (!group_checked_) check_group();  // the first sample with grains: the checks init() could not make
   friction::SampleGeometry geo;
   try {
     geo = friction::sample_geometry(in, layer_, {domain->boxlo[1], domain->boxhi[1]},

@@ -36,7 +36,6 @@ DISS_CASES = [
     ("tangential_damping against the pair", C + " tangential_damping on", "keyword 'tangential_damping': 'on' but"),
     ("unknown wall fix", "compute d flow dissipation wall nosuch", "keyword 'wall': fix 'nosuch' does not exist"),
     ("wall fix of another style", "compute d flow dissipation wall integ", "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
-    ("empty group", "compute d empty dissipation", "group 'empty' has no atoms"),
     ("group with the walls", "compute d all dissipation wall walls", "grains of the walls"),
     ("fix freeze", "fix fr bot freeze\n" + C, "fix freeze or rigid bodies"),
 ]
