@@ -81,10 +81,15 @@ function(friction_engine exe lib engine)
 endfunction()
 
 if(LIGGGHTS_FOUND)
-  # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own
+  # src/liggghts/ and src/register_styles.cpp: what is LIGGGHTS' own; the model
+  # settings reader sees LIGGGHTS' contact model headers through the style
+  # lists of src/liggghts/model_styles (not installed by Debian)
   friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
                   src/liggghts/dissipation_seam_liggghts.cpp src/liggghts/dissipation_wall_pass_liggghts.cpp
+                  src/liggghts/contact_model_settings_liggghts.cpp
                   src/register_styles.cpp)
+  set_source_files_properties(src/liggghts/contact_model_settings_liggghts.cpp PROPERTIES
+                              INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/src/liggghts/model_styles)
 endif()
 if(FRICTION_HAVE_LAMMPS)
   # src/lammps/: what is LAMMPS' own, and its registration

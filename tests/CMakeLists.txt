@@ -62,6 +62,20 @@ foreach(law hertz hertz/stiffness hooke hooke/stiffness)
                            TIMEOUT 900 LABELS "dissipation;laws;walls")
   endforeach()
 endforeach()
+# A wall's own contact settings, different from the pair style's, read from its model (issue 23).
+# (the second is inputs/in.shear's law: pair and compute tangential_damping off, a wall at its default)
+foreach(case "hertz;primitive;-;tangential_damping off"
+             "hertz/stiffness;mesh;tangential_damping off;-;tangential_damping off"
+             "hooke;primitive;-;limitForce on")
+  list(GET case 0 law)
+  list(GET case 1 wall)
+  list(GET case 2 popts)
+  list(GET case 3 wopts)
+  string(REPLACE "/" "_" tag "${law}_${wall}_pair_${popts}_wall_${wopts}")
+  string(REPLACE " " "_" tag "${tag}")
+  friction_liggghts_test(test_wall_settings_${tag} SCRIPT test_wall_contacts ARGS ${case}
+                         TIMEOUT 900 LABELS "dissipation;laws;walls")
+endforeach()
 # Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
 foreach(scene packing drum)
   friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500

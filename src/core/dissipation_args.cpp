@@ -76,6 +76,7 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args, Dis
       out.tangential_damping_given = true;
     } else if (key == limit_keyword) {
       out.limit_force = parse_on_off(key, value_after(args, i));
+      out.limit_force_given = true;
     } else if (key == "limitForce" || key == "limit_damping") {
       throw ArgError(key, std::string("is the option's name on ") + (lammps ? "LIGGGHTS" : "LAMMPS") + "; on " +
                               (lammps ? "LAMMPS (pair_style gran/hertz/history ... limit_damping)" : "LIGGGHTS") +

@@ -22,6 +22,7 @@ struct DissipationArgs {
   bool tangential_damping_given = false;  // the keyword was given (LAMMPS checks it against the pair)
   // must match the pair style's limitForce (LIGGGHTS, default off) or limit_damping (LAMMPS, default off)
   bool limit_force = false;
+  bool limit_force_given = false;  // the keyword was given (checked against the pair style's)
   int profile_bins = 0;            // bins of the profile array across the layer; 0: no array
   double impact_velocity = 0.0;    // the time-step guard's impact speed [length/time]; 0: from the scene
   // keyword values: the vector's keys in the user's order (output_layout.h); empty: the full layout

@@ -19,6 +19,7 @@
 #include "pair_gran.h"
 
 #include "compute_dissipation/compute_dissipation.h"
+#include "liggghts/contact_model_settings_liggghts.h"
 #include "liggghts/dissipation_seam_liggghts.h"
 #include "compute_dissipation/contact_loop.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
@@ -97,7 +98,7 @@ int history_values(const friction::ContactLaw& law) {
 // property/global entries the pair style (or a wall) reads; fail(msg) names a missing one.
 template <class Fail>
 std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, int nt, const friction::ContactLaw& law,
-                                                 const friction::DissipationArgs& args, const Fail& fail) {
+                                                 const Fail& fail) {
   std::vector<friction::ContactLaw> params(nt * nt, law);
   const bool stiffness = friction::stiffness_law(law.normal);
   const std::string model = std::string("model ") + friction::normal_law_name(law.normal);
@@ -138,11 +139,23 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
         p.log_e = std::log(r);
         p.char_vel = char_vel;
       }
-      p.tangential_damping = args.tangential_damping;
-      p.limit_force = args.limit_force;
       p.nktv2p = force->nktv2p;
     }
   return params;
+}
+
+// The settings compute dissipation models, tangential_damping and limitForce,
+// from the model's own (into law); "" if every other setting that changes the
+// force is off, else which one is on.
+using friction_liggghts::ContactModelSettings;
+using friction_liggghts::read_model_settings;
+std::string apply_model_settings(const ContactModelSettings& s, friction::ContactLaw& law) {
+  for (const char* name : {"viscous", "ktToKnUser", "absolute_damping", "disableNormalWhenBonded",
+                           "disableTangentialWhenBonded", "computeElasticPotential", "computeDissipatedEnergy"})
+    if (s.on(name)) return std::string("its setting ") + name + " is on, which compute dissipation does not model";
+  law.tangential_damping = s.on("tangential_damping");
+  law.limit_force = s.on("limitForce");
+  return "";
 }
 
 }  // namespace
@@ -160,6 +173,27 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
     fail("the pair style's contact law is not supported: " + f.bad + " (pair_style gran " + f.found + "); " +
          kSupportedLaws);
   law_ = f.law;
+  const std::string pair_name = "pair_style gran " + f.found;
+  const ContactModelSettings settings = read_model_settings(pair);
+  if (settings.problem.empty()) {
+    const std::string why = apply_model_settings(settings, law_);
+    if (!why.empty()) fail("the pair style's contact law is not supported: " + why + " (" + pair_name + ")");
+    // the compute's keywords of the same names, when given, must agree with what the pair style does
+    for (const auto& k : {std::make_pair("tangential_damping", std::make_pair(args.tangential_damping_given,
+                                                                                 args.tangential_damping)),
+                          std::make_pair("limitForce", std::make_pair(args.limit_force_given, args.limit_force))})
+      if (k.second.first && k.second.second != settings.on(k.first))
+        fail(std::string("keyword '") + k.first + "': '" + (k.second.second ? "on" : "off") + "' but the pair style has " +
+             k.first + " " + (settings.on(k.first) ? "on" : "off") + " (" + pair_name + "); the compute reads it "
+             "from the pair style on LIGGGHTS 3.8: drop the keyword or make them agree");
+  } else {
+    law_.tangential_damping = args.tangential_damping;
+    law_.limit_force = args.limit_force;
+    m.warn("the settings of the pair style's contact model could not be read (" + settings.problem + "): keywords "
+           "tangential_damping " + (args.tangential_damping ? "on" : "off") + " and limitForce " +
+           (args.limit_force ? "on" : "off") + " of this compute are used, and the forces it re-evaluates are "
+           "right only if they are the pair style's");
+  }
   const friction::ContactLaw& law = law_;
   const int expected = history_values(law);
   if (pair->dnum_pair() != expected)
@@ -174,7 +208,7 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
   if (pair->freeze_group_bit() || pair->fr_pair())
     fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
   ntypes_ = atom->ntypes;
-  params_ = type_pair_laws(modify, force, ntypes_, law, args, fail);
+  params_ = type_pair_laws(modify, force, ntypes_, law, fail);
   // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)
   const bool stiffness = friction::stiffness_law(law.normal);
   out.stiffest_pair.law = law.normal;
@@ -242,9 +276,28 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
               "): options such as computeElasticPotential are not supported";
       else if (!wall->is_mesh_wall() && !wall->primitiveWall())
         why = "neither a primitive nor a mesh wall";
+      // the wall's own settings, read from its model (they may differ from the pair style's)
+      friction::ContactLaw wall_law = law.law;
       if (why.empty()) {
-        w.kernel = friction::wall_contact_kernel(law.law);
-        w.params = type_pair_laws(modify, force, atom->ntypes, law.law, args, m.fail);
+        const ContactModelSettings settings = read_model_settings(wall);
+        if (!settings.problem.empty()) {
+          wall_law.tangential_damping = args.tangential_damping;
+          wall_law.limit_force = args.limit_force;
+          m.warn(std::string("the settings of the contact model of fix ") + wall->id + " could not be read (" +
+                 settings.problem + "): keywords tangential_damping and limitForce of this compute are used for it");
+        } else {
+          if (settings.on("computeElasticPotential") || settings.on("computeDissipatedEnergy"))
+            m.fail(std::string("fix ") + wall->id + " (" + wall->style + ") has " +
+                   (settings.on("computeElasticPotential") ? "computeElasticPotential" : "computeDissipatedEnergy") +
+                   " on: LIGGGHTS 3.8 crashes in FixWallGran::post_force_primitive with computeElasticPotential on a "
+                   "wall, and computeDissipatedEnergy needs fix calculate/wall_dissipated_energy, which LIGGGHTS-PUBLIC "
+                   "does not ship; switch it off");
+          why = apply_model_settings(settings, wall_law);
+        }
+      }
+      if (why.empty()) {
+        w.kernel = friction::wall_contact_kernel(wall_law);
+        w.params = type_pair_laws(modify, force, atom->ntypes, wall_law, m.fail);
         w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
         // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
         // know it: the model does not register its name), as for the pair style

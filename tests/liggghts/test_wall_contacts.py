@@ -1,7 +1,7 @@
 """compute dissipation on one grain and one `fix wall/gran` wall, against
 LIGGGHTS' own force on the grain and the energy LIGGGHTS' integration loses.
 
-    test_wall_contacts.py MODEL WALL
+    test_wall_contacts.py MODEL WALL [PAIR_OPTIONS WALL_OPTIONS [COMPUTE_OPTIONS]]
 
 MODEL: hertz, hertz/stiffness, hooke or hooke/stiffness (fix wall/gran model MODEL tangential history,
 tangential damping on, the pair style the same); WALL: primitive (a zplane,
@@ -36,8 +36,14 @@ import harness
 
 MODEL = sys.argv[1]
 WALL = sys.argv[2]
+# the pair style's and the wall's own contact settings (e.g. "tangential_damping off"; "-": none), which may
+# differ: the compute reads each one's from its model (before, it applied its own keywords to every wall)
+PAIR_OPTS = sys.argv[3].replace("-", "") if len(sys.argv) > 3 else ""
+WALL_OPTS = sys.argv[4].replace("-", "") if len(sys.argv) > 4 else ""
+COMPUTE_OPTS = sys.argv[5] if len(sys.argv) > 5 else ""  # the compute's keywords (inputs/in.shear's way)
 D_GRAIN, RHO = 0.001, 2500.0
-NAME = f"{WALL} wall, model {MODEL}"
+NAME = f"{WALL} wall, model {MODEL}" + (f", pair '{PAIR_OPTS}'" if PAIR_OPTS else "") + \
+    (f", wall '{WALL_OPTS}'" if WALL_OPTS else "")
 MASS = RHO * math.pi / 6 * D_GRAIN ** 3
 MATERIAL = {
     "hertz": """fix m1 all property/global youngsModulus peratomtype 5e7 5e7
@@ -94,10 +100,12 @@ def plate_stl(path, half=0.005):
 def wall_fix(moving):
     """The wall/gran fix; `moving`: its velocity along T1 [m/s], or 0."""
     law = f"model {MODEL} tangential history"
+    opts = f" {WALL_OPTS}" if WALL_OPTS else ""  # the wall's settings come last (after its geometry)
     if WALL == "primitive":
-        return f"fix wall all wall/gran {law} primitive type 2 zplane 0.0" + (f" shear x {moving}\n" if moving else "\n")
+        return f"fix wall all wall/gran {law} primitive type 2 zplane 0.0" + (f" shear x {moving}" if moving else "") + \
+            opts + "\n"
     s = f"fix plate all mesh/surface file {os.path.join(WORK, 'plate.stl')} type 2\n"
-    s += f"fix wall all wall/gran {law} mesh n_meshes 1 meshes plate\n"
+    s += f"fix wall all wall/gran {law} mesh n_meshes 1 meshes plate{opts}\n"
     if moving:
         s += f"fix belt all move/mesh mesh plate linear {moving * T1[0]!r} {moving * T1[1]!r} {moving * T1[2]!r}\n"
     return s
@@ -115,7 +123,7 @@ create_box 2 box
 create_atoms 1 single ${x} ${y} ${z} units box
 set atom 1 diameter 0.001 density 2500
 velocity all set ${vx} ${vy} ${vz} units box
-{material}pair_style gran model {model} tangential history
+{material}pair_style gran model {model} tangential history {pair_opts}
 pair_coeff * *
 timestep ${dt}
 neighbor 0.0005 bin
@@ -140,7 +148,8 @@ def setup(vn, vt, vz, gap, v_along=0.0):
 
 
 def script(body, moving=0.0):
-    return (HEAD.replace("{material}", MATERIAL).replace("{model}", MODEL).replace("{wall}", wall_fix(moving)) +
+    return (HEAD.replace("{material}", MATERIAL).replace("{model}", MODEL).replace("{pair_opts}", PAIR_OPTS)
+            .replace("{wall}", wall_fix(moving)) +
             body)
 
 
@@ -159,7 +168,7 @@ def force_rows(label, vn, vt, vz):
     f of the grain and the compute's wg_f*, wg_sliding_fraction, wg_nc, nc."""
     body = ["variable fx1 equal fx[1]", "variable fy1 equal fy[1]", "variable fz1 equal fz[1]", "thermo 1"]
     for k in range(75):
-        body += [f"compute d{k} all dissipation every 1 start $(step+1)",
+        body += [f"compute d{k} all dissipation every 1 start $(step+1) {COMPUTE_OPTS}",
                  f"thermo_style custom step v_fx1 v_fy1 v_fz1 c_d{k}[{D('wg_fx')}] c_d{k}[{D('wg_fy')}] "
                  f"c_d{k}[{D('wg_fz')}] c_d{k}[{D('wg_sliding_fraction')}] c_d{k}[{D('wg_nc')}] c_d{k}[{D('nc')}]",
                  "thermo_modify format float %.17g", "run 1", f"uncompute d{k}"]
@@ -175,11 +184,14 @@ def force_rows(label, vn, vt, vz):
 
 
 def worst_force_error(rows):
-    """Largest |wg_f - f| / |f| over the rows, and that row."""
+    """Largest |wg_f - f| / |f| over the rows, and that row; where LIGGGHTS' f is
+    exactly 0 (limitForce clips the end of a contact), relative to the largest
+    |f| of the rows."""
     worst, row = 0.0, None
+    norm = lambda r: math.sqrt(r["fx"] ** 2 + r["fy"] ** 2 + r["fz"] ** 2)  # noqa: E731
+    scale = max((norm(r) for r in rows), default=0.0)
     for r in rows:
-        err = max(abs(r["w" + c] - r[c]) for c in ("fx", "fy", "fz")) / math.sqrt(r["fx"] ** 2 + r["fy"] ** 2 +
-                                                                                  r["fz"] ** 2)
+        err = max(abs(r["w" + c] - r[c]) for c in ("fx", "fy", "fz")) / (norm(r) or scale)
         if err >= worst:
             worst, row = err, r
     return worst, row
@@ -210,7 +222,7 @@ if WALL == "mesh":
 
 # ---- energy closure of whole collisions
 ENERGY = harness.energy_window(["wg_diss", "wg_stick_power", "wg_sliding_fraction", "wg_nc", "wg_gs_act_sum",
-                                "wg_power_in", "samples", "last_wg_elastic", "nc"])
+                                "wg_power_in", "samples", "last_wg_elastic", "nc"], COMPUTE_OPTS)
 ECOLS = "step etot diss stick slide nc gs power samples elastic pair_nc".split()
 
 
@@ -250,7 +262,7 @@ for label, vn, vt, tol in (("head-on", 0.5, 0.0, 5e-3), ("oblique sliding", 0.5,
                  f"power ({r['power']}), no pair contact")
     if vt >= 2.0:
         checks.check(r["sliding"] > r["contact"] / 2 and r["gs"] > 0, f"{NAME} {label}: the contact slides")
-    elif vt > 0:
+    elif vt > 0 and not (PAIR_OPTS or WALL_OPTS):  # (the scenario is chosen for the default settings)
         checks.check(0 < r["sliding"] < r["contact"] / 2, f"{NAME} {label}: the contact sticks and slides")
 
 # ---- a moving wall: the grain, at rest along the wall, is dragged by it

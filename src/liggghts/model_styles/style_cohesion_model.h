@@ -1,0 +1,1 @@
+// See style_normal_model.h: no cohesion model is read.

@@ -1,0 +1,2 @@
+// See style_normal_model.h.
+#include "surface_model_default.h"
