@@ -93,7 +93,8 @@ Fix* ComputeDissipation::find_wall_fix() const {
   const int k = modify->find_fix(args_.wall_fix.c_str());
   if (k < 0) fail("keyword 'wall': fix '" + args_.wall_fix + "' does not exist");
   Fix* f = modify->fix[k];
-  if (std::strcmp(f->style, "pressure/wall") != 0 || !f->vector_flag || f->size_vector < friction::wall::kNumColumns)
+  int dim = 0;
+  if (std::strcmp(f->style, "pressure/wall") != 0 || !f->extract("columns", dim))
     fail("keyword 'wall': fix '" + args_.wall_fix + "' is not a fix pressure/wall");
   return f;
 }
@@ -118,6 +119,7 @@ void ComputeDissipation::init() {
     int dim = 0;
     wall_top_bit_ = *static_cast<int*>(wall_->extract("top_groupbit", dim));
     wall_bottom_bit_ = *static_cast<int*>(wall_->extract("bottom_groupbit", dim));
+    wall_columns_ = static_cast<const double*>(wall_->extract("columns", dim));  // by key, not by its `values`
     walls_name_ = "fix " + args_.wall_fix + " (keyword 'wall')";
   } else if (!args_.wall_bottom.empty()) {  // groups by name at every run (a group may be re-created)
     wall_bottom_bit_ = find_wall_group(args_.wall_bottom);
@@ -164,10 +166,12 @@ void ComputeDissipation::check_group_without_walls() const {
 }
 
 void ComputeDissipation::end_of_run() {
-  if (run_samples_ > 0 && run_empty_samples_ == run_samples_)
+  if (run_samples_ > 0 && run_empty_samples_ == run_samples_) {
     warn("group '" + std::string(group->names[igroup]) + "' had no grains in any of the " +
          std::to_string(static_cast<long>(run_samples_)) + " samples of this run: its columns hold no measurement "
          "of it (NaN, or the earlier runs' statistics)");
+    return;
+  }
   if (run_samples_ == 0) {
     warn("no sample was taken in this run (start " + std::to_string(args_.start) + ", every " +
          std::to_string(args_.every) + ", last step " + std::to_string(update->ntimestep) +

@@ -162,6 +162,8 @@ class ComputeDissipation : public Compute {
 
   std::string sampler_id_;
   class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()
+  const double* wall_columns_ = nullptr;  // its every column (its extract "columns"), read by key
+  double wall_column(int key) const { return wall_columns_[key]; }
   int wall_top_bit_ = 0, wall_bottom_bit_ = 0;  // `wall`'s groups or `wall_groups`, 0 without walls
   int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
 

@@ -120,7 +120,7 @@ void ComputeDissipation::finish_sample() {
   check_finite(g2, "the contacts' rates and stresses");
   sums.from_array(g2.data());
   geo.set_profile_slope(sums.profile_slope());
-  const double gammadot_wall = wall_ ? wall_->compute_vector(friction::wall::kShearRate) : 0.0;
+  const double gammadot_wall = wall_ ? wall_column(friction::wall::kShearRate) : 0.0;
   const friction::SampleValues values =
       friction::sample_values(in, geo, sums.contacts(), sums.kinetic_all(), sums.kinetic_slab(), gammadot_wall);
   stats_.add(values, geo.detached);

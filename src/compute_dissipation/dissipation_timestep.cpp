@@ -25,7 +25,7 @@ using namespace LAMMPS_NS;
 
 bool ComputeDissipation::check_timestep() {
   // the wall fix's target pressure is set in its setup(): not yet if it comes after the sampler
-  if (wall_ && !(wall_->compute_vector(friction::wall::kTarget) > 0.0)) return false;
+  if (wall_ && !(wall_column(friction::wall::kTarget) > 0.0)) return false;
   // smallest grains, lowest density (shortest contacts), stiffest type pair
   double lo[2] = {1e300, 1e300}, vmax_local = 0.0;
   const int nlocal = atom->nlocal;
@@ -50,8 +50,8 @@ bool ComputeDissipation::check_timestep() {
   scene.keyword = args_.impact_velocity;
   scene.wall = wall_ != nullptr;
   if (wall_) {
-    scene.pressure = wall_->compute_vector(friction::wall::kTarget);
-    scene.wall_vx = wall_->compute_vector(friction::wall::kVxTop);
+    scene.pressure = wall_column(friction::wall::kTarget);
+    scene.wall_vx = wall_column(friction::wall::kVxTop);
   }
   scene.rho_min = g[1];
   scene.d_min = 2.0 * g[0];

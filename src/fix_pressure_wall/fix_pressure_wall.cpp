@@ -395,5 +395,9 @@ void* FixPressureWall::extract(const char* name, int& dim) {
   dim = 0;
   if (std::strcmp(name, "top_groupbit") == 0) return &top_bit_;
   if (std::strcmp(name, "bottom_groupbit") == 0) return &bottom_bit_;
+  if (std::strcmp(name, "columns") == 0) {  // the full layout, whatever keyword values publishes
+    dim = 1;
+    return out_;
+  }
   return nullptr;
 }

@@ -39,7 +39,9 @@ class FixPressureWall : public Fix {
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
   // "top_groupbit", "bottom_groupbit" (int, dim 0): the wall groups, for
-  // computes that classify wall contacts (compute dissipation's `wall`).
+  // computes that classify wall contacts (compute dissipation's `wall`);
+  // "columns" (double, dim 1): every column in pressure_wall_columns.def's
+  // order, whatever keyword values publishes (other styles read it by key).
   void* extract(const char* name, int& dim) override;
 
  private:

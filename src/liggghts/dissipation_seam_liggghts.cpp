@@ -268,6 +268,20 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
     } else {
       const LawFound law = law_of(wall);
       const int expected = law.bad.empty() ? history_values(law.law) : 0;
+      // the wall's own settings, read from its model (they may differ from the pair style's)
+      friction::ContactLaw wall_law = law.law;
+      ContactModelSettings settings;
+      if (law.bad.empty()) {
+        settings = read_model_settings(wall);
+        // first: LIGGGHTS itself crashes on this one in the run's first force pass
+        if (settings.problem.empty() &&
+            (settings.on("computeElasticPotential") || settings.on("computeDissipatedEnergy")))
+          m.fail(std::string("fix ") + wall->id + " (" + wall->style + ") has " +
+                 (settings.on("computeElasticPotential") ? "computeElasticPotential" : "computeDissipatedEnergy") +
+                 " on: LIGGGHTS 3.8 crashes in FixWallGran::post_force_primitive with computeElasticPotential on a "
+                 "wall, and computeDissipatedEnergy needs fix calculate/wall_dissipated_energy, which LIGGGHTS-PUBLIC "
+                 "does not ship; switch it off");
+      }
       if (!law.bad.empty())
         why = "its contact law is not supported: " + law.bad + " (" + law.found + ")";
       else if (wall->dnum() != expected)
@@ -276,22 +290,13 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
               "): options such as computeElasticPotential are not supported";
       else if (!wall->is_mesh_wall() && !wall->primitiveWall())
         why = "neither a primitive nor a mesh wall";
-      // the wall's own settings, read from its model (they may differ from the pair style's)
-      friction::ContactLaw wall_law = law.law;
       if (why.empty()) {
-        const ContactModelSettings settings = read_model_settings(wall);
         if (!settings.problem.empty()) {
           wall_law.tangential_damping = args.tangential_damping;
           wall_law.limit_force = args.limit_force;
           m.warn(std::string("the settings of the contact model of fix ") + wall->id + " could not be read (" +
                  settings.problem + "): keywords tangential_damping and limitForce of this compute are used for it");
         } else {
-          if (settings.on("computeElasticPotential") || settings.on("computeDissipatedEnergy"))
-            m.fail(std::string("fix ") + wall->id + " (" + wall->style + ") has " +
-                   (settings.on("computeElasticPotential") ? "computeElasticPotential" : "computeDissipatedEnergy") +
-                   " on: LIGGGHTS 3.8 crashes in FixWallGran::post_force_primitive with computeElasticPotential on a "
-                   "wall, and computeDissipatedEnergy needs fix calculate/wall_dissipated_energy, which LIGGGHTS-PUBLIC "
-                   "does not ship; switch it off");
           why = apply_model_settings(settings, wall_law);
         }
       }

@@ -57,6 +57,40 @@ for law, named in REFUSED:
     checks.check(res.returncode != 0 and any("contact law is not supported: " + named + " (" in e and SUPPORTED in e
                                              for e in errs),
                  f"{law}: refused naming '{named}' and the supported laws: {(errs or res.errors())[:1]}")
+# Settings of the pair style or of a wall that change the force and are not
+# modelled: read from LIGGGHTS' own model objects and refused by name (they
+# were silently ignored: force off by 18 % with ktToKnUser, 35 % with
+# absolute_damping); the compute's tangential_damping / limitForce must agree
+# with the pair style's; a wall with computeElasticPotential on is refused
+# before LIGGGHTS crashes in FixWallGran::post_force_primitive.
+PAIRSTIFF = ("fix pa all property/global gamman_abs peratomtypepair 1 1e-3\n"
+             "fix pb all property/global gammat_abs peratomtypepair 1 1e-3\n"
+             "pair_style gran model hooke/stiffness tangential history")
+SETTINGS = [
+    ("hooke, ktToKnUser on", PROPS + "pair_style gran model hooke tangential history ktToKnUser on", C, "ERROR",
+     "its setting ktToKnUser is on"),
+    ("hooke/stiffness, absolute_damping on", f"{PAIRSTIFF} absolute_damping on", C, "ERROR",
+     "its setting absolute_damping is on"),
+    ("hooke, viscous on", PROPS + "fix pv all property/global FluidViscosity peratomtypepair 1 1e-3\nfix pw all property/global CriticalStokes peratomtypepair 1 10\nfix px all property/global MaximumRestitution peratomtypepair 1 0.9\n"
+     "pair_style gran model hooke tangential history viscous on", C, "ERROR",
+     "its setting viscous is on"),
+    ("compute tangential_damping on, pair off", PAIR, C + " tangential_damping on", "ERROR",
+     "keyword 'tangential_damping': 'on' but the pair style has tangential_damping off"),
+    ("compute limitForce on, pair off", PAIR, C + " limitForce on", "ERROR",
+     "keyword 'limitForce': 'on' but the pair style has limitForce off"),
+    ("a wall with absolute_damping on", PAIRSTIFF + "\nfix wz all wall/gran model hooke/stiffness tangential history "
+     "primitive type 1 yplane 0.0 absolute_damping on", C, "WARNING",
+     "fix wz (wall/gran) are not counted: its setting absolute_damping is on"),
+    ("a wall with computeElasticPotential on", PROPS + "pair_style gran model hertz tangential history\nfix wz all "
+     "wall/gran model hertz tangential history primitive type 1 yplane 0.0 computeElasticPotential on", C, "ERROR",
+     "fix wz (wall/gran) has computeElasticPotential on"),
+]
+for name, law, compute, kind, named in SETTINGS:
+    script = base.replace(PAIR, law).replace(C + USE, compute + USE)
+    res = harness.run(script, timeout=120)
+    lines = [l for l in res.output.splitlines() if l.startswith(kind) and "compute dissipation" in l]
+    ok = any(named in l for l in lines) and (res.returncode != 0) == (kind == "ERROR")
+    checks.check(ok, f"{name}: {kind} naming it ({lines[:1] or res.errors()[:1] or res.output[-300:]})")
 nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
 res = harness.run(nopair, timeout=120)
 checks.check(res.returncode != 0 and any("compute dissipation" in e and "no pair style" in e for e in res.errors()),
