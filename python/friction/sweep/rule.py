@@ -1,0 +1,46 @@
+"""When a point is done, and its row: the steady rule of docs/sweeps.md."""
+import math
+
+from ..stats import BALANCE_STEADY_KEY, STEADY_KEYS, average, decumulate, steady_window, window_balances
+
+
+def judge(segs, pr, num, min_tP=0.0):
+    """(finished, row) of a point after its segments `segs` at preset pr
+    (config.PRESETS) with the scene numbers num (config.scene_numbers).
+
+    Finished when (a) at least min_segments ran, the steady window is
+    accepted (steady_window), it spans at least min_window_tP pressure
+    times, both walls carry the set pressure in it (momentum balance:
+    |<sigma>/P - 1| <= max(3 err, wall_tol) at top and bottom) and the
+    relative standard error of mu7 is <= rel_err; or (b) max_segments ran
+    and the total time is >= max_tP pressure times (steady = 0 unless (a)'s
+    tests pass). The time bounds matter at high I, where the grain gas
+    sloshes between the walls with a period of tens of t_P. With --min-tP T
+    (min_tP) neither ends a point before it ran T pressure times in all."""
+    n = len(segs)
+    blocks = decumulate(segs)
+    keys = STEADY_KEYS
+    if pr.get("momentum_tol") is not None and blocks and all(BALANCE_STEADY_KEY in b for b in blocks[1:]):
+        keys = STEADY_KEYS + (BALANCE_STEADY_KEY,)
+    start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"])
+    row = average(blocks[start:])
+    tP = num["tP"]
+    block_tP = segs[-1]["steps"] * num["dt"] / tP if segs else 1.0
+    row.update(window_balances(blocks[start:], math.ceil(pr.get("balance_block_tP", 0) / block_tP)))
+    window_tP = sum(s["steps"] for s in segs[start:]) * num["dt"] / tP
+    total_tP = sum(s["steps"] for s in segs) * num["dt"] / tP
+    walls_ok = all(abs(row[k] - 1.0) <= max(3 * row[k + "_err"], pr["wall_tol"])
+                   for k in ("sigma_top_over_P", "sigma_bottom_over_P"))
+    rel = row["mu7_err"] / abs(row["mu7"]) if row["mu7"] else math.inf
+    # momentum balance in x: the walls' shear stress against the bulk's total
+    # (within momentum_tol or 2 standard errors); tables without it: not tested
+    tol = pr.get("momentum_tol")
+    shear_ok = tol is None or "r_shear" not in row or not math.isfinite(row["r_shear"]) or \
+        abs(row["r_shear"]) <= max(tol, 2 * row["r_shear_err"])
+    steady = accepted and walls_ok and shear_ok and window_tP >= pr["min_window_tP"]
+    row.update(steady=int(steady), window_start=start, n_segments=n, window_tP=window_tP,
+               strain_window=sum(s["strain"] for s in segs[start:]),
+               strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
+    finished = ((n >= pr["min_segments"] and steady and rel <= pr["rel_err"])
+                or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])) and total_tP >= min_tP
+    return finished, row

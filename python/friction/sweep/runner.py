@@ -1,0 +1,531 @@
+"""The sweep itself: Sweep runs a data set's points at one preset in its
+work directory (runs/<dataset>-<preset>/) and writes its table
+(results/<dataset>-<preset>.csv). How a point runs:
+  1. the data set's packing (inputs/sweep_pack.lmp) is made once and shared;
+  2. the point shears it at the wall speed of its I in segments of seg_strain,
+     each one LIGGGHTS run (inputs/sweep_segment.lmp) from the previous
+     segment's restart file; compute dissipation's statistics continue through
+     the restart files, and stats.decumulate() recovers one block average per
+     segment;
+  3. after each segment the steady window is chosen and the point stops when
+     the rule of rule.judge() says so; its row is the mean of the window's
+     blocks, with standard errors from the block-to-block scatter.
+Resuming: every finished segment leaves seg_KK.json (written atomically after
+LIGGGHTS exits) and seg_KK.restart; a rerun of the same command skips finished
+points and continues an unfinished one from its last finished segment, so a
+sweep killed even with SIGKILL loses at most the segment in progress. Failed
+points are retried the same way. Restart files are checked (restart_problem)
+before they are relied on. Errors are SweepError (one line naming the file or
+option and the fix); a point that cannot be run is reported, not raised.
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+from .. import tableio
+from ..engine import DEFAULT_LAUNCHER, EXE, INPUTS, RESTITUTION, ROOT, environment, launcher_words, run
+from ..files import BadFile, read_json, write_json
+from ..scene import D_VOL, SCENE
+from . import config as cfg
+from .errors import PointSkipped, SweepError
+from .lock import DEFAULT_TIMEOUT, WorkLock
+from .restart import pack_atoms, restart_problem
+from .rule import judge
+from .schema import TABLE_COLUMNS
+from .segments import block_from_log, errors, parse_pairs, read_segments
+
+
+def failure(text, rc):
+    """One line saying why an engine run failed: its first ERROR lines, else
+    its exit status (with the fix where Open MPI refused to run as root)."""
+    if errors(text):
+        return " | ".join(errors(text)[:2])
+    if "as root" in text and "OMPI_ALLOW_RUN_AS_ROOT" in text:
+        return (f"mpirun exited with {rc}: Open MPI does not run as root unless told to (export "
+                "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 if you mean to)")
+    return f"LIGGGHTS exited with {rc}"
+
+
+def probe_writable(directory, what, fix):
+    """SweepError naming directory when a file cannot be created in it."""
+    parent = directory
+    while parent and not os.path.exists(parent):
+        parent = os.path.dirname(parent)
+    if parent and not os.path.isdir(parent):
+        raise SweepError(f"cannot write in {what} {directory}: {parent} is a file, not a directory: {fix}")
+    try:
+        os.makedirs(directory, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=".sweep-probe-", dir=directory)
+        os.close(fd)
+        os.remove(probe)
+    except OSError as e:
+        raise SweepError(f"cannot write in {what} {directory} ({e.strerror or e}): {fix}") from None
+
+
+def fmt_time(s):
+    s = int(round(s))
+    return f"{s // 3600}h{(s % 3600) // 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+class Sweep:
+    """One data set at one preset: its work directory, table and runs."""
+
+    def __init__(self, dataset, preset, np_, work=None, csv_path=None, launcher=DEFAULT_LAUNCHER, quiet=False,
+                 lock_timeout=DEFAULT_TIMEOUT):
+        self.check_names(dataset, preset)
+        self.dataset, self.preset, self.np = dataset, preset, np_
+        self.ds, self.pr = cfg.DATASETS[dataset], cfg.PRESETS[preset]
+        self.num = cfg.scene_numbers(preset)
+        self.work = os.path.abspath(work or os.path.join(ROOT, "runs", f"{dataset}-{preset}"))
+        self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", f"{dataset}-{preset}.csv"))
+        self.launcher = launcher
+        self.quiet = quiet
+        self.lock_timeout = lock_timeout  # seconds to wait for pack.lock (WorkLock)
+        self.bad_rows = set()  # points whose point.json the table writer skipped (said once)
+        self.recheck = False   # run --recheck: finished points judged again by today's rule
+        self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
+        self.judged = set()    # with --recheck / --min-tP: the points this run has judged (or continued) already
+        probe_writable(self.work, "the work directory", "choose another with --work")
+        self.snapshot()
+        self.t0 = time.time()
+        self.cost_steps = 0      # grain-steps run by this process (for the ETA)
+        self.cost_seconds = 0.0
+
+    @staticmethod
+    def check_names(dataset, preset):
+        """SweepError unless the data set and the preset are config's."""
+        if dataset not in cfg.DATASETS:
+            raise SweepError(f"unknown data set '{dataset}' (have {', '.join(cfg.DATASETS)})")
+        if preset not in cfg.PRESETS:
+            raise SweepError(f"unknown preset '{preset}' (have {', '.join(cfg.PRESETS)})")
+
+    # ---- a frozen copy of what the runs read
+    def snapshot(self):
+        """Copies inputs/ and the executables into <work>/snapshot on the first
+        run and uses that copy from then on (also when resuming): LIGGGHTS
+        reads include files line by line while it runs, and a relinked
+        libfriction_styles.so crashes running processes, so editing or
+        rebuilding the project during a sweep must not reach the sweep.
+        Delete <work>/snapshot to take the current files."""
+        snap = os.path.join(self.work, "snapshot")
+        with self.lock():
+            if not os.path.exists(os.path.join(snap, "done")):
+                if not os.path.isdir(INPUTS):
+                    raise SweepError(f"the input scripts' directory {INPUTS} does not exist (FRICTION_INPUTS)")
+                shutil.rmtree(snap, ignore_errors=True)
+                shutil.copytree(INPUTS, os.path.join(snap, "inputs"))
+                os.makedirs(os.path.join(snap, "bin"))
+                for f in (EXE, RESTITUTION, os.path.join(os.path.dirname(EXE), "libfriction_styles.so")):
+                    if os.path.exists(f):
+                        shutil.copy2(f, os.path.join(snap, "bin"))
+                open(os.path.join(snap, "done"), "w").close()
+        self.inputs = os.path.join(snap, "inputs")
+        self.exe = os.path.join(snap, "bin", os.path.basename(EXE))
+        self.restitution = os.path.join(snap, "bin", os.path.basename(RESTITUTION))
+        # the executable's RUNPATH points at its build directory; LD_LIBRARY_PATH comes first
+        self.env = environment(LD_LIBRARY_PATH=os.path.join(snap, "bin") + os.pathsep
+                               + os.environ.get("LD_LIBRARY_PATH", ""))
+
+    def lock(self):
+        """<work>/pack.lock, held while the snapshot or the packing is made
+        (Slurm array tasks share them); waits for another holder, saying who,
+        up to lock_timeout seconds (WorkLock)."""
+        def say(msg):
+            if self.quiet:
+                print(f"friction sweep: {msg}", file=sys.stderr, flush=True)
+            else:
+                self.say(msg)
+        return WorkLock(os.path.join(self.work, "pack.lock"), self.lock_timeout, say)
+
+    def check_executable(self, path, env_name, built):
+        """SweepError when a program of the snapshot is missing (it was absent when the snapshot was made)."""
+        if not os.access(path, os.X_OK):
+            raise SweepError(f"{path} is missing: {built} was not there ({env_name}) when this work "
+                             f"directory's snapshot was made; build it (tools/build.sh), then delete "
+                             f"{os.path.dirname(os.path.dirname(path))} to take the current files")
+
+    def check_run(self):
+        """Before computing: the launcher and LIGGGHTS can be started and the table can be written."""
+        launcher_words(self.launcher, self.np)
+        self.check_executable(self.exe, "FRICTION_EXE", EXE)
+        self.check_table()
+
+    def check_table(self):
+        """Before computing: the table's directory takes files and the table is not read-only."""
+        if os.path.isdir(self.csv):
+            raise SweepError(f"--csv {self.csv} is a directory: give a file name")
+        if os.path.exists(self.csv) and not os.stat(self.csv).st_mode & 0o222:
+            raise SweepError(f"--csv {self.csv} is read-only: make it writable (chmod u+w) or choose "
+                             "another --csv")
+        probe_writable(os.path.dirname(self.csv), "the table's directory", "choose another --csv")
+
+    # ---- running LIGGGHTS
+    def say(self, msg):
+        if not self.quiet:
+            print(f"[{self.dataset}-{self.preset} {time.strftime('%H:%M:%S')}] {msg}", flush=True)
+
+    def variables(self):
+        p = self.pr
+        return dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], mu_p=self.ds["mu_p"],
+                    gstar=self.gstar())
+
+    def gstar(self):
+        """gamma* of the data set at this preset: e(v_ref) = e_ref (friction-restitution)."""
+        if not hasattr(self, "_gstar"):
+            cache = os.path.join(self.work, "restitution.json")
+            n = self.num
+            want = dict(e_ref=self.ds["e_ref"], v_ref=n["vref"], kn=n["kn"], dt=n["dt"])
+            if os.path.exists(cache):
+                try:
+                    got = read_json(cache)
+                    self._gstar = float(got["gstar"])
+                except (BadFile, KeyError, TypeError, ValueError) as e:
+                    self.say(f"{cache} is unusable ({e}): computing gamma* again")
+                else:
+                    bad = [f"{k} {got.get(k)} (this sweep: {v:.10g})" for k, v in want.items()
+                           if not (isinstance(got.get(k), (int, float)) and abs(got[k] - v) <= 1e-9 * abs(v))]
+                    if bad:
+                        raise SweepError(f"{cache} was made for another data set or preset ("
+                                         f"{', '.join(bad)}): this work directory is not {self.dataset} at "
+                                         f"{self.preset}; use its own --work")
+            if not hasattr(self, "_gstar"):
+                d, rho = SCENE["d"], SCENE["rho"]
+                self.check_executable(self.restitution, "FRICTION_RESTITUTION", RESTITUTION)
+                out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
+                                      repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
+                if out.returncode != 0:
+                    raise SweepError(f"{self.restitution} failed: {out.stderr.strip() or out.stdout}")
+                for line in out.stderr.splitlines():  # warnings (time-step guard): shown, not parsed
+                    self.say(line)
+                first = out.stdout.split()
+                self._gstar = float(first[3])
+                write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
+                                       v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
+        return self._gstar
+
+    def liggghts(self, script, cwd, extra_vars, log):
+        """One LIGGGHTS run of `script` (of the snapshot's inputs, or an
+        absolute path) in cwd, with the preset's variables and extra_vars,
+        writing `log` and its screen `log`.screen there -> (exit status, the
+        text of both, seconds)."""
+        # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
+        args = ["-in", os.path.join(self.inputs, script), "-log", log, "-var", "inputs", self.inputs]
+        for k, v in {**self.variables(), **extra_vars}.items():
+            args += ["-var", k, str(v)]
+        t = time.time()
+        rc, _ = run(self.exe, args, self.np, self.launcher, cwd=cwd, env=self.env,
+                    screen=os.path.join(cwd, log + ".screen"))
+        elapsed = time.time() - t
+        text = ""
+        for name in (log, log + ".screen"):  # the log has the run; the screen has MPI's messages
+            if os.path.exists(os.path.join(cwd, name)):
+                text += open(os.path.join(cwd, name), errors="replace").read()
+        return rc, text, elapsed
+
+    # ---- packing (once per data set and preset; shared by all points)
+    def pack(self):
+        path = os.path.join(self.work, "pack.json")
+        with self.lock():  # Slurm array tasks share one packing
+            restart = os.path.join(self.work, "pack.restart")
+            if os.path.exists(path):
+                try:
+                    info = read_json(path)
+                    if not isinstance(info.get("gap"), (int, float)):
+                        raise BadFile(path, "has no number 'gap'")
+                except BadFile as e:
+                    raise SweepError(f"{e}: delete it and pack.restart to pack again (and the "
+                                     "point_KK/ directories made from that packing)") from None
+                problem = restart_problem(restart, pack_atoms(info))
+                if problem:
+                    raise SweepError(f"{restart} {problem}: delete it and pack.json to pack again "
+                                     "(and the point_KK/ directories made from that packing)")
+                return info
+            self.say(f"packing {self.pr['N']} grains (stiffness {self.pr['stiff']:g}, gamma* {self.gstar():.4g})")
+            rc, text, elapsed = self.liggghts("sweep_pack.lmp", self.work, dict(restart_out="pack.restart"),
+                                              "log.pack")
+            if rc != 0:
+                raise SweepError(f"the packing failed (log {os.path.join(self.work, 'log.pack')}): "
+                                 + failure(text, rc))
+            info = parse_pairs(text, "sweep pack:")
+            if "gap" not in info:
+                raise SweepError(f"the packing exited 0 but printed no 'sweep pack:' line (see "
+                                 f"{os.path.join(self.work, 'log.pack')})")
+            problem = restart_problem(restart, pack_atoms(info))
+            if problem:  # pack.json is not written: the next run packs again
+                if os.path.exists(restart):
+                    os.remove(restart)
+                raise SweepError(f"the packing exited 0 but {restart} {problem}; it was removed: "
+                                 "free disk space and rerun")
+            info.update(wall_time=elapsed, restart="pack.restart")
+            write_json(path, info)
+            self.say(f"packed in {elapsed:.0f} s: gap {info['gap']:.4g} m, {info['flowing']:.0f} flowing grains")
+            return info
+
+    # ---- one point
+    def point_plan(self, k, pack):
+        """Wall speed, steps per segment and sampling interval of point k."""
+        I = self.ds["I"][k]
+        d, dvol = SCENE["d"], D_VOL
+        vw = I * self.num["vref"] * pack["gap"] / (2 * dvol)
+        # a segment is seg_strain of strain, and at least min_seg_time t_P long (at
+        # high I the dilation takes a few t_P, more than a few strain units)
+        t_seg = max(self.pr["seg_strain"] * pack["gap"] / (2 * vw), self.pr["min_seg_time"] * self.num["tP"])
+        nseg = int(math.ceil(t_seg / self.num["dt"]))
+        every = max(1, min(100, nseg // self.pr["samples_per_segment"]))
+        return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d)
+
+    def run_point(self, k, pack, progress):
+        """Runs point k to its end (or resumes it) and returns its row. A point
+        that failed before is retried from its last finished segment. Each
+        segment's restart file is checked before its seg_KK.json is written
+        and the previous restart deleted, so a truncated one (full disk)
+        fails the segment and the next run repeats it. PointSkipped when the
+        point's files are corrupt beyond that (the message says what to delete)."""
+        pdir = os.path.join(self.work, f"point_{k:02d}")
+        os.makedirs(pdir, exist_ok=True)
+        done_path = os.path.join(pdir, "point.json")
+        plan = self.point_plan(k, pack)
+        kept = None  # --recheck / --min-tP: the finished row, kept until a new one replaces it
+        if os.path.exists(done_path):
+            try:
+                row = read_json(done_path)
+            except BadFile as e:
+                self.say(f"point {k}: {e}: made again from its segments")
+                os.remove(done_path)
+            else:
+                status = str(row.get("status", ""))
+                if status == "ok" and not self.recheck:
+                    return row
+                if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
+                    kept = row
+                    status = ""
+                if status:
+                    self.say(f"point {k}: retrying it (before: {status})")
+                    os.remove(done_path)
+        try:
+            segs = read_segments(pdir)
+        except BadFile as e:
+            raise PointSkipped(f"{e}: delete {pdir} to compute the point again") from None
+        natoms = pack_atoms(pack)
+        if kept is not None and len(segs) < int(kept.get("n_segments", 0) or 0):
+            raise PointSkipped(f"its row counts {kept['n_segments']} segments but {pdir} holds {len(segs)}: the "
+                               "others are lost, so it cannot be judged again or continued; its row is kept")
+
+        def failed(n, msg):
+            row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
+            # a finished point that failed while being continued keeps its row (its segments stay: the
+            # same command continues it)
+            write_json(done_path, kept if kept is not None else row)
+            self.say(f"point {k} FAILED in segment {n}: {msg}")
+            return row
+
+        if segs:
+            last = os.path.join(pdir, f"seg_{len(segs) - 1:02d}.restart")
+            problem = restart_problem(last, natoms)
+            try:
+                finished, row = self.point_done(segs)
+            except (KeyError, TypeError, ValueError, ZeroDivisionError) as e:
+                raise PointSkipped(f"{pdir}: its seg_KK.json files do not fit together ({type(e).__name__}: "
+                                   f"{e}): delete {pdir} to compute the point again") from None
+            if finished:  # killed after its last segment, before point.json
+                row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
+                           steps_per_segment=plan["nseg"])
+                write_json(done_path, row)
+                return row
+            if problem and kept is not None:
+                raise PointSkipped(f"{last} {problem}, so it cannot be continued (a state saved before finished "
+                                   "points kept their last restart); its row is kept")
+            if problem:
+                raise PointSkipped(f"{last} {problem}; no earlier restart file is kept: delete {pdir} to compute "
+                                   "the point again")
+            self.say(f"point {k} (I = {plan['I']:.4g}): resuming after segment {len(segs) - 1}")
+        while True:
+            n = len(segs)
+            restart_in = os.path.join(pdir, f"seg_{n - 1:02d}.restart") if n else os.path.join(self.work, "pack.restart")
+            out = f"seg_{n:02d}.restart"
+            rc, text, elapsed = self.liggghts("sweep_segment.lmp", pdir, dict(
+                restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
+                restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}")
+            if rc != 0:
+                return failed(n, failure(text, rc))
+            try:
+                seg = block_from_log(text)
+            except (KeyError, ValueError, ZeroDivisionError) as e:
+                return failed(n, f"LIGGGHTS exited 0 but log.seg_{n:02d} lacks the sweep's printed values "
+                                 f"({type(e).__name__} {e})")
+            problem = restart_problem(os.path.join(pdir, out), natoms)
+            if problem:  # e.g. a full disk: LIGGGHTS still exits 0
+                if os.path.exists(os.path.join(pdir, out)):
+                    os.remove(os.path.join(pdir, out))
+                    problem += "; it was removed"
+                return failed(n, f"LIGGGHTS exited 0 but {out} {problem}: free disk space and rerun (the point "
+                                 f"resumes before segment {n})")
+            seg.update(wall_time=elapsed, steps=plan["nseg"])
+            write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
+            if n >= 1:  # the previous restart is no longer needed
+                old = os.path.join(pdir, f"seg_{n - 1:02d}.restart")
+                if os.path.exists(old):
+                    os.remove(old)
+            segs.append(seg)
+            self.cost_steps += plan["nseg"]
+            self.cost_seconds += elapsed
+            finished, row = self.point_done(segs)
+            progress(k, len(segs), row)
+            if finished:
+                row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
+                           steps_per_segment=plan["nseg"])
+                write_json(done_path, row)
+                return row
+
+    def point_done(self, segs):
+        """(finished, row) after len(segs) segments: the steady rule (rule.judge)."""
+        return judge(segs, self.pr, self.num, self.min_tP)
+
+    # ---- the whole data set
+    def run(self, points=None):
+        """Runs (or resumes) the points; returns [(point, why)] of those that
+        did not finish (failed or skipped). Each is said when it happens.
+        SweepError naming the file when one cannot be written (full disk)."""
+        try:
+            return self._run(points)
+        except OSError as e:
+            where = e.filename or self.work
+            raise SweepError(f"cannot write {where} ({e.strerror or e}): free disk space (or fix the "
+                             "permissions) and rerun the same command; finished segments are kept") from None
+
+    def _run(self, points):
+        pack = self.pack()
+        todo = list(points if points is not None else range(len(self.ds["I"])))
+        plans = {k: self.point_plan(k, pack) for k in todo}
+
+        def progress(k, nseg, row):
+            left_min = left_max = 0
+            def is_done(j):  # a finished point that --recheck / --min-tP has not judged yet is not done
+                return (not self.recheck or j in self.judged) and \
+                    os.path.exists(os.path.join(self.work, f"point_{j:02d}", "point.json"))
+
+            for j in todo:
+                if is_done(j):
+                    continue
+                try:
+                    done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
+                except BadFile:
+                    done = 0
+                seg_tP = plans[j]["nseg"] * self.num["dt"] / self.num["tP"]
+                lo = max(self.pr["min_segments"], 1 + math.ceil(self.pr["min_window_tP"] / seg_tP))
+                hi = max(self.pr["max_segments"], math.ceil(self.pr["max_tP"] / seg_tP))
+                left_min += max(0, lo - done) * plans[j]["nseg"]
+                left_max += max(0, hi - done) * plans[j]["nseg"]
+            rate = self.cost_seconds / max(1, self.cost_steps)
+            eta = f"ETA {fmt_time(left_min * rate)} .. {fmt_time(left_max * rate)}" if self.cost_steps else ""
+            self.say(f"point {k} I={plans[k]['I']:.3g} segment {nseg - 1}: mu_wall {row['mu_wall']:.4f} "
+                     f"+- {row['mu_wall_err']:.4f} mu7 {row['mu7']:.4f} phi {row['phi']:.4f} "
+                     f"steady {row['steady']} window {row['window_start']}..{nseg - 1} | "
+                     f"{sum(is_done(j) for j in todo)}"
+                     f"/{len(todo)} points done, elapsed {fmt_time(time.time() - self.t0)}, {eta}")
+
+        unfinished = []
+        for k in todo:
+            try:
+                row = self.run_point(k, pack, progress)
+            except PointSkipped as e:
+                self.say(f"point {k} SKIPPED: {e}")
+                unfinished.append((k, f"skipped: {e}"))
+                continue
+            finally:
+                self.judged.add(k)
+            self.write_table()
+            if row.get("status") == "ok":
+                self.say(f"point {k} done: I {row['I']:.4g} mu_wall {row['mu_wall']:.4f} mu7 {row['mu7']:.4f} "
+                         f"mu6 {row['mu6_of_means']:.4f} phi {row['phi']:.4f} Z {row['Z']:.3f} "
+                         f"({row['n_segments']} segments, {fmt_time(row['wall_time'])})")
+            else:
+                unfinished.append((k, row.get("status", "failed")))
+        self.write_table()
+        self.say(f"table: {self.csv}")
+        return unfinished
+
+    def rebuild_rows(self):
+        """Recomputes the row of every finished point from its segments with
+        the current rules (point_done): for tables made before decumulate()
+        existed, whose rows averaged cumulative means. The steady flag is
+        recomputed too; points are not extended. Returns [(point, why)] of
+        the points skipped for corrupt files (each is said)."""
+        skipped = []
+        for k in range(len(self.ds["I"])):
+            pdir = os.path.join(self.work, f"point_{k:02d}")
+            path = os.path.join(pdir, "point.json")
+            if not os.path.exists(path):
+                continue
+            try:
+                old = read_json(path)
+                segs = read_segments(pdir) if old.get("status") == "ok" else []
+                if not segs:
+                    continue
+                segs = self.row_segments(k, old, segs)
+                _, row = self.point_done(segs)
+            except (BadFile, PointSkipped, KeyError, TypeError, ValueError, ZeroDivisionError) as e:
+                why = f"{e}" if isinstance(e, (BadFile, PointSkipped)) else f"{pdir}: {type(e).__name__} {e}"
+                self.say(f"point {k} SKIPPED (row not rebuilt): {why}; `tools/friction sweep run` with the same "
+                         "arguments makes it again, or delete the file")
+                skipped.append((k, why))
+                continue
+            row.update({key: old[key] for key in ("point", "I_target", "status", "vwall", "every",
+                                                  "steps_per_segment") if key in old})
+            write_json(path, row)
+            self.say(f"point {k}: row rebuilt from {len(segs)} segments (steady {row['steady']}, "
+                     f"window from {row['window_start']}): mu7 {old['mu7']:.4f} -> {row['mu7']:.4f}, "
+                     f"Z {old['Z']:.4f} -> {row['Z']:.4f}")
+        return skipped
+
+    def row_segments(self, k, row, segs):
+        """The segments a finished point's row was made from: its first
+        n_segments. More in its directory (a continuation by --min-tP or
+        --recheck that has not finished, or files another tool put there)
+        are left out, and said; fewer: PointSkipped."""
+        n = int(row.get("n_segments", len(segs)) or 0)
+        if len(segs) < n:
+            raise PointSkipped(f"its row counts {n} segments but point_{k:02d} holds {len(segs)}: the others are lost")
+        if len(segs) > n:
+            self.say(f"point {k}: seg_{n:02d}.json .. seg_{len(segs) - 1:02d}.json are beyond the {n} segments its "
+                     "row was made from (a continuation not finished, or not the sweep's files): left out of the "
+                     "rebuilt row")
+        return segs[:n]
+
+    def write_table(self):
+        """Writes the CSV from every point.json; a corrupt one is skipped (said
+        once) and the others are written. Returns [(point, why)] of the skipped."""
+        try:
+            pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
+                os.path.join(self.work, "pack.json")) else {}
+        except BadFile:
+            pack = {}
+        rows, skipped = [], []
+        for k in range(len(self.ds["I"])):
+            p = os.path.join(self.work, f"point_{k:02d}", "point.json")
+            if os.path.exists(p):
+                try:
+                    rows.append(read_json(p))
+                except BadFile as e:
+                    skipped.append((k, str(e)))
+                    if k not in self.bad_rows:
+                        self.bad_rows.add(k)
+                        print(f"friction sweep: table: point {k} left out: {e}; `tools/friction sweep run` with the "
+                              "same arguments makes it again from its segments", file=sys.stderr, flush=True)
+        settings = dict(dataset=self.dataset, preset=self.preset, grains=self.pr["N"], hd=self.pr["hd"],
+                        stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
+                        gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
+                        seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
+        try:
+            tableio.write(self.csv, TABLE_COLUMNS, [{**settings, **row} for row in rows])
+        except OSError as e:
+            raise SweepError(f"cannot write the table {self.csv} ({e.strerror or e}): make room or choose another "
+                             "--csv, then `tools/friction table` with the same arguments") from None
+        return skipped
+
+
