@@ -7,13 +7,15 @@ so that a page never quotes a number its table no longer holds.
 
 A block is written in a markdown file as
 
-  <!-- BEGIN generated: tools/friction_measures.py results/ds1-fast.csv -->
+  <!-- BEGIN generated: tools/friction studies/hurley2015/friction_measures.py results/ds1-fast.csv -->
   ... the command's standard output ...
   <!-- END generated -->
 
-The command is one of the repository's tools/*.py scripts with its arguments
-(paths relative to the repository), run with this Python from the repository
-root; nothing else is run. Files scanned: README.md, docs/*.md and
+The command is the repository's tools/friction with its arguments (paths
+relative to the repository): a command of the package (`tools/friction
+sweep presets`) or a script of the studies (`tools/friction
+studies/NAME/SCRIPT.py ...`), run from the repository root with this Python
+(FRICTION_PYTHON); nothing else is run. Files scanned: README.md, docs/*.md and
 benchmarks/RESULTS.md (or the files given with --files).
 """
 import argparse
@@ -54,14 +56,20 @@ def blocks(text, name):
     return out
 
 
+ALLOWED = "only tools/friction COMMAND ... or tools/friction studies/NAME/SCRIPT.py ... are run"
+
+
 def run(command, root=ROOT):
-    """The standard output of one block's command (a tools/*.py script)."""
+    """The standard output of one block's command (tools/friction ...)."""
     argv = shlex.split(command)
-    script = argv[0] if argv else ""
-    if not re.fullmatch(r"tools/[A-Za-z0-9_]+\.py", script) or not os.path.isfile(os.path.join(root, script)):
-        raise BlockError(f"command '{command}': only the repository's tools/*.py scripts are run")
-    p = subprocess.run([sys.executable, script] + argv[1:], cwd=root, capture_output=True, text=True,
-                       errors="replace")
+    wrapper = os.path.join(root, "tools", "friction")
+    if len(argv) < 2 or argv[0] != "tools/friction" or not os.path.isfile(wrapper):
+        raise BlockError(f"command '{command}': {ALLOWED}")
+    if argv[1].endswith(".py") and not (re.fullmatch(r"studies/[A-Za-z0-9_-]+/[A-Za-z0-9_]+\.py", argv[1])
+                                        and os.path.isfile(os.path.join(root, argv[1]))):
+        raise BlockError(f"command '{command}': {ALLOWED} (no such script {argv[1]})")
+    p = subprocess.run(["sh", wrapper] + argv[1:], cwd=root, capture_output=True, text=True, errors="replace",
+                       env=dict(os.environ, FRICTION_PYTHON=sys.executable))
     if p.returncode != 0:
         raise BlockError(f"command '{command}' failed (exit {p.returncode}): {p.stderr.strip()[-500:]}")
     return p.stdout

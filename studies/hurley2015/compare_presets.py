@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Error of a cheaper preset against a reference one at the points both ran.
 
-  /usr/bin/python3 tools/compare_presets.py results/ds1-reduced.csv results/ds1-paper.csv
+  tools/friction studies/hurley2015/compare_presets.py results/ds1-reduced.csv results/ds1-paper.csv
 
 For each common point (same data set and point index, i.e. the same target
 I) and each quantity it prints the relative difference (cheap - reference) /
@@ -9,16 +9,18 @@ reference and, beside it, the combined standard error of that difference, so
 that a bias (|difference| well above the error) is told apart from noise.
 Writes the same table as markdown with --md FILE. --quantities chooses the
 columns (e.g. the friction measures of docs/friction-measures.md); a column a
-table lacks (one older than it) reads '-'.
+table lacks (one older than it) reads '-'. The tables are read by
+friction.tableio: one that is not a sweep table stops it with one line
+naming the file; a row without a finite I or steady flag is left out with
+a warning naming it.
 """
 import argparse
-import csv
 import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from friction_measures import num  # noqa: E402
+from friction import FrictionError, tableio
+from friction_measures import num
 
 QUANTITIES = ["mu7_of_means", "mu6_of_means", "mu_wall", "phi", "Z", "mu_n", "mu_s", "gn_norm", "gs_norm", "I"]
 
@@ -27,24 +29,23 @@ def at_I(table, I, keys):
     """A row of the cheap table interpolated, linearly in log I between its
     two neighbouring steady points, to the measured I of a reference point
     (values and errors alike); None outside the table's range."""
-    pts = sorted((num(r, "I"), r) for r in table.values() if r["steady"] == "1" and num(r, "I") > 0)
+    pts = sorted(((num(r, "I"), r) for r in table.values() if r["steady"] == 1 and num(r, "I") > 0),
+                 key=lambda p: p[0])
     for (I0, r0), (I1, r1) in zip(pts, pts[1:]):
         if I0 <= I <= I1:
             w = math.log(I / I0) / math.log(I1 / I0) if I1 > I0 else 0.0
-            out = {k: str((1 - w) * num(r0, k) + w * num(r1, k)) for k in keys}
-            out.update(steady="1", I=str(I), wall_time=str((1 - w) * num(r0, "wall_time") + w * num(r1, "wall_time")))
+            out = {k: (1 - w) * num(r0, k) + w * num(r1, k) for k in keys}
+            out.update(steady=1.0, I=I, wall_time=(1 - w) * num(r0, "wall_time") + w * num(r1, "wall_time"))
             return out
     return None
 
 
 def rows(path):
-    try:
-        with open(path) as f:
-            return {int(r["point"]): r for r in csv.DictReader(f) if r["status"] == "ok"}
-    except OSError as e:
-        raise SystemExit(f"compare_presets.py: cannot read the table {path} ({e.strerror or e})") from None
-    except (KeyError, ValueError) as e:
-        raise SystemExit(f"compare_presets.py: {path} is not a sweep table (no point/status columns: {e})") from None
+    """{point: row} of the table's finished rows (FrictionError for a file that is not a sweep table)."""
+    t = tableio.load(path, ("point", "steady"), ("point", "I", "steady"))
+    for line in t.warnings:
+        print(f"compare_presets.py: warning: {line}", file=sys.stderr)
+    return {int(r["point"]): r for r in t.rows()}
 
 
 def plot(paths, out):
@@ -56,13 +57,13 @@ def plot(paths, out):
     panels = [("mu7_of_means", "mu (Eq. 7)"), ("phi", "phi"), ("Z", "Z"), ("mu_n", "mu_n")]
     fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
     for j, path in enumerate(paths):
-        t = sorted(rows(path).values(), key=lambda r: float(r["I"]))
+        t = sorted(rows(path).values(), key=lambda r: r["I"])
         if not t:
             continue
-        label = f"{t[0]['dataset']} {t[0]['preset']} ({t[0]['grains']} grains, stiffness {float(t[0]['stiffness']):g})"
+        label = f"{t[0]['dataset']} {t[0]['preset']} ({t[0]['grains']:g} grains, stiffness {t[0]['stiffness']:g})"
         for ax, (q, name) in zip(axes, panels):
-            ax.errorbar([float(r["I"]) for r in t], [float(r[q]) for r in t],
-                        yerr=[float(r.get(q + "_err") or "nan") for r in t], marker="osD^v"[j % 5], ms=4,
+            ax.errorbar([r["I"] for r in t], [num(r, q) for r in t],
+                        yerr=[num(r, q + "_err") for r in t], marker="osD^v"[j % 5], ms=4,
                         lw=0.8, capsize=2, label=label)
             ax.set_xscale("log")
             ax.set_xlabel("I")
@@ -91,6 +92,14 @@ def main(argv=None):
                          "between its neighbouring steady points (the same target I can give a few per cent "
                          "different measured I in the two cells)")
     args = ap.parse_args(argv)
+    try:
+        return compare(args)
+    except FrictionError as e:
+        print(f"compare_presets.py: {e}", file=sys.stderr)
+        return 1
+
+
+def compare(args):
     if args.plot:
         plot([args.reference, args.cheap] + args.also, args.plot)
     a, b = rows(args.cheap), rows(args.reference)
@@ -113,8 +122,8 @@ def main(argv=None):
             err = math.hypot(ea / vb, va * eb / vb ** 2)
             cells.append(f"{rel:+.3f} ± {err:.3f}" if math.isfinite(rel) else "-")
         cost = "" if args.no_cost else f" {num(ra, 'wall_time') / num(rb, 'wall_time'):.3f} |"
-        flag = "" if ra["steady"] == rb["steady"] == "1" else " (not steady)"
-        lines.append(f"| {k}{flag} | {float(rb['I']):.3g} | " + " | ".join(cells) + " |" + cost)
+        flag = "" if ra["steady"] == rb["steady"] == 1 else " (not steady)"
+        lines.append(f"| {k}{flag} | {rb['I']:.3g} | " + " | ".join(cells) + " |" + cost)
     if args.at_equal_I:
         left = sorted(k for k in b if a[k] is None)
         if left:  # said, not dropped silently: the table would look complete
@@ -126,8 +135,9 @@ def main(argv=None):
     if args.md:
         with open(args.md, "w") as f:
             f.write(f"Relative difference ({args.cheap} - {args.reference}) / reference, ± combined standard "
-                    f"error (tools/compare_presets.py)\n\n" + text + "\n")
+                    f"error (studies/hurley2015/compare_presets.py)\n\n" + text + "\n")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

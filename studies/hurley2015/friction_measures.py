@@ -2,7 +2,7 @@
 """The friction measures of a sweep table side by side, and the measured terms
 that separate them (docs/friction-measures.md is built on this table).
 
-  /usr/bin/python3 tools/friction_measures.py results/ds1-fast.csv [--md out.md]
+  tools/friction studies/hurley2015/friction_measures.py results/ds1-fast.csv [--md out.md]
 
 Per point (measured I, steady flag):
   measures   mu7 (Eq. 7, contact stress of the slab, ratio of window means),
@@ -29,22 +29,26 @@ every point that misses it:
                   total-stress mu) <= 2 % or <= 2 standard errors
   Eq. 6           |r_eq6| (Eq. 6 with the total sigma_yy against the
                   total-stress mu) <= 2 % or <= 2 standard errors
+
+The table is read by friction.tableio: a file that is not a sweep table
+stops it with one line naming the file; a row without a finite I or steady
+flag is left out with a warning naming it.
 """
 import argparse
-import csv
 import math
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import sweep_config as cfg  # noqa: E402
+from friction import FrictionError, tableio
+from friction.scene import D_VOL, SCENE
+from friction.stats import pm as pm_text
 
 
 def num(row, key):
-    """A table cell as a float; NaN when it is missing, empty or not a number."""
+    """A row's value of key as a float; NaN when the row lacks it or it is text."""
+    v = row.get(key)
     try:
-        return float(row.get(key) or "nan")
+        return float(v) if v is not None and v != "" else float("nan")
     except ValueError:
         return float("nan")
 
@@ -54,15 +58,16 @@ def fmt(v, spec=".3f"):
 
 
 def pm(row, key, scale=100.0, digits=1):
+    """'+v ± e' of key and key_err scaled (per cent by default); '-' without a value."""
     v, e = num(row, key), num(row, key + "_err")
     if not math.isfinite(v):
         return "-"
-    return f"{v * scale:+.{digits}f} ± {e * scale:.{digits}f}" if math.isfinite(e) else f"{v * scale:+.{digits}f}"
+    return pm_text(v * scale, e * scale, f"+.{digits}f", f".{digits}f")
 
 
 def table(rows):
-    vref = math.sqrt(cfg.SCENE["P"] / cfg.SCENE["rho"])
-    d = cfg.SCENE["d"] * ((0.8 ** 3 + 1.2 ** 3) / 2) ** (1 / 3)
+    vref = math.sqrt(SCENE["P"] / SCENE["rho"])
+    d = D_VOL
     head = ("| I | steady | mu7 | mu_total | mu6 | mu6_total | mu_wall | kinetic | slab | ratios | slip % | "
             "walls top-bottom: mu, sigma/P | slosh: v_rms/v_P, gap sd/d | r_energy % | r_momentum % | r_shear % | "
             "r_normal % | "
@@ -85,7 +90,7 @@ def table(rows):
                 f"{fmt(num(r, 'sigma_top_over_P') - num(r, 'sigma_bottom_over_P'), '+.3f')}"
         slosh = f"{fmt(num(r, 'piston_vy_rms') / vref, '.3f')}, {fmt(num(r, 'gap_std') / d, '.3f')}"
         out.append("| " + " | ".join([
-            fmt(num(r, "I"), ".4f"), str(r.get("steady", "")), fmt(mu7), fmt(mut), fmt(mu6), fmt(mu6t), fmt(muw),
+            fmt(num(r, "I"), ".4f"), f"{num(r, 'steady'):g}", fmt(mu7), fmt(mut), fmt(mu6), fmt(mu6t), fmt(muw),
             fmt(mut - mu7, "+.3f"), fmt(mu7 - num(r, "mu7_layer_of_means"), "+.3f"),
             fmt(num(r, "mu7") - num(r, "mu7_of_means"), "+.4f"), fmt(100 * slip, "+.1f"), walls, slosh,
             pm(r, "r_energy"), pm(r, "r_momentum"), pm(r, "r_shear"), pm(r, "r_normal"), pm(r, "r_eq6")]) + " |")
@@ -109,7 +114,7 @@ def meets(v, e, limit, nsig):
 def targets(rows):
     """Markdown lines: per target, how many steady points meet it, the
     point nearest its limit and every miss (with the value and its error)."""
-    steady = sorted((r for r in rows if str(r.get("steady")) == "1"), key=lambda r: num(r, "I"))
+    steady = sorted((r for r in rows if num(r, "steady") == 1), key=lambda r: num(r, "I"))
     if not steady:
         return "No steady points.\n"
     I = [num(r, "I") for r in steady]
@@ -137,16 +142,20 @@ def main(argv=None):
     ap.add_argument("--targets", action="store_true", help="print the issue 12 targets over the points instead")
     a = ap.parse_args(argv)
     try:
-        with open(a.table) as f:
-            rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
-    except OSError as e:
-        raise SystemExit(f"friction_measures.py: cannot read the table {a.table} ({e.strerror or e})") from None
+        t = tableio.load(a.table, ("steady",), ("I", "steady"))
+    except FrictionError as e:
+        print(f"friction_measures.py: {e}", file=sys.stderr)
+        return 1
+    for line in t.warnings:
+        print(f"friction_measures.py: warning: {line}", file=sys.stderr)
+    rows = t.rows()
     text = f"From `{os.path.relpath(a.table)}` ({len(rows)} points):\n\n" + (targets(rows) if a.targets else table(rows))
     sys.stdout.write(text)
     if a.md:
         with open(a.md, "w") as f:
             f.write(text)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -2,10 +2,10 @@
 """How a sweep point's momentum balance evolves over its run: is a residual
 in the steady window a transient still relaxing, or does it stay?
 
-  /usr/bin/python3 tools/balance_drift.py runs/ds1-fast 22 [--preset fast] [--span 40]
+  tools/friction studies/hurley2015/balance_drift.py runs/ds1-fast 22 [--preset fast] [--span 40]
 
 From the point's segments (seg_KK.json; no restart file needed) it recovers
-the blocks as tools/sweep.py does (decumulate, balances) and prints, for
+the blocks as the sweep does (friction.stats: decumulate, balances) and prints, for
 consecutive spans of --span pressure times t_P from the start of the shear,
 and for the first and second half of the sweep's steady window (point.json's
 window_start), the walls' traction ratio against the bulk total-stress mu
@@ -19,10 +19,8 @@ import math
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import sweep  # noqa: E402
-import sweep_config as cfg  # noqa: E402
+from friction import sweep
+from friction.sweep import config as cfg
 
 KEYS = ("r_momentum", "r_shear", "r_normal")
 
@@ -62,6 +60,8 @@ def main(argv=None):
     pdir = os.path.join(a.work, f"point_{a.point:02d}")
     try:
         segs = sweep.read_segments(pdir)
+        row = sweep.read_json(os.path.join(pdir, "point.json")) if os.path.exists(os.path.join(pdir, "point.json")) \
+            else None
     except sweep.BadFile as e:
         raise SystemExit(f"balance_drift.py: {e}") from None
     if len(segs) < 3:
@@ -74,8 +74,7 @@ def main(argv=None):
     block_tP = segs[-1]["steps"] * num["dt"] / num["tP"]
     min_block = math.ceil(cfg.PRESETS[preset].get("balance_block_tP", 0) / block_tP)
     start, note = None, ""
-    if os.path.exists(os.path.join(pdir, "point.json")):
-        row = sweep.read_json(os.path.join(pdir, "point.json"))
+    if row is not None:
         start = row.get("window_start")
         if int(row.get("n_segments", 0) or 0) > len(segs):
             note = (f" (its row counts {row['n_segments']} segments: the later ones are lost here, so the window "

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Every number the paper states, against ours from two sweep tables, with
-one-sigma errors (tools/fits.py; steady points only).
+one-sigma errors (friction.fits; steady points only).
 
-  /usr/bin/python3 tools/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv [--md out.md]
+  tools/friction studies/hurley2015/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv [--md out.md]
 
 Rows: quasi-static phi (phi_max of Eq. 11) and Z (the lowest-I points and
 Z1 + Z2/b of Eq. 10); the exponents of <Gamma_n>/Gamma~ and <Gamma_s>/Gamma~
@@ -38,6 +38,14 @@ The cause column gives measured terms, not guesses:
 What neither term accounts for is left as "not the preset" with the number:
 a difference of definitions the paper does not state (its e(v) curves) or of
 physics.
+
+A fit that fails is said in its row ("fit failed: why"). The tables are
+checked first: --ds1 must hold DS1 and --ds2 DS2 at a preset other than the
+CI's `tiny`, and --paper-size DS1 at `paper` (--any-table compares any
+tables, its verdicts not the paper's); a table that cannot be read, without
+a needed column, without finished or without steady points stops it with
+one line naming the file; a row with a non-finite needed number (NaN, inf)
+or I <= 0 is left out with a warning naming it.
 """
 import argparse
 import math
@@ -46,10 +54,9 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import fits  # noqa: E402
-from figures import load  # noqa: E402
+from friction import FrictionError, fits, tableio
+from friction.stats import pm, steady
+from friction.sweep.config import PRESETS
 
 INERTIAL_MIN_I = 0.05
 SIMILAR = 0.05  # a looser reading of the paper's "similar values for mu" (DS1 against DS2)
@@ -80,30 +87,29 @@ def verdict(value, err, paper, tol, lowest_I=None):
     return text
 
 
-def steady(d, *keys):
-    if "steady" not in d:  # a table without rows
-        return [np.array([]) for _ in keys]
-    s = d["steady"] == 1
-    return [d[k][s] for k in keys]
-
-
-def pm(v, e, spec=".3f"):
-    return f"{v:{spec}} ± {e:{spec}}" if math.isfinite(e) else f"{v:{spec}}"
-
-
-def fit_or_none(f, *a):
+def fitted(f, *a):
+    """The fit f(*a), or the fits.FitError saying why it failed (each row says it)."""
     try:
         return f(*a)
-    except Exception:  # noqa: BLE001
-        return None
+    except fits.FitError as e:
+        return e
+
+
+def ok(f):
+    return not isinstance(f, fits.FitError)
+
+
+def failed_row(quantity, paper, f):
+    return (quantity, paper, "-", f"fit failed: {f}", "-")
 
 
 def agreement_limit(d1, d2, key="mu7_of_means", rel=0.02, nsig=2.0):
     """The largest DS1 I below which DS2's mu (log-interpolated to it) agrees
     with DS1's, for every DS1 point: within nsig combined standard errors or
-    within the fraction rel (nsig None: within rel only)."""
-    I1, m1, e1 = steady(d1, "I", key, key + "_err")
-    I2, m2, e2 = steady(d2, "I", key, key + "_err")
+    within the fraction rel (nsig None: within rel only). Rows with a
+    non-finite value or I <= 0 are not compared (read_table names them)."""
+    I1, m1, e1 = _finite(*steady(d1, "I", key, key + "_err"))
+    I2, m2, e2 = _finite(*steady(d2, "I", key, key + "_err"))
     if len(I2) < 2:
         return float("nan")
     limit = float("nan")
@@ -117,6 +123,14 @@ def agreement_limit(d1, d2, key="mu7_of_means", rel=0.02, nsig=2.0):
         else:
             break
     return limit
+
+
+def _finite(I, *cols):
+    """The rows of I and cols where all are finite and I > 0."""
+    keep = np.isfinite(I) & (I > 0)
+    for c in cols:
+        keep &= np.isfinite(c)
+    return [I[keep]] + [c[keep] for c in cols]
 
 
 def _common(cheap, ref):
@@ -173,8 +187,8 @@ def _ratio_alpha(cheap, ref, j, key):
     exponents, free of the curvature they share (neither is one power law, so
     each own fit's error is mostly misfit). Its error is the larger of the
     fit's scatter-scaled one and the one the points' own errors give (with a
-    few points the scatter can be small by chance). None with fewer than 3
-    such points."""
+    few points the scatter can be small by chance). FitError with fewer than
+    3 such points or when the fit fails."""
     I, ratio, err = [], [], []
     for n in j:
         at = _at_I(cheap, float(ref["I"][n]), key)
@@ -184,9 +198,9 @@ def _ratio_alpha(cheap, ref, j, key):
         I.append(float(ref["I"][n]))
         ratio.append(at[0] / r)
         err.append(at[0] / r * math.hypot(at[1] / at[0], er / r))
-    f = fit_or_none(fits.power_law, np.array(I), np.array(ratio), np.array(err)) if len(I) >= 3 else None
-    if not f:
-        return None
+    if len(I) < 3:
+        raise fits.FitError(f"ratio fit: {len(I)} points at equal I, 3 needed")
+    f = fits.power_law(np.array(I), np.array(ratio), np.array(err))
     x, w = np.log(I), (np.array(ratio) / np.array(err)) ** 2  # weights 1 / sigma_log^2
     e_abs = 1.0 / math.sqrt(float(np.sum(w * (x - np.sum(w * x) / np.sum(w)) ** 2)))
     e_fit = f["errors"]["alpha"]
@@ -194,8 +208,9 @@ def _ratio_alpha(cheap, ref, j, key):
 
 
 def _alpha(d, idx, key):
-    f = fit_or_none(fits.power_law, d["I"][idx], d[key][idx], d[key + "_err"][idx])
-    return (f["params"]["alpha"], f["errors"]["alpha"]) if f else (float("nan"), float("nan"))
+    """The exponent of d's key over the rows idx, with its error (FitError when it fails)."""
+    f = fits.power_law(d["I"][idx], d[key][idx], d[key + "_err"][idx])
+    return f["params"]["alpha"], f["errors"]["alpha"]
 
 
 def _slope(d, a, b, key="zphi_over_i"):
@@ -244,12 +259,15 @@ def preset_terms(cheap, ref):
 
     t["Z"] = level_at(0, "Z", "")
     for key, name in (("gn_norm", "gn"), ("gs_norm", "gs")):
-        ra = _ratio_alpha(cheap, ref, j, key)
-        if ra is not None:
+        try:
+            ra = _ratio_alpha(cheap, ref, j, key)
             t[name] = (ra[0], ra[1], f"{where}; exponent of fast / paper-size at equal I, {ra[2]} points")
-        else:
-            (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
-            t[name] = (ac - ar, math.hypot(ec, er), f"{where}; difference of the two fits")
+        except fits.FitError as why:
+            try:
+                (ac, ec), (ar, er) = _alpha(cheap, i, key), _alpha(ref, j, key)
+                t[name] = (ac - ar, math.hypot(ec, er), f"{where}; difference of the two fits ({why})")
+            except fits.FitError as e:
+                t[name] = (float("nan"), float("nan"), f"{where}; not measured: {why}; {e}")
     if len(i) >= 3:
         t["s1"] = (_slope(cheap, i[0], i[1]) - _slope(ref, j[0], j[1]), float("nan"),
                    f"local slope, fast - paper-size, I = {ref['I'][j[0]]:.2g} .. {ref['I'][j[1]]:.2g}")
@@ -286,11 +304,13 @@ def curvature(I, y, err):
     fitted, which the paper does not state."""
     ends = []
     for k, label in ((I <= LOW_END, f"I <= {LOW_END:g}"), (I >= HIGH_END, f"I >= {HIGH_END:g}")):
-        f = fit_or_none(fits.power_law, I[k], y[k], err[k]) if k.sum() >= 3 else None
-        if f:
-            ends.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
-    return ("definition (fit range): the local exponent runs from " + " to ".join(ends)) if len(ends) == 2 else \
-        "definition (fit range): too few points at the ends to measure the local exponent"
+        if k.sum() < 3:
+            return "definition (fit range): too few points at the ends to measure the local exponent"
+        f = fitted(fits.power_law, I[k], y[k], err[k])
+        if not ok(f):
+            return f"definition (fit range): the local exponent over {label} could not be fitted ({f})"
+        ends.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
+    return "definition (fit range): the local exponent runs from " + " to ".join(ends)
 
 
 def rows(d1, d2, ref=None):
@@ -307,8 +327,10 @@ def rows(d1, d2, ref=None):
             return cause(terms.get(key), value, err, paper, tol, proxy) if terms else "-"
 
         lo = np.argmin(I)
-        f = fit_or_none(fits.solid_fraction, I, phi, pe)
-        if f:
+        f = fitted(fits.solid_fraction, I, phi, pe)
+        if not ok(f):
+            out.append(failed_row(f"quasi-static phi ({name})", "~0.59", f))
+        else:
             v, e = f["params"]["phi_max"], f["errors"]["phi_max"]
             plateau = (f"definition: the measured phi at I = {I[lo]:.2g}, {phi[lo]:.4f}, "
                        + verdict(phi[lo], pe[lo], 0.59, PAPER_TOL["phi"], I[lo]) + "; " + why("phi", v, e, 0.59,
@@ -316,8 +338,9 @@ def rows(d1, d2, ref=None):
             out.append((f"quasi-static phi ({name})", "~0.59",
                         pm(v, e, ".4f") + f" (Eq. 11 intercept); phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
                         verdict(v, e, 0.59, PAPER_TOL["phi"], I[lo]), plateau))
-        f = fit_or_none(fits.coordination, I, Z, ze)
-        zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if f else "-"
+        f = fitted(fits.coordination, I, Z, ze)
+        zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if ok(f) else \
+            f"Z1 + Z2/b: fit failed ({f})"
         out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}",
                     verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo]), why("Z", Z[lo], ze[lo], 4.0, PAPER_TOL["Z"])))
         for col, paper in (("gn_norm", "2.4"), ("gs_norm", "1.87")):
@@ -325,19 +348,24 @@ def rows(d1, d2, ref=None):
             parts, whole = [], None
             for lo_I, label in ((INERTIAL_MIN_I, f"I >= {INERTIAL_MIN_I:g}"), (0.0, "all I (the paper's range)")):
                 k = Ic >= lo_I
-                f = fit_or_none(fits.power_law, Ic[k], y[k], ye[k])
-                if f:
+                f = fitted(fits.power_law, Ic[k], y[k], ye[k])
+                if ok(f):
                     parts.append(f"{pm(f['params']['alpha'], f['errors']['alpha'], '.2f')} ({label}, {k.sum()} pts)")
                     if lo_I == 0.0:
                         whole = f
+                else:
+                    parts.append(f"fit failed ({label}: {f})")
             a, ae = (whole["params"]["alpha"], whole["errors"]["alpha"]) if whole else (float("nan"), 0.0)
             out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
-                        "over all I: " + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole else "-",
+                        "over all I: " + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole
+                        else "fit failed over all I",
                         (curvature(Ic, y, ye) + "; " if whole else "")
                         + (why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-")))
         I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
-        f = fit_or_none(fits.two_slopes, I3, y3, e3)
-        if f:
+        f = fitted(fits.two_slopes, I3, y3, e3)
+        if not ok(f):
+            out.append(failed_row(f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1", f))
+        else:
             p, e = f["params"], f["errors"]
             checks = (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1))
             out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
@@ -346,8 +374,10 @@ def rows(d1, d2, ref=None):
                         "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks if k in p),
                         "; ".join(f"{k}: {why(k, p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks[:2] if k in p)))
         Ij, mj, ej = steady(d, "I", "mu7_of_means", "mu7_of_means_err")
-        f = fit_or_none(fits.jop, Ij, mj, ej)
-        if f:
+        f = fitted(fits.jop, Ij, mj, ej)
+        if not ok(f):
+            out.append(failed_row(f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279", f))
+        else:
             p, e = f["params"], f["errors"]
             checks = (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279))
             out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
@@ -355,14 +385,18 @@ def rows(d1, d2, ref=None):
                         "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in checks),
                         "physics: other grains (Jop et al.'s glass beads, the paper's comparison); "
                         + "; ".join(f"{k}: {why(k, p[k], e[k], v, 0.0)}" for k, v in checks[:2])))
-        f = fit_or_none(fits.coordination, I, Z, ze)
-        if f:
+        f = fitted(fits.coordination, I, Z, ze)
+        if not ok(f):
+            out.append(failed_row(f"Eq. 10 Z1, Z2, b ({name})", "not given", f))
+        else:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 10 Z1, Z2, b ({name})", "not given",
                         f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}",
                         "-", "-"))
-        f = fit_or_none(fits.solid_fraction, I, phi, pe)
-        if f:
+        f = fitted(fits.solid_fraction, I, phi, pe)
+        if not ok(f):
+            out.append(failed_row(f"Eq. 11 phi_max, m ({name})", "not given", f))
+        else:
             p, e = f["params"], f["errors"]
             out.append((f"Eq. 11 phi_max, m ({name})", "not given",
                         f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}",
@@ -378,8 +412,11 @@ def rows(d1, d2, ref=None):
 
 
 def _exponent(I, y, e, k):
-    f = fit_or_none(fits.power_law, I[k], y[k], e[k]) if k.sum() >= 3 else None
-    return pm(f["params"]["alpha"], f["errors"]["alpha"], ".2f") if f else "-"
+    """The power-law exponent over the rows k, '-' with fewer than 3, 'fit-failed' when its fit fails."""
+    if k.sum() < 3:
+        return "-"
+    f = fitted(fits.power_law, I[k], y[k], e[k])
+    return pm(f["params"]["alpha"], f["errors"]["alpha"], ".2f") if ok(f) else "fit-failed"
 
 
 def summary(d1, d2):
@@ -393,22 +430,23 @@ def summary(d1, d2):
             lo = np.argmin(I)
             c["phi"] = f"{phi[lo]:.3f} (I = {I[lo]:.2g})"
             c["Z"] = f"{Z[lo]:.2f}"
-            f = fit_or_none(fits.solid_fraction, I, phi, pe)
-            c["phi_max"] = pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f") if f else "-"
+            f = fitted(fits.solid_fraction, I, phi, pe)
+            c["phi_max"] = pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f") if ok(f) else f"fit failed: {f}"
             for col in ("gn_norm", "gs_norm"):
                 Ic, y, ye = steady(d, "I", col, col + "_err")
                 c[col] = _exponent(Ic, y, ye, Ic > 0)
                 c[col + "_inertial"] = _exponent(Ic, y, ye, Ic >= INERTIAL_MIN_I)
                 c[col + "_ends"] = ", ".join(_exponent(Ic, y, ye, k).split(" ")[0]
                                             for k in (Ic <= LOW_END, Ic >= HIGH_END))
-            f = fit_or_none(fits.two_slopes, *steady(d, "I", "zphi_over_i", "zphi_over_i_err"))
-            if f and "Ic" in f["params"]:
+            f = fitted(fits.two_slopes, *steady(d, "I", "zphi_over_i", "zphi_over_i_err"))
+            if ok(f):
                 p = f["params"]
                 c["slopes"] = f"{p['s1']:.2f}, {p['s2']:.2f}, {p['Ic']:.3f}"
-            f = fit_or_none(fits.jop, *steady(d, "I", "mu7_of_means", "mu7_of_means_err"))
-            if f:
-                p = f["params"]
-                c["jop"] = f"{p['mu1']:.3f}, {p['mu2']:.2f}, {p['I0']:.2f}"
+            else:
+                c["slopes"] = f"fit failed: {f}"
+            f = fitted(fits.jop, *steady(d, "I", "mu7_of_means", "mu7_of_means_err"))
+            c["jop"] = f"{f['params']['mu1']:.3f}, {f['params']['mu2']:.2f}, {f['params']['I0']:.2f}" if ok(f) \
+                else f"fit failed: {f}"
         cols.append(c)
     lim = agreement_limit(d1, d2)
     loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
@@ -435,6 +473,41 @@ def _preset(d):
     return str(d["preset"][0]) if "preset" in d and len(d["preset"]) else ""
 
 
+# the columns the table reads: they must be in each table and finite in each row it uses
+NUMBERS = ("I", "steady", "point", "phi", "phi_err", "Z", "Z_err", "gn_norm", "gn_norm_err", "gs_norm",
+           "gs_norm_err", "zphi_over_i", "zphi_over_i_err", "mu7_of_means", "mu7_of_means_err")
+
+
+def warn(lines):
+    for line in lines:
+        print(f"paper_table.py: warning: {line}", file=sys.stderr, flush=True)
+
+
+def read_table(path, option, dataset, presets, any_table):
+    """The finished rows of a sweep table for `option`, checked: FrictionError
+    (one line naming the file) for a file that is not a usable table, one
+    without finished or without steady points, or (unless any_table) one of
+    another data set or preset; rows with a non-finite number or I <= 0 are
+    left out, each named in a warning."""
+    t = tableio.load(path, NUMBERS + ("dataset", "preset"), NUMBERS)
+    warn(t.warnings)
+    bad_I = t["I"] <= 0
+    warn(f"{path}: point {t['point'][i]:.0f} left out: I = {t['I'][i]:g} <= 0" for i in np.nonzero(bad_I)[0])
+    t = t.select(~bad_I)
+    if not t.nrows:
+        raise FrictionError(f"{option} {path}: no finished points to compare (of its {t.rows_read} rows, "
+                            f"{t.rows_ok} have status ok{', none with usable numbers' if t.rows_ok else ''})")
+    if not np.any(t["steady"] == 1):
+        raise FrictionError(f"{option} {path}: none of its {t.nrows} finished points is steady: nothing to compare "
+                            "(rerun the sweep; `tools/friction sweep run ... --recheck` extends them)")
+    got = sorted({f"{a} at preset {b}" for a, b in zip(t["dataset"], t["preset"])})
+    if not any_table and (set(t["dataset"]) != {dataset} or not set(t["preset"]) <= set(presets)):
+        want = f"{dataset} at preset {' or '.join(presets)}" if len(presets) < 3 else f"{dataset} (not the CI's tiny)"
+        raise FrictionError(f"{option} {path} holds {', '.join(got)}, not {want}: its verdicts against the paper "
+                            "would mean nothing (--any-table compares it anyway)")
+    return t
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ds1", required=True)
@@ -445,12 +518,21 @@ def main(argv=None):
                          "a point in more than one comes from the last")
     ap.add_argument("--summary", action="store_true",
                     help="print the condensed side-by-side table of docs/results.md instead")
+    ap.add_argument("--any-table", action="store_true",
+                    help="compare tables of any data set and preset (tests): the verdicts are then not the paper's")
     a = ap.parse_args(argv)
-    d1, d2 = load(a.ds1), load(a.ds2)
+    cheap = [p for p in PRESETS if p != "tiny"]
+    try:
+        d1 = read_table(a.ds1, "--ds1", "ds1", cheap, a.any_table)
+        d2 = read_table(a.ds2, "--ds2", "ds2", cheap, a.any_table)
+        ref = merge([read_table(p, "--paper-size", "ds1", ["paper"], a.any_table) for p in a.paper_size]) \
+            if a.paper_size else None
+    except FrictionError as e:
+        print(f"paper_table.py: {e}", file=sys.stderr)
+        return 1
     if a.summary:
         sys.stdout.write(summary(d1, d2))
-        return
-    ref = merge([load(p) for p in a.paper_size]) if a.paper_size else None
+        return 0
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
             "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
             "| quantity | paper | ours | verdict | cause (measured) |\n|---|---|---|---|---|\n")
@@ -459,7 +541,8 @@ def main(argv=None):
     if a.md:
         with open(a.md, "w") as f:
             f.write(text)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
