@@ -75,7 +75,11 @@ class Sweep:
     """One data set at one preset: its work directory, table and runs."""
 
     def __init__(self, dataset, preset, np_, work=None, csv_path=None, launcher=DEFAULT_LAUNCHER, quiet=False,
-                 lock_timeout=DEFAULT_TIMEOUT):
+                 lock_timeout=DEFAULT_TIMEOUT, read_only=False):
+        """read_only: the work directory is only read (a tool that continues a
+        point elsewhere): no snapshot is made (its own is used where it has
+        one, else the current build), no cache written; running points or
+        writing the table are then not for this object."""
         self.check_names(dataset, preset)
         self.dataset, self.preset, self.np = dataset, preset, np_
         self.ds, self.pr = cfg.DATASETS[dataset], cfg.PRESETS[preset]
@@ -89,8 +93,13 @@ class Sweep:
         self.recheck = False   # run --recheck: finished points judged again by today's rule
         self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
         self.judged = set()    # with --recheck / --min-tP: the points this run has judged (or continued) already
-        probe_writable(self.work, "the work directory", "choose another with --work")
-        self.snapshot()
+        self.read_only = read_only
+        if read_only:
+            done = os.path.exists(os.path.join(self.work, "snapshot", "done"))
+            self.use_files(os.path.join(self.work, "snapshot") if done else None)
+        else:
+            probe_writable(self.work, "the work directory", "choose another with --work")
+            self.snapshot()
         self.t0 = time.time()
         self.cost_steps = 0      # grain-steps run by this process (for the ETA)
         self.cost_seconds = 0.0
@@ -123,6 +132,14 @@ class Sweep:
                     if os.path.exists(f):
                         shutil.copy2(f, os.path.join(snap, "bin"))
                 open(os.path.join(snap, "done"), "w").close()
+        self.use_files(snap)
+
+    def use_files(self, snap):
+        """Runs from the snapshot snap, or (None) from the current inputs and build."""
+        self.snapshot_dir = snap
+        if snap is None:
+            self.inputs, self.exe, self.restitution, self.env = INPUTS, EXE, RESTITUTION, environment()
+            return
         self.inputs = os.path.join(snap, "inputs")
         self.exe = os.path.join(snap, "bin", os.path.basename(EXE))
         self.restitution = os.path.join(snap, "bin", os.path.basename(RESTITUTION))
@@ -143,6 +160,8 @@ class Sweep:
 
     def check_executable(self, path, env_name, built):
         """SweepError when a program of the snapshot is missing (it was absent when the snapshot was made)."""
+        if not os.access(path, os.X_OK) and self.snapshot_dir is None:
+            raise SweepError(f"{path} is missing ({env_name}): build it (tools/build.sh)")
         if not os.access(path, os.X_OK):
             raise SweepError(f"{path} is missing: {built} was not there ({env_name}) when this work "
                              f"directory's snapshot was made; build it (tools/build.sh), then delete "
@@ -204,8 +223,9 @@ class Sweep:
                     self.say(line)
                 first = out.stdout.split()
                 self._gstar = float(first[3])
-                write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
-                                       v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
+                if not self.read_only:
+                    write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
+                                           v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
         return self._gstar
 
     def liggghts(self, script, cwd, extra_vars, log):
