@@ -3,7 +3,7 @@
 tests (tests/tools/test_sweep_input.py): used as `--launcher "python3
 fake_liggghts.py"`, it gets the executable and LIGGGHTS' arguments, and for
 inputs/sweep_pack.lmp and inputs/sweep_segment.lmp writes the log lines
-tools/sweep.py parses (constant values, cumulative sample counts) and a small
+the sweep parses (constant values, cumulative sample counts) and a small
 restart file in LIGGGHTS 3.8's layout (header, then one chunk of 10 atom
 records). $FAKE_LIGGGHTS_CTRL (a JSON file) can make a run misbehave:
 {"rules": [{"script": "segment", "point": 1, "seg": 1, "mode": M, "times": 1}]}
@@ -14,8 +14,7 @@ import os
 import struct
 import sys
 
-sys.path.insert(0, os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools")))
-import sweep  # noqa: E402
+from friction import columns, sweep
 
 NATOMS, RECORD = 10, 20
 
@@ -54,12 +53,12 @@ def main():
         kind, point, seg = "pack", None, None
         lines = ["sweep pack: gap 0.01 lx 0.005 lz 0.005 dt 3e-06 walls_bottom 2 walls_top 2 flowing 6"]
     else:
-        here = os.path.basename(os.getcwd())  # a sweep's point_KK (tools/breathing.py: any directory)
+        here = os.path.basename(os.getcwd())  # a sweep's point_KK (breathing.py: any directory)
         kind, point, seg = "segment", int(here[6:]) if here.startswith("point_") else None, int(out[4:6])
         nseg = int(var["nseg"])
         diss = {m: 1.0 for m in sweep.COMPUTE_MEANS}
         diss.update({m + "_std": 0.01 for m in sweep.COMPUTE_MEANS})
-        diss.update({m: 0.001 for m in sweep.columns.DISS_EXTRAS})  # every column the real script prints
+        diss.update({m: 0.001 for m in columns.DISS_EXTRAS})  # every column the real script prints
         diss.update(samples=50.0 * (seg + 1), mu7_of_means=1.0, mu6_of_means=1.0, detached_fraction=0.0)
         lines = [f"sweep walls: sigma_top 1000 sigma_bottom 1000 shear 400 gap 0.01 gammadot_wall 10 power 1 "
                  f"vx 0.05 shear_top 400 shear_bottom 400 power_shear 1 power_piston 0 vy2 0 gap2 1e-4 "

@@ -1,8 +1,8 @@
-"""tools/sweep.py's bad input, bad files and failed points, fast: the sweep
-runs the 3-point `tiny` data set with a fake LIGGGHTS (fake_liggghts.py as
---launcher), so every case takes a fraction of a second.
+"""The sweep's bad input, bad files and failed points, fast: `tools/friction
+sweep` runs the 3-point `tiny` data set with a fake LIGGGHTS (fake_liggghts.py
+as --launcher, fake_sweep.py), so every case takes a fraction of a second.
 
-Each misuse must end with a one-line `sweep.py: ...` error that names the
+Each misuse must end with a one-line `friction sweep: ...` error that names the
 option or file and the fix, exit status != 0, no Python traceback, and, for
 outputs that cannot be written, before anything is computed (no pack.json).
 A corrupt point.json or seg_KK.json costs that point only (the others are
@@ -11,9 +11,10 @@ finished segment; the run exits != 0 while any point did not finish. A
 restart file that LIGGGHTS wrote truncated (full disk, exit status 0) is
 found before it is relied on: the segment fails, the previous restart is
 kept, and the next run completes the point. restart_problem() itself is
-checked on synthetic files here and on LIGGGHTS' own files in test_sweep."""
+checked on synthetic files here and on LIGGGHTS' own files in test_sweep.
+Another process holding the work directory's pack.lock is named (its pid)
+while the sweep waits, and the sweep gives up after --lock-timeout."""
 import csv
-import json
 import os
 import shutil
 import stat
@@ -21,15 +22,14 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import sweep  # noqa: E402
-import sweep_config as cfg  # noqa: E402
+from friction import sweep
+from friction.sweep import config as cfg
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-FAKE = os.path.join(HERE, "fake_liggghts.py")
-PY = sys.executable
+import commands
+from fake_sweep import FAKE, Env
+
 FAILED = []
 
 
@@ -40,53 +40,18 @@ def check(ok, what):
     return ok
 
 
-class Env:
-    def __init__(self, tmp):
-        self.tmp = tmp
-        bindir = os.path.join(tmp, "bin")
-        os.makedirs(bindir)
-        for name in ("liggghts-friction", "friction-restitution"):
-            with open(os.path.join(bindir, name), "w") as f:
-                f.write("#!/bin/sh\necho never run >&2\nexit 1\n")
-            os.chmod(os.path.join(bindir, name), 0o755)
-        inputs = os.path.join(tmp, "inputs")
-        os.makedirs(inputs)
-        for name in ("sweep_pack.lmp", "sweep_segment.lmp"):
-            open(os.path.join(inputs, name), "w").close()
-        self.env = dict(os.environ, FRICTION_EXE=os.path.join(bindir, "liggghts-friction"),
-                        FRICTION_RESTITUTION=os.path.join(bindir, "friction-restitution"),
-                        FRICTION_INPUTS=inputs, FRICTION_TOOLS=TOOLS, PYTHONDONTWRITEBYTECODE="1")
-
-    def work(self, name, cache=True, e_ref=0.5):
-        """A fresh work directory with the restitution cache of tiny/tiny (no friction-restitution run)."""
-        work = os.path.join(self.tmp, name)
-        os.makedirs(work)
-        if cache:
-            n = cfg.scene_numbers("tiny")
-            sweep.write_json(os.path.join(work, "restitution.json"),
-                             dict(gstar=1.0, gamman=1e8, e_ref=e_ref, v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
-        return work
-
-    def sweep(self, command, work, *extra, rules=None, csv_path=None, launcher=None, env=None):
-        ctrl = os.path.join(self.tmp, os.path.basename(work) + ".ctrl.json")
-        with open(ctrl, "w") as f:
-            json.dump(dict(rules=rules or []), f)
-        args = [PY, os.path.join(TOOLS, "sweep.py"), command, "tiny", "--preset", "tiny", "--work", work,
-                "--csv", csv_path or work + ".csv", "--launcher", launcher or f"{PY} {FAKE}", *extra]
-        p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
-                           env=dict(env or self.env, FAKE_LIGGGHTS_CTRL=ctrl), timeout=300)
-        return p.returncode, p.stdout
-
-
 def last_line(out):
     lines = [line for line in out.splitlines() if line.strip()]
     return lines[-1] if lines else ""
 
 
 def clean_error(rc, out, *needles):
-    """Exit != 0, no traceback, last line `sweep.py: ...` containing every needle."""
+    """Exit != 0, no traceback, last line `friction sweep: ...` containing every needle."""
     line = last_line(out)
-    return rc != 0 and "Traceback" not in out and line.startswith("sweep.py: ") and all(n in line for n in needles)
+    return rc != 0 and "Traceback" not in out and line.startswith(PREFIX) and all(n in line for n in needles)
+
+
+PREFIX = "sweep.py: " if commands.LEGACY else "friction sweep: "
 
 
 def rows(path):
@@ -129,6 +94,54 @@ def test_restart_problem(tmp):
     check(sweep.restart_problem(path, 10) == "is empty", "restart_problem: empty file")
     check(sweep.restart_problem(os.path.join(tmp, "nosuch.restart"), 10) == "does not exist",
           "restart_problem: missing file")
+
+
+HOLD = """import fcntl, os, sys, time
+fd = os.open(sys.argv[1], os.O_RDWR | os.O_CREAT)
+fcntl.flock(fd, fcntl.LOCK_EX)
+if len(sys.argv) > 2:
+    os.write(fd, sys.argv[2].encode())
+print("held", flush=True)
+time.sleep(120)
+"""
+
+
+def test_lock(e):
+    """Another process holds <work>/pack.lock (another sweep packing, or one stuck): the sweep says who
+    (the pid, from what the holder wrote or from /proc/locks) while it waits, and gives up after
+    --lock-timeout with one line naming the holder."""
+    w = e.work("locked")
+    for label, words in (("a holder that writes nothing (an older sweep)", []),
+                         ("a holder that says who it is", ["pid 4242 on somehost since 2026-12-22 10:00:00"])):
+        holder = subprocess.Popen([commands.PY, "-c", HOLD, os.path.join(w, "pack.lock"), *words],
+                                  stdout=subprocess.PIPE, text=True, errors="replace")
+        holder.stdout.readline()
+        who = words[0][:8] if words else f"pid {holder.pid}"
+        try:
+            # without a timeout: it must say, at once, that it waits and for whom
+            t0 = time.time()
+            p = subprocess.Popen(commands.friction("sweep", "run", "tiny", "--preset", "tiny", "--work", w, "--csv",
+                                                   w + ".csv", "--launcher", f"{commands.PY} {FAKE}"),
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
+                                 env=e.env, start_new_session=True)
+            time.sleep(5)
+            p.kill()
+            out = p.communicate()[0]
+            check(p.returncode is not None and "waiting for" in out and who in out and "pack.lock" in out,
+                  f"{label}: while another process holds pack.lock the sweep says it waits, and for {who} "
+                  f"({last_line(out)[:160]!r} after {time.time() - t0:.0f} s)")
+            rc, out = e.sweep("run", w, "--lock-timeout", "1")
+            check(clean_error(rc, out, "pack.lock", "still held by", who, "--lock-timeout")
+                  and not os.path.exists(os.path.join(w, "pack.json")),
+                  f"{label}: --lock-timeout 1: gives up with one line naming the holder: {last_line(out)[:200]}")
+        finally:
+            holder.kill()
+            holder.wait()
+    rc, out = e.sweep("run", w)
+    check(rc == 0 and len(rows(w + ".csv")) == 3, f"the lock released: the sweep runs (rc {rc})")
+    for bad in ("-1", "nan"):
+        rc, out = e.sweep("run", w, "--lock-timeout", bad)
+        check(clean_error(rc, out, f"--lock-timeout {bad}", "seconds >= 0"), f"--lock-timeout {bad}: {last_line(out)}")
 
 
 def main():
@@ -295,6 +308,8 @@ def main():
           f"truncated pack.restart: refused, removed: {last_line(out)[:200]}")
     rc, out = e.sweep("run", w)
     check(rc == 0 and len(rows(w + ".csv")) == 3, f"the next run packs again and completes (rc {rc})")
+
+    test_lock(e)
 
     # ---- a work file that cannot be written mid-run (here a file where the point's directory goes)
     w = e.work("unwritable")
