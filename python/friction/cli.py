@@ -75,9 +75,7 @@ def load_pair(ds1, ds2, need, finite, command):
     for name, path in (("ds1", ds1), ("ds2", ds2)):
         t = tableio.load(path, need, finite)
         warn(command, t.warnings)
-        if not t.nrows:
-            raise FrictionError(f"--{name} {path}: no finished points to use (of its {t.rows_read} rows, "
-                                f"{t.rows_ok} have status ok" + (", each with a non-finite value)" if t.rows_ok else ")"))
+        tableio.require_rows(t, f"--{name}")
         sets = sorted(set(t["dataset"])) if "dataset" in t else []
         if sets and sets != [name]:
             warn(command, [f"--{name} {path} holds data set {', '.join(sets)}, not {name}"])

@@ -131,6 +131,14 @@ def load(path, need=(), finite=()):
     return t.select(~bad)
 
 
+def require_rows(t, option=""):
+    """TableError naming the file (and the option) when load() left no rows."""
+    if not t.nrows:
+        ok = f"{t.rows_ok} have status ok" + (", each with a non-finite value" if t.rows_ok else "")
+        raise TableError(f"{option + ' ' if option else ''}{t.path}: no finished points to use (of its "
+                         f"{t.rows_read} rows, {ok})")
+
+
 def fmt_cell(v):
     """A table cell: floats with 10 significant digits, the rest as they are."""
     return f"{v:.10g}" if isinstance(v, float) else v

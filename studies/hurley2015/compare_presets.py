@@ -43,6 +43,7 @@ def at_I(table, I, keys):
 def rows(path):
     """{point: row} of the table's finished rows (FrictionError for a file that is not a sweep table)."""
     t = tableio.load(path, ("point", "steady"), ("point", "I", "steady"))
+    tableio.require_rows(t)
     for line in t.warnings:
         print(f"compare_presets.py: warning: {line}", file=sys.stderr)
     return {int(r["point"]): r for r in t.rows()}

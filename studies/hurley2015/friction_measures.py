@@ -143,6 +143,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     try:
         t = tableio.load(a.table, ("steady",), ("I", "steady"))
+        tableio.require_rows(t)
     except FrictionError as e:
         print(f"friction_measures.py: {e}", file=sys.stderr)
         return 1

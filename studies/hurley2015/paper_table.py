@@ -494,9 +494,7 @@ def read_table(path, option, dataset, presets, any_table):
     bad_I = t["I"] <= 0
     warn(f"{path}: point {t['point'][i]:.0f} left out: I = {t['I'][i]:g} <= 0" for i in np.nonzero(bad_I)[0])
     t = t.select(~bad_I)
-    if not t.nrows:
-        raise FrictionError(f"{option} {path}: no finished points to compare (of its {t.rows_read} rows, "
-                            f"{t.rows_ok} have status ok{', none with usable numbers' if t.rows_ok else ''})")
+    tableio.require_rows(t, option)
     if not np.any(t["steady"] == 1):
         raise FrictionError(f"{option} {path}: none of its {t.nrows} finished points is steady: nothing to compare "
                             "(rerun the sweep; `tools/friction sweep run ... --recheck` extends them)")
