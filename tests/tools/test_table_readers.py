@@ -14,8 +14,8 @@ table). Made from the committed results/*.csv:
          or an inf I; for figures and paper_table a NaN mu7_of_means.
 
 And the numbers: with one of DS2's mu7 NaN, "DS1 ~ DS2 in mu below I" stays
-0.155 (it read 0.00106 before), and tableio's own errors name the line and
-column."""
+0.155 (a NaN cell moved it to 0.0226 here, to 0.00106 at another point,
+before), and tableio's own errors name the line and column."""
 import csv
 import io
 import os
