@@ -73,7 +73,10 @@ def load_pair(ds1, ds2, need, finite, command):
     from .stats import steady
     data = {}
     for name, path in (("ds1", ds1), ("ds2", ds2)):
-        t = tableio.load(path, need, finite)
+        try:
+            t = tableio.load(path, need, finite)
+        except tableio.TableError as e:
+            raise FrictionError(f"--{name} {e}") from None
         warn(command, t.warnings)
         tableio.require_rows(t, f"--{name}")
         sets = sorted(set(t["dataset"])) if "dataset" in t else []

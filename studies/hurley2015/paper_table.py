@@ -489,7 +489,10 @@ def read_table(path, option, dataset, presets, any_table):
     without finished or without steady points, or (unless any_table) one of
     another data set or preset; rows with a non-finite number or I <= 0 are
     left out, each named in a warning."""
-    t = tableio.load(path, NUMBERS + ("dataset", "preset"), NUMBERS)
+    try:
+        t = tableio.load(path, NUMBERS + ("dataset", "preset"), NUMBERS)
+    except tableio.TableError as e:
+        raise FrictionError(f"{option} {e}") from None
     warn(t.warnings)
     bad_I = t["I"] <= 0
     warn(f"{path}: point {t['point'][i]:.0f} left out: I = {t['I'][i]:g} <= 0" for i in np.nonzero(bad_I)[0])

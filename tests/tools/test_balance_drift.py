@@ -1,19 +1,15 @@
-"""tools/balance_drift.py: a momentum residual that relaxes, r(t) = 10 % e^(-t/20 t_P),
+"""studies/hurley2015/balance_drift.py: a momentum residual that relaxes, r(t) = 10 % e^(-t/20 t_P),
 reads span by span as the mean of r over each span (to round-off: the walls'
 normal stress equals the bulk's, so r_momentum = r_shear), the spans tile
 the run, and a constant residual reads the same in every span."""
 import math
 import os
-import subprocess
-import sys
 import tempfile
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import balance_drift as bd  # noqa: E402
+import balance_drift as bd
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checklist import Checklist  # noqa: E402
+import commands
+from checklist import Checklist
 
 check = Checklist("test_balance_drift")
 
@@ -55,8 +51,6 @@ with tempfile.TemporaryDirectory() as tmp:
                          ([work, "3", "--preset", "bogus"], "--preset bogus: not one of"),
                          ([work, "3", "--span", "0"], "--span 0: give a positive"),
                          ([work, "3", "--span", "nan"], "--span nan: give a positive")):
-        p = subprocess.run([sys.executable, os.path.join(TOOLS, "balance_drift.py"), *args], capture_output=True,
-                           text=True, errors="replace")
-        check(p.returncode != 0 and "Traceback" not in p.stderr and needle in p.stderr,
-              f"misuse {args[1:]}: {p.stderr.strip()}")
+        rc, out, err = commands.run(commands.study("balance_drift", *args))
+        check(rc != 0 and "Traceback" not in err and needle in err, f"misuse {args[1:]}: {err.strip()}")
 check.finish()

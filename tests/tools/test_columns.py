@@ -1,5 +1,5 @@
 """The column lists have one source (src/core/*_columns.def):
-- every generated file (tools/columns.py: inputs/columns.lmp, sweep_print.lmp,
+- every generated file (tools/friction columns: inputs/columns.lmp, sweep_print.lmp,
   shear_summary.lmp, the docs' column tables) is up to date;
 - no hand-written script, test or benchmark names a compute dissipation
   column by a literal number (c_diss[12]): they use ${col_...} or
@@ -11,9 +11,11 @@ import re
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import columns  # noqa: E402
+from friction import columns
+
+import commands
+
+ROOT = commands.ROOT
 
 failed = 0
 
@@ -24,14 +26,14 @@ def check(ok, what):
     print(("PASS " if ok else "FAIL ") + what)
 
 
-r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "columns.py"), "check"], stdout=subprocess.PIPE,
-                   stderr=subprocess.STDOUT, text=True, errors="replace")
+r = subprocess.run(commands.friction("columns", "check"), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                   errors="replace", env=commands.environment())
 check(r.returncode == 0, "generated files are up to date " + r.stdout.strip())
 
 GENERATED = {os.path.join(ROOT, p) for p in columns.generated()}
 literal = re.compile(r"c_diss\[\d+\]")
 hits = []
-for top in ("inputs", "tests", "benchmarks", "tools"):
+for top in ("inputs", "tests", "benchmarks", "tools", "python", "studies"):
     for dirpath, _, files in os.walk(os.path.join(ROOT, top)):
         for f in files:
             p = os.path.join(dirpath, f)

@@ -1,4 +1,4 @@
-"""tools/compare_presets.py: the relative difference of two tables at their
+"""studies/hurley2015/compare_presets.py: the relative difference of two tables at their
 common points, with the combined error; --at-equal-I interpolates the cheap
 table to the reference's measured I (linear in log I), so that a cheap table
 on the same law as the reference, sampled at other I, differs by nothing;
@@ -6,13 +6,10 @@ missing columns read '-', and a reference outside the cheap range is left out.""
 import csv
 import math
 import os
-import subprocess
-import sys
 import tempfile
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checklist import Checklist  # noqa: E402
+import commands
+from checklist import Checklist
 
 check = Checklist("test_compare_presets")
 
@@ -30,9 +27,7 @@ def write(path, points):
 
 
 def run(*args):
-    p = subprocess.run([sys.executable, os.path.join(TOOLS, "compare_presets.py"), *args], capture_output=True,
-                       text=True, errors="replace")
-    return p.returncode, p.stdout, p.stderr
+    return commands.run(commands.study("compare_presets", *args))
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -53,11 +48,10 @@ with tempfile.TemporaryDirectory() as tmp:
     check("Not compared" in out and "point 9 (I = 0.001)" in out,
           f"--at-equal-I: the point left out is named after the table ({out.splitlines()[-1]})")
     for args, needle in (([cheap, os.path.join(tmp, "nosuch.csv")], "cannot read the table"),
-                         ([cheap, os.path.join(TOOLS, "sweep.py")], "is not a sweep table")):
+                         ([cheap, os.path.join(commands.ROOT, "tools", "doc_blocks.py")], "not a sweep table")):
         rc, out, err = run(*args)
         check(rc != 0 and "Traceback" not in err and needle in err, f"misuse: {err.strip()[:120]}")
-    p = subprocess.run([sys.executable, os.path.join(TOOLS, "friction_measures.py"), os.path.join(tmp, "x.csv"),
-                        "--targets"], capture_output=True, text=True, errors="replace")
-    check(p.returncode != 0 and "Traceback" not in p.stderr and "cannot read the table" in p.stderr,
-          f"friction_measures.py on a missing table: {p.stderr.strip()[:120]}")
+    rc, out, err = commands.run(commands.study("friction_measures", os.path.join(tmp, "x.csv"), "--targets"))
+    check(rc != 0 and "Traceback" not in err and "cannot read the table" in err,
+          f"friction_measures.py on a missing table: {err.strip()[:120]}")
 check.finish()

@@ -1,4 +1,4 @@
-"""tools/sweep.py's decumulate recovers each segment's block from the
+"""friction.stats.decumulate recovers each segment's block from the
 cumulative values compute dissipation prints (its statistics continue across
 restart files), checked against numpy on the per-sample data.
 
@@ -13,13 +13,10 @@ block value must match numpy on that segment's own samples to 1e-9 relative.
 Segments of an older build, without the newer columns, give the same blocks
 for the columns they have.
 """
-import os
 import sys
 
 import numpy as np
-
-sys.path.insert(0, os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools")))
-import sweep  # noqa: E402
+from friction import sweep
 
 rng = np.random.default_rng(20261213)
 counts = [406, 406, 381, 406, 1000, 57]

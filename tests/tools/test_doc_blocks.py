@@ -1,33 +1,37 @@
 """tools/doc_blocks.py: a generated block that no longer matches its command's
 output is found (file and line named) and rewritten, text outside the blocks
-is kept byte for byte, malformed blocks and commands other than tools/*.py
-are refused with an ERROR; and the repository's own docs are current (their
-tables are those of the committed results)."""
+is kept byte for byte, malformed blocks and commands other than
+tools/friction's are refused with an ERROR; and the repository's own docs
+are current (their tables are those of the committed results, made by the
+package's commands and the studies' scripts)."""
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-ROOT = os.path.dirname(os.path.abspath(TOOLS))
-SCRIPT = os.path.join(TOOLS, "doc_blocks.py")
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checklist import Checklist  # noqa: E402
+import commands
+from checklist import Checklist
+
+SCRIPT = os.path.join(commands.ROOT, "tools", "doc_blocks.py")
 
 check = Checklist("test_doc_blocks")
 
 
 def doc_blocks(*args, root=None):
     extra = ["--root", root] if root else []
-    return subprocess.run([sys.executable, SCRIPT, *args, *extra], capture_output=True, text=True, errors="replace")
+    return subprocess.run([sys.executable, SCRIPT, *args, *extra], capture_output=True, text=True, errors="replace",
+                          env=commands.environment())
 
 
 with tempfile.TemporaryDirectory() as tmp:
     os.makedirs(os.path.join(tmp, "tools"))
     os.makedirs(os.path.join(tmp, "docs"))
-    with open(os.path.join(tmp, "tools", "table.py"), "w") as f:
+    os.makedirs(os.path.join(tmp, "studies", "x"))
+    shutil.copy2(os.path.join(commands.ROOT, "tools", "friction"), os.path.join(tmp, "tools", "friction"))
+    with open(os.path.join(tmp, "studies", "x", "table.py"), "w") as f:
         f.write("import sys\nprint('| n |')\nprint('|---|')\nfor a in sys.argv[1:]:\n    print(f'| {a} |')\n")
-    with open(os.path.join(tmp, "tools", "fails.py"), "w") as f:
+    with open(os.path.join(tmp, "studies", "x", "fails.py"), "w") as f:
         f.write("import sys\nsys.exit('no such table')\n")
     with open(os.path.join(tmp, "README.md"), "w") as f:
         f.write("# x\n")
@@ -35,10 +39,11 @@ with tempfile.TemporaryDirectory() as tmp:
     before = "Intro  with  spaces\n\n"
     after = "\nTail text.\n"
     with open(page, "w") as f:
-        f.write(before + "<!-- BEGIN generated: tools/table.py 1 2 -->\n| n |\n|---|\n| 1 |\n<!-- END generated -->"
-                + after)
+        f.write(before + "<!-- BEGIN generated: tools/friction studies/x/table.py 1 2 -->\n| n |\n|---|\n| 1 |\n"
+                "<!-- END generated -->" + after)
     r = doc_blocks("check", root=tmp)
-    check(r.returncode == 1 and "docs/page.md:3: stale block of `tools/table.py 1 2`" in r.stderr,
+    stale = "docs/page.md:3: stale block of `tools/friction studies/x/table.py 1 2`"
+    check(r.returncode == 1 and stale in r.stderr,
           f"a stale block: check exits 1 naming file and line ({r.stderr.strip()})")
     r = doc_blocks("update", root=tmp)
     text = open(page).read()
@@ -51,21 +56,29 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0 and not r.stdout and open(page).read() == text, "a current block is not rewritten")
     os.makedirs(os.path.join(tmp, "benchmarks"))
     with open(os.path.join(tmp, "benchmarks", "RESULTS.md"), "w") as f:
-        f.write("<!-- BEGIN generated: tools/table.py 3 -->\n<!-- END generated -->\n")
+        f.write("<!-- BEGIN generated: tools/friction studies/x/table.py 3 -->\n<!-- END generated -->\n")
     r = doc_blocks("check", root=tmp)
     check(r.returncode == 1 and "benchmarks/RESULTS.md:1: stale block" in r.stderr,
           f"benchmarks/RESULTS.md is scanned too ({r.stderr.strip()})")
     doc_blocks("update", root=tmp)
 
     cases = [
-        ("<!-- BEGIN generated: tools/table.py 1 -->\n| n |\n", "docs/page.md:1: BEGIN generated without"),
+        ("<!-- BEGIN generated: tools/friction studies/x/table.py 1 -->\n| n |\n",
+         "docs/page.md:1: BEGIN generated without"),
         ("x\n<!-- END generated -->\n", "docs/page.md:2: END without a BEGIN"),
-        ("<!-- BEGIN generated: tools/table.py -->\n<!-- BEGIN generated: tools/table.py -->\n<!-- END generated -->\n",
+        ("<!-- BEGIN generated: tools/friction studies/x/table.py -->\n"
+         "<!-- BEGIN generated: tools/friction studies/x/table.py -->\n<!-- END generated -->\n",
          "docs/page.md:2: BEGIN inside the block opened at line 1"),
-        ("<!-- BEGIN generated: rm -rf docs -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
-        ("<!-- BEGIN generated: tools/../../x.py -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
-        ("<!-- BEGIN generated: tools/missing.py -->\n<!-- END generated -->\n", "only the repository's tools/*.py"),
-        ("<!-- BEGIN generated: tools/fails.py -->\n<!-- END generated -->\n", "failed (exit 1): no such table"),
+        ("<!-- BEGIN generated: rm -rf docs -->\n<!-- END generated -->\n", "only tools/friction COMMAND"),
+        ("<!-- BEGIN generated: tools/friction -->\n<!-- END generated -->\n", "only tools/friction COMMAND"),
+        ("<!-- BEGIN generated: tools/doc_blocks.py update -->\n<!-- END generated -->\n",
+         "only tools/friction COMMAND"),
+        ("<!-- BEGIN generated: tools/friction studies/../../x.py -->\n<!-- END generated -->\n",
+         "no such script studies/../../x.py"),
+        ("<!-- BEGIN generated: tools/friction studies/x/missing.py -->\n<!-- END generated -->\n",
+         "no such script studies/x/missing.py"),
+        ("<!-- BEGIN generated: tools/friction studies/x/fails.py -->\n<!-- END generated -->\n",
+         "failed (exit 1): no such table"),
     ]
     for body, message in cases:
         with open(page, "w") as f:

@@ -2,7 +2,7 @@
 after an ERROR line, a "Tip of the day" from a freed temporary (random bytes;
 seen in CI, where tools/tutorials.py died with a UnicodeDecodeError on the
 cohesion tutorial, and with the stock `liggghts` too). So every Python
-subprocess call in tools/, benchmarks/ and tests/ that decodes its output as
+subprocess call in tools/, python/, studies/, benchmarks/ and tests/ that decodes its output as
 text must say how to treat bytes that do not decode (errors="replace"), and
 so must every open() of an engine log. Checked on the syntax tree; the
 fixture proves the check finds a strict call."""
@@ -11,7 +11,7 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DIRS = ("tools", "benchmarks", "tests")
+DIRS = ("tools", "python", "studies", "benchmarks", "tests")
 CALLS = {"run", "Popen", "check_output", "check_call", "call"}
 failed = 0
 

@@ -1,4 +1,4 @@
-"""tools/fits.py recovers known parameters from synthetic data with noise.
+"""friction.fits recovers known parameters from synthetic data with noise.
 
 Each case draws data from the model with known parameters and Gaussian noise
 of known size (seeded), fits it, and requires every parameter to lie within
@@ -7,13 +7,10 @@ a correct fit, so a failure means the fit or its uncertainty is wrong), and
 the reported uncertainty to be within a factor 3 of the spread of the
 estimates over 40 independent draws (so the error bars mean what they say).
 """
-import os
 import sys
 
 import numpy as np
-
-sys.path.insert(0, os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools")))
-import fits  # noqa: E402
+from friction import fits
 
 I = np.logspace(-3, 0, 26)
 failed = 0

@@ -1,16 +1,10 @@
-"""tools/friction_measures.py --targets: issue 12's three targets decided
+"""studies/hurley2015/friction_measures.py --targets: issue 12's three targets decided
 per point (within the relative limit, or within 2 standard errors where the
 target allows it), unsteady points left out, every miss named, and a table
 without the balance columns said to be unmeasured, not passed."""
-import os
-import sys
+import friction_measures as fm
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import friction_measures as fm  # noqa: E402
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checklist import Checklist  # noqa: E402
+from checklist import Checklist
 
 check = Checklist("test_friction_measures")
 

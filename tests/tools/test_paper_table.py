@@ -1,23 +1,20 @@
-"""tools/paper_table.py: the verdict of a number against the paper's (within
+"""studies/hurley2015/paper_table.py: the verdict of a number against the paper's (within
 2 of our standard errors plus the precision the paper states it with), the
 measured preset terms of the cause column on synthetic tables with known
-offsets and exponents, and a table without rows (a sweep not started) gives
-a table, not a traceback."""
+offsets and exponents, and a table without rows (a sweep not started) is
+refused with one line naming it, not a traceback (test_table_readers: the
+other broken tables)."""
 import csv
 import math
 import os
-import subprocess
-import sys
 import tempfile
 
 import numpy as np
+import paper_table as pt
+from friction.sweep import TABLE_COLUMNS
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import paper_table as pt  # noqa: E402
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checklist import Checklist  # noqa: E402
+import commands
+from checklist import Checklist
 
 check = Checklist("test_paper_table")
 
@@ -180,13 +177,9 @@ check(s.startswith("| | paper | DS1 x | DS2 x |"), "summary: the preset in the c
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "empty.csv")
     with open(path, "w", newline="") as f:
-        csv.writer(f).writerow(["dataset", "preset", "point", "I_target", "status", "steady", "I", "phi"])
-    r = subprocess.run([sys.executable, os.path.join(TOOLS, "paper_table.py"), "--ds1", path, "--ds2", path],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
-    check(r.returncode == 0 and "| quantity | paper | ours | verdict | cause (measured) |" in r.stdout,
-          f"tables without rows: a table (exit {r.returncode}: {r.stdout.strip().splitlines()[-1][:100]})")
-    r = subprocess.run([sys.executable, os.path.join(TOOLS, "paper_table.py"), "--ds1", path, "--ds2", path,
-                        "--summary"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
-    check(r.returncode == 0 and "| Z at the lowest I (quasi-static) | ~4 | - |" in r.stdout,
-          f"tables without rows: a summary of '-' (exit {r.returncode}: {r.stdout.strip()[-100:]})")
+        csv.writer(f).writerow(TABLE_COLUMNS)
+    for extra in ([], ["--summary"]):
+        rc, out, err = commands.run(commands.study("paper_table", "--ds1", path, "--ds2", path, *extra))
+        check(commands.one_line_error(rc, out, err, "--ds1", path, "no finished points") and "| " not in out,
+              f"tables without rows {' '.join(extra)}: refused, no table ({err.strip()[-140:]})")
 check.finish()

@@ -1,4 +1,4 @@
-"""tools/sweep.py's atomic writes hold when several writers share a file:
+"""The sweep's atomic writes (friction.files) hold when several writers share a file:
 Slurm array tasks write one table and one restitution cache, and
 benchmarks/speed_error.py runs two points of a work directory in threads.
 
@@ -14,8 +14,7 @@ import sys
 import tempfile
 import threading
 
-sys.path.insert(0, os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools")))
-import sweep  # noqa: E402
+from friction import sweep
 
 N_WRITES = 300
 

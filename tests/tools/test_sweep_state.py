@@ -1,4 +1,4 @@
-"""tools/sweep_state.py: save keeps what resume needs (jsons, the packing, the
+"""`tools/friction state`: save keeps what resume needs (jsons, the packing, the
 last restart of an unfinished point) and nothing stale; restore fills a new
 work directory without overwriting what is there."""
 import os
@@ -7,8 +7,8 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-TOOL = os.path.join(ROOT, "tools", "sweep_state.py")
+import commands
+
 failed = 0
 
 
@@ -29,8 +29,8 @@ def files(d):
 
 
 def tool(*args):
-    return subprocess.run([sys.executable, TOOL, *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          errors="replace")
+    return subprocess.run(commands.friction("state", *args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, errors="replace", env=commands.environment())
 
 
 tmp = tempfile.mkdtemp(prefix="friction-state-")
@@ -86,5 +86,6 @@ check(r.returncode == 0 and files(fresh) == files(state) and open(os.path.join(f
       "restore: every saved file, nothing overwritten")
 r = tool("restore", "ds1", "--work", fresh, "--state", os.path.join(tmp, "nosuch"))
 check(r.returncode != 0 and "no saved state" in r.stdout, f"restore without state: {r.stdout.strip()}")
+shutil.rmtree(tmp)
 print("test_sweep_state:", "FAIL" if failed else "ok")
 sys.exit(1 if failed else 0)
