@@ -4,7 +4,7 @@ what error it brings, against a long paper-size reference.
 
 Reference: data set ds1 at the `paper` preset (10,000 grains, h/d 20,
 (k_n/P)^(2/3) = 1e4, dt = t_c/20), points 12, 17, 21 (I ~ 0.03, 0.12, 0.39),
-run by tools/sweep.py into runs/ds1-paper (results/ds1-paper.csv); it is
+run by `tools/friction sweep` into runs/ds1-paper (results/ds1-paper.csv); it is
 reused when it is there and run otherwise.
 
 Knobs, one at a time, everything else as the reference:
@@ -18,12 +18,12 @@ Knobs, one at a time, everything else as the reference:
   sampling    compute dissipation every 1, 4, 16, 64, 256, 1024 steps on the
               same trajectory (one LIGGGHTS run with six computes, continued
               from the reference's last restart), against every step
-Each variant point runs with the reference's averaging rule (tools/sweep.py
-point_done), so its cost is what a sweep at that setting pays.
+Each variant point runs with the reference's averaging rule (friction.sweep.rule
+judge), so its cost is what a sweep at that setting pays.
 
-    benchmarks/speed_error.py run      [--jobs 2]   # the runs (resumable)
-    benchmarks/speed_error.py report [--rebuild]    # table + plot (--rebuild: rows from segments)
-    benchmarks/speed_error.py smoke    [--work DIR] # the whole chain on a tiny case
+    /usr/bin/python3 benchmarks/speed_error.py run      [--jobs 2]   # the runs (resumable)
+    /usr/bin/python3 benchmarks/speed_error.py report [--rebuild]    # table + plot (--rebuild: rows from segments)
+    /usr/bin/python3 benchmarks/speed_error.py smoke    [--work DIR] # the whole chain on a tiny case
 
 Output: results/speed-error/table.csv, results/speed-error/speed_error.png,
 results/speed-error/speed_error.md (pasted into benchmarks/RESULTS.md).
@@ -48,9 +48,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import sweep  # noqa: E402
-import sweep_config as cfg  # noqa: E402
+sys.path.insert(0, os.path.join(ROOT, "python"))  # run directly, too, as benchmarks/RESULTS.md says
+from friction import FrictionError, sweep  # noqa: E402
+from friction.sweep import config as cfg  # noqa: E402
 
 # quantities compared, with the sweep table's column names
 QUANTITIES = [("mu7", "mu (Eq. 7)"), ("mu6_of_means", "mu (Eq. 6)"), ("phi", "phi"), ("Z", "Z"),
@@ -245,7 +245,7 @@ def rel(a, b):
 
 
 def rebuild(study):
-    """Every row again from its segments (tools/sweep.py rebuild_rows)."""
+    """Every row again from its segments (Sweep.rebuild_rows)."""
     reference_sweep(study, quiet=True).rebuild_rows()
     for knob, name, overrides, points in study["variants"]:
         register(study, name, overrides)
@@ -469,4 +469,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except FrictionError as e:  # the sweep's and the tables' errors: one line
+        raise SystemExit(f"speed_error.py: {e}") from None

@@ -22,6 +22,9 @@ gtest_discover_tests(core_tests PROPERTIES LABELS core)
 # Integration tests: LIGGGHTS runs of liggghts-friction, checked by Python
 # scripts (Debian's /usr/bin/python3, which sees apt's numpy).
 set(FRICTION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with Debian's modules")
+# The Python package (python/friction) and the paper's study (studies/hurley2015) on the tests' path;
+# FRICTION_TEST=1: the package lets Open MPI run as root and oversubscribe (tests and CI only).
+set(FRICTION_PY_ENV "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/studies/hurley2015;FRICTION_TEST=1;PYTHONDONTWRITEBYTECODE=1")
 function(friction_liggghts_test name)
   if(NOT TARGET liggghts-friction)  # LIGGGHTS not found: its tests are not registered
     return()
@@ -32,7 +35,7 @@ function(friction_liggghts_test name)
   endif()
   add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/${T_SCRIPT}.py ${T_ARGS})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
 endfunction()
 friction_liggghts_test(test_wall_bad_input TIMEOUT 600 LABELS "wall;input")
@@ -74,22 +77,20 @@ friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 foreach(case quasistatic rapid friction elastic limitforce timestep stiffness geometry steps long)
   friction_liggghts_test(test_hard_${case} SCRIPT test_hard ARGS ${case} TIMEOUT 1800 LABELS "hard")
 endforeach()
-add_test(NAME test_fits COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_fits.py)
-set_tests_properties(test_fits PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
-                     TIMEOUT 300 LABELS "tools")
-add_test(NAME test_decumulate COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_decumulate.py)
-set_tests_properties(test_decumulate PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
-                     TIMEOUT 300 LABELS "tools;sweep")
-add_test(NAME test_sweep_files COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_files.py)
-set_tests_properties(test_sweep_files PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
-                     TIMEOUT 300 LABELS "tools;sweep")
-add_test(NAME test_sweep_input COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_input.py)
-set_tests_properties(test_sweep_input PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
-                     TIMEOUT 600 LABELS "tools;sweep;input")
-add_test(NAME test_figures COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_figures.py)
-set_tests_properties(test_figures PROPERTIES
-  ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
-  TIMEOUT 300 LABELS "tools")
+# The Python tools' tests (tests/tools/, label tools): the package and the study on the path
+# (FRICTION_PY_ENV); the figures need friction-restitution.
+function(friction_tools_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "LABELS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/${name}.py)
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;MPLBACKEND=Agg;${FRICTION_PY_ENV}"
+    TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+endfunction()
+friction_tools_test(test_fits TIMEOUT 300 LABELS "tools")
+friction_tools_test(test_decumulate TIMEOUT 300 LABELS "tools;sweep")
+friction_tools_test(test_sweep_files TIMEOUT 300 LABELS "tools;sweep")
+friction_tools_test(test_sweep_input TIMEOUT 600 LABELS "tools;sweep;input")
+friction_tools_test(test_figures TIMEOUT 300 LABELS "tools")
 friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile")
 friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical")
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
@@ -101,7 +102,7 @@ function(friction_benchmark_smoke name)
   endif()
   add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
   set_tests_properties(benchmark_${name}_smoke PROPERTIES
-    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT 600 LABELS "bench")
 endfunction()
 friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
@@ -111,30 +112,23 @@ friction_benchmark_smoke(speed_error smoke)
 # balance closes within 1 % (packing: primitive walls; movingMeshGran: moving mesh and primitive walls, hooke;
 # conveyor: a moving mesh belt) and the laws it refuses stop with the ERROR naming them.
 if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public)
-  add_test(NAME test_tutorials COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/tools/tutorials.py
+  add_test(NAME test_tutorials COMMAND ${FRICTION_PYTHON} -m friction tutorials
            --only packing,movingMeshGran,conveyor,cohesion,hysteresis --cap 5000 --window 500 --check 0.01
            --work ${CMAKE_CURRENT_BINARY_DIR}/tutorials)
   set_tests_properties(test_tutorials PROPERTIES
-    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT 900 LABELS "dissipation;laws;walls;tools")
 endif()
-add_test(NAME test_engine_output COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_engine_output.py)
-set_tests_properties(test_engine_output PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 60 LABELS "tools")
-add_test(NAME test_columns COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_columns.py)
-set_tests_properties(test_columns PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;docs")
-add_test(NAME test_paper_table COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_paper_table.py)
-set_tests_properties(test_paper_table PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
-                     TIMEOUT 120 LABELS "tools")
-foreach(t test_friction_measures test_balance_drift test_compare_presets test_breathing)
-  add_test(NAME ${t} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/${t}.py)
-  set_tests_properties(${t} PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1"
-                       TIMEOUT 120 LABELS "tools")
+friction_tools_test(test_engine_output TIMEOUT 60 LABELS "tools")
+friction_tools_test(test_columns TIMEOUT 120 LABELS "tools;docs")
+friction_tools_test(test_paper_table TIMEOUT 120 LABELS "tools")
+foreach(t test_friction_measures test_balance_drift test_compare_presets test_breathing test_fit_failures test_package)
+  friction_tools_test(${t} TIMEOUT 120 LABELS "tools")
 endforeach()
-add_test(NAME test_doc_blocks COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_doc_blocks.py)
-set_tests_properties(test_doc_blocks PROPERTIES ENVIRONMENT "FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
-                     TIMEOUT 120 LABELS "tools;docs")
-add_test(NAME test_sweep_state COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep_state.py)
-set_tests_properties(test_sweep_state PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120 LABELS "tools;sweep")
+friction_tools_test(test_doc_blocks TIMEOUT 120 LABELS "tools;docs")
+friction_tools_test(test_sweep_state TIMEOUT 120 LABELS "tools;sweep")
+friction_tools_test(test_sweep_editing TIMEOUT 300 LABELS "tools;sweep")
+friction_tools_test(test_table_readers TIMEOUT 600 LABELS "tools;input")
 
 # LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by
 # Python scripts like the LIGGGHTS ones; without LAMMPS one skipped test says so.
@@ -144,7 +138,7 @@ function(friction_lammps_test name)
     set(T_SCRIPT ${name})
   endif()
   add_test(NAME ${name} COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${T_SCRIPT}.py ${T_ARGS})
-  set(env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_LAMMPS_CHECK=$<TARGET_FILE:lammps-friction-check>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_TOOLS=${CMAKE_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
+  set(env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_LAMMPS_CHECK=$<TARGET_FILE:lammps-friction-check>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}")
   if(TARGET liggghts-friction)
     list(APPEND env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>")
   else()
@@ -168,7 +162,7 @@ if(TARGET lammps-friction)
   add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
            --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)
   set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
-    ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT 600 LABELS "lammps;bench")
   # the same packing on both engines (skipped without LIGGGHTS)
   friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical")

@@ -5,7 +5,7 @@
 # LAMMPS into $FRICTION_LAMMPS_HEADERS (default
 # /usr/local/share/friction-lammps-headers), outside the repository.
 # Nothing of LAMMPS or fmt is copied into the repository.
-# liggghts-doc carries LIGGGHTS' tutorials (test_tutorials, tools/tutorials.py).
+# liggghts-doc carries LIGGGHTS' tutorials (test_tutorials, tools/friction tutorials).
 set -euo pipefail
 pkgs=(cmake g++ make libgtest-dev liggghts libliggghts-dev liggghts-doc openmpi-bin libopenmpi-dev
       lammps liblammps-dev xz-utils

@@ -7,7 +7,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "liggghts"))
 import harness  # noqa: E402
 from harness import Checks, block_mean_error, diss  # noqa: E402,F401
-import friction_env  # noqa: E402  (harness put tools/ on the path)
+from friction import engine as friction_env  # noqa: E402  (harness put python/ on the path)
 
 LAMMPS = friction_env.LAMMPS_EXE
 CHECK = friction_env.LAMMPS_CHECK  # lammps-friction plus fix dissipation/forcecheck

@@ -3,20 +3,20 @@
 Used by the integration tests (each test is a script that CTest runs with
 /usr/bin/python3). Environment: FRICTION_EXE (the executable), FRICTION_INPUTS
 (the inputs/ directory); both are set by tests/CMakeLists.txt (defaults and
-mpirun's environment: tools/friction_env.py).
+mpirun's environment: python/friction/engine.py).
 """
 import os
 import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-import columns  # noqa: E402
-import friction_env  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from friction import columns  # noqa: E402
+from friction import engine as friction_env  # noqa: E402
 
 EXE = friction_env.EXE
 INPUTS = friction_env.INPUTS
-_ENV = friction_env.ENV
+_ENV = friction_env.environment()
 
 
 class Result:
@@ -204,7 +204,7 @@ run 100
 
 
 # Columns of compute dissipation's global vector (1-based, as c_ID[n]): from the
-# one list, src/core/dissipation_columns.def, through tools/columns.py.
+# one list, src/core/dissipation_columns.def, through python/friction/columns.py.
 DISS_MEANS = columns.DISS_MEANS
 DISS_EXTRAS = columns.DISS_EXTRAS
 

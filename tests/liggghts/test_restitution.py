@@ -15,7 +15,7 @@ import subprocess
 import sys
 
 import harness
-import friction_env  # tools/, on sys.path through harness
+from friction import engine as friction_env  # python/, on sys.path through harness
 
 TOOL = friction_env.RESTITUTION
 KN, RHO, D, GAP = 3.16e7, 2500.0, 1e-3, 2e-6

@@ -17,9 +17,7 @@ import tempfile
 
 import harness
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import sweep_config as cfg  # noqa: E402
+from friction.sweep import config as cfg  # noqa: E402  (python/, on sys.path through harness)
 
 SHEAR = "include ${inputs}/in.shear\n"
 PARAMS = 'include ${inputs}/shear_params.lmp\nprint "params: kn ${kn} dt ${dt} L ${L} Lz ${Lz}"\n'

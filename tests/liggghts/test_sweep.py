@@ -1,4 +1,4 @@
-"""tools/sweep.py end to end on the 3-point `tiny` data set (300 grains, short
+"""The sweep (tools/friction sweep) end to end on the 3-point `tiny` data set (300 grains, short
 segments): the table's schema and contents, kill -9 in the middle of a point
 and resume (the table must equal an uninterrupted run's, bit for bit, since
 write_restart/read_restart continue exactly on one rank), the Slurm script,
@@ -15,11 +15,10 @@ import time
 
 import harness
 
-TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-sys.path.insert(0, TOOLS)
-import sweep  # noqa: E402
+from friction import sweep  # noqa: E402  (python/, on sys.path through harness)
 
-SWEEP = [sys.executable, os.path.join(TOOLS, "sweep.py")]
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+SWEEP = [sys.executable, "-m", "friction", "sweep"]
 TIMING = ("wall_time", "wall_time_err", "pack_wall_time", "time_share", "time_share_err")  # wall-clock
 
 
@@ -71,14 +70,14 @@ def main():
                 f"point {r['point']}: decumulated blocks hold one segment's samples each")
 
     # ---- the figures, the paper comparison and the friction measures from this tiny table, in one command each
-    tools = os.path.dirname(os.path.abspath(sweep.__file__))
+    study = os.path.join(ROOT, "studies", "hurley2015")
     figs = os.path.join(tmp, "figs")
-    for args, what in (([os.path.join(tools, "figures.py"), "--ds1", a + ".csv", "--ds2", a + ".csv", "--out", figs],
+    for args, what in ((["-m", "friction", "figures", "--ds1", a + ".csv", "--ds2", a + ".csv", "--out", figs],
                         "figures.py"),
-                       ([os.path.join(tools, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv",
-                         "--paper-size", a + ".csv"], "paper_table.py"),
-                       ([os.path.join(tools, "friction_measures.py"), a + ".csv"], "friction_measures.py"),
-                       ([os.path.join(tools, "balance_drift.py"), a, "0", "--preset", "tiny"], "balance_drift.py")):
+                       ([os.path.join(study, "paper_table.py"), "--ds1", a + ".csv", "--ds2", a + ".csv",
+                         "--paper-size", a + ".csv", "--any-table"], "paper_table.py"),
+                       ([os.path.join(study, "friction_measures.py"), a + ".csv"], "friction_measures.py"),
+                       ([os.path.join(study, "balance_drift.py"), a, "0", "--preset", "tiny"], "balance_drift.py")):
         proc = subprocess.run([sys.executable] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                               errors="replace", env=dict(os.environ, MPLBACKEND="Agg"))
         made = what != "figures.py" or all(os.path.exists(os.path.join(figs, f"fig{n}.png"))

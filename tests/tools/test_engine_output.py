@@ -1,6 +1,6 @@
 """Engine output is not always valid UTF-8: LIGGGHTS 3.8 sometimes prints,
 after an ERROR line, a "Tip of the day" from a freed temporary (random bytes;
-seen in CI, where tools/tutorials.py died with a UnicodeDecodeError on the
+seen in CI, where tools/friction tutorials died with a UnicodeDecodeError on the
 cohesion tutorial, and with the stock `liggghts` too). So every Python
 subprocess call in tools/, python/, studies/, benchmarks/ and tests/ that decodes its output as
 text must say how to treat bytes that do not decode (errors="replace"), and
