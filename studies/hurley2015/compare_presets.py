@@ -21,6 +21,7 @@ import sys
 
 from friction import FrictionError, tableio
 from friction_measures import num
+from markdown import emit
 
 QUANTITIES = ["mu7_of_means", "mu6_of_means", "mu_wall", "phi", "Z", "mu_n", "mu_s", "gn_norm", "gs_norm", "I"]
 
@@ -131,13 +132,9 @@ def compare(args):
             lines.append(f"\nNot compared (I outside the steady range of {os.path.basename(args.cheap)}, which "
                          f"needs steady points on both sides): point{'s' if len(left) > 1 else ''} "
                          + ", ".join(f"{k} (I = {num(b[k], 'I'):.3g})" for k in left) + ".")
-    text = "\n".join(lines)
-    print(text)
-    if args.md:
-        with open(args.md, "w") as f:
-            f.write(f"Relative difference ({args.cheap} - {args.reference}) / reference, ± combined standard "
-                    f"error (studies/hurley2015/compare_presets.py)\n\n" + text + "\n")
-    return 0
+    return emit("\n".join(lines) + "\n", args.md,
+                f"Relative difference ({args.cheap} - {args.reference}) / reference, ± combined standard "
+                f"error (studies/hurley2015/compare_presets.py)\n\n")
 
 
 if __name__ == "__main__":

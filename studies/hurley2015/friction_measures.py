@@ -42,6 +42,7 @@ import sys
 from friction import FrictionError, tableio
 from friction.scene import D_VOL, SCENE
 from friction.stats import pm as pm_text
+from markdown import emit
 
 
 def num(row, key):
@@ -151,11 +152,7 @@ def main(argv=None):
         print(f"friction_measures.py: warning: {line}", file=sys.stderr)
     rows = t.rows()
     text = f"From `{os.path.relpath(a.table)}` ({len(rows)} points):\n\n" + (targets(rows) if a.targets else table(rows))
-    sys.stdout.write(text)
-    if a.md:
-        with open(a.md, "w") as f:
-            f.write(text)
-    return 0
+    return emit(text, a.md)
 
 
 if __name__ == "__main__":

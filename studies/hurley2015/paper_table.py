@@ -57,6 +57,7 @@ import numpy as np
 from friction import FrictionError, fits, tableio
 from friction.stats import pm, steady
 from friction.sweep.config import PRESETS
+from markdown import emit
 
 INERTIAL_MIN_I = 0.05
 SIMILAR = 0.05  # a looser reading of the paper's "similar values for mu" (DS1 against DS2)
@@ -101,6 +102,15 @@ def ok(f):
 
 def failed_row(quantity, paper, f):
     return (quantity, paper, "-", f"fit failed: {f}", "-")
+
+
+def attempt(out, quantity, paper, fit, *args):
+    """The fit's (params, errors), or None after adding its failed row to out."""
+    f = fitted(fit, *args)
+    if ok(f):
+        return f["params"], f["errors"]
+    out.append(failed_row(quantity, paper, f))
+    return None
 
 
 def agreement_limit(d1, d2, key="mu7_of_means", rel=0.02, nsig=2.0):
@@ -361,46 +371,34 @@ def rows(d1, d2, ref=None):
                         else "fit failed over all I",
                         (curvature(Ic, y, ye) + "; " if whole else "")
                         + (why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-")))
-        I3, y3, e3 = steady(d, "I", "zphi_over_i", "zphi_over_i_err")
-        f = fitted(fits.two_slopes, I3, y3, e3)
-        if not ok(f):
-            out.append(failed_row(f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1", f))
-        else:
-            p, e = f["params"], f["errors"]
+        got = attempt(out, f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1", fits.two_slopes,
+                      *steady(d, "I", "zphi_over_i", "zphi_over_i_err"))
+        if got:
+            p, e = got
             checks = (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1))
             out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
                         f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
                         f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-",
                         "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks if k in p),
                         "; ".join(f"{k}: {why(k, p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks[:2] if k in p)))
-        Ij, mj, ej = steady(d, "I", "mu7_of_means", "mu7_of_means_err")
-        f = fitted(fits.jop, Ij, mj, ej)
-        if not ok(f):
-            out.append(failed_row(f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279", f))
-        else:
-            p, e = f["params"], f["errors"]
+        got = attempt(out, f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279", fits.jop,
+                      *steady(d, "I", "mu7_of_means", "mu7_of_means_err"))
+        if got:
+            p, e = got
             checks = (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279))
             out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
                         f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}",
                         "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in checks),
                         "physics: other grains (Jop et al.'s glass beads, the paper's comparison); "
                         + "; ".join(f"{k}: {why(k, p[k], e[k], v, 0.0)}" for k, v in checks[:2])))
-        f = fitted(fits.coordination, I, Z, ze)
-        if not ok(f):
-            out.append(failed_row(f"Eq. 10 Z1, Z2, b ({name})", "not given", f))
-        else:
-            p, e = f["params"], f["errors"]
-            out.append((f"Eq. 10 Z1, Z2, b ({name})", "not given",
-                        f"{pm(p['Z1'], e['Z1'], '.2f')}, {pm(p['Z2'], e['Z2'], '.3f')}, {pm(p['b'], e['b'], '.3f')}",
-                        "-", "-"))
-        f = fitted(fits.solid_fraction, I, phi, pe)
-        if not ok(f):
-            out.append(failed_row(f"Eq. 11 phi_max, m ({name})", "not given", f))
-        else:
-            p, e = f["params"], f["errors"]
-            out.append((f"Eq. 11 phi_max, m ({name})", "not given",
-                        f"{pm(p['phi_max'], e['phi_max'], '.4f')}, {pm(p['m'], e['m'], '.3f')}",
-                        "-", "-"))
+        for quantity, fit, args, shown in ((f"Eq. 10 Z1, Z2, b ({name})", fits.coordination, (I, Z, ze),
+                                            (("Z1", ".2f"), ("Z2", ".3f"), ("b", ".3f"))),
+                                           (f"Eq. 11 phi_max, m ({name})", fits.solid_fraction, (I, phi, pe),
+                                            (("phi_max", ".4f"), ("m", ".3f")))):
+            f = fitted(fit, *args)
+            out.append(failed_row(quantity, "not given", f) if not ok(f) else (
+                quantity, "not given", ", ".join(pm(f["params"][k], f["errors"][k], spec) for k, spec in shown),
+                "-", "-"))
     lim = agreement_limit(d1, d2)
     loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
     out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g} (2 sigma or 2 %)",
@@ -538,11 +536,7 @@ def main(argv=None):
             "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
             "| quantity | paper | ours | verdict | cause (measured) |\n|---|---|---|---|---|\n")
     text += "".join(f"| {q} | {p} | {o} | {v} | {c} |\n" for q, p, o, v, c in rows(d1, d2, ref))
-    sys.stdout.write(text)
-    if a.md:
-        with open(a.md, "w") as f:
-            f.write(text)
-    return 0
+    return emit(text, a.md)
 
 
 if __name__ == "__main__":

@@ -34,12 +34,12 @@ DATASETS = {
 # walls' stresses stay correlated over ~10 t_P). max_tP 400 where the momentum
 # rule applies: at I >~ 0.4 the 1000-grain cell balances its shear stress only
 # after 100-200 t_P (docs/friction-measures.md).
+# the paper's cell: ~10,000 grains, h/d >= 20, (k_n/P)^(2/3) = 1e4
+_PAPER = dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
+              max_segments=20, min_blocks=4, rel_err=0.01, min_window_tP=40, max_tP=400, wall_tol=0.03,
+              samples_per_segment=400, momentum_tol=0.02, balance_block_tP=10)
 PRESETS = {
-    # the paper's cell: ~10,000 grains, h/d >= 20, (k_n/P)^(2/3) = 1e4
-    "paper": dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
-                  max_segments=20, min_blocks=4, rel_err=0.01,
-                  min_window_tP=40, max_tP=400, wall_tol=0.03, samples_per_segment=400, momentum_tol=0.02,
-                  balance_block_tP=10),
+    "paper": _PAPER,
     # this 2-core machine: ~1,000 grains, h/d = 16, (k_n/P)^(2/3) = 1e3 (the
     # committed results/*-reduced.csv); 0.025 of the paper preset's cost
     "reduced": dict(N=1000, hd=16, stiff=1e3, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
@@ -49,11 +49,8 @@ PRESETS = {
     # phi (benchmarks/speed_error.py, benchmarks/RESULTS.md): the paper's
     # stiffness and time step, a 1,000-grain cell at h/d 20; 0.1-0.23 of the
     # paper preset's cost. (The stiffness, not the cell, is what `reduced` pays
-    # for: its Z is 22-82 % high.)
-    "fast": dict(N=1000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
-                 max_segments=12, min_blocks=4, rel_err=0.02,
-                 min_window_tP=40, max_tP=400, wall_tol=0.05, samples_per_segment=400, momentum_tol=0.02,
-                 balance_block_tP=10),
+    # for: its Z is 22-82 % high.) Its averaging rule is `reduced`'s.
+    "fast": dict(_PAPER, N=1000, min_segments=5, max_segments=12, rel_err=0.02, wall_tol=0.05),
     # CI: a few hundred grains, short segments
     "tiny": dict(N=300, hd=6, stiff=1e3, dtfrac=0.05, seg_strain=0.25, min_seg_time=0.5, min_segments=3,
                  max_segments=3, min_blocks=2, rel_err=1.0,
