@@ -450,14 +450,18 @@ def main(argv=None):
     if args.command == "smoke":
         import tempfile
         work = args.work or tempfile.mkdtemp(prefix="friction-speed-error-")
-        study = smoke_study(work)
-        run(study, args.jobs)
-        rows = report(study)
-        knobs = {r["knob"] for r in rows}
-        want = {"reference", "dt", "grains", "strain", "sampling"}
-        if not want <= knobs or not os.path.exists(os.path.join(study["out"], "speed_error.png")):
-            raise SystemExit(f"speed_error.py smoke: missing knobs {want - knobs} or plot")
-        print(open(os.path.join(study["out"], "speed_error.md")).read())
+        try:
+            study = smoke_study(work)
+            run(study, args.jobs)
+            rows = report(study)
+            knobs = {r["knob"] for r in rows}
+            want = {"reference", "dt", "grains", "strain", "sampling"}
+            if not want <= knobs or not os.path.exists(os.path.join(study["out"], "speed_error.png")):
+                raise SystemExit(f"speed_error.py smoke: missing knobs {want - knobs} or plot")
+            print(open(os.path.join(study["out"], "speed_error.md")).read())
+        finally:
+            if not args.work:  # a temporary one
+                shutil.rmtree(work, ignore_errors=True)
         return
     study = STUDIES["paper"]
     if args.command == "run":
