@@ -41,7 +41,7 @@ import sys
 
 from friction import FrictionError, tableio
 from friction.scene import D_VOL, SCENE
-from friction.stats import pm as pm_text
+from friction.stats import pm
 from markdown import emit
 
 
@@ -58,12 +58,12 @@ def fmt(v, spec=".3f"):
     return "-" if not math.isfinite(v) else format(v, spec)
 
 
-def pm(row, key, scale=100.0, digits=1):
+def percent(row, key, scale=100.0, digits=1):
     """'+v ± e' of key and key_err scaled (per cent by default); '-' without a value."""
     v, e = num(row, key), num(row, key + "_err")
     if not math.isfinite(v):
         return "-"
-    return pm_text(v * scale, e * scale, f"+.{digits}f", f".{digits}f")
+    return pm(v * scale, e * scale, f"+.{digits}f", f".{digits}f")
 
 
 def table(rows):
@@ -94,7 +94,7 @@ def table(rows):
             fmt(num(r, "I"), ".4f"), f"{num(r, 'steady'):g}", fmt(mu7), fmt(mut), fmt(mu6), fmt(mu6t), fmt(muw),
             fmt(mut - mu7, "+.3f"), fmt(mu7 - num(r, "mu7_layer_of_means"), "+.3f"),
             fmt(num(r, "mu7") - num(r, "mu7_of_means"), "+.4f"), fmt(100 * slip, "+.1f"), walls, slosh,
-            pm(r, "r_energy"), pm(r, "r_momentum"), pm(r, "r_shear"), pm(r, "r_normal"), pm(r, "r_eq6")]) + " |")
+            *(percent(r, k) for k in ("r_energy", "r_momentum", "r_shear", "r_normal", "r_eq6"))]) + " |")
     return "\n".join(out) + "\n"
 
 
@@ -129,9 +129,9 @@ def targets(rows):
         miss = [r for r in have if not meets(num(r, key), num(r, key + "_err"), limit, nsig)]
         worst = max(have, key=lambda r: abs(num(r, key)) / allowance(num(r, key + "_err"), limit, nsig))
         text = (f"- {name} ({rule}): met at {len(have) - len(miss)} of {len(have)} points; nearest its limit "
-                f"{pm(worst, key, digits=2)} % at I = {num(worst, 'I'):.2g}")
+                f"{percent(worst, key, digits=2)} % at I = {num(worst, 'I'):.2g}")
         if miss:
-            text += "; **missed** at " + ", ".join(f"I = {num(r, 'I'):.2g} ({pm(r, key, digits=2)} %)" for r in miss)
+            text += "; **missed** at " + ", ".join(f"I = {num(r, 'I'):.2g} ({percent(r, key, digits=2)} %)" for r in miss)
         out.append(text)
     return "\n".join(out) + "\n"
 
