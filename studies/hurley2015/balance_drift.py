@@ -17,7 +17,6 @@ momentum (docs/friction-measures.md); one that stays is not.
 import argparse
 import math
 import os
-import sys
 
 from friction import sweep
 from friction.sweep import config as cfg
