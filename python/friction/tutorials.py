@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """LIGGGHTS' own tutorials (Debian's liggghts package, examples/LIGGGHTS/
 Tutorials_public) run unmodified on liggghts-friction with compute dissipation
 added at the end: does it run, which walls and laws does it count, and does
 the energy balance of the grains close?
 
-    /usr/bin/python3 tools/tutorials.py [--cap STEPS] [--window STEPS] [--only a,b] [--out results/tutorials.md]
+    tools/friction tutorials [--cap STEPS] [--window STEPS] [--only a,b] [--out results/tutorials.md]
 
 Each tutorial is copied to runs/tutorials/<name>/ (--work) and run as its author wrote
 it, except that every `run N` is cut to at most --cap steps (the tool's
@@ -31,12 +30,11 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import friction_env  # noqa: E402
+from . import columns as column_list
+from .engine import EXE, ROOT, environment, run
+from .errors import FrictionError
 
 TUTORIALS = "/usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public"
 # name: (directory, input file); the granular tutorials that run in Debian's build
@@ -57,7 +55,7 @@ CASES = {
 REFUSED = {"cohesion": "cohesion sjkr", "hysteresis": "model hooke/hysteresis"}
 
 WINDOW = """
-# ---- appended by tools/tutorials.py: the energy balance of the grains over a window
+# ---- appended by `tools/friction tutorials`: the energy balance of the grains over a window
 variable tut_pe atom -mass*({gx}*x+{gy}*y+{gz}*z)
 compute tut_pe all reduce sum v_tut_pe
 compute tut_ke all ke
@@ -76,10 +74,9 @@ THERMO_KEYS = ["step", "atoms", "dt", "samples", "E", "W", "P", "nc", "wg_nc"]
 
 
 def columns():
-    import columns as c  # noqa: E402
     keys = ("nc", "wg_nc", "diss", "stick_power", "wg_diss", "wg_stick_power", "wg_power_in", "samples",
             "last_elastic", "last_wg_elastic")
-    return {k: c.diss_index(k) for k in keys}
+    return {k: column_list.diss_index(k) for k in keys}
 
 
 def gravity(script):
@@ -119,9 +116,8 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
         f.write(text)
     t0 = time.time()
     try:
-        p = subprocess.run([exe, "-in", "in.tutorial", "-log", "log.tutorial"], cwd=work, env=env,
-                           capture_output=True, text=True, errors="replace", timeout=timeout)
-        out, rc = p.stdout + p.stderr, p.returncode
+        rc, out = run(exe, ["-in", "in.tutorial", "-log", "log.tutorial"], launcher="", cwd=work, env=env,
+                      timeout=timeout)
     except subprocess.TimeoutExpired:
         return dict(name=name, result=f"timeout after {timeout} s")
     elapsed = time.time() - t0
@@ -168,8 +164,9 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     return row
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_parser(sub):
+    ap = sub.add_parser("tutorials", help="LIGGGHTS' own tutorials with compute dissipation added",
+                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cap", type=int, default=20000, help="steps at most per run command of the tutorial")
     ap.add_argument("--window", type=int, default=2000, help="steps of the measurement window")
     ap.add_argument("--only", default=None, help="comma-separated tutorial names (default: all)")
@@ -179,14 +176,16 @@ def main():
     ap.add_argument("--check", type=float, default=None, metavar="TOL",
                     help="exit 1 unless every balance closes within TOL (relative), the supported laws run and the "
                          "refused ones (cohesion, hysteresis) stop with an ERROR naming the law")
-    a = ap.parse_args()
+
+
+def main(a, out):
     if not os.path.isdir(TUTORIALS):
-        raise SystemExit(f"tutorials.py: ERROR: {TUTORIALS} is missing (Debian's package liggghts installs it)")
+        raise FrictionError(f"{TUTORIALS} is missing (Debian's package liggghts installs it)")
     names = a.only.split(",") if a.only else list(CASES)
     for n in names:
         if n not in CASES:
-            raise SystemExit(f"tutorials.py: ERROR: keyword '--only': no tutorial '{n}' (known: {', '.join(CASES)})")
-    env, exe = friction_env.ENV, friction_env.EXE
+            raise FrictionError(f"--only: no tutorial '{n}' (known: {', '.join(CASES)})")
+    env, exe = environment(), EXE
     rows = []
     for k, n in enumerate(names):
         print(f"[{k + 1}/{len(names)}] {n} ...", flush=True)
@@ -194,7 +193,7 @@ def main():
         print("   ", r, flush=True)
         rows.append(r)
     keys = ["name", "law", "walls", "nc", "wg_nc", "work", "power_in", "dE", "result", "time"]
-    lines = [f"Tutorials on liggghts-friction with compute dissipation (`tools/tutorials.py --cap {a.cap} "
+    lines = [f"Tutorials on liggghts-friction with compute dissipation (`tools/friction tutorials --cap {a.cap} "
              f"--window {a.window}`): mean contacts nc (pair) and wg_nc (fix wall/gran) over the window, the "
              "window's contact work W [J], wall power input [J], Delta E [J], residual (Delta E + W - W_in) / W.", "",
              "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
@@ -205,22 +204,19 @@ def main():
     if a.out:
         with open(a.out, "w") as f:
             f.write(text)
-    if a.check is not None:
-        bad = []
-        for r in rows:
-            refused = REFUSED.get(r["name"])
-            if refused:
-                if not (r["result"].startswith("stops: ERROR: compute dissipation") and refused in r["result"]):
-                    bad.append(f"{r['name']}: expected the ERROR naming {refused}")
-            elif r.get("residual") is None and not r.get("kinematic"):
-                bad.append(f"{r['name']}: no balance ({r['result'][:120]})")
-            elif r.get("residual") is not None and not r.get("kinematic") and abs(r["residual"]) > a.check:
-                bad.append(f"{r['name']}: |residual| {abs(r['residual']):.2e} > {a.check}")
-        for b in bad:
-            print("FAIL", b)
-        print(f"tutorials.py --check {a.check}: {len(rows) - len(bad)} passed, {len(bad)} failed")
-        sys.exit(1 if bad else 0)
-
-
-if __name__ == "__main__":
-    main()
+    if a.check is None:
+        return 0
+    bad = []
+    for r in rows:
+        refused = REFUSED.get(r["name"])
+        if refused:
+            if not (r["result"].startswith("stops: ERROR: compute dissipation") and refused in r["result"]):
+                bad.append(f"{r['name']}: expected the ERROR naming {refused}")
+        elif r.get("residual") is None and not r.get("kinematic"):
+            bad.append(f"{r['name']}: no balance ({r['result'][:120]})")
+        elif r.get("residual") is not None and not r.get("kinematic") and abs(r["residual"]) > a.check:
+            bad.append(f"{r['name']}: |residual| {abs(r['residual']):.2e} > {a.check}")
+    for b in bad:
+        print("FAIL", b)
+    print(f"friction tutorials --check {a.check}: {len(rows) - len(bad)} passed, {len(bad)} failed")
+    return 1 if bad else 0

@@ -11,11 +11,30 @@ model is not exact) the uncertainties grow accordingly.
   solid_fraction(I, phi, err) phi = phi_max - m I                      (paper Eq. 11)
   power_law(I, y, err)   y = A I^alpha (straight line in log-log)
   two_slopes(I, y, err)  log y continuous, slope s1 below I_c and s2 above
+
+A fit that cannot be made (fewer usable points than parameters, no
+convergence, bad input to curve_fit) raises FitError saying which fit and
+why; points with a non-finite value or error are not usable. Callers report
+it (a line of fits.md, a '-' with the reason), they do not swallow it.
 """
 import math
 
 import numpy as np
 from scipy.optimize import curve_fit
+
+from .errors import FrictionError
+
+
+class FitError(FrictionError):
+    """A fit that failed; str() names the fit and the reason."""
+
+
+def _fit(name, model, x, y, p0, sigma, **kw):
+    """curve_fit, with its failures as FitError naming the fit."""
+    try:
+        return curve_fit(model, x, y, p0=p0, sigma=sigma, absolute_sigma=False, **kw)
+    except (RuntimeError, ValueError, np.linalg.LinAlgError) as e:
+        raise FitError(f"{name}: {e}") from None
 
 
 def _result(names, popt, pcov, x, y, sigma, model):
@@ -33,15 +52,23 @@ def _arrays(I, y, err):
     return I[ok], y[ok], err[ok]
 
 
+def _enough(name, x, n):
+    """FitError unless x has at least n points (one per parameter)."""
+    if len(x) < n:
+        raise FitError(f"{name}: {len(x)} usable points for {n} parameters (points with a finite value, a "
+                       "positive finite error and I > 0)")
+
+
 def jop_model(I, mu1, mu2, I0):
     return mu1 + (mu2 - mu1) / (1.0 + I0 / I)
 
 
 def jop(I, mu, err=None):
     I, mu, err = _arrays(I, mu, err)
+    _enough("Jop fit", I, 3)
     p0 = (float(np.min(mu)), float(np.max(mu)) * 1.1, float(np.median(I)))
-    popt, pcov = curve_fit(jop_model, I, mu, p0=p0, sigma=err, absolute_sigma=False, maxfev=20000,
-                           bounds=([-np.inf, -np.inf, 1e-8], [np.inf, np.inf, np.inf]))
+    popt, pcov = _fit("Jop fit", jop_model, I, mu, p0, err, maxfev=20000,
+                      bounds=([-np.inf, -np.inf, 1e-8], [np.inf, np.inf, np.inf]))
     return _result(("mu1", "mu2", "I0"), popt, pcov, I, mu, err, jop_model)
 
 
@@ -51,9 +78,10 @@ def coordination_model(I, Z1, Z2, b):
 
 def coordination(I, Z, err=None):
     I, Z, err = _arrays(I, Z, err)
+    _enough("Eq. 10 fit", I, 3)
     p0 = (float(np.min(Z)) - 0.5, 0.1, 0.05)
-    popt, pcov = curve_fit(coordination_model, I, Z, p0=p0, sigma=err, absolute_sigma=False, maxfev=20000,
-                           bounds=([-np.inf, 0.0, 1e-6], [np.inf, np.inf, np.inf]))
+    popt, pcov = _fit("Eq. 10 fit", coordination_model, I, Z, p0, err, maxfev=20000,
+                      bounds=([-np.inf, 0.0, 1e-6], [np.inf, np.inf, np.inf]))
     return _result(("Z1", "Z2", "b"), popt, pcov, I, Z, err, coordination_model)
 
 
@@ -63,7 +91,8 @@ def phi_model(I, phi_max, m):
 
 def solid_fraction(I, phi, err=None):
     I, phi, err = _arrays(I, phi, err)
-    popt, pcov = curve_fit(phi_model, I, phi, p0=(float(np.max(phi)), 0.1), sigma=err, absolute_sigma=False)
+    _enough("Eq. 11 fit", I, 2)
+    popt, pcov = _fit("Eq. 11 fit", phi_model, I, phi, (float(np.max(phi)), 0.1), err)
     return _result(("phi_max", "m"), popt, pcov, I, phi, err, phi_model)
 
 
@@ -76,8 +105,9 @@ def power_law(I, y, err=None):
     I, y, err = _arrays(I, y, err)
     keep = y > 0
     I, y, err = I[keep], y[keep], err[keep]
+    _enough("power law", I, 2)
     lx, ly, ls = np.log(I), np.log(y), err / y
-    popt, pcov = curve_fit(_line, lx, ly, p0=(0.0, 1.0), sigma=ls, absolute_sigma=False)
+    popt, pcov = _fit("power law", _line, lx, ly, (0.0, 1.0), ls)
     out = _result(("logA", "alpha"), popt, pcov, lx, ly, ls, _line)
     out["params"]["A"] = math.exp(out["params"]["logA"])
     out["errors"]["A"] = out["params"]["A"] * out["errors"]["logA"]
@@ -95,6 +125,7 @@ def two_slopes(I, y, err=None):
     I, y, err = _arrays(I, y, err)
     keep = y > 0
     I, y, err = I[keep], y[keep], err[keep]
+    _enough("two-slopes fit", I, 4)
     lx, ly, ls = np.log(I), np.log(y), err / y
     best = None
     # curve_fit is local and the model has a kink: start from several crossings
@@ -108,7 +139,7 @@ def two_slopes(I, y, err=None):
         if np.all(np.isfinite(pcov)) and (best is None or chi2 < best[0]):
             best = (chi2, popt, pcov)
     if best is None:
-        raise RuntimeError("two_slopes: no fit converged")
+        raise FitError(f"two-slopes fit: no fit converged from any of 7 starting crossings")
     out = _result(("c", "s1", "s2", "logIc"), best[1], best[2], lx, ly, ls, two_slopes_model)
     out["params"]["Ic"] = math.exp(out["params"]["logIc"])
     out["errors"]["Ic"] = out["params"]["Ic"] * out["errors"]["logIc"]

@@ -1,10 +1,12 @@
-"""Data sets and presets of the shear sweeps (tools/sweep.py).
+"""Data sets and presets of the shear sweeps (friction.sweep).
 
 A data set fixes the grains (restitution, friction) and the inertial numbers;
 a preset fixes the cell and numerics (grain count, stiffness, time step,
 segment strain and the averaging rule). A sweep is one data set at one preset.
 """
 import math
+
+from ..scene import SCENE
 
 # Restitution is set at the pressure velocity scale v_ref = sqrt(P/rho), the
 # typical relative speed of grains in dense flow; gamma_n follows from the
@@ -22,7 +24,7 @@ DATASETS = {
 # Segment rule (all presets): a point is sheared in segments of `seg_strain`;
 # each segment is one LIGGGHTS run from the previous segment's restart file;
 # its block average is recovered from the compute's cumulative values
-# (sweep.py decumulate). See sweep.py
+# (friction.stats.decumulate). See friction.stats
 # (steady_window) for how the steady window is chosen from the blocks:
 # min_blocks drift-free blocks at least; rel_err is both the drift tolerance
 # and the target relative standard error of mu7; min_seg_time [t_P] is the
@@ -32,12 +34,12 @@ DATASETS = {
 # walls' stresses stay correlated over ~10 t_P). max_tP 400 where the momentum
 # rule applies: at I >~ 0.4 the 1000-grain cell balances its shear stress only
 # after 100-200 t_P (docs/friction-measures.md).
+# the paper's cell: ~10,000 grains, h/d >= 20, (k_n/P)^(2/3) = 1e4
+_PAPER = dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
+              max_segments=20, min_blocks=4, rel_err=0.01, min_window_tP=40, max_tP=400, wall_tol=0.03,
+              samples_per_segment=400, momentum_tol=0.02, balance_block_tP=10)
 PRESETS = {
-    # the paper's cell: ~10,000 grains, h/d >= 20, (k_n/P)^(2/3) = 1e4
-    "paper": dict(N=10000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=6,
-                  max_segments=20, min_blocks=4, rel_err=0.01,
-                  min_window_tP=40, max_tP=400, wall_tol=0.03, samples_per_segment=400, momentum_tol=0.02,
-                  balance_block_tP=10),
+    "paper": _PAPER,
     # this 2-core machine: ~1,000 grains, h/d = 16, (k_n/P)^(2/3) = 1e3 (the
     # committed results/*-reduced.csv); 0.025 of the paper preset's cost
     "reduced": dict(N=1000, hd=16, stiff=1e3, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
@@ -47,11 +49,8 @@ PRESETS = {
     # phi (benchmarks/speed_error.py, benchmarks/RESULTS.md): the paper's
     # stiffness and time step, a 1,000-grain cell at h/d 20; 0.1-0.23 of the
     # paper preset's cost. (The stiffness, not the cell, is what `reduced` pays
-    # for: its Z is 22-82 % high.)
-    "fast": dict(N=1000, hd=20, stiff=1e4, dtfrac=0.05, seg_strain=0.5, min_seg_time=2.0, min_segments=5,
-                 max_segments=12, min_blocks=4, rel_err=0.02,
-                 min_window_tP=40, max_tP=400, wall_tol=0.05, samples_per_segment=400, momentum_tol=0.02,
-                 balance_block_tP=10),
+    # for: its Z is 22-82 % high.) Its averaging rule is `reduced`'s.
+    "fast": dict(_PAPER, N=1000, min_segments=5, max_segments=12, rel_err=0.02, wall_tol=0.05),
     # CI: a few hundred grains, short segments
     "tiny": dict(N=300, hd=6, stiff=1e3, dtfrac=0.05, seg_strain=0.25, min_seg_time=0.5, min_segments=3,
                  max_segments=3, min_blocks=2, rel_err=1.0,
@@ -61,10 +60,6 @@ PRESETS = {
 # the cross-section between `fast` and `paper`: `fast` with 3,000 grains (an
 # 11 x 11 d cell), for the cell-size term of docs/friction-measures.md
 PRESETS["mid"] = dict(PRESETS["fast"], N=3000)
-
-# Fixed scene parameters (shear_params.lmp defaults).
-SCENE = dict(d=1e-3, rho=2500.0, P=1000.0)
-
 
 def scene_numbers(preset):
     """kn, dt and v_ref of a preset, with the formulas of inputs/shear_params.lmp."""
@@ -76,7 +71,7 @@ def scene_numbers(preset):
     return dict(kn=kn, dt=p["dtfrac"] * tc, vref=vref, tP=d * math.sqrt(rho / P))
 
 
-# What each preset is for (the docs' preset table, `sweep_config.py presets`).
+# What each preset is for (the docs' preset table, `tools/friction sweep presets`).
 PRESET_USE = {
     "paper": "the paper's cell; the reference",
     "reduced": "the first committed sweeps (`results/*-reduced.csv`); softer grains",
@@ -117,10 +112,3 @@ def datasets_markdown():
                      f"| {_num(d['mu_p'])} |")
     return "\n".join(lines)
 
-
-if __name__ == "__main__":
-    import sys
-    what = sys.argv[1:] or ["presets"]
-    if what not in (["presets"], ["datasets"]):
-        raise SystemExit("sweep_config.py: give `presets` or `datasets` (the docs' tables, markdown)")
-    print(presets_markdown() if what == ["presets"] else datasets_markdown())
