@@ -71,7 +71,7 @@ def main():
     np0 = ranks[0]
     # (name, script, program, ranks)
     configs = [("lmp", stock, a.lmp, np0), ("driver", stock, h.LAMMPS, np0),
-               ("wall", WALL.format(**fmt) + TAIL.format(extra="f_walls[1]", **fmt), h.LAMMPS, np0),
+               ("wall", WALL.format(**fmt) + TAIL.format(extra="f_walls[${col_wall_sigma_top}]", **fmt), h.LAMMPS, np0),
                ("diss100", diss[100], h.LAMMPS, np0), ("diss1", diss[1], h.LAMMPS, np0)]
     for np in ranks[1:]:
         configs += [(f"lmp@{np}", stock, a.lmp, np), (f"diss100@{np}", diss[100], h.LAMMPS, np)]

@@ -104,7 +104,7 @@ def main():
     fmt = dict(restart=base, vw=repr(vw), mvw=repr(-vw), steps=a.steps)
     configs = {
         "stock": STOCK.format(**fmt) + TAIL.format(extra="", **fmt),
-        "wall": WALL.format(**fmt) + TAIL.format(extra="f_walls[1]", **fmt),
+        "wall": WALL.format(**fmt) + TAIL.format(extra="f_walls[${col_wall_sigma_top}]", **fmt),
     }
     for every in (100, 10, 1):
         configs[f"diss{every}"] = (WALL.format(**fmt) +

@@ -56,7 +56,7 @@ variable vwall equal {plan['vwall']!r}
 include ${{inputs}}/shear_restart.lmp
 compute prof flow dissipation wall walls start $(step+1) every {every} profile {nb}
 fix out all ave/time 1 1 {nseg} {prof_cols} mode vector file profile.txt
-thermo_style custom step f_walls[1] c_prof[${{col_mu7_of_means}}] c_prof[${{col_phi}}]
+thermo_style custom step f_walls[${{col_wall_sigma_top}}] c_prof[${{col_mu7_of_means}}] c_prof[${{col_phi}}]
 thermo {max(1, nseg // 5)}
 run {nseg}
 print "profile vector: {vec}"

@@ -17,8 +17,9 @@ D = harness.diss
 W = harness.columns.wall_index
 checks = harness.Checks("test_named_outputs")
 WALLS = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01"
-REORDERED = WALLS + " values gammadot vx gap sigma_top pressure sigma_bottom shear vy power work shear_top " \
-                    "shear_bottom power_shear power_piston"
+# (keyword values: f_walls[1..14] are these keys, in this order)
+REORDERED = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01 values gammadot vx gap sigma_top " \
+            "pressure sigma_bottom shear vy power work shear_top shear_bottom power_shear power_piston"
 KEYS = ["phi", "mu7", "mu7:std", "samples", "gammadot_wall", "Z"]
 
 
@@ -40,9 +41,9 @@ if checks.check(bool(t), f"compute values beside the full layout ({r.errors()[:1
     cols = list(t)[1:]
     same = all(repr(t[cols[2 * n]]) == repr(t[cols[2 * n + 1]]) for n in range(len(KEYS)))
     checks.check(same, f"c_some[n] of `values {' '.join(KEYS)}` = the full layout's columns, at every thermo step")
+    full_map = ", ".join(f"c_full[{n + 1}] {k}" for n, k in enumerate(harness.columns.diss_vector_keys()[:2]))
     checks.check("compute dissipation some: vector of 6 values (keyword values):" in r.output and
-                 "c_some[3] mu7_std," in r.output and "c_full[1] mu7, c_full[2] mu6," in r.output,
-                 "the log has both key maps")
+                 "c_some[3] mu7_std," in r.output and full_map + "," in r.output, "the log has both key maps")
 
 # fix pressure/wall values, reordered, against the full layout of another run of the same cell
 fixed = "thermo_style custom step " + " ".join(f"f_walls[{n + 1}]" for n in range(3))

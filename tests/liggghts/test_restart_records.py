@@ -90,8 +90,9 @@ if checks.check(r.returncode == 0 and os.path.exists(src), f"a restart written n
         a, b = res.printed("restored"), full.printed("restored")
         checks.check(a == b and a["samples"] == 13215, f"c_diss[1..3] of `values phi mu7:std samples` = the full "
                                                        f"vector's phi, mu7_std, samples ({a} vs {b})")
-        checks.check("c_diss[1] phi, c_diss[2] mu7_std, c_diss[3] samples" in res.output,
-                     "the log has the key map of keyword values")
-        checks.check("c_diss[1] mu7, c_diss[2] mu6," in full.output, "and of the full layout")
+        def key_map(keys):  # the log's form: "c_diss[n] KEY, ..."
+            return ", ".join(f"c_diss[{n + 1}] {k}" for n, k in enumerate(keys))
+        checks.check(key_map(chosen) in res.output, "the log has the key map of keyword values")
+        checks.check(key_map(harness.columns.diss_vector_keys()[:2]) + "," in full.output, "and of the full layout")
 shutil.rmtree(work, ignore_errors=True)
 checks.done()

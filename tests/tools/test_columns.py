@@ -1,9 +1,10 @@
 """The column lists have one source (src/core/*_columns.def):
 - every generated file (tools/friction columns: inputs/columns.lmp, sweep_print.lmp,
   shear_summary.lmp, the docs' column tables) is up to date;
-- no hand-written script, test or benchmark names a compute dissipation
-  column by a literal number (c_diss[12]): they use ${col_...} or
-  harness.diss(), so a new column cannot shift them silently;
+- no hand-written script, test, benchmark, doc page or README names a
+  compute dissipation or fix pressure/wall column by its full-layout position
+  (c_diss[12], f_walls[5]): they use ${col_...}, harness.diss() or keyword
+  values, so a moved column cannot shift them silently;
 - the docs list every column of each style exactly once, in order.
 """
 import os
@@ -31,18 +32,59 @@ r = subprocess.run(commands.friction("columns", "check"), stdout=subprocess.PIPE
 check(r.returncode == 0, "generated files are up to date " + r.stdout.strip())
 
 GENERATED = {os.path.join(ROOT, p) for p in columns.generated()}
-literal = re.compile(r"c_diss\[\d+\]")
+# A literal index c_ID[N] of a compute dissipation or f_ID[N] of a fix
+# pressure/wall names a column by its position in the full layout: refused
+# (use ${col_KEY}, harness.diss(), or keyword values, whose indices are the
+# script's own). ID is such a style's where the file (or, in a markdown page,
+# the code block) defines it so, and diss / walls, the names the project's
+# scripts use, everywhere; a definition with `values` allows literal indices.
+LITERAL = re.compile(r"\b([cf])_(\w+)\[(\d+)\]")
+DEFINED = re.compile(r"\b(compute|fix)\s+(\w+)\s+\S+\s+(dissipation|pressure/wall)\b(.*)")
+
+
+def literal_hits(text):
+    """Line numbers of literal full-layout indices in `text` (one file or code block)."""
+    styles = {("c", "diss"): False, ("f", "walls"): False}  # kind, ID -> defined with values
+    for m in DEFINED.finditer(text):
+        kind = "c" if m.group(1) == "compute" else "f"
+        styles[(kind, m.group(2))] = styles.get((kind, m.group(2)), False) or " values " in m.group(4) + " "
+    out = []
+    for k, line in enumerate(text.splitlines(), 1):
+        for m in LITERAL.finditer(line):
+            key = (m.group(1), m.group(2))
+            if key in styles and not styles[key]:
+                out.append(k)
+    return out
+
+
+def blocks(path):
+    """(first line, text) of each part checked on its own: the file, or each code block of a markdown page."""
+    text = open(path, errors="replace").read()
+    if not path.endswith(".md"):
+        return [(1, text)]
+    parts, start, inside = [], 0, False
+    lines = text.splitlines()
+    for k, line in enumerate(lines):
+        if line.strip().startswith("```"):
+            if inside:
+                parts.append((start + 1, "\n".join(lines[start:k])))
+            inside, start = not inside, k + 1
+    return parts  # (prose may show the form it warns against)
+
+
 hits = []
-for top in ("inputs", "tests", "benchmarks", "tools", "python", "studies"):
-    for dirpath, _, files in os.walk(os.path.join(ROOT, top)):
-        for f in files:
-            p = os.path.join(dirpath, f)
-            if p in GENERATED or not (f.endswith((".py", ".lmp")) or f.startswith("in.")) or f == "test_columns.py":
-                continue
-            for k, line in enumerate(open(p, errors="replace"), 1):
-                if literal.search(line):
-                    hits.append(f"{os.path.relpath(p, ROOT)}:{k}")
-check(not hits, "no literal c_diss[N] outside generated files" + (": " + ", ".join(hits) if hits else ""))
+for top in ("inputs", "tests", "benchmarks", "tools", "python", "studies", "docs", "README.md"):
+    paths = [os.path.join(ROOT, top)] if top.endswith(".md") else \
+        [os.path.join(d, f) for d, _, fs in os.walk(os.path.join(ROOT, top)) for f in fs]
+    for p in paths:
+        f = os.path.basename(p)
+        if p in GENERATED or not (f.endswith((".py", ".lmp", ".md", ".sh")) or f.startswith("in.")) \
+                or f == "test_columns.py" or "/notes/" in p:
+            continue
+        for first, text in blocks(p):
+            hits += [f"{os.path.relpath(p, ROOT)}:{first + k - 1}" for k in literal_hits(text)]
+check(not hits, "no literal c_diss[N] or f_walls[N] (full-layout positions) outside generated files" +
+      (": " + ", ".join(hits) if hits else ""))
 
 for doc, keys in (("docs/compute-dissipation.md", columns.diss_vector_keys()),
                   ("docs/fix-pressure-wall.md", columns.WALL_KEYS)):
