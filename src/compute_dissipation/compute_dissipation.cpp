@@ -40,6 +40,7 @@ void ComputeDissipation::construct(const std::vector<std::string>& tokens, frict
   } catch (const friction::ArgError& e) {
     fail(e.what());
   }
+  defined_at_ = update->ntimestep;
   vector_flag = 1;
   size_vector = vector_at_.empty() ? friction::diss::kVectorSize : static_cast<int>(vector_at_.size());
   extvector = 0;
@@ -139,11 +140,34 @@ void ComputeDissipation::init() {
   seam_->find_gran_walls(args_, messages());
   print_output_map();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = run_empty_samples_ = 0;
+  // LIGGGHTS 3.8 neither sets up nor calls a compute (its sampler fix) defined
+  // before a `run ... pre no`: no sample was taken in those steps
+  if (!initialized_ && update->ntimestep > defined_at_)
+    warn(std::string(id) + " was defined at step " + std::to_string(defined_at_) + " and missed " +
+         std::to_string(update->ntimestep - defined_at_) + " steps of a `run ... pre no` (LIGGGHTS does not set up "
+         "or call what was defined since its last initialisation): no sample was taken in them");
+  initialized_ = true;
 }
 
 void ComputeDissipation::check_group() {
   if (args_.has_walls()) check_group_without_walls();
   group_checked_ = true;
+}
+
+void ComputeDissipation::setup() {
+  if (!initialized_)
+    fail("was not initialised: `run ... pre no` right after the compute was defined skips the initialisation "
+         "it needs (its contact law, walls, layer); run once without `pre no`");
+  check_wall_current();
+}
+
+void ComputeDissipation::check_wall_current() const {
+  if (args_.wall_fix.empty()) return;
+  const int k = modify->find_fix(args_.wall_fix.c_str());
+  if (k < 0 || modify->fix[k] != wall_)
+    fail("keyword 'wall': fix '" + args_.wall_fix + "' was " + (k < 0 ? "deleted" : "replaced") +
+         " since the last initialisation, which `run ... pre no` skips (LIGGGHTS then runs without the new fix); "
+         "run once without `pre no`");
 }
 
 int ComputeDissipation::find_wall_group(const std::string& name) const {

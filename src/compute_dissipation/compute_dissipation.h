@@ -106,6 +106,10 @@ class ComputeDissipation : public Compute {
   }
   ~ComputeDissipation() override;
   void init() override;
+  // Called at every run's set-up, also by `run N pre no`, which skips init()
+  // (and does not set up fixes defined since): ERROR if init() has not run
+  // since the compute was defined or its `wall` fix was replaced.
+  void setup() override;
   void compute_vector() override;
   void compute_array() override;
 
@@ -117,6 +121,7 @@ class ComputeDissipation : public Compute {
   bool check_timestep();
   void sample_forces();
   void finish_sample();
+
   void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
   using StoredContact = LAMMPS_NS::StoredContact;
   const std::vector<StoredContact>& stored_contacts() const { return stored_; }
@@ -179,6 +184,12 @@ class ComputeDissipation : public Compute {
   std::vector<int> vector_at_, profile_at_;
   std::vector<double> full_vector_;  // the full vector, from which `vector` is selected
   bool map_printed_ = false;
+  bool initialized_ = false;
+  bigint defined_at_ = 0;  // the step the compute was defined at
+  // ERROR if the `wall` fix was deleted or replaced since init(): `run N pre
+  // no` skips init, and the stored fix would be a freed one (checked at setup
+  // and at every sample)
+  void check_wall_current() const;
   void print_output_map();  // the key of each c_ID[n] in the log, at the first init
   double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
   double run_phi_sum_ = 0;

@@ -40,6 +40,7 @@ bool ComputeDissipation::is_sample_step(bigint step) const {
 void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
+  check_wall_current();
   stored_.clear();
   // ---- contacts: each once, from the engine's loop
   ContactRecorder t(stored_, groupbit, wall_top_bit_, wall_bottom_bit_);

@@ -1,11 +1,27 @@
 #include "pressure_servo.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace friction {
 
 double default_servo_damping(double zeta, double area, double rho, double pressure) {
   return zeta * area * std::sqrt(rho * pressure);
+}
+
+double servo_damping_step(const ServoParams& p, double dt) { return p.damping * dt / (2.0 * p.mass); }
+
+std::string servo_check(const ServoParams& p, double dt, const char* keyword) {
+  const double a = servo_damping_step(p, dt);
+  if (std::isfinite(a) && a <= kMaxServoDampingStep && p.mass > 0.0 && std::isfinite(p.mass)) return "";
+  const bool mass = std::string(keyword) == "mass";
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "keyword '%s': the piston's dashpot relaxes in M/C = %g, within half a time step (dt %g: C dt / (2 M) "
+                "= %g, must be <= 1; piston mass M %g, dashpot C %g): the servo cannot follow it; take a %s %s or a "
+                "smaller timestep",
+                keyword, p.mass / p.damping, dt, a, p.mass, p.damping, mass ? "larger" : "smaller", keyword);
+  return buf;
 }
 
 PistonServo::PistonServo(const ServoParams& params, const ServoState& state)

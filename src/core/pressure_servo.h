@@ -16,9 +16,15 @@
 // wall a grain or two thick.
 //
 // Time stepping is velocity Verlet, as LIGGGHTS' nve: a half kick and a drift
-// before the force pass, a half kick after it. The dashpot is integrated
-// implicitly in the second half kick, so any C >= 0 is stable.
+// before the force pass, a half kick after it. The dashpot is explicit in the
+// first half kick and implicit in the second: over a step it is the
+// trapezoidal rule, v -> v (1 - a) / (1 + a) with a = C dt / (2 M). That never
+// grows, but for a > 1 it flips the sign of v every step, and the explicit
+// first half kick drifts the wall by about a v dt: the wall then no longer
+// follows the dashpot it was given. servo_check() refuses such a piston.
 #pragma once
+
+#include <string>
 
 namespace friction {
 
@@ -35,6 +41,13 @@ struct ServoState {
 
 // C = zeta * A * sqrt(rho * P): rho grain density [mass/length^3], P [force/area].
 double default_servo_damping(double zeta, double area, double rho, double pressure);
+
+// a = C dt / (2 M): the dashpot's share of a half step (see the scheme above).
+inline constexpr double kMaxServoDampingStep = 1.0;
+double servo_damping_step(const ServoParams& p, double dt);
+// "" if the piston is resolved by the time step (a <= 1 and finite), else why
+// not, in the terms of the keyword that set it (`zeta` or `mass`).
+std::string servo_check(const ServoParams& p, double dt, const char* keyword);
 
 class PistonServo {
  public:

@@ -88,6 +88,7 @@ FixPressureWall::FixPressureWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
   }
   vector_flag = 1;
   size_vector = values_at_.empty() ? kNumColumns : static_cast<int>(values_at_.size());
+  defined_at_ = update->ntimestep;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -216,6 +217,15 @@ void FixPressureWall::init() {
   density_ = totals.mass / totals.volume;
   mean_diameter_ = friction::mean_diameter(totals.volume, static_cast<double>(atom->natoms));
   print_output_map();
+  // LIGGGHTS neither sets up nor calls a fix defined before a `run ... pre no`:
+  // the walls stood still (and its columns read 0) for those steps
+  if (!initialized_ && update->ntimestep > defined_at_ && comm->me == 0)
+    friction::style_warning(error, "fix pressure/wall",
+                            std::string(id) + " was defined at step " + std::to_string(defined_at_) + " and missed " +
+                                std::to_string(update->ntimestep - defined_at_) + " steps of a `run ... pre no` "
+                                "(LIGGGHTS does not set up or call fixes defined since its last initialisation): "
+                                "the walls did not move and its columns read 0 in those steps");
+  initialized_ = true;
 }
 
 void FixPressureWall::setup_servo() {
@@ -224,6 +234,7 @@ void FixPressureWall::setup_servo() {
   const int it = group->find(args_.top_group.c_str());
   params.mass = args_.mass ? *args_.mass : group->mass(it);
   params.damping = friction::default_servo_damping(args_.zeta, params.area, density_, pressure_);
+  check_servo(params);
   servo_ = friction::PistonServo(params, servo_.state());
   if (comm->me == 0) {
     const double t_p = mean_diameter_ * std::sqrt(density_ / pressure_);
@@ -239,8 +250,19 @@ void FixPressureWall::setup_servo() {
   }
 }
 
+void FixPressureWall::check_servo(const friction::ServoParams& p) const {
+  const std::string why = friction::servo_check(p, update->dt, args_.mass ? "mass" : "zeta");
+  if (!why.empty()) fail(why);
+}
+
 void FixPressureWall::set_wall_velocities() {
   const double vx = evaluate(args_.vx, "vx");
+  // a wall that moves more than a tenth of the smallest radius in one step
+  // steps through grains (it showed as grains passing through a thin wall)
+  if (min_radius_ > 0.0 && !(std::fabs(vx) * update->dt <= 0.1 * min_radius_))
+    fail("keyword 'vx': the walls move " + format_number(std::fabs(vx) * update->dt) + " per step at vx " +
+         format_number(vx) + " (limit 0.1 x smallest radius = " + format_number(0.1 * min_radius_) +
+         "): take a smaller vx or timestep");
   vx_top_ = vx;
   vx_bottom_ = args_.shear == friction::ShearMode::Both ? -vx : 0.0;
   pressure_ = evaluate(args_.pressure, "pressure");
@@ -271,6 +293,11 @@ friction::WallForceSums FixPressureWall::reduce_wall_sums() const {
 }
 
 void FixPressureWall::setup(int) {
+  // `run N pre no` sets fixes up without initialising them: a wall fix defined
+  // (or replaced) since the last full set-up has no walls yet
+  if (!initialized_)
+    fail("was not initialised: `run ... pre no` right after the fix was defined or replaced skips the "
+         "initialisation it needs (its wall groups, grain counts, centroids); run once without `pre no`");
   set_wall_velocities();
   setup_servo();
   sums_ = reduce_wall_sums();
@@ -324,6 +351,7 @@ void FixPressureWall::post_force(int) {
   // the target pressure (a variable may change it)
   servo_.set_area(domain->xprd * domain->zprd);
   servo_.set_damping(friction::default_servo_damping(args_.zeta, servo_.params().area, density_, pressure_));
+  check_servo(servo_.params());  // the pressure (a variable) and the area may have changed the dashpot
   servo_.kick(update->dt, sums_.top_force[1], pressure_);
 }
 

@@ -52,6 +52,7 @@ class FixPressureWall : public Fix {
   void check_other_integrators() const;
   void set_wall_velocities();   // evaluates vx and pressure for this step
   void setup_servo();           // piston parameters from the current pressure
+  void check_servo(const friction::ServoParams& p) const;  // ERROR naming zeta or mass if dt cannot resolve it
   void apply_velocities();      // wall grains: v = wall velocity, omega = 0
   void measure(bool accumulate);  // output columns from the last force pass
   void print_output_map();        // the key of each f_ID[n] in the log, at the first init
@@ -81,6 +82,8 @@ class FixPressureWall : public Fix {
   friction::TrapezoidWork work_;  // the walls' work on the grains [energy]
   std::vector<int> values_at_;    // keyword values: positions in the full layout; empty: all
   bool map_printed_ = false;
+  bool initialized_ = false;  // init() ran (`run N pre no` skips it)
+  bigint defined_at_ = 0;     // the step the fix was defined at
 };
 
 }  // namespace LAMMPS_NS

@@ -104,3 +104,22 @@ TEST(PistonServo, TimeAveragedForceEqualsTargetInSteadyState) {
   // (M dv + C dy)/(A T) ~ 1e-3 relative at T = 180.
   EXPECT_NEAR(sum / count / area, p, 1e-3 * p);
 }
+
+TEST(PistonServo, DashpotStepIsTrapezoidalAndCheckedAgainstDt) {
+  // Free piston (drive 0): one step multiplies v by (1 - a) / (1 + a), a = C dt / (2 M)
+  for (double a : {0.01, 0.5, 1.0, 3.0}) {
+    const double m = 2.0, dt = 1e-3, c = 2.0 * m * a / dt;
+    PistonServo s(params(m, c, 1.0), ServoState{1.0, -c / m});  // v = 1, acceleration of the dashpot alone
+    s.drift(dt);
+    s.kick(dt, 1.0 * 1.0, 1.0);  // F = P A: no drive
+    EXPECT_NEAR(s.velocity(), (1 - a) / (1 + a), 1e-12) << a;
+    EXPECT_NEAR(servo_damping_step(params(m, c, 1.0), dt), a, 1e-12);
+    EXPECT_EQ(servo_check(params(m, c, 1.0), dt, "zeta").empty(), a <= 1.0) << a;
+  }
+  // the keyword is named, with the way out
+  const std::string why = servo_check(params(1e-300, 1.0, 1.0), 1e-6, "mass");
+  EXPECT_NE(why.find("keyword 'mass'"), std::string::npos) << why;
+  EXPECT_NE(why.find("larger mass"), std::string::npos) << why;
+  EXPECT_NE(servo_check(params(1.0, 1e300, 1.0), 1e-6, "zeta").find("smaller zeta"), std::string::npos);
+  EXPECT_FALSE(servo_check(params(1.0, INFINITY, 1.0), 1e-6, "zeta").empty());
+}
