@@ -52,7 +52,8 @@ add_library(friction_core STATIC
   src/core/dissipation_statistics.cpp
   src/core/output_layout.cpp
   src/core/sample_sums.cpp
-  src/core/pressure_wall_outputs.cpp)
+  src/core/pressure_wall_outputs.cpp
+  src/core/force_check.cpp)
 target_include_directories(friction_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(friction_core PRIVATE -Wall -Wextra)
 set_target_properties(friction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -66,6 +67,7 @@ set(FRICTION_ADAPTER_SOURCES
   src/compute_dissipation/compute_dissipation.cpp
   src/compute_dissipation/dissipation_sample_pass.cpp
   src/compute_dissipation/dissipation_timestep.cpp
+  src/compute_dissipation/dissipation_force_check.cpp
   src/compute_dissipation/fix_dissipation_sampler.cpp)
 
 # friction_engine(EXE LIB ENGINE_TARGET SOURCES...): the styles of one engine as

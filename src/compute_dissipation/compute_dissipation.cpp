@@ -140,6 +140,7 @@ void ComputeDissipation::init() {
   seam_->find_gran_walls(args_, messages());
   print_output_map();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = run_empty_samples_ = 0;
+  run_checked_ = check_pending_ = false;
   // LIGGGHTS 3.8 neither sets up nor calls a compute (its sampler fix) defined
   // before a `run ... pre no`: no sample was taken in those steps
   if (!initialized_ && update->ntimestep > defined_at_)

@@ -164,6 +164,12 @@ class ComputeDissipation : public Compute {
   void gather_grains(friction::SampleInput& in) const;  // stage 1, the grain pass
   void gather_second_stage(friction::SecondStageSums& sums) const;  // stage 2, contacts and grains
   void check_finite(const std::vector<double>& sums, const char* what) const;  // ERROR on a blow-up
+  // keyword check_forces (dissipation_force_check.cpp): the engine's forces of
+  // the first sample of a run (post_force), then their comparison (end of step)
+  void save_engine_forces();
+  void check_forces();
+  std::vector<double> engine_forces_;
+  bool run_checked_ = false, check_pending_ = false;
 
   std::string sampler_id_;
   class Fix* wall_ = nullptr;  // the `wall` fix pressure/wall, set in init()

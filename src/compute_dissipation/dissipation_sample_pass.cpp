@@ -52,6 +52,10 @@ void ComputeDissipation::sample_forces() {
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
   force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
   if (seam_->has_gran_walls()) seam_->save_half_step();  // the engine's wall contacts are taken at the end of the step
+  if (args_.check_forces && !run_checked_) {  // the first sample of the run
+    save_engine_forces();
+    check_pending_ = run_checked_ = true;
+  }
   sample_time_ += MPI_Wtime() - t0;
   pending_ = true;
 }
@@ -96,6 +100,7 @@ void ComputeDissipation::finish_sample() {
   check_finite(g1, "the grains and the force pass");
   const friction::SampleInput in = friction::stage1_from_array(g1.data());
   if (!(in.grains.n > 0.0)) {  // the group is empty (no insertion yet): nothing to measure
+    run_checked_ = check_pending_ = false;  // check_forces: at the first sample with grains
     run_samples_ += 1;
     run_empty_samples_ += 1;
     sample_time_ += MPI_Wtime() - t0;
@@ -132,6 +137,10 @@ void ComputeDissipation::finish_sample() {
   if (args_.profile_bins > 0) {
     stats_.profile.add_sample(sums.profile_raw(), geo);
     stats_.profile.columns(array, profile_at_);  // current at every step (the sampler marks it so)
+  }
+  if (check_pending_) {
+    check_pending_ = false;
+    check_forces();
   }
   sample_time_ += MPI_Wtime() - t0;
 }

@@ -29,6 +29,7 @@ class ContactRecorder;
 class DissipationSeam {
  public:
   virtual ~DissipationSeam() = default;
+  virtual const char* engine_name() const = 0;  // "LIGGGHTS", "LAMMPS": for messages
 
   // What init() needs of the contact law, read from the pair style.
   struct Law {
@@ -60,6 +61,11 @@ class DissipationSeam {
   virtual bool has_gran_walls() const = 0;
   virtual void save_half_step() = 0;
   virtual void gather_gran_walls(int groupbit, friction::GranWallSums& out) const = 0;
+
+  // keyword check_forces: the force of one fix wall/gran wall on each local
+  // grain of the group, added to per_atom[3 i .. 3 i + 2] (the contacts
+  // gather_gran_walls counts, re-evaluated); false if the wall is not counted.
+  virtual bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const = 0;
 
   // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
   virtual bool gravity_of(Fix* gravity, double g[3]) const = 0;

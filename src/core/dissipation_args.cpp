@@ -12,13 +12,13 @@ namespace {
 bool parse_on_off(const std::string& key, const std::string& v) {
   if (v == "on" || v == "yes") return true;
   if (v == "off" || v == "no") return false;
-  throw ArgError(key, "expected 'on' or 'off', got '" + v + "'");
+  throw ArgError(key, "expected 'on' or 'off' (or 'yes', 'no'), got '" + v + "'");
 }
 
 // The keywords of the style: a list of keys (values, profile_values) ends at the next one.
 const char* const kKeywords[] = {"wall", "wall_groups", "layer", "start", "every", "tangential_damping",
                                  "limitForce", "limit_damping", "profile", "impact_velocity", "values",
-                                 "profile_values", "timestep_check"};
+                                 "profile_values", "timestep_check", "check_forces"};
 }  // namespace
 
 bool is_dissipation_keyword(const std::string& s) {
@@ -96,6 +96,8 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args, Dis
       if (!list.empty()) throw ArgError(key, "given twice");
       list = (vec ? diss::vector_layout().layout : profile_layout()).keys_after(args, i, is_dissipation_keyword);
       used = 1 + list.size();
+    } else if (key == "check_forces") {
+      out.check_forces = parse_on_off(key, value_after(args, i));
     } else if (key == "timestep_check") {
       const std::string& v = value_after(args, i);
       if (v != "warn" && v != "error") throw ArgError(key, "expected 'warn' or 'error', got '" + v + "'");

@@ -4,6 +4,7 @@
 //   [profile N] [impact_velocity V] [tangential_damping on|off]
 //   [limitForce on|off] (LIGGGHTS) or [limit_damping on|off] (LAMMPS)
 //   [values KEY ...] [profile_values KEY ...] [timestep_check warn|error]
+//   [check_forces yes|no]
 #pragma once
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct DissipationArgs {
   // keyword timestep_check: a time step beyond velocity Verlet's stability for
   // the law is a WARNING (default) or, with `error`, stops the run
   bool timestep_error = false;
+  // keyword check_forces: at the first sample of each run, the re-evaluated
+  // contact forces summed per grain against the engine's (force_check.h);
+  // an ERROR naming the grain if they differ
+  bool check_forces = false;
   bool has_walls() const { return !wall_fix.empty() || !wall_bottom.empty(); }
 };
 inline constexpr int kMaxProfileBins = 10000;

@@ -21,12 +21,14 @@ class Pair;
 class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
  public:
   explicit LammpsDissipationSeam(class LAMMPS* lmp) : Pointers(lmp) {}
+  const char* engine_name() const override { return "LAMMPS"; }
   Law init_contact_law(const friction::DissipationArgs& args, const Messages& m) override;
   void find_gran_walls(const friction::DissipationArgs& args, const Messages& m) override;
   void contact_pass(ContactRecorder& recorder) override;
   bool has_gran_walls() const override { return false; }
   void save_half_step() override {}
   void gather_gran_walls(int, friction::GranWallSums&) const override {}
+  bool gran_wall_forces(const Fix*, int, double*) const override { return false; }
   bool gravity_of(Fix* gravity, double g[3]) const override;
 
  private:

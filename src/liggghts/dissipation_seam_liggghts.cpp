@@ -346,6 +346,16 @@ void LiggghtsDissipationSeam::save_half_step() {
     }
 }
 
+bool LiggghtsDissipationSeam::gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const {
+  for (const GranWall& w : gran_walls_)
+    if (w.fix == wall) {
+      friction::GranWallSums ignored;
+      gather_gran_wall(atom, groupbit, ntypes_, w, half_step_, ignored, per_atom);
+      return true;
+    }
+  return false;
+}
+
 void LiggghtsDissipationSeam::gather_gran_walls(int groupbit, friction::GranWallSums& out) const {
   for (const GranWall& w : gran_walls_) gather_gran_wall(atom, groupbit, ntypes_, w, half_step_, out);
 }

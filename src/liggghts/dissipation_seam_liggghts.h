@@ -47,12 +47,14 @@ struct GranWall {
 class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
  public:
   explicit LiggghtsDissipationSeam(class LAMMPS* lmp) : Pointers(lmp) {}
+  const char* engine_name() const override { return "LIGGGHTS"; }
   Law init_contact_law(const friction::DissipationArgs& args, const Messages& m) override;
   void find_gran_walls(const friction::DissipationArgs& args, const Messages& m) override;
   void contact_pass(ContactRecorder& recorder) override;
   bool has_gran_walls() const override { return !gran_walls_.empty(); }
   void save_half_step() override;
   void gather_gran_walls(int groupbit, friction::GranWallSums& out) const override;
+  bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
 
  private:
@@ -74,7 +76,9 @@ std::string primitive_wall_state_problem(FixWallGran* wall);
 // This rank's contacts of the group (groupbit) with one wall into out, in the
 // state of the walls' force pass (positions, the saved half-step velocities
 // half_step) with rates from the full-step velocities.
+// per_atom (optional): each contact's force on the grain also added to
+// per_atom[3 i .. 3 i + 2] (keyword check_forces).
 void gather_gran_wall(const Atom* atom, int groupbit, int ntypes, const GranWall& w,
-                      const std::vector<double>& half_step, friction::GranWallSums& out);
+                      const std::vector<double>& half_step, friction::GranWallSums& out, double* per_atom = nullptr);
 
 }  // namespace LAMMPS_NS

@@ -63,7 +63,7 @@ struct WallGranState : FixWallGran {
 // and spin.
 void add_contact(const friction::WallContactInput& in, friction::WallContactKernel kernel,
                  const friction::ContactLaw& law, double elastic_factor, const double* v_full,
-                 const double* omega_full, friction::GranWallSums& out) {
+                 const double* omega_full, friction::GranWallSums& out, double* grain_force) {
   const friction::ContactForcePass c = kernel(in, law, friction::kSlidingEps);
   if (!c.in_contact) return;
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
@@ -81,12 +81,14 @@ void add_contact(const friction::WallContactInput& in, friction::WallContactKern
   double f[3];
   friction::total_force(c, f);
   for (int k = 0; k < 3; ++k) out.force[k] += f[k];
+  if (grain_force)
+    for (int k = 0; k < 3; ++k) grain_force[k] += f[k];
 }
 
 void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
-                           const std::vector<double>& half_step_, friction::GranWallSums& out);
+                           const std::vector<double>& half_step_, friction::GranWallSums& out, double* per_atom);
 void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
-                      const std::vector<double>& half_step_, friction::GranWallSums& out);
+                      const std::vector<double>& half_step_, friction::GranWallSums& out, double* per_atom);
 
 }  // namespace
 
@@ -100,17 +102,17 @@ std::string LAMMPS_NS::primitive_wall_state_problem(FixWallGran* wall) {
 }
 
 void LAMMPS_NS::gather_gran_wall(const Atom* atom, int groupbit, int ntypes, const GranWall& w,
-                      const std::vector<double>& half_step, friction::GranWallSums& out) {
+                      const std::vector<double>& half_step, friction::GranWallSums& out, double* per_atom) {
   if (w.meshes.empty())
-    gather_primitive_wall(atom, groupbit, ntypes, w, half_step, out);
+    gather_primitive_wall(atom, groupbit, ntypes, w, half_step, out, per_atom);
   else
-    gather_mesh_wall(atom, groupbit, ntypes, w, half_step, out);
+    gather_mesh_wall(atom, groupbit, ntypes, w, half_step, out, per_atom);
 }
 
 namespace {
 
 void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
-                           const std::vector<double>& half_step_, friction::GranWallSums& out) {
+                           const std::vector<double>& half_step_, friction::GranWallSums& out, double* per_atom) {
   FixWallGran* wall = w.fix;
   PrimitiveWall* pw = wall->primitiveWall();
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
@@ -149,12 +151,13 @@ void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const Gr
     in.overlap = -distance;
     in.radi = radius[i];
     in.mi = rmass[i];
-    add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out);
+    add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
+                per_atom ? per_atom + 3 * static_cast<std::size_t>(i) : nullptr);
   }
 }
 
 void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
-                      const std::vector<double>& half_step_, friction::GranWallSums& out) {
+                      const std::vector<double>& half_step_, friction::GranWallSums& out, double* per_atom) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
   const int* mask = atom->mask;
   const int* type = atom->type;
@@ -198,7 +201,8 @@ void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWal
         in.overlap = -distance;
         in.radi = radius[i];
         in.mi = rmass[i];
-        add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out);
+        add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
+                per_atom ? per_atom + 3 * static_cast<std::size_t>(i) : nullptr);
       }
     }
   }

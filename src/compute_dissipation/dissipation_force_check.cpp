@@ -1,0 +1,131 @@
+// compute dissipation, keyword check_forces: at the first sample of each run,
+// the contact forces the compute re-evaluates, summed per grain of the group
+// (pair contacts, fix wall/gran walls, gravity), against the engine's own
+// force on each grain in that force pass (src/core/force_check.h). A law or a
+// setting the compute does not model shows as a difference: an ERROR naming
+// the grain. Data movement only.
+//
+// What the engine's force holds when the sampler's post_force runs: the pair
+// style's forces and those of the fixes whose post_force ran before it (the
+// fixes defined before the compute). Of those, fix wall/gran walls and fix
+// gravity are re-evaluated here, fix pressure/wall and other computes'
+// samplers add no force; any other fix with a post_force there is named in a
+// WARNING and the check is skipped.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "fix.h"
+#include "modify.h"
+#include "update.h"
+
+#include "compute_dissipation/compute_dissipation.h"
+#include "core/force_check.h"
+
+using namespace LAMMPS_NS;
+
+void ComputeDissipation::save_engine_forces() {
+  const int n = atom->nlocal;
+  engine_forces_.assign(3 * static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) engine_forces_[3 * i + k] = atom->f[i][k];
+}
+
+void ComputeDissipation::check_forces() {
+  // the fixes whose post_force ran before the sampler's
+  const int sampler = modify->find_fix(sampler_id_.c_str());
+  std::vector<const Fix*> walls;
+  struct Gravity {
+    int groupbit;
+    double g[3];
+  };
+  std::vector<Gravity> gravity;  // each fix gravity acts on its own group
+  std::string unknown;
+  for (int k = 0; k < sampler; ++k) {
+    Fix* f = modify->fix[k];
+    if (!(f->setmask() & FixConst::POST_FORCE)) continue;
+    const std::string style = f->style;
+    Gravity gk{f->groupbit, {0.0, 0.0, 0.0}};
+    if (style.compare(0, 9, "wall/gran") == 0) {
+      walls.push_back(f);
+    } else if (style == "gravity" && seam_->gravity_of(f, gk.g)) {
+      gravity.push_back(gk);
+    } else if (style != "pressure/wall" && style != "dissipation/sampler") {
+      unknown += std::string(unknown.empty() ? "" : ", ") + "fix " + f->id + " (" + style + ")";
+    }
+  }
+  if (!unknown.empty()) {
+    warn("check_forces: not checked: " + unknown + " adds to the forces before this compute samples them, and "
+         "the compute does not re-evaluate what it adds (define the compute before it, or leave the check out)");
+    return;
+  }
+  const int nlocal = atom->nlocal;
+  const auto* tag = atom->tag;
+  const int* mask = atom->mask;
+  // per atom tag, summed over the ranks: ours, the engine's, and which grains are compared
+  double local_max = 0.0, max_tag = 0.0;
+  for (int i = 0; i < nlocal; ++i) local_max = std::fmax(local_max, static_cast<double>(tag[i]));
+  MPI_Allreduce(&local_max, &max_tag, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (max_tag > 2e7) {
+    warn("check_forces: not checked: atom IDs up to " + std::to_string(static_cast<long>(max_tag)) +
+         " (the check keeps three numbers per ID on every rank; it stops at 2e7)");
+    return;
+  }
+  const std::size_t n = static_cast<std::size_t>(max_tag);
+  std::vector<double> ours(3 * n, 0.0), engine(3 * n, 0.0), checked(n, 0.0);
+  for (const StoredContact& c : stored_) {
+    const std::size_t ti = static_cast<std::size_t>(tag[c.i]) - 1, tj = static_cast<std::size_t>(tag[c.j]) - 1;
+    for (int d = 0; d < 3; ++d) {
+      ours[3 * ti + d] += c.f[d];
+      ours[3 * tj + d] -= c.f[d];
+    }
+  }
+  std::vector<double> wall_forces(3 * static_cast<std::size_t>(nlocal), 0.0);
+  for (const Fix* w : walls)
+    if (!seam_->gran_wall_forces(w, groupbit, wall_forces.data())) {
+      warn(std::string("check_forces: not checked: the contacts of fix ") + w->id + " (" + w->style +
+           ") are not counted (see its WARNING)");
+      return;
+    }
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const std::size_t t = static_cast<std::size_t>(tag[i]) - 1;
+    checked[t] = 1.0;
+    for (int d = 0; d < 3; ++d) {
+      ours[3 * t + d] += wall_forces[3 * i + d];
+      engine[3 * t + d] = engine_forces_[3 * i + d];
+    }
+    for (const Gravity& gr : gravity)
+      if (mask[i] & gr.groupbit)
+        for (int d = 0; d < 3; ++d) ours[3 * t + d] += atom->rmass[i] * gr.g[d];
+  }
+  for (std::vector<double>* a : {&ours, &engine, &checked})
+    MPI_Allreduce(MPI_IN_PLACE, a->data(), static_cast<int>(a->size()), MPI_DOUBLE, MPI_SUM, world);
+  const friction::ForceCheck r = friction::compare_forces(ours, engine, checked);
+  char line[600];
+  std::snprintf(line, sizeof line,
+                "compute dissipation %s: check_forces at step %ld: %ld grains, the largest difference from %s's "
+                "force %.3g of the largest force (%.4g; tolerance %.0e)",
+                id, static_cast<long>(update->ntimestep), r.checked, seam_->engine_name(), r.worst, r.scale,
+                friction::kForceCheckTolerance);
+  if (comm->me == 0) {
+    if (screen) std::fprintf(screen, "%s\n", line);
+    if (logfile) std::fprintf(logfile, "%s\n", line);
+  }
+  if (!r.passed()) {
+    std::snprintf(line, sizeof line,
+                  "check_forces: on grain %ld the re-evaluated force (%.10g %.10g %.10g) differs from %s's "
+                  "(%.10g %.10g %.10g) by %.3g of the largest force: the pair style or a wall uses a law or a setting "
+                  "this compute does not model (or declares otherwise: keywords tangential_damping, limitForce, "
+                  "limit_damping), and its dissipation columns are not those of the run",
+                  r.worst_tag, r.ours[0], r.ours[1], r.ours[2], seam_->engine_name(), r.engine[0], r.engine[1],
+                  r.engine[2], r.worst);
+    fail(line);
+  }
+}
