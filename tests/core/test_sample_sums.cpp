@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/force_check.h"
 #include "core/sample_sums.h"
 
 using namespace friction;
@@ -164,4 +165,26 @@ TEST(SampleSums, Stage1RoundTrip) {
   EXPECT_EQ(back.bottom_grains.vx_sum, -4.0);
   EXPECT_EQ(back.n_contacts, 7.0);
   EXPECT_EQ(back.gran_walls.power_in, 0.25);
+}
+
+TEST(ForceCheck, WorstGrainRelativeToTheLargestForce) {
+  // three grains (tags 1..3), the third not compared; grain 2 is off by 1e-6 of the largest force (|f| = 5)
+  const std::vector<double> engine = {3, 4, 0, 0, 1, 0, 100, 0, 0};
+  std::vector<double> ours = engine;
+  ours[4] += 5e-6;
+  ours[6] = -100;  // not compared
+  const std::vector<double> checked = {1, 1, 0};
+  const ForceCheck r = compare_forces(ours, engine, checked);
+  EXPECT_EQ(r.checked, 2);
+  EXPECT_DOUBLE_EQ(r.scale, 5.0);
+  EXPECT_NEAR(r.worst, 1e-6, 1e-12);
+  EXPECT_EQ(r.worst_tag, 2);
+  EXPECT_FALSE(r.passed());
+  ours[4] = engine[4] + 5e-10;  // 1e-10 of the largest force: round-off
+  EXPECT_TRUE(compare_forces(ours, engine, checked).passed());
+  ours[0] = std::nan("");  // a NaN is the worst
+  const ForceCheck n = compare_forces(ours, engine, checked);
+  EXPECT_FALSE(n.passed());
+  EXPECT_EQ(n.worst_tag, 1);
+  EXPECT_TRUE(compare_forces({}, {}, {}).passed());  // nothing to compare
 }
