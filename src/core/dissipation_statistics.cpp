@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "output_layout.h"
@@ -36,16 +37,8 @@ int count_of(double x, int limit) {
 }
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
+  std::istringstream words(s);
+  for (std::string w; words >> w;) out.push_back(w);
   return out;
 }
 std::string joined(const std::vector<std::string>& keys) {

@@ -131,47 +131,38 @@ void SecondStageSums::add_grain(double y, double mass, double radius, const doub
   m.to_array(p + kRawMomentum);
 }
 
+// The parts of the flat form, in order: one list for size, to_array and from_array.
+std::vector<SecondStageSums::Part> SecondStageSums::parts() const {
+  static_assert(sizeof(SlopeSums) == kSlopeFields * sizeof(double), "SlopeSums: doubles only");
+  static_assert(sizeof(MomentumSums) == kMom * sizeof(double), "MomentumSums: doubles only");
+  auto* self = const_cast<SecondStageSums*>(this);
+  return {{self->rates_, kRates},
+          {self->slab_lf_, kTensor},
+          {self->layer_extra_, kTensor},
+          {&self->slope_.n, kSlopeFields},
+          {reinterpret_cast<double*>(self->kin_all_.data()), kin_all_.size() * kMom},
+          {reinterpret_cast<double*>(self->kin_edge_.data()), kin_edge_.size() * kMom},
+          {self->profile_.data(), profile_.size()}};
+}
+
 int SecondStageSums::size() const {
-  return kRates + 2 * kTensor + kSlopeFields + 2 * g_.kinetic_bins.n * kMom + static_cast<int>(profile_.size());
+  std::size_t n = 0;
+  for (const Part& p : parts()) n += p.n;
+  return static_cast<int>(n);
 }
 
 void SecondStageSums::to_array(double* out) const {
-  double* o = out;
-  std::memcpy(o, rates_, sizeof(rates_));
-  o += kRates;
-  std::memcpy(o, slab_lf_, sizeof(slab_lf_));
-  o += kTensor;
-  std::memcpy(o, layer_extra_, sizeof(layer_extra_));
-  o += kTensor;
-  const double slope[kSlopeFields] = {slope_.n, slope_.y, slope_.vx, slope_.yy, slope_.yvx};
-  std::memcpy(o, slope, sizeof(slope));
-  o += kSlopeFields;
-  const int nkin = g_.kinetic_bins.n;
-  for (int b = 0; b < nkin; ++b) {
-    kin_all_[b].to_array(o + b * kMom);
-    kin_edge_[b].to_array(o + (nkin + b) * kMom);
+  for (const Part& p : parts()) {
+    std::memcpy(out, p.data, p.n * sizeof(double));
+    out += p.n;
   }
-  o += 2 * nkin * kMom;
-  std::memcpy(o, profile_.data(), profile_.size() * sizeof(double));
 }
 
 void SecondStageSums::from_array(const double* in) {
-  const double* p = in;
-  std::memcpy(rates_, p, sizeof(rates_));
-  p += kRates;
-  std::memcpy(slab_lf_, p, sizeof(slab_lf_));
-  p += kTensor;
-  std::memcpy(layer_extra_, p, sizeof(layer_extra_));
-  p += kTensor;
-  slope_ = {p[0], p[1], p[2], p[3], p[4]};
-  p += kSlopeFields;
-  const int nkin = g_.kinetic_bins.n;
-  for (int b = 0; b < nkin; ++b) {
-    kin_all_[b] = MomentumSums::from_array(p + b * kMom);
-    kin_edge_[b] = MomentumSums::from_array(p + (nkin + b) * kMom);
+  for (const Part& p : parts()) {
+    std::memcpy(p.data, in, p.n * sizeof(double));
+    in += p.n;
   }
-  p += 2 * nkin * kMom;
-  std::memcpy(profile_.data(), p, profile_.size() * sizeof(double));
 }
 
 ContactSums SecondStageSums::contacts() const {

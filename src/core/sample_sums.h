@@ -66,6 +66,11 @@ class SecondStageSums {
   double profile_slope() const { return slope_.slope(); }
 
  private:
+  struct Part {
+    double* data;
+    std::size_t n;
+  };
+  std::vector<Part> parts() const;  // the flat form's parts, in order
   SampleGeometry g_;
   bool fractions_;
   int nprof_;

@@ -71,7 +71,8 @@ DissipationSeam::Law LammpsDissipationSeam::init_contact_law(const friction::Dis
          "; on LAMMPS the compute reads it from the pair style: drop the keyword or make them agree");
   for (int k = 0; k < modify->nfix; ++k)
     if (std::strcmp(modify->fix[k]->style, "freeze") == 0 || modify->fix[k]->rigid_flag)
-      fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
+      fail(std::string("fix ") + modify->fix[k]->id + " (" + modify->fix[k]->style + "): frozen grains and rigid "
+           "bodies change the contact law's effective mass; not supported");
   for (int k = 0; k < modify->nfix && !e.history; ++k)
     if (std::strcmp(modify->fix[k]->style, "NEIGH_HISTORY") == 0) {
       auto* h = static_cast<FixNeighHistory*>(modify->fix[k]);

@@ -65,25 +65,28 @@ void register_styles(LAMMPS_NS::LAMMPS* lmp) {
 }  // namespace friction
 
 #ifdef FRICTION_LAMMPS_PLUGIN
+namespace {
+// Each style of a table through LAMMPS' register function.
+template <class Style, std::size_t N>
+void register_all(const Style (&table)[N], const char* style, lammpsplugin_t& plugin, lammpsplugin_regfunc reg,
+                  void* lmp) {
+  for (const Style& s : table) {
+    plugin.style = style;
+    plugin.name = s.name;
+    plugin.info = s.info;
+    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2*>(s.create);
+    reg(&plugin, lmp);
+  }
+}
+}  // namespace
+
 extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
-  const auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
   lammpsplugin_t plugin;
   plugin.version = FRICTION_LAMMPS_PLUGIN;  // the LAMMPS_VERSION this library was built against
   plugin.author = "liggghts-friction";
   plugin.handle = handle;
-  for (const FixStyle& f : kFixes) {
-    plugin.style = "fix";
-    plugin.name = f.name;
-    plugin.info = f.info;
-    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2*>(f.create);
-    register_plugin(&plugin, lmp);
-  }
-  for (const ComputeStyle& c : kComputes) {
-    plugin.style = "compute";
-    plugin.name = c.name;
-    plugin.info = c.info;
-    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2*>(c.create);
-    register_plugin(&plugin, lmp);
-  }
+  const auto reg = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  register_all(kFixes, "fix", plugin, reg, lmp);
+  register_all(kComputes, "compute", plugin, reg, lmp);
 }
 #endif

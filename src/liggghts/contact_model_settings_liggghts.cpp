@@ -80,73 +80,83 @@ FRICTION_EXPOSE(NoHistoryDissipated, NoHistory, bool, dissipatedflag_)
 FRICTION_EXPOSE(SurfaceElastic, Surface, bool, elasticpotflag_)
 FRICTION_EXPOSE(SurfaceDissipated, Surface, bool, dissipatedflag_)
 
-// Reads one setting: a bool whose byte is neither 0 nor 1 is not a bool
-// where the headers put it (a build of LIGGGHTS laid out otherwise).
+using Out = friction_liggghts::ContactModelSettings;
+
+// One on/off setting of a model: its LIGGGHTS keyword and its member.
 template <class Model>
-bool read(const Model& m, bool Model::*p, const char* keyword, friction_liggghts::ContactModelSettings& out) {
-  unsigned char byte;
-  std::memcpy(&byte, &(m.*p), 1);
-  if (byte > 1) {
-    out.problem = std::string("setting '") + keyword + "' does not read as a bool (LIGGGHTS laid out otherwise)";
+struct Setting {
+  const char* keyword;
+  bool Model::*member;
+};
+
+// The model's settings into o; false (o.problem set) if a value does not
+// read as a bool where the headers put it, or the model's pointer to its
+// contact model (where it keeps one) is not `cm` (LIGGGHTS laid out otherwise).
+template <class Model, std::size_t N>
+bool read_settings(const Model& m, const Setting<Model> (&list)[N], ContactModelBase* Model::*back,
+                   const ContactModelBase* cm, const char* model, Out& o) {
+  if (back && m.*back != cm) {
+    o.problem = std::string("the ") + model + " model's pointer to its contact model is not where the headers put it";
     return false;
   }
-  out.settings.emplace_back(keyword, byte == 1);
+  for (const Setting<Model>& s : list) {
+    unsigned char byte;
+    std::memcpy(&byte, &(m.*(s.member)), 1);
+    if (byte > 1) {
+      o.problem = std::string("setting '") + s.keyword + "' does not read as a bool (LIGGGHTS laid out otherwise)";
+      return false;
+    }
+    o.settings.emplace_back(s.keyword, byte == 1);
+  }
   return true;
 }
-template <class Model>
-bool back_pointer(const Model& m, ContactModelBase* Model::*p, const ContactModelBase* cm, const char* model,
-                  friction_liggghts::ContactModelSettings& out) {
-  if (m.*p == cm) return true;
-  out.problem = std::string("the ") + model + " model's pointer to its contact model is not where the headers put it";
-  return false;
-}
 
-using Out = friction_liggghts::ContactModelSettings;
+// (computeElasticPotential and computeDissipatedEnergy are keywords of several
+// models: one setting, which LIGGGHTS propagates to every model that registers it)
 bool settings_of(const Hertz& m, const ContactModelBase* cm, Out& o) {
-  return back_pointer(m, member(HertzBack{}), cm, "normal", o) &&
-         read(m, member(HertzDamp{}), "tangential_damping", o) && read(m, member(HertzLimit{}), "limitForce", o) &&
-         read(m, member(HertzHeat{}), "heating_normal_hertz", o) &&
-         read(m, member(HertzHeatTrack{}), "heating_tracking", o) &&
-         read(m, member(HertzElastic{}), "computeElasticPotential", o) &&
-         read(m, member(HertzDissipated{}), "computeDissipatedEnergy", o) &&
-         read(m, member(HertzBonded{}), "disableNormalWhenBonded", o);
+  static const Setting<Hertz> list[] = {
+      {"tangential_damping", member(HertzDamp{})},        {"limitForce", member(HertzLimit{})},
+      {"heating_normal_hertz", member(HertzHeat{})},      {"heating_tracking", member(HertzHeatTrack{})},
+      {"computeElasticPotential", member(HertzElastic{})}, {"computeDissipatedEnergy", member(HertzDissipated{})},
+      {"disableNormalWhenBonded", member(HertzBonded{})}};
+  return read_settings(m, list, member(HertzBack{}), cm, "normal", o);
 }
-bool settings_of(const HertzStiffness& m, const ContactModelBase*, Out& o) {
-  return read(m, member(HertzStiffDamp{}), "tangential_damping", o) &&
-         read(m, member(HertzStiffLimit{}), "limitForce", o);
+bool settings_of(const HertzStiffness& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<HertzStiffness> list[] = {{"tangential_damping", member(HertzStiffDamp{})},
+                                                 {"limitForce", member(HertzStiffLimit{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* HertzStiffness::*>(nullptr), cm, "normal", o);
 }
 bool settings_of(const Hooke& m, const ContactModelBase* cm, Out& o) {
-  return back_pointer(m, member(HookeBack{}), cm, "normal", o) && read(m, member(HookeViscous{}), "viscous", o) &&
-         read(m, member(HookeDamp{}), "tangential_damping", o) && read(m, member(HookeLimit{}), "limitForce", o) &&
-         read(m, member(HookeKtToKn{}), "ktToKnUser", o) && read(m, member(HookeHeat{}), "heating_normal_hooke", o) &&
-         read(m, member(HookeHeatTrack{}), "heating_tracking", o) &&
-         read(m, member(HookeElastic{}), "computeElasticPotential", o) &&
-         read(m, member(HookeDissipated{}), "computeDissipatedEnergy", o) &&
-         read(m, member(HookeBonded{}), "disableNormalWhenBonded", o);
+  static const Setting<Hooke> list[] = {
+      {"viscous", member(HookeViscous{})},                {"tangential_damping", member(HookeDamp{})},
+      {"limitForce", member(HookeLimit{})},               {"ktToKnUser", member(HookeKtToKn{})},
+      {"heating_normal_hooke", member(HookeHeat{})},      {"heating_tracking", member(HookeHeatTrack{})},
+      {"computeElasticPotential", member(HookeElastic{})}, {"computeDissipatedEnergy", member(HookeDissipated{})},
+      {"disableNormalWhenBonded", member(HookeBonded{})}};
+  return read_settings(m, list, member(HookeBack{}), cm, "normal", o);
 }
-bool settings_of(const HookeStiffness& m, const ContactModelBase*, Out& o) {
-  return read(m, member(HookeStiffDamp{}), "tangential_damping", o) &&
-         read(m, member(HookeStiffAbsolute{}), "absolute_damping", o) &&
-         read(m, member(HookeStiffLimit{}), "limitForce", o) &&
-         read(m, member(HookeStiffElastic{}), "computeElasticPotential", o) &&
-         read(m, member(HookeStiffDissipated{}), "computeDissipatedEnergy", o);
+bool settings_of(const HookeStiffness& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<HookeStiffness> list[] = {
+      {"tangential_damping", member(HookeStiffDamp{})}, {"absolute_damping", member(HookeStiffAbsolute{})},
+      {"limitForce", member(HookeStiffLimit{})},        {"computeElasticPotential", member(HookeStiffElastic{})},
+      {"computeDissipatedEnergy", member(HookeStiffDissipated{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* HookeStiffness::*>(nullptr), cm, "normal", o);
 }
 bool settings_of(const History& m, const ContactModelBase* cm, Out& o) {
-  // (computeElasticPotential and computeDissipatedEnergy are also the normal
-  // model's keywords: one setting, registered by both models)
-  return back_pointer(m, member(HistoryBack{}), cm, "tangential", o) &&
-         read(m, member(HistoryHeat{}), "heating_tangential_history", o) &&
-         read(m, member(HistoryHeatTrack{}), "heating_tracking", o) &&
-         read(m, member(HistoryElastic{}), "computeElasticPotential", o) &&
-         read(m, member(HistoryDissipated{}), "computeDissipatedEnergy", o);
+  static const Setting<History> list[] = {
+      {"heating_tangential_history", member(HistoryHeat{})}, {"heating_tracking", member(HistoryHeatTrack{})},
+      {"computeElasticPotential", member(HistoryElastic{})}, {"computeDissipatedEnergy", member(HistoryDissipated{})}};
+  return read_settings(m, list, member(HistoryBack{}), cm, "tangential", o);
 }
-bool settings_of(const NoHistory& m, const ContactModelBase*, Out& o) {
-  return read(m, member(NoHistoryBonded{}), "disableTangentialWhenBonded", o) &&
-         read(m, member(NoHistoryDissipated{}), "computeDissipatedEnergy", o);
+bool settings_of(const NoHistory& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<NoHistory> list[] = {{"disableTangentialWhenBonded", member(NoHistoryBonded{})},
+                                            {"computeDissipatedEnergy", member(NoHistoryDissipated{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* NoHistory::*>(nullptr), cm, "tangential", o);
 }
-bool settings_of(const Surface& m, const ContactModelBase*, Out& o) {
-  return read(m, member(SurfaceElastic{}), "computeElasticPotential", o) &&
-         read(m, member(SurfaceDissipated{}), "computeDissipatedEnergy", o);
+bool settings_of(const Surface& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Surface> list[] = {{"computeElasticPotential", member(SurfaceElastic{})},
+                                          {"computeDissipatedEnergy", member(SurfaceDissipated{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* Surface::*>(nullptr), cm, "surface", o);
 }
 
 // A keyword registered by several models is one setting: keep its first value

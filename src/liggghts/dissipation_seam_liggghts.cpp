@@ -205,8 +205,16 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
   Law out;
   out.elastic_factor = friction::elastic_energy_factor(law.normal);
   out.name = std::string("model ") + friction::normal_law_name(law.normal);
-  if (pair->freeze_group_bit() || pair->fr_pair())
-    fail("fix freeze or rigid bodies change the contact law's effective mass; not supported");
+  if (pair->freeze_group_bit() || pair->fr_pair()) {
+    std::string which;  // the fixes the pair style took them from, by ID and style
+    for (int k = 0; k < modify->nfix; ++k) {
+      const Fix* fx = modify->fix[k];
+      if (std::strcmp(fx->style, "freeze") == 0 || fx->rigid_flag || (pair->fr_pair() && fx == (const Fix*)pair->fr_pair()))
+        which += std::string(which.empty() ? "" : ", ") + "fix " + fx->id + " (" + fx->style + ")";
+    }
+    fail((which.empty() ? std::string("fix freeze or rigid bodies") : which) +
+         ": frozen grains and rigid bodies change the contact law's effective mass; not supported");
+  }
   ntypes_ = atom->ntypes;
   params_ = type_pair_laws(modify, force, ntypes_, law, fail);
   // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)

@@ -37,7 +37,7 @@ DISS_CASES = [
     ("unknown wall fix", "compute d flow dissipation wall nosuch", "keyword 'wall': fix 'nosuch' does not exist"),
     ("wall fix of another style", "compute d flow dissipation wall integ", "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
     ("group with the walls", "compute d all dissipation wall walls", "grains of the walls"),
-    ("fix freeze", "fix fr bot freeze\n" + C, "fix freeze or rigid bodies"),
+    ("fix freeze", "fix fr bot freeze\n" + C, "fix fr (freeze): frozen grains and rigid bodies"),
 ]
 
 checks = h.Checks("test_lammps_bad_input")

@@ -14,6 +14,7 @@ CASES = [
     ("bad on/off", C + " tangential_damping maybe" + USE, "keyword 'tangential_damping': expected 'on' or 'off'"),
     ("unknown wall fix", C + " wall nosuch" + USE, "keyword 'wall': fix 'nosuch' does not exist"),
     ("wall fix of another style", C + " wall integ" + USE, "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
+    ("fix freeze", "fix fr bot freeze\n" + C + USE, "fix fr (freeze): frozen grains and rigid bodies"),
 ]
 
 checks = harness.Checks("test_dissipation_bad_input")
