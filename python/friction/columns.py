@@ -51,18 +51,40 @@ WALL_KEYS = [c.key for c in WALL]
 PROFILE_KEYS = [c.key for c in PROFILE]
 
 
-def diss_index(key, std=False):
-    """c_ID[n] of a compute dissipation column (1-based): diss_index("nc") -> 22."""
-    if key in DISS_MEANS:
-        return DISS_MEANS.index(key) + 1 + (len(DISS_MEANS) if std else 0)
-    if std:
-        raise KeyError(f"{key} has no standard deviation column")
-    return 2 * len(DISS_MEANS) + DISS_EXTRAS.index(key) + 1
+def _layout1_counts():
+    """Layout 1's per-sample and extra counts, from src/core/output_layout.h (the C++ rule's constants)."""
+    text = open(os.path.join(CORE, "output_layout.h")).read()
+    get = lambda name: int(re.search(rf"{name} = (\d+);", text).group(1))  # noqa: E731
+    return get("kLayout1Samples"), get("kLayout1Extras")
 
 
 def diss_vector_keys():
-    """Every entry of the vector in order: means, '<key>_std', extras."""
-    return DISS_MEANS + [k + "_std" for k in DISS_MEANS] + DISS_EXTRAS
+    """Every entry of the full vector in its published order (src/core/output_layout.h):
+    layout 1 (the means of its per-sample quantities, their '<key>_std', its extras),
+    then every later entry of dissipation_columns.def in file order (a per-sample
+    quantity as its mean and '<key>_std', an extra as its value)."""
+    n_samples, n_extras = _layout1_counts()
+    keys = DISS_MEANS[:n_samples] + [k + "_std" for k in DISS_MEANS[:n_samples]] + DISS_EXTRAS[:n_extras]
+    samples, extras = 0, 0
+    for c in _DISS:  # file order
+        if c.kind == "DISS_SAMPLE":
+            samples += 1
+            if samples > n_samples:
+                keys += [c.key, c.key + "_std"]
+        else:
+            extras += 1
+            if extras > n_extras:
+                keys.append(c.key)
+    return keys
+
+
+def diss_index(key, std=False):
+    """c_ID[n] of a compute dissipation column of the full vector (1-based): diss_index("nc") -> 22."""
+    keys = diss_vector_keys()
+    name = key + "_std" if std else key
+    if std and key not in DISS_MEANS:
+        raise KeyError(f"{key} has no standard deviation column")
+    return keys.index(name) + 1
 
 
 def wall_index(key):

@@ -86,6 +86,23 @@ for top in ("inputs", "tests", "benchmarks", "tools", "python", "studies", "docs
 check(not hits, "no literal c_diss[N] or f_walls[N] (full-layout positions) outside generated files" +
       (": " + ", ".join(hits) if hits else ""))
 
+# the Python side's order (columns.diss_vector_keys, WALL_KEYS, PROFILE_KEYS) starts with the frozen layout 1
+# (tests/core/layout1_keys.txt; test_output_layout checks the C++ side against the same file)
+sections, name = {}, None
+for line in open(os.path.join(ROOT, "tests", "core", "layout1_keys.txt")):
+    line = line.strip()
+    if line.startswith("["):
+        name = line
+        sections[name] = []
+    elif line and not line.startswith("#"):
+        sections[name].append(line)
+for name, keys in (("[compute dissipation vector]", columns.diss_vector_keys()),
+                   ("[compute dissipation profile]", columns.PROFILE_KEYS),
+                   ("[fix pressure/wall vector]", columns.WALL_KEYS)):
+    frozen = sections.get(name, [])
+    check(frozen and keys[:len(frozen)] == frozen, f"python/friction/columns.py's {name[1:-1]} starts with layout 1 "
+                                                   f"({len(frozen)} keys)")
+
 for doc, keys in (("docs/compute-dissipation.md", columns.diss_vector_keys()),
                   ("docs/fix-pressure-wall.md", columns.WALL_KEYS)):
     path = os.path.join(ROOT, doc)
