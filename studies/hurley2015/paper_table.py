@@ -2,19 +2,28 @@
 """Every number the paper states, against ours from two sweep tables, with
 one-sigma errors (friction.fits; steady points only).
 
-  tools/friction studies/hurley2015/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv [--md out.md]
+  tools/friction studies/hurley2015/paper_table.py --ds1 results/ds1-fast.csv --ds2 results/ds2-fast.csv \
+      [--paper-size TABLE ...] [--md out.md | --summary]
+
+The output is one table, quantity | paper | ours ± sigma | verdict, each
+verdict followed by the number [n] of its cause, and the causes below it as
+numbered notes (- [n] ...), numbered in the rows' order; a row without a
+cause (the parameters the paper does not give) has no number. --summary
+prints the condensed table of docs/results.md instead: DS1 and DS2 side by
+side with the same verdicts (without their distances) and the same notes,
+numbered as in the full table.
 
 Rows: quasi-static phi (phi_max of Eq. 11) and Z (the lowest-I points and
 Z1 + Z2/b of Eq. 10); the exponents of <Gamma_n>/Gamma~ and <Gamma_s>/Gamma~
 over I >= 0.05 and over the paper's whole range; the two slopes of Z phi / I
 and their crossing; the Jop fit against Jop et al.'s glass beads; the I below
 which DS1 and DS2 agree in mu; Eq. 10 and 11 parameters (the paper gives
-none). The verdict column compares each number with the paper's within 2
+none). The verdict compares each number with the paper's within 2
 of our standard errors plus the precision the paper states it with (PAPER_TOL:
 "~0.59" is taken as 0.59 ± 0.01); it says "range incomplete" where our lowest
 steady I is above the paper's quasi-static end (I < 0.005).
 
-The cause column gives measured terms, not guesses:
+The causes give measured terms, not guesses:
 - preset: with --paper-size TABLE (DS1 points of the `paper` preset, 10,000
   grains), the same number taken from our table and from the paper-size one
   at the points both ran, cheap minus paper-size, with its error. Levels
@@ -31,7 +40,7 @@ The cause column gives measured terms, not guesses:
   points' I range, which it names.
 - definition: for phi, the paper's "maximum quasi-static value" is a measured
   plateau, our row's number the intercept of the linear Eq. 11 over all I;
-  the cause column gives the measured phi at our lowest I against 0.59;
+  the cause gives the measured phi at our lowest I against 0.59;
   for the exponents, the local exponent at each end of the range (fits over
   I <= 0.03 and I >= 0.3): the rates are not one power law, so one exponent
   depends on the range fitted, which the paper does not give.
@@ -48,8 +57,10 @@ one line naming the file; a row with a non-finite needed number (NaN, inf)
 or I <= 0 is left out with a warning naming it.
 """
 import argparse
+import collections
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -100,16 +111,22 @@ def ok(f):
     return not isinstance(f, fits.FitError)
 
 
-def failed_row(quantity, paper, f):
-    return (quantity, paper, "-", f"fit failed: {f}", "-")
+# One row of the table: what rows() gives, and the key summary() finds it by
+# (dataset "DS1", "DS2" or None for a row of both; key one of ROW_KEYS).
+Row = collections.namedtuple("Row", "quantity paper ours verdict cause dataset key")
+ROW_KEYS = ("phi", "Z", "gn_norm", "gs_norm", "slopes", "jop", "eq10", "eq11", "limit")
 
 
-def attempt(out, quantity, paper, fit, *args):
+def failed_row(quantity, paper, f, dataset=None, key=None):
+    return Row(quantity, paper, "-", f"fit failed: {f}", "-", dataset, key)
+
+
+def attempt(out, quantity, paper, fit, *args, dataset=None, key=None):
     """The fit's (params, errors), or None after adding its failed row to out."""
     f = fitted(fit, *args)
     if ok(f):
         return f["params"], f["errors"]
-    out.append(failed_row(quantity, paper, f))
+    out.append(failed_row(quantity, paper, f, dataset, key))
     return None
 
 
@@ -289,7 +306,7 @@ def preset_terms(cheap, ref):
 
 
 def cause(term, value, err, paper, tol, proxy=""):
-    """The cause column: the measured preset term, and whether it can account
+    """A row's cause (its note): the measured preset term, and whether it can account
     for a difference from the paper."""
     if term is None:
         return "preset term not measured (no paper-size points)"
@@ -304,6 +321,7 @@ def cause(term, value, err, paper, tol, proxy=""):
     return text + (": can account for the difference" if can else f": not the preset (difference {d:+.3g})")
 
 
+ALL_I = "over all I: "  # the exponent rows' verdict is that of the fit over all I
 LOW_END, HIGH_END = 0.03, 0.3  # the two ends of the range where the local exponent is taken
 
 
@@ -323,8 +341,20 @@ def curvature(I, y, err):
     return "definition (fit range): the local exponent runs from " + " to ".join(ends)
 
 
+def _join(*parts):
+    """A cause of several parts, '; '-joined, the parts without one ('-':
+    no paper-size table) left out; '-' when none is left."""
+    return "; ".join(p for p in parts if p and p != "-") or "-"
+
+
+def _named(k, text):
+    """'k: text', or '-' for a part without a cause."""
+    return "-" if text == "-" else f"{k}: {text}"
+
+
 def rows(d1, d2, ref=None):
-    """(quantity, paper, ours, verdict, cause) per number the paper states."""
+    """A Row (quantity, paper, ours, verdict, cause, dataset, key) per number
+    the paper states; cause "-" where there is none."""
     terms = preset_terms(d1, ref) if ref is not None else {}
     out = []
     for name, d in (("DS1", d1), ("DS2", d2)):
@@ -339,20 +369,21 @@ def rows(d1, d2, ref=None):
         lo = np.argmin(I)
         f = fitted(fits.solid_fraction, I, phi, pe)
         if not ok(f):
-            out.append(failed_row(f"quasi-static phi ({name})", "~0.59", f))
+            out.append(failed_row(f"quasi-static phi ({name})", "~0.59", f, name, "phi"))
         else:
             v, e = f["params"]["phi_max"], f["errors"]["phi_max"]
-            plateau = (f"definition: the measured phi at I = {I[lo]:.2g}, {phi[lo]:.4f}, "
-                       + verdict(phi[lo], pe[lo], 0.59, PAPER_TOL["phi"], I[lo]) + "; " + why("phi", v, e, 0.59,
-                                                                                         PAPER_TOL["phi"]))
-            out.append((f"quasi-static phi ({name})", "~0.59",
-                        pm(v, e, ".4f") + f" (Eq. 11 intercept); phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
-                        verdict(v, e, 0.59, PAPER_TOL["phi"], I[lo]), plateau))
+            plateau = _join(f"definition: the measured phi at I = {I[lo]:.2g}, {phi[lo]:.4f}, "
+                            + verdict(phi[lo], pe[lo], 0.59, PAPER_TOL["phi"], I[lo]),
+                            why("phi", v, e, 0.59, PAPER_TOL["phi"]))
+            out.append(Row(f"quasi-static phi ({name})", "~0.59",
+                           pm(v, e, ".4f") + f" (Eq. 11 intercept); phi at I = {I[lo]:.2g}: {phi[lo]:.4f}",
+                           verdict(v, e, 0.59, PAPER_TOL["phi"], I[lo]), plateau, name, "phi"))
         f = fitted(fits.coordination, I, Z, ze)
         zq = f"Z1 + Z2/b = {f['params']['Z1'] + f['params']['Z2'] / f['params']['b']:.2f}" if ok(f) else \
             f"Z1 + Z2/b: fit failed ({f})"
-        out.append((f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}",
-                    verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo]), why("Z", Z[lo], ze[lo], 4.0, PAPER_TOL["Z"])))
+        out.append(Row(f"quasi-static Z ({name})", "~4", f"{Z[lo]:.2f} at I = {I[lo]:.2g}; {zq}",
+                       verdict(Z[lo], ze[lo], 4.0, PAPER_TOL["Z"], I[lo]), why("Z", Z[lo], ze[lo], 4.0, PAPER_TOL["Z"]),
+                       name, "Z"))
         for col, paper in (("gn_norm", "2.4"), ("gs_norm", "1.87")):
             Ic, y, ye = steady(d, "I", col, col + "_err")
             parts, whole = [], None
@@ -366,46 +397,47 @@ def rows(d1, d2, ref=None):
                 else:
                     parts.append(f"fit failed ({label}: {f})")
             a, ae = (whole["params"]["alpha"], whole["errors"]["alpha"]) if whole else (float("nan"), 0.0)
-            out.append((f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
-                        "over all I: " + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole
-                        else "fit failed over all I",
-                        (curvature(Ic, y, ye) + "; " if whole else "")
-                        + (why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]) if whole else "-")))
+            out.append(Row(f"<Gamma_{col[1]}>/Gamma~ exponent ({name})", paper, "; ".join(parts) or "-",
+                           ALL_I + verdict(a, ae, float(paper), PAPER_TOL[col[:2]], Ic.min()) if whole
+                           else "fit failed over all I",
+                           _join(curvature(Ic, y, ye), why(col[:2], a, ae, float(paper), PAPER_TOL[col[:2]]))
+                           if whole else "-", name, col))
         got = attempt(out, f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1", fits.two_slopes,
-                      *steady(d, "I", "zphi_over_i", "zphi_over_i_err"))
+                      *steady(d, "I", "zphi_over_i", "zphi_over_i_err"), dataset=name, key="slopes")
         if got:
             p, e = got
             checks = (("s1", -1.0), ("s2", -2.0), ("Ic", 0.1))
-            out.append((f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
-                        f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
-                        f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-",
-                        "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks if k in p),
-                        "; ".join(f"{k}: {why(k, p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks[:2] if k in p)))
+            out.append(Row(f"Z phi/I slopes, crossing ({name})", "-1, -2, I ~ 0.1",
+                           f"{pm(p['s1'], e['s1'], '.2f')}, {pm(p['s2'], e['s2'], '.2f')}, "
+                           f"I_c = {pm(p['Ic'], e['Ic'], '.3f')}" if "Ic" in p else "-",
+                           "; ".join(f"{k} {verdict(p[k], e[k], v, PAPER_TOL[k])}" for k, v in checks if k in p),
+                           _join(*(_named(k, why(k, p[k], e[k], v, PAPER_TOL[k])) for k, v in checks[:2] if k in p)),
+                           name, "slopes"))
         got = attempt(out, f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279", fits.jop,
-                      *steady(d, "I", "mu7_of_means", "mu7_of_means_err"))
+                      *steady(d, "I", "mu7_of_means", "mu7_of_means_err"), dataset=name, key="jop")
         if got:
             p, e = got
             checks = (("mu1", 0.38), ("mu2", 0.64), ("I0", 0.279))
-            out.append((f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
-                        f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}",
-                        "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in checks),
-                        "physics: other grains (Jop et al.'s glass beads, the paper's comparison); "
-                        + "; ".join(f"{k}: {why(k, p[k], e[k], v, 0.0)}" for k, v in checks[:2])))
-        for quantity, fit, args, shown in ((f"Eq. 10 Z1, Z2, b ({name})", fits.coordination, (I, Z, ze),
-                                            (("Z1", ".2f"), ("Z2", ".3f"), ("b", ".3f"))),
-                                           (f"Eq. 11 phi_max, m ({name})", fits.solid_fraction, (I, phi, pe),
-                                            (("phi_max", ".4f"), ("m", ".3f")))):
+            out.append(Row(f"Jop fit mu1, mu2, I0 ({name})", "glass beads (Jop et al.): 0.38, 0.64, 0.279",
+                           f"{pm(p['mu1'], e['mu1'])}, {pm(p['mu2'], e['mu2'])}, {pm(p['I0'], e['I0'])}",
+                           "; ".join(f"{k} {verdict(p[k], e[k], v, 0.0)}" for k, v in checks),
+                           _join("physics: other grains (Jop et al.'s glass beads, the paper's comparison)",
+                                 *(_named(k, why(k, p[k], e[k], v, 0.0)) for k, v in checks[:2])), name, "jop"))
+        for key, quantity, fit, args, shown in (("eq10", f"Eq. 10 Z1, Z2, b ({name})", fits.coordination, (I, Z, ze),
+                                                 (("Z1", ".2f"), ("Z2", ".3f"), ("b", ".3f"))),
+                                                ("eq11", f"Eq. 11 phi_max, m ({name})", fits.solid_fraction,
+                                                 (I, phi, pe), (("phi_max", ".4f"), ("m", ".3f")))):
             f = fitted(fit, *args)
-            out.append(failed_row(quantity, "not given", f) if not ok(f) else (
+            out.append(failed_row(quantity, "not given", f, name, key) if not ok(f) else Row(
                 quantity, "not given", ", ".join(pm(f["params"][k], f["errors"][k], spec) for k, spec in shown),
-                "-", "-"))
+                "-", "-", name, key))
     lim = agreement_limit(d1, d2)
     loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
-    out.append(("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g} (2 sigma or 2 %)",
-                verdict(lim, 0.0, 0.4, PAPER_TOL["limit"]),
-                f"definition (the paper's \"similar\" is not quantified): within {SIMILAR:.0%} below I = {loose:.3g}, "
-                + verdict(loose, 0.0, 0.4, PAPER_TOL["limit"])
-                + ("; preset term not measured (no paper-size DS2 points)" if terms else "")))
+    out.append(Row("DS1 and DS2 agree in mu below I", "~0.4", f"{lim:.3g} (2 sigma or 2 %)",
+                   verdict(lim, 0.0, 0.4, PAPER_TOL["limit"]),
+                   f"definition (the paper's \"similar\" is not quantified): within {SIMILAR:.0%} below I = {loose:.3g}, "
+                   + verdict(loose, 0.0, 0.4, PAPER_TOL["limit"])
+                   + ("; preset term not measured (no paper-size DS2 points)" if terms else ""), None, "limit"))
     return out
 
 
@@ -417,9 +449,53 @@ def _exponent(I, y, e, k):
     return pm(f["params"]["alpha"], f["errors"]["alpha"], ".2f") if ok(f) else "fit-failed"
 
 
-def summary(d1, d2):
+def footnoted(table):
+    """The rows' causes as numbered notes: [(row, n)], n None for a row
+    without a cause ("-"), and [(n, cause)]; numbered 1, 2, ... in the rows'
+    order, so that the full table and summary() number them alike."""
+    marked, notes = [], []
+    for r in table:
+        if r.cause and r.cause != "-":
+            notes.append((len(notes) + 1, r.cause))
+            marked.append((r, len(notes)))
+        else:
+            marked.append((r, None))
+    return marked, notes
+
+
+def brief(v):
+    """A verdict without its distances ('differs by -0.207 (8 sigma)' ->
+    'differs (8 sigma)'; the full table and the notes keep them) and
+    without the exponent rows' 'over all I: ' (summary() says it in the row)."""
+    return re.sub(r" by [+-]?[0-9.]+(e[+-]?[0-9]+)?", "", v.removeprefix(ALL_I))
+
+
+def mark(text, n):
+    """A verdict with its note's number: 'agrees [3]'."""
+    return text if n is None else f"{text} [{n}]"
+
+
+def notes_text(notes):
+    """The numbered notes below a table: one line each, '- [n] cause'."""
+    return "".join(f"- [{n}] {c}\n" for n, c in notes)
+
+
+def table_md(d1, d2, ref=None):
+    """The table: quantity | paper | ours ± sigma | verdict [n], then the
+    causes as the numbered notes [n] (rows(); a row without a cause has no
+    number)."""
+    marked, notes = footnoted(rows(d1, d2, ref))
+    text = "| quantity | paper | ours ± sigma | verdict |\n|---|---|---|---|\n"
+    text += "".join(f"| {r.quantity} | {r.paper} | {r.ours} | {mark(r.verdict, n)} |\n" for r, n in marked)
+    return text + ("\nCauses (measured):\n\n" + notes_text(notes) if notes else "")
+
+
+def summary(d1, d2, ref=None):
     """The condensed side-by-side table of docs/results.md: paper, DS1, DS2
-    (the same fits as rows(), one column per data set)."""
+    (the same fits as rows(), one column per data set), and a verdict column
+    with rows()' verdicts for DS1 and DS2 (brief()) and the numbers of their
+    notes, which follow the table (numbered as in the full table when given
+    the same tables)."""
     cols = []
     for d in (d1, d2):
         I, phi, pe, Z, ze = steady(d, "I", "phi", "phi_err", "Z", "Z_err")
@@ -427,6 +503,7 @@ def summary(d1, d2):
         if len(I):
             lo = np.argmin(I)
             c["phi"] = f"{phi[lo]:.3f} (I = {I[lo]:.2g})"
+            c["phi_lowest_verdict"] = verdict(phi[lo], pe[lo], 0.59, PAPER_TOL["phi"], I[lo])
             c["Z"] = f"{Z[lo]:.2f}"
             f = fitted(fits.solid_fraction, I, phi, pe)
             c["phi_max"] = pm(f["params"]["phi_max"], f["errors"]["phi_max"], ".4f") if ok(f) else f"fit failed: {f}"
@@ -450,21 +527,44 @@ def summary(d1, d2):
     loose = agreement_limit(d1, d2, rel=SIMILAR, nsig=None)
     if math.isfinite(lim) or math.isfinite(loose):
         cols[0]["limit"] = f"{lim:.3g} (2 sigma or 2 %); {loose:.3g} (within {SIMILAR:.0%})"
-    lines = [("phi at the lowest I (quasi-static)", "~0.59", "phi"),
-             ("Eq. 11 intercept phi_max", "", "phi_max"),
-             ("Z at the lowest I (quasi-static)", "~4", "Z"),
-             ("<Gamma_n>/Gamma~ exponent, all I done", "2.4", "gn_norm"),
-             ("<Gamma_s>/Gamma~ exponent, all I done", "1.87", "gs_norm"),
-             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_n", "", "gn_norm_inertial"),
-             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_s", "", "gs_norm_inertial"),
-             (f"local exponents, I <= {LOW_END:g} and I >= {HIGH_END:g}: Gamma_n", "", "gn_norm_ends"),
-             ("the same: Gamma_s", "", "gs_norm_ends"),
-             ("Z phi/I slopes, crossing", "-1, -2, ~0.1", "slopes"),
-             ("Jop fit mu1, mu2, I0", "(glass beads: 0.38, 0.64, 0.279)", "jop"),
-             ("DS1 ~ DS2 in mu below I", "~0.4", "limit")]
-    head = f"| | paper | DS1 {_preset(d1)} | DS2 {_preset(d2)} |\n|---|---|---|---|\n"
-    return head + "".join(f"| {q} | {p} | {cols[0].get(k, '-')} | {cols[1].get(k, '') if k != 'limit' else ''} |\n"
-                          for q, p, k in lines)
+    # (quantity, paper, cell key, the row of rows() whose verdict and note it shows)
+    lines = [("phi at the lowest I (quasi-static)", "~0.59", "phi", "phi"),
+             ("Eq. 11 intercept phi_max", "", "phi_max", "phi"),
+             ("Z at the lowest I (quasi-static)", "~4", "Z", "Z"),
+             ("<Gamma_n>/Gamma~ exponent, all I done", "2.4", "gn_norm", "gn_norm"),
+             ("<Gamma_s>/Gamma~ exponent, all I done", "1.87", "gs_norm", "gs_norm"),
+             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_n", "", "gn_norm_inertial", None),
+             (f"the same over I >= {INERTIAL_MIN_I:g}: Gamma_s", "", "gs_norm_inertial", None),
+             (f"local exponents, I <= {LOW_END:g} and I >= {HIGH_END:g}: Gamma_n", "", "gn_norm_ends", None),
+             ("the same: Gamma_s", "", "gs_norm_ends", None),
+             ("Z phi/I slopes, crossing", "-1, -2, ~0.1", "slopes", "slopes"),
+             ("Jop fit mu1, mu2, I0", "(glass beads: 0.38, 0.64, 0.279)", "jop", "jop"),
+             ("DS1 ~ DS2 in mu below I", "~0.4", "limit", "limit")]
+    marked, notes = footnoted(rows(d1, d2, ref))
+    by_key = {(r.dataset, r.key): (r, n) for r, n in marked}
+    cited = set()
+
+    def judged(key, cell):
+        """The verdict cell: rows()' verdict of each data set (the phi plateau's
+        from the lowest point, as in its note) with its note's number."""
+        if key is None:
+            return ""
+        parts = []
+        for name, c in (("DS1", cols[0]), ("DS2", cols[1])):
+            r, n = by_key.get((name if key != "limit" else None, key), (None, None))
+            if r is None or (key == "limit" and name == "DS2"):
+                continue
+            v = c.get("phi_lowest_verdict", r.verdict) if cell == "phi" else r.verdict
+            cited.add(n)
+            parts.append(("" if key == "limit" else f"{name}: ") + mark(brief(v), n))
+        return "; ".join(parts)
+
+    head = f"| | paper | DS1 {_preset(d1)} | DS2 {_preset(d2)} | verdict |\n|---|---|---|---|---|\n"
+    text = head + "".join(f"| {q} | {p} | {cols[0].get(k, '-')} | {cols[1].get(k, '') if k != 'limit' else ''} "
+                          f"| {judged(key, k)} |\n" for q, p, k, key in lines)
+    shown = [(n, c) for n, c in notes if n in cited]
+    return text + ("\nCauses (measured; the same numbers as in the full table):\n\n" + notes_text(shown)
+                   if shown else "")
 
 
 def _preset(d):
@@ -530,13 +630,12 @@ def main(argv=None):
         print(f"paper_table.py: {e}", file=sys.stderr)
         return 1
     if a.summary:
-        sys.stdout.write(summary(d1, d2))
+        sys.stdout.write(summary(d1, d2, ref))
         return 0
     text = (f"From `{os.path.relpath(a.ds1)}` and `{os.path.relpath(a.ds2)}` (steady points; one-sigma errors "
-            "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision):\n\n"
-            "| quantity | paper | ours | verdict | cause (measured) |\n|---|---|---|---|---|\n")
-    text += "".join(f"| {q} | {p} | {o} | {v} | {c} |\n" for q, p, o, v, c in rows(d1, d2, ref))
-    return emit(text, a.md)
+            "scaled by the reduced chi-square; verdict: within 2 of our errors plus the paper's stated precision; "
+            "[n]: its measured cause, below the table):\n\n")
+    return emit(text + table_md(d1, d2, ref), a.md)
 
 
 if __name__ == "__main__":

@@ -1,12 +1,19 @@
 """studies/hurley2015/paper_table.py: the verdict of a number against the paper's (within
 2 of our standard errors plus the precision the paper states it with), the
-measured preset terms of the cause column on synthetic tables with known
-offsets and exponents, and a table without rows (a sweep not started) is
-refused with one line naming it, not a traceback (test_table_readers: the
-other broken tables)."""
+measured preset terms of the causes on synthetic tables with known offsets
+and exponents; the table's layout (quantity | paper | ours ± sigma | verdict
+[n], the causes as numbered notes below it) with the verdicts and the notes
+of synthetic tables whose exponent differs from the paper's, once by a term
+the paper-size table accounts for and once not; --summary's verdicts and
+notes numbered as the full table's; the committed
+results/figures-fast/paper_table.md is what the script makes of the committed
+tables; and a table without rows (a sweep not started) is refused with one
+line naming it, not a traceback (test_table_readers: the other broken
+tables)."""
 import csv
 import math
 import os
+import re
 import tempfile
 
 import numpy as np
@@ -26,6 +33,9 @@ v = pt.verdict(0.56, 0.001, 0.59, 0.01)
 check(v.startswith("differs by -0.03") and "(30 sigma)" in v, f"outside: differs, with the distance in sigma ({v})")
 # the errors count: 0.56 +- 0.015 agrees (0.03 <= 0.04)
 check(pt.verdict(0.56, 0.015, 0.59, 0.01) == "agrees", "a larger error widens the band")
+# the band is 2 sigma, not more: 0.56 +- 0.01 against 0.59 (precision 0.005): 0.03 > 0.025, 3 sigma
+check(pt.verdict(0.56, 0.01, 0.59, 0.005) == "differs by -0.03 (3 sigma)", "3 sigma outside the precision: differs")
+check(pt.verdict(0.56, 0.01, 0.59, 0.015) == "agrees", "the paper's precision widens the band: 0.03 <= 0.035")
 check(pt.verdict(float("nan"), 0.1, 0.59, 0.01) == "-" and pt.verdict(None, 0.1, 0.59, 0.01) == "-",
       "no value (a failed fit): '-'")
 v = pt.verdict(0.585, 0.001, 0.59, 0.01, lowest_I=0.04)
@@ -171,7 +181,82 @@ check("-1.00, -2.00, 0.100" in lines["Z phi/I slopes, crossing"], "summary: slop
 check("0.350, 0.65, 0.30" in lines["Jop fit mu1, mu2, I0"], "summary: the Jop parameters of the table's own law")
 check("| 1 (2 sigma or 2 %); 1 (within 5%) |" in lines["DS1 ~ DS2 in mu below I"],
       "summary: identical sets agree up to the largest I")
-check(s.startswith("| | paper | DS1 x | DS2 x |"), "summary: the preset in the column heads")
+check(s.startswith("| | paper | DS1 x | DS2 x | verdict |"), "summary: the preset in the column heads")
+check(re.search(r"\| DS1: agrees \[\d+\]; DS2: agrees \[\d+\] \|$", lines["<Gamma_n>/Gamma~ exponent, all I done"])
+      and "| DS1: agrees; DS2: agrees |" in lines["Z at the lowest I (quasi-static)"],
+      "summary: the verdicts of both sets, numbered where they have a cause (no paper-size table: Z has none)")
+check("; -" not in s and "s1: -" not in s and "- [4] s1:" not in s,
+      f"no paper-size table: the causes say what was measured, no empty preset parts ({s.partition('Causes')[2][:300]})")
+
+# brief(): the summary's verdicts without their distances
+for full, short in (("over all I: differs by -0.207 (8 sigma)", "differs (8 sigma)"), ("agrees", "agrees"),
+                    ("differs by +0.1", "differs"), ("differs by -3.2e-05 (2 sigma)", "differs (2 sigma)"),
+                    ("mu1 differs by -0.0291 (20 sigma); I0 agrees", "mu1 differs (20 sigma); I0 agrees"),
+                    ("agrees; range incomplete (lowest I 0.04)", "agrees; range incomplete (lowest I 0.04)")):
+    check(pt.brief(full) == short, f"brief({full!r}) = {pt.brief(full)!r}, want {short!r}")
+
+# the table and its notes: DS1's Gamma_s exponent 1.5 against the paper's 1.87 (differs);
+# a paper-size table at three of its points with exponent 1.9 (term -0.4: of the
+# difference's sign and size, can account for it) or 1.1 (term +0.4: not the preset)
+
+
+def rates(d, alpha_s):
+    t = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in d.items()}
+    t["gs_norm"] = 0.3 * t["I"] ** alpha_s
+    t["gs_norm_err"] = 0.002 * t["gs_norm"]
+    return t
+
+
+def subset(d, k):
+    return {c: v[k] for c, v in d.items()}
+
+
+ds1 = rates(syn, 1.5)
+for ref_alpha, expect in ((1.9, "can account for the difference"), (1.1, "not the preset (difference -0.37)")):
+    ref = rates(subset(syn, np.array([2, 6, 10])), ref_alpha)
+    table = pt.rows(ds1, syn, ref)
+    md = pt.table_md(ds1, syn, ref)
+    head, _, notes = md.partition("\nCauses (measured):\n\n")
+    trows = [ln for ln in head.splitlines()[2:] if ln.startswith("| ")]
+    note = dict(re.findall(r"^- \[(\d+)\] (.*)$", notes, re.M))
+    check(head.startswith("| quantity | paper | ours ± sigma | verdict |\n|---|---|---|---|\n")
+          and len(trows) == len(table), f"one table of {len(table)} rows, four columns ({head.splitlines()[0]})")
+    marks = [re.search(r" \[(\d+)\] \|$", ln) for ln in trows]
+    numbered = [m.group(1) for m in marks if m]
+    check(numbered == [str(n) for n in range(1, len(note) + 1)] and sorted(note, key=int) == numbered,
+          f"the notes numbered 1 .. {len(note)} in the rows' order, one per row with a cause ({numbered})")
+    check(all(bool(m) == (r.cause != "-") and (not m or note[m.group(1)] == r.cause) for m, r in zip(marks, table)),
+          "each row's note is its cause, word for word; a row without a cause has no number")
+    gs = next(ln for ln in trows if ln.startswith("| <Gamma_s>/Gamma~ exponent (DS1) |"))
+    n = re.search(r" \[(\d+)\] \|$", gs).group(1)
+    check(re.search(r"\| over all I: differs by -0\.37 \(\d+ sigma\) \[\d+\] \|$", gs) is not None
+          and note[n].endswith(expect) and f"preset term {1.5 - ref_alpha:+.3g} ± " in note[n],
+          f"Gamma_s 1.5 against 1.87, paper-size exponent {ref_alpha}: differs; its note '... {expect}' ({gs}; [{n}] "
+          f"{note[n][-110:]})")
+    check(re.search(r"\| <Gamma_s>/Gamma~ exponent \(DS2\) \| 1\.87 \| .* \| over all I: agrees \[\d+\] \|$",
+                    head, re.M) is not None, "DS2's exponent, 1.87: agrees")
+    s = pt.summary(ds1, syn, ref)
+    lines = {ln.split(" | ")[0].lstrip("| "): ln for ln in s.splitlines() if ln.startswith("| ")}
+    n2 = re.search(r"\| <Gamma_s>/Gamma~ exponent \(DS2\) .* \[(\d+)\] \|$", head, re.M).group(1)
+    check(re.search(rf"\| DS1: differs \(\d+ sigma\) \[{n}\]; DS2: agrees \[{n2}\] \|$",
+                    lines["<Gamma_s>/Gamma~ exponent, all I done"]) is not None,
+          f"summary: the same verdicts, numbered as the full table ({lines['<Gamma_s>/Gamma~ exponent, all I done']})")
+    snotes = dict(re.findall(r"^- \[(\d+)\] (.*)$", s, re.M))
+    cited = set(re.findall(r" \[(\d+)\]", s.partition("\nCauses")[0]))
+    check(set(snotes) == cited and all(note[k] == v for k, v in snotes.items()),
+          f"summary: the notes it cites, each the full table's of that number ({sorted(cited, key=int)})")
+
+# the committed table is what the script makes of the committed tables (only the layout may change by hand: none)
+res = os.path.join(commands.ROOT, "results")
+rc, out, err = commands.run(commands.study("paper_table", "--ds1", os.path.join(res, "ds1-fast.csv"),
+                                           "--ds2", os.path.join(res, "ds2-fast.csv"), "--paper-size",
+                                           os.path.join(res, "ds1-paper.csv"),
+                                           os.path.join(res, "ds1-paper-balances.csv")))
+with open(os.path.join(res, "figures-fast", "paper_table.md"), encoding="utf-8") as f:
+    committed = f.read()
+check(rc == 0 and out.partition("\n\n")[2] == committed.partition("\n\n")[2],
+      "results/figures-fast/paper_table.md is current (studies/hurley2015/make-results-fast.sh's command)"
+      + ("" if rc == 0 else f": {err.strip()[-200:]}"))
 
 # a table with the header only
 with tempfile.TemporaryDirectory() as tmp:
