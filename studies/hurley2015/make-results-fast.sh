@@ -45,7 +45,7 @@ if [[ $stages == *sweeps* ]]; then
   wait $p2 || echo "make-results-fast.sh: the DS2 sweep did not finish every point (runs/ds2-fast.out)"
   # at I >= 0.3 the grain gas breathes over tens of t_P and the walls' shear
   # relaxes over ~100 t_P: DS1's points there average over 300 t_P at least
-  # (docs/friction-measures.md, "Targets")
+  # (docs/friction-measures.md, "The walls")
   $friction sweep run ds1 --preset fast --np 1 --points 21,22,23,24,25 --min-tP 300 >> runs/ds1-fast.out 2>&1 \
     || echo "make-results-fast.sh: a DS1 point at I >= 0.3 was not continued to 300 t_P (runs/ds1-fast.out)"
   $friction state save ds1 --preset fast

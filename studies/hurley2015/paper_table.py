@@ -559,7 +559,7 @@ def summary(d1, d2, ref=None):
             parts.append(("" if key == "limit" else f"{name}: ") + mark(brief(v), n))
         return "; ".join(parts)
 
-    head = f"| | paper | DS1 {_preset(d1)} | DS2 {_preset(d2)} | verdict |\n|---|---|---|---|---|\n"
+    head = f"| quantity | paper | DS1 {_preset(d1)} | DS2 {_preset(d2)} | verdict |\n|---|---|---|---|---|\n"
     text = head + "".join(f"| {q} | {p} | {cols[0].get(k, '-')} | {cols[1].get(k, '') if k != 'limit' else ''} "
                           f"| {judged(key, k)} |\n" for q, p, k, key in lines)
     shown = [(n, c) for n, c in notes if n in cited]

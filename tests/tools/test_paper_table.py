@@ -165,7 +165,8 @@ check("too few points" in pt.curvature(Ib[5:], yb[5:], 0.01 * yb[5:]), "fewer th
 
 # summary(): the condensed table of docs/results.md carries the same fits
 Is = np.logspace(-3, 0, 13)
-syn = {"I": Is, "point": np.arange(13), "steady": np.ones(13), "phi": 0.58 - 0.14 * Is, "Z": 4.0 - Is,
+# (Z of the Eq. 10 form: a Z that form cannot follow makes each Eq. 10 fit run to its evaluation limit, seconds)
+syn = {"I": Is, "point": np.arange(13), "steady": np.ones(13), "phi": 0.58 - 0.14 * Is, "Z": -0.14 + 0.6 / (0.15 + Is),
        "mu7_of_means": 0.35 + 0.3 / (1 + 0.3 / Is), "gn_norm": 0.5 * Is ** 2.4, "gs_norm": 0.3 * Is ** 1.87,
        "zphi_over_i": np.where(Is < 0.1, (Is / 0.1) ** -1.0, (Is / 0.1) ** -2.0), "preset": np.array(["x"] * 13)}
 for k in [k for k in syn if k not in ("point", "steady", "preset")]:
@@ -181,7 +182,7 @@ check("-1.00, -2.00, 0.100" in lines["Z phi/I slopes, crossing"], "summary: slop
 check("0.350, 0.65, 0.30" in lines["Jop fit mu1, mu2, I0"], "summary: the Jop parameters of the table's own law")
 check("| 1 (2 sigma or 2 %); 1 (within 5%) |" in lines["DS1 ~ DS2 in mu below I"],
       "summary: identical sets agree up to the largest I")
-check(s.startswith("| | paper | DS1 x | DS2 x | verdict |"), "summary: the preset in the column heads")
+check(s.startswith("| quantity | paper | DS1 x | DS2 x | verdict |"), "summary: the preset in the column heads")
 check(re.search(r"\| DS1: agrees \[\d+\]; DS2: agrees \[\d+\] \|$", lines["<Gamma_n>/Gamma~ exponent, all I done"])
       and "| DS1: agrees; DS2: agrees |" in lines["Z at the lowest I (quasi-static)"],
       "summary: the verdicts of both sets, numbered where they have a cause (no paper-size table: Z has none)")
