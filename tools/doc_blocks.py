@@ -15,8 +15,8 @@ The command is the repository's tools/friction with its arguments (paths
 relative to the repository): a command of the package (`tools/friction
 sweep presets`) or a script of the studies (`tools/friction
 studies/NAME/SCRIPT.py ...`), run from the repository root with this Python
-(FRICTION_PYTHON); nothing else is run. Files scanned: README.md, docs/*.md and
-benchmarks/RESULTS.md (or the files given with --files).
+(FRICTION_PYTHON); nothing else is run. Files scanned: README.md, docs/*.md,
+docs/notes/*.md and benchmarks/RESULTS.md (or the files given with --files).
 """
 import argparse
 import glob
@@ -98,10 +98,11 @@ def process(path, write, root=ROOT):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("action", choices=["update", "check"])
-    ap.add_argument("--files", nargs="+", default=None, help="markdown files (default README.md, docs/*.md, benchmarks/RESULTS.md)")
+    ap.add_argument("--files", nargs="+", default=None, help="markdown files (default README.md, docs/*.md, docs/notes/*.md, benchmarks/RESULTS.md)")
     ap.add_argument("--root", default=ROOT, help=argparse.SUPPRESS)  # the tests' fixture repository
     a = ap.parse_args(argv)
     files = a.files or ([os.path.join(a.root, "README.md")] + sorted(glob.glob(os.path.join(a.root, "docs", "*.md")))
+                        + sorted(glob.glob(os.path.join(a.root, "docs", "notes", "*.md")))
                         + [p for p in [os.path.join(a.root, "benchmarks", "RESULTS.md")] if os.path.exists(p)])
     bad = 0
     try:
