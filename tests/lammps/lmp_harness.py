@@ -5,6 +5,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "liggghts"))
+import cells  # noqa: E402
 import harness  # noqa: E402
 from harness import Checks, block_mean_error, diss  # noqa: E402,F401
 import friction_env  # noqa: E402  (harness put tools/ on the path)
@@ -17,6 +18,11 @@ LIGGGHTS = friction_env.EXE
 def run(script, np=1, variables=None, workdir=None, timeout=600, exe=None):
     """harness.run with lammps-friction (or `exe`)."""
     return harness.run(script, np=np, variables=variables, workdir=workdir, timeout=timeout, exe=exe or LAMMPS)
+
+
+def run_many(jobs, workers=None):
+    """harness.run_many with lammps-friction as the default program."""
+    return harness.run_many([dict(job, exe=job.get("exe") or LAMMPS) for job in jobs], workers)
 
 
 def contact_law(damping=False, limit_damping=False, kn=1e9, kt=5e8, gamman=1e8, mu=0.3):
@@ -77,7 +83,7 @@ PREPARE = harness.PREPARE.replace("${inputs}/shear_pack.lmp", "${inputs}/lammps/
     "write_restart", WRITE_RESTART)
 CONTINUE_HEAD = harness.CONTINUE_HEAD.replace("${{inputs}}/shear_restart.lmp", "${{inputs}}/lammps/shear_restart.lmp")
 # The small cell of the shear tests (as tests/liggghts/test_dissipation_shear.py's).
-CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.1, strain=2.0)
+CELL = dict(cells.SHEAR, I=0.1, strain=2.0)
 
 
 def prepare(variables, np=1, timeout=900):

@@ -5,7 +5,10 @@ stages 1-4 with 600 grains, written with write_data, its wall grains by ID) read
 where the two laws differ only in the spin's lever arm (R against
 R - delta/2), the same walls, the same wall speed (I = 0.1): after 3 strain of
 shear, mu (Eq. 7, contact stresses of the slab), phi and Z measured by
-compute dissipation over 8 strain agree within 2 standard errors (10 blocks).
+compute dissipation over 8 strain agree within 2 standard errors (10 blocks),
+and that standard error (of the difference) is at most half the tolerance
+of "the same" (TOL: 2 % of mu, 1 % of phi, 3 % of Z), so that a noisy
+window cannot pass on its error bar.
 The contact history starts from zero on both (data files do not hold it).
 Skipped (exit 77) without liggghts-friction.
 """
@@ -22,6 +25,7 @@ if not os.path.exists(h.LIGGGHTS):
 CELL = dict(h.CELL)
 BLOCKS, WINDOW, SETTLE = 10, 8.0, 3.0
 KEYS = ["mu7", "phi", "Z", "I", "samples"]
+TOL = {"mu7": 0.02, "phi": 0.01, "Z": 0.03}  # relative: the engines agree within this
 PACK = """
 include ${inputs}/shear_params.lmp
 include ${inputs}/lammps/shear_pack.lmp
@@ -128,6 +132,9 @@ if len(stats) == 2:
     for k in ("mu7", "phi", "Z"):
         (ma, ea), (mb, eb) = stats["LIGGGHTS"][k], stats["LAMMPS"][k]
         se = (ea ** 2 + eb ** 2) ** 0.5
+        tol = TOL[k] * 0.5 * (ma + mb)
+        checks.check(se <= tol / 2, f"{k}: standard error of the difference {se:.4f} <= half the tolerance "
+                                    f"{TOL[k]:.0%} ({tol / 2:.4f})")
         checks.check(abs(ma - mb) <= 2 * se,
                      f"{k}: LIGGGHTS {ma:.4f} and LAMMPS {mb:.4f} differ by {abs(ma - mb):.4f} <= 2 standard errors "
                      f"({2 * se:.4f})")

@@ -4,7 +4,7 @@ ERROR line naming the style and the keyword (or the cause), as on LIGGGHTS
 what is LAMMPS' own: the law must be pair_style gran/hertz/history, the
 force limit is declared with limit_damping (not LIGGGHTS' limitForce),
 tangential_damping must agree with the pair. Each case is its own LAMMPS
-process on a tiny lattice cell."""
+process on a tiny lattice cell (two at a time)."""
 import lmp_harness as h
 
 W = "fix walls all pressure/wall"
@@ -41,38 +41,49 @@ DISS_CASES = [
     ("fix freeze", "fix fr bot freeze\n" + C, "fix freeze or rigid bodies"),
 ]
 
+LAWS = [
+    ("gran/hooke/history", "pair_style gran/hooke/history 1e6 NULL 1e3 NULL 0.3 0\npair_coeff * *\n",
+     "pair style 'gran/hooke/history' is not supported; needs pair_style gran/hertz/history"),
+    ("granular", "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential mindlin NULL 1.0 0.3\n",
+     "pair style 'granular' is not supported"),
+    ("no pair style", "", "no pair style is defined")]
+VALID = (C + " every 10" + USE, C + " tangential_damping off limit_damping off profile 3" + USE)
+# every case is its own process; two at a time (harness.run_many), checked in order
+scripts = ([h.lattice_script(**kw) for _, kw, _ in WALL_CASES] +
+           [h.lattice_script(walls_fix=OK, extra=extra + USE) for _, extra, _ in DISS_CASES] +
+           [h.lattice_script(walls_fix=OK, law=law, extra=C + USE) for _, law, _ in LAWS] +
+           [h.lattice_script(walls_fix=OK, extra="fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 yplane "
+                             "-1.0 NULL\n" + C + USE + "\nrun 10")] +
+           [h.lattice_script(walls_fix=OK, extra=extra) for extra in VALID] +
+           [h.lattice_script(walls_fix="", integrate_group="all")])
+results = iter(h.run_many([dict(script=sc, timeout=120) for sc in scripts]))
+
 checks = h.Checks("test_lammps_bad_input")
 for name, kw, expect in WALL_CASES:
-    r = h.run(h.lattice_script(**kw), timeout=120)
+    r = next(results)
     ok = r.returncode != 0 and any("fix pressure/wall" in e and expect in e for e in r.errors())
     checks.check(ok, f"fix pressure/wall, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
 for name, extra, expect in DISS_CASES:
-    r = h.run(h.lattice_script(walls_fix=OK, extra=extra + USE), timeout=120)
+    r = next(results)
     ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
     checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
 
 # the law: other granular pair styles and no pair style
-for name, law, expect in [
-        ("gran/hooke/history", "pair_style gran/hooke/history 1e6 NULL 1e3 NULL 0.3 0\npair_coeff * *\n",
-         "pair style 'gran/hooke/history' is not supported; needs pair_style gran/hertz/history"),
-        ("granular", "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential mindlin NULL 1.0 0.3\n",
-         "pair style 'granular' is not supported"),
-        ("no pair style", "", "no pair style is defined")]:
-    r = h.run(h.lattice_script(walls_fix=OK, law=law, extra=C + USE), timeout=120)
+for name, law, expect in LAWS:
+    r = next(results)
     ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
     checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
 
 # a fix wall/gran wall (LAMMPS' grain-wall contacts are not counted): a WARNING naming the fix, once, and the run goes on
-r = h.run(h.lattice_script(walls_fix=OK, extra="fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 yplane -1.0 NULL\n"
-                           + C + USE + "\nrun 10"), timeout=120)
+r = next(results)
 warned = [line for line in r.output.splitlines() if "WARNING" in line and "compute dissipation" in line and "fix floor" in line]
 checks.check(r.returncode == 0 and len(warned) == 1 and "not counted" in warned[0],
              f"fix wall/gran on LAMMPS: exit {r.returncode}, {len(warned)} WARNING(s) naming it: {warned[:1] or r.errors()[:1]}")
 
 # valid arguments run, with the pair's damping named or not, and a stock script runs unchanged
-for extra in (C + " every 10" + USE, C + " tangential_damping off limit_damping off profile 3" + USE):
-    r = h.run(h.lattice_script(walls_fix=OK, extra=extra), timeout=120)
+for extra in VALID:
+    r = next(results)
     checks.check(r.returncode == 0 and len(r.runs()) == 1, f"valid: '{extra.splitlines()[0]}': exit {r.returncode} {r.errors()[:1]}")
-r = h.run(h.lattice_script(walls_fix="", integrate_group="all"), timeout=120)
+r = next(results)
 checks.check(r.returncode == 0, f"stock script runs unchanged: exit {r.returncode} {r.errors()[:1]}")
 checks.done()

@@ -3,12 +3,30 @@
 Used by the integration tests (each test is a script that CTest runs with
 /usr/bin/python3). Environment: FRICTION_EXE (the executable), FRICTION_INPUTS
 (the inputs/ directory); both are set by tests/CMakeLists.txt (defaults and
-mpirun's environment: tools/friction_env.py).
+mpirun's environment: tools/friction_env.py). Also:
+
+  FRICTION_PACKINGS  a directory of shared packings (the CTest fixture
+                     `packings`, tests/liggghts/pack_cells.py): a script that
+                     includes ${inputs}/shear_pack.lmp right after
+                     shear_params.lmp reads the packing of its parameters from
+                     there instead of packing (see packed_head); without the
+                     directory or that packing, it packs as before.
+  FRICTION_KEEP_TMP  1: keep the temporary directories of the runs (printed
+                     at exit); by default they are removed when the test ends,
+                     passed or failed.
 """
+import atexit
+import hashlib
+import json
 import os
+import re
+import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
+from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import columns  # noqa: E402
@@ -16,7 +34,11 @@ import friction_env  # noqa: E402
 
 EXE = friction_env.EXE
 INPUTS = friction_env.INPUTS
-_ENV = friction_env.ENV
+# Open MPI's ranks wait for messages by spinning: on a loaded machine (more
+# ranks than free cores: ctest -j, other users) a descheduled partner makes a
+# two-rank run many times slower; yielding while idle keeps it near the
+# unloaded time (and costs nothing measurable when the cores are free).
+_ENV = dict(friction_env.ENV, OMPI_MCA_mpi_yield_when_idle="1")
 
 
 class Result:
@@ -72,22 +94,174 @@ class Result:
         return [line for line in self.output.splitlines() if line.startswith("ERROR")]
 
 
-def run(script, np=1, variables=None, workdir=None, timeout=1800, exe=None):
+_TMP_ROOT = []
+_TMP_LOCK = threading.Lock()
+
+
+def _remove_tmp():
+    for root in _TMP_ROOT:
+        if os.environ.get("FRICTION_KEEP_TMP") == "1":
+            print(f"FRICTION_KEEP_TMP=1: the runs' directories are kept in {root}", flush=True)
+        else:
+            shutil.rmtree(root, ignore_errors=True)
+
+
+def _on_term(signum, frame):
+    sys.exit(128 + signum)  # CTest's timeout and Ctrl-C: atexit still removes the directories
+
+
+def tmpdir(prefix="run-"):
+    """A new directory under this process' temporary root, which is removed at
+    exit (normal end, failure, exception, SIGTERM) unless FRICTION_KEEP_TMP=1."""
+    with _TMP_LOCK:
+        if not _TMP_ROOT:
+            _TMP_ROOT.append(tempfile.mkdtemp(prefix="friction-test-"))
+            atexit.register(_remove_tmp)
+            if threading.current_thread() is threading.main_thread():
+                for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+                    signal.signal(sig, _on_term)
+    return tempfile.mkdtemp(prefix=prefix, dir=_TMP_ROOT[0])
+
+
+def run(script, np=1, variables=None, workdir=None, timeout=1800, exe=None, packing=True):
     """Writes `script` to a file in `workdir` (a new temporary directory by
-    default) and runs it with `np` MPI ranks. `variables` become -var options;
+    default, see tmpdir) and runs it with `np` MPI ranks (mpirun; one rank: the
+    program alone). `variables` become -var options;
     `inputs` is always passed so scripts can include ${inputs}/.... `exe`: the
-    program (default EXE, liggghts-friction; tests/lammps/ pass lammps-friction)."""
-    workdir = workdir or tempfile.mkdtemp(prefix="friction-test-")
+    program (default EXE, liggghts-friction; tests/lammps/ pass lammps-friction).
+    A script that packs a cell of inputs/in.shear reads its shared packing
+    instead when FRICTION_PACKINGS has it (packed_head), unless `packing` is False."""
+    workdir = workdir or tmpdir()
+    exe = os.path.abspath(exe or EXE)
+    if packing:
+        script = use_packing(script, variables or {}, exe)
     path = os.path.join(workdir, "in.test")
     with open(path, "w") as f:
         f.write(script)
-    args = ["mpirun", "-np", str(np), os.path.abspath(exe or EXE), "-in", "in.test", "-log", "log.test",
-            "-var", "inputs", os.path.abspath(INPUTS)]
+    # one rank: the executable alone (an MPI singleton), which starts in a fifth of mpirun's time
+    launch = ["mpirun", "-np", str(np)] if np != 1 else []
+    args = launch + [exe, "-in", "in.test", "-log", "log.test", "-var", "inputs", os.path.abspath(INPUTS)]
     for k, v in (variables or {}).items():
         args += ["-var", k, str(v)]
     proc = subprocess.run(args, cwd=workdir, env=_ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           stdin=subprocess.DEVNULL, timeout=timeout, text=True, errors="replace")
     return Result(proc.returncode, proc.stdout, workdir)
+
+
+def run_many(jobs, workers=None):
+    """Runs independent scripts at the same time: `jobs` is a list of dicts of
+    run's keyword arguments (script=..., np=..., ...); returns their Results in
+    the same order. `workers`: how many at once (default FRICTION_JOBS, else 2,
+    the PROCESSORS tests/CMakeLists.txt gives a test that uses it)."""
+    workers = workers or int(os.environ.get("FRICTION_JOBS", "2"))
+    with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        return list(pool.map(lambda job: run(**job), jobs))
+
+
+# ---- shared packings (the CTest fixture `packings`) --------------------------
+# Stages (1)-(4) of inputs/in.shear (shear_pack.lmp) depend on the parameters of
+# shear_params.lmp but I, strain (stage 5), every and nthermo (output only).
+# pack_cells.py packs each cell of PACKED_CELLS on one rank (deterministic) and
+# writes it to FRICTION_PACKINGS/<key>/packed.restart; a script run with the
+# same parameters on the same engine reads it (any rank count) instead of
+# packing. The packing is the same on every run of the fixture, not the one a
+# two-rank packing would give: a test's numbers do not depend on it beyond
+# its statistics.
+PACK_INCLUDE = {"liggghts": "include ${inputs}/shear_pack.lmp\n",
+                "lammps": "include ${inputs}/lammps/shear_pack.lmp\n"}
+PARAMS_INCLUDE = "include ${inputs}/shear_params.lmp\n"
+NOT_PACKING = ("I", "strain", "every", "nthermo")
+
+# What stage (4) leaves, re-created around the restart file: fix integ, fix
+# walls (vx v_vwall = 0, the wall speed stage (5) sets), the packing's thermo
+# settings and the line shear_pack.lmp prints (tests read dt from it). `run 0`:
+# the walls' gap (f_walls[5]) is current for shear_start.lmp.
+PACKED_HEAD = {"liggghts": """print "in.shear: N ${{N}} L ${{L}} Lz ${{Lz}} kn ${{kn}} gamman ${{gn}} t_c ${{tc}} dt ${{dt}} t_P ${{tP}}"
+processors      * 1 *
+read_restart    {restart}
+newton          off
+communicate     single vel yes
+neighbor        $(0.2*v_d) bin
+neigh_modify    delay 0
+include ${{inputs}}/contact_law.lmp
+timestep ${{dt}}
+""", "lammps": """print "in.shear: N ${{N}} L ${{L}} Lz ${{Lz}} kn ${{kn}} gamman ${{gn}} t_c ${{tc}} dt ${{dt}} t_P ${{tP}}"
+processors      * 1 *
+newton          off
+read_restart    {restart}
+comm_modify     vel yes
+neighbor        $(0.2*v_d) bin
+neigh_modify    delay 0
+include ${{inputs}}/lammps/contact_law.lmp
+timestep ${{dt}}
+"""}
+PACKED_TAIL = """print "in.shear: walls bottom $(count(bot)) top $(count(top)) flowing $(count(flow)) (packing {key})"
+variable vwall equal 0.0
+fix integ flow nve/sphere
+fix walls all pressure/wall bottom bot top top pressure ${{P}} vx v_vwall
+thermo_style    custom step atoms ke f_walls[1] f_walls[5] f_walls[6]
+thermo_modify   lost error norm no
+thermo          ${{nthermo}}
+run 0
+"""
+
+
+def _param_defaults():
+    out = {}
+    for line in open(os.path.join(INPUTS, "shear_params.lmp")):
+        m = re.match(r"variable\s+(\w+)\s+index\s+(\S+)", line)
+        if m:
+            out[m.group(1)] = m.group(2)
+    return out
+
+
+def _canon(v):
+    try:
+        return repr(float(v))
+    except (TypeError, ValueError):
+        return str(v)
+
+
+def engine_of(exe):
+    return "lammps" if "lammps" in os.path.basename(exe) else "liggghts"
+
+
+def packing_key(variables, engine):
+    """The name of a cell's packing: its engine and the packing parameters
+    (shear_params.lmp's defaults overridden by `variables`, as numbers)."""
+    params = _param_defaults()
+    params.update({k: v for k, v in variables.items() if k in params})
+    canon = {k: _canon(v) for k, v in sorted(params.items()) if k not in NOT_PACKING}
+    digest = hashlib.sha1(json.dumps([engine, canon]).encode()).hexdigest()[:16]
+    return f"{engine}-{digest}", canon
+
+
+def packed_restart(variables, engine="liggghts"):
+    """The shared packing's restart file for these parameters, or None."""
+    root = os.environ.get("FRICTION_PACKINGS")
+    if not root:
+        return None
+    key, _ = packing_key(variables, engine)
+    path = os.path.join(root, key, "packed.restart")
+    return path if os.path.exists(path) else None
+
+
+def packed_head(restart, key, engine="liggghts"):
+    """What replaces `include .../shear_pack.lmp` when the packing is read from `restart`."""
+    return PACKED_HEAD[engine].format(restart=restart) + PACKED_TAIL.format(key=key)
+
+
+def use_packing(script, variables, exe):
+    """`script` with its packing stage replaced by the shared packing, if there is one."""
+    engine = engine_of(exe)
+    include = PACK_INCLUDE[engine]
+    if include not in script or PARAMS_INCLUDE not in script.split(include)[0]:
+        return script
+    restart = packed_restart(variables, engine)
+    if restart is None:
+        return script
+    print(f"harness: packing from {restart}", flush=True)
+    return script.replace(include, packed_head(restart, packing_key(variables, engine)[0], engine), 1)
 
 
 class Checks:

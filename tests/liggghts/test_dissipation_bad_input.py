@@ -1,6 +1,6 @@
 """compute dissipation: bad input gets a LIGGGHTS ERROR naming the style and
 the keyword (or the cause). Each case runs as its own LIGGGHTS process on a
-tiny lattice cell."""
+tiny lattice cell (two at a time: harness.run_many)."""
 import harness
 
 C = "compute d flow dissipation"
@@ -16,13 +16,6 @@ CASES = [
     ("wall fix of another style", C + " wall integ" + USE, "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
     ("empty group", "compute d empty dissipation" + USE, "group 'empty' has no atoms"),
 ]
-
-checks = harness.Checks("test_dissipation_bad_input")
-for name, extra, expect in CASES:
-    res = harness.run(harness.lattice_script(extra=extra), timeout=120)
-    errs = res.errors()
-    ok = res.returncode != 0 and any("compute dissipation" in e and expect in e for e in errs)
-    checks.check(ok, f"{name}: exit {res.returncode}, {errs[:1] or res.output[-300:]}")
 
 # Contact laws it does not support: each refused with an ERROR that names what
 # the pair style uses and lists the supported laws. The extra properties are
@@ -50,18 +43,26 @@ REFUSED = [
     ("hooke/hysteresis tangential history", "model hooke/hysteresis"),
     ("hertz tangential history cohesion sjkr rolling_friction epsd", "cohesion sjkr, rolling_friction epsd"),
 ]
-for law, named in REFUSED:
-    # multicontact needs its fix (as in LIGGGHTS' hydrogel_multicontact tutorial)
-    wall = "\nfix mc all multicontact/halfspace geometric_prefactor 1.125" if "multicontact" in law else ""
-    res = harness.run(base.replace(PAIR, PROPS + "pair_style gran model " + law + wall), timeout=120)
+nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
+# multicontact needs its fix (as in LIGGGHTS' hydrogel_multicontact tutorial)
+scripts = ([harness.lattice_script(extra=extra) for _, extra, _ in CASES] +
+           [base.replace(PAIR, PROPS + "pair_style gran model " + law +
+                         ("\nfix mc all multicontact/halfspace geometric_prefactor 1.125" if "multicontact" in law else ""))
+            for law, _ in REFUSED] + [nopair, base])
+results = harness.run_many([dict(script=sc, timeout=120) for sc in scripts])
+checks = harness.Checks("test_dissipation_bad_input")
+for (name, extra, expect), res in zip(CASES, results):
+    errs = res.errors()
+    ok = res.returncode != 0 and any("compute dissipation" in e and expect in e for e in errs)
+    checks.check(ok, f"{name}: exit {res.returncode}, {errs[:1] or res.output[-300:]}")
+for (law, named), res in zip(REFUSED, results[len(CASES):]):
     errs = [e for e in res.errors() if "compute dissipation" in e]
     checks.check(res.returncode != 0 and any("contact law is not supported: " + named + " (" in e and SUPPORTED in e
                                              for e in errs),
                  f"{law}: refused naming '{named}' and the supported laws: {(errs or res.errors())[:1]}")
-nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
-res = harness.run(nopair, timeout=120)
+res = results[-2]
 checks.check(res.returncode != 0 and any("compute dissipation" in e and "no pair style" in e for e in res.errors()),
              f"no pair style refused: {res.errors()[:1]}")
-res = harness.run(base, timeout=120)
+res = results[-1]
 checks.check(res.returncode == 0, f"valid arguments run: exit {res.returncode} {res.errors()[:1]}")
 checks.done()

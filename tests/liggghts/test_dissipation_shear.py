@@ -14,11 +14,12 @@
 import os
 import sys
 
+import cells
 import harness
 import rank_checks
 
 I = float(sys.argv[1])
-CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=I, strain=2.0)
+CELL = dict(cells.SHEAR, I=I, strain=2.0)
 WINDOW = 4.0 if I < 0.2 else 10.0  # strain of the averaging window (longer at high I: larger fluctuations)
 
 

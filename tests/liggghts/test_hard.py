@@ -22,10 +22,11 @@ import sys
 import threading
 import time
 
+import cells
 import harness
 
 D = harness.diss
-BASE = dict(N=300, hd=6, stiff=1e3, nthermo=100000, np_pack=15000, np_dense=15000, tcomp=15, trelax=3)
+BASE = cells.HARD  # the quasistatic and stiffness cases' soft cell is cells.HARD_SOFT
 
 WINDOW_KEYS = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
                ("samples", f"c_diss[{D('samples')}]"), ("gap", "f_walls[5]")]
@@ -315,8 +316,7 @@ uncompute q{q}
     rss = {}
 
     # sample the LIGGGHTS process' resident memory while it runs
-    import tempfile
-    workdir = tempfile.mkdtemp(prefix="friction-long-")
+    workdir = harness.tmpdir(prefix="long-")
     stop = threading.Event()
 
     def watch():

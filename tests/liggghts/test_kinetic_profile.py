@@ -30,9 +30,10 @@ import os
 
 import numpy as np
 
+import cells
 import harness
 
-CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.3, strain=2.0)
+CELL = dict(cells.SHEAR, I=0.3, strain=2.0)
 D = harness.diss
 P = harness.columns.profile_index
 NBINS = 8

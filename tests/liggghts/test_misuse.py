@@ -7,12 +7,19 @@ before the fix (noted per case). Tiny lattice cells (harness.lattice_script).
 """
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
 
+import cells
 import harness
 
 WALLS = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01"
 D = harness.diss
 checks = harness.Checks("test_misuse")
+# cases 3 and 5 run on a sheared packing: it is made (and its runs are done) in
+# the background while the lattice cases run (PROCESSORS 2)
+POOL = ThreadPoolExecutor(max_workers=2)
+CELL = dict(cells.HARD, I=0.1, strain=0.5)
+PREPARED = POOL.submit(harness.prepare, CELL, np=1, timeout=900)
 
 
 def run(extra="", walls=WALLS, **kw):
@@ -44,9 +51,7 @@ for grp in ("all", "bot"):
 
 # 3. a group that never touches one wall: WARNING at the end of the run (before: rc 0, phi 0.22, silent).
 # On a sheared packing (the lattice cell has no contacts yet).
-CELL = dict(N=300, hd=6, nthermo=100000, np_pack=15000, np_dense=15000, tcomp=15, trelax=3, stiff=1e3, I=0.1,
-            strain=0.5)
-prep, pv, base = harness.prepare(CELL, np=1, timeout=900)
+prep, pv, base = PREPARED.result()
 if checks.check(prep.returncode == 0, f"prepare a sheared packing ({prep.errors()[:1]})"):
     head = harness.CONTINUE_HEAD.format(restart=base, vw=repr(pv["Vw"]))
     low = ("variable ymid equal (bound(flow,ymin)+bound(flow,ymax))/2\n"

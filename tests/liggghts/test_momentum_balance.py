@@ -12,8 +12,9 @@ stress of a sloshing layer stays correlated over several t_P, and blocks of
 2 t_P understate the error by 2-3x, docs/friction-measures.md).
 
 Tolerance (statistical): |r| <= max(3 standard errors, 2 %) for the shear
-and the normal stress; the energy balance, an identity of the dynamics up to
-the integrator's error, within 1 %.
+and the normal stress, with the standard error itself <= 1 % (half the 2 %:
+a noisy window cannot pass on its error bar); the energy balance, an
+identity of the dynamics up to the integrator's error, within 1 %.
 
     test_momentum_balance.py
 """
@@ -80,6 +81,7 @@ if checks.check(r.returncode == 0, f"measured run ({r.errors()[:1]})"):
     print(f"I = {I}: kinetic part of the bulk shear stress {kin:.3%}; "
           + ", ".join(f"{k} {full[k]:+.4f} +- {err[k]:.4f}" for k in full))
     for k in ("r_shear", "r_normal"):
+        checks.check(err[k] <= 0.01, f"{k}: standard error {err[k]:.2%} <= 1 % (half the 2 % tolerance)")
         tol = max(3 * err[k], 0.02)
         checks.check(abs(full[k]) <= tol, f"{k}: walls against the bulk's total stress {full[k]:+.2%} "
                                           f"(|r| <= max(3 x {err[k]:.2%}, 2 %))")

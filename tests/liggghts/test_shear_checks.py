@@ -14,7 +14,9 @@ import signal
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
+import cells
 import harness
 
 TOOLS = os.environ.get("FRICTION_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
@@ -56,7 +58,7 @@ GOOD = [dict(), dict(seed=15485863), dict(seed=2147483629)]
 for name, p in cfg.PRESETS.items():
     for I in (1e-3, 1.0):
         GOOD.append(dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], I=I))
-HARD = dict(N=300, hd=6, stiff=1e3, np_pack=15000, np_dense=15000, tcomp=15, trelax=3)
+HARD = {k: v for k, v in cells.HARD.items() if k != "nthermo"}
 GOOD += [dict(HARD, I=3.0), dict(HARD, I=1e-4, stiff=1e2), dict(HARD, zwidth=3), dict(HARD, wthick=0.6),
          dict(HARD, spread=0.5), dict(HARD, stiff=1e5, I=0.3, tcomp=8), dict(HARD, N=200, stiff=1e2),
          dict(dtfrac=0.1), dict(dtfrac=0.025), dict(gstar=0, mu_p=0), dict(N=600, hd=6, stiff=1e3, strain=0.3)]
@@ -87,25 +89,30 @@ def run(script, variables, timeout=60):
 
 def main():
     c = harness.Checks("test_shear_checks")
+    # every case is its own short process; two at a time (PROCESSORS 2), checked in order
+    jobs = ([(SHEAR, {var: value}) for var, value, _ in BAD] + [(SHEAR, {var: value}) for var, value in NOT_NUMBERS] +
+            [(SHEAR, dict(limitForce="abc"))] + [(PARAMS, v) for v in GOOD])
+    with ThreadPoolExecutor(max_workers=int(os.environ.get("FRICTION_JOBS", "2"))) as pool:
+        results = iter(list(pool.map(lambda job: run(*job), jobs)))
     for var, value, needles in BAD:
-        res = run(SHEAR, {var: value})
+        res = next(results)
         errs = res.errors()
         ok = (res.returncode != 0 and "in.shear: N " not in res.output and len(errs) == 1
               and errs[0].startswith("ERROR: in.shear: variable") and f"{var} = {value}" in errs[0]
               and all(n in errs[0] for n in needles))
         c.check(ok, f"-var {var} {value}: rc {res.returncode}, before packing, {errs[:1]}")
     for var, value in NOT_NUMBERS:
-        res = run(SHEAR, {var: value})
+        res = next(results)
         lines = [l for l in res.output.splitlines() if l.startswith(("shear_checks:", "ERROR"))]
         ok = (res.returncode != 0 and "in.shear: N " not in res.output and len(lines) == 2
               and lines[0].startswith("shear_checks:") and f" {var} {value} " in lines[0]
               and lines[1].startswith("ERROR: Invalid Boolean syntax in if command"))
         c.check(ok, f"-var {var} '{value}': rc {res.returncode}, stopped at the checks: {lines[-1:]}")
-    res = run(SHEAR, dict(limitForce="abc"))
+    res = next(results)
     c.check(res.returncode != 0 and any("limitForce" in e for e in res.errors()) and "Step" not in res.output,
             f"-var limitForce abc: LIGGGHTS' pair style names it before insertion ({res.errors()[:1]})")
     for v in GOOD:
-        res = run(PARAMS, v)
+        res = next(results)
         c.check(res.returncode == 0 and "params: kn" in res.output, f"accepted: {v or 'defaults'} ({res.errors()[:1]})")
     c.done()
 

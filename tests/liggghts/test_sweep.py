@@ -10,7 +10,6 @@ import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
 import harness
@@ -31,7 +30,7 @@ def table(path):
 
 def main():
     c = harness.Checks("test_sweep")
-    tmp = tempfile.mkdtemp(prefix="friction-sweep-")
+    tmp = harness.tmpdir(prefix="sweep-")  # removed at exit (harness)
 
     # ---- the column list printed by the segment script is the compute's
     text = open(os.path.join(harness.INPUTS, "sweep_print.lmp")).read()

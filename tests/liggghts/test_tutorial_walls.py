@@ -27,7 +27,6 @@ balance does not close without them.
 import math
 import os
 import sys
-import tempfile
 
 import harness
 
@@ -164,7 +163,7 @@ checks = harness.Checks(f"test_tutorial_walls {SCENE}")
 for np in (1, 2):
     workdir = None
     if SCENE == "drum":
-        workdir = tempfile.mkdtemp(prefix="friction-test-")
+        workdir = harness.tmpdir()
         drum_stl(os.path.join(workdir, "drum.stl"))
         script = DRUM.replace("{stl}", "drum.stl")
     else:

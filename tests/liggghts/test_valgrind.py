@@ -7,7 +7,6 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
 
 import harness
 
@@ -22,7 +21,7 @@ def main():
     if not shutil.which("valgrind"):
         c.check(False, "valgrind is installed (tools/install-deps.sh installs it)")
         c.done()
-    work = tempfile.mkdtemp(prefix="friction-valgrind-")
+    work = harness.tmpdir(prefix="valgrind-")
     first = harness.lattice_script(
         walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01",
         extra="compute diss flow dissipation wall walls every 5 tangential_damping off\n"

@@ -1,6 +1,6 @@
 """fix pressure/wall: bad input gets a LIGGGHTS ERROR naming the style and the
 keyword (or the cause), never a crash or a hang. Each case runs as its own
-LIGGGHTS process on a tiny lattice cell."""
+LIGGGHTS process on a tiny lattice cell (two at a time: harness.run_many)."""
 import harness
 
 W = "fix walls all pressure/wall"
@@ -33,16 +33,17 @@ CASES = [
 ]
 
 checks = harness.Checks("test_wall_bad_input")
-for name, kw, expect in CASES:
-    res = harness.run(harness.lattice_script(**kw), timeout=120)
+# The cases, then the same cell with valid arguments (runs to the end) and a
+# stock script (no styles of ours, runs unchanged).
+results = harness.run_many([dict(script=harness.lattice_script(**kw), timeout=120) for _, kw, _ in CASES] +
+                           [dict(script=harness.lattice_script(walls_fix=OK)),
+                            dict(script=harness.lattice_script(walls_fix="", integrate_group="all"))])
+for (name, kw, expect), res in zip(CASES, results):
     errs = res.errors()
     ok = res.returncode != 0 and any("fix pressure/wall" in e and expect in e for e in errs)
     checks.check(ok, f"{name}: exit {res.returncode}, {errs[:1] or res.output[-300:]}")
-
-# The same cell with valid arguments runs to the end, and a stock script
-# (no styles of ours) runs unchanged.
-res = harness.run(harness.lattice_script(walls_fix=OK))
+res = results[len(CASES)]
 checks.check(res.returncode == 0 and len(res.runs()) == 1, f"valid arguments run: exit {res.returncode} {res.errors()}")
-res = harness.run(harness.lattice_script(walls_fix="", integrate_group="all"))
+res = results[len(CASES) + 1]
 checks.check(res.returncode == 0, f"stock script runs unchanged: exit {res.returncode} {res.errors()}")
 checks.done()

@@ -144,7 +144,7 @@ def script(body, moving=0.0):
             body)
 
 
-WORK = tempfile.mkdtemp(prefix="friction-walls-")
+WORK = harness.tmpdir(prefix="walls-")
 plate_stl(os.path.join(WORK, "plate.stl"))
 checks = harness.Checks(f"test_wall_contacts {NAME}")
 D = harness.diss

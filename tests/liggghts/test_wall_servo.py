@@ -10,10 +10,12 @@ the top wall grains, averaged every step by `fix ave/time`), not by the fix.
 """
 import sys
 
+import cells
 import harness
 
-# Small cell: 600 grains, flowing layer ~6 d~ (cell ~10 d~ high), the paper's stiffness 1e4.
-CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=30)
+# Small cell: 600 grains, flowing layer ~6 d~ (cell ~10 d~ high), the paper's stiffness 1e4
+# (shared packing, cells.SERVO).
+CELL = cells.SERVO
 
 MEASURE = """
 compute fyt top reduce sum fy

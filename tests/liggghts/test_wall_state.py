@@ -6,9 +6,10 @@ One packing is made and sheared briefly on 1 rank, then written to a restart
 file; every comparison starts from that file."""
 import os
 
+import cells
 import harness
 
-CELL = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3, I=0.1, strain=0.3)
+CELL = dict(cells.SHEAR, I=0.1, strain=0.3)
 NSTEP = 2000  # steps compared after the restart point (~4 t_P, ~0.4 strain)
 
 
