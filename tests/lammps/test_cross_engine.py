@@ -5,7 +5,7 @@ stages 1-4 with 600 grains, written with write_data, its wall grains by ID) read
 where the two laws differ only in the spin's lever arm (R against
 R - delta/2), the same walls, the same wall speed (I = 0.1): after 3 strain of
 shear, mu (Eq. 7, contact stresses of the slab), phi and Z measured by
-compute dissipation over 8 strain agree within 2 standard errors (10 blocks),
+compute dissipation over 80 strain agree within 2 standard errors (20 blocks),
 and that standard error (of the difference) is at most half the tolerance
 of "the same" (TOL: 2 % of mu, 1 % of phi, 3 % of Z), so that a noisy
 window cannot pass on its error bar.
@@ -23,7 +23,7 @@ if not os.path.exists(h.LIGGGHTS):
     sys.exit(77)
 
 CELL = dict(h.CELL)
-BLOCKS, WINDOW, SETTLE = 10, 8.0, 3.0
+BLOCKS, WINDOW, SETTLE = 20, 80.0, 3.0  # 10 blocks of 0.8 strain: standard error 1.5 x TOL/2 in mu (2.4: 1.15 x)
 KEYS = ["mu7", "phi", "Z", "I", "samples"]
 TOL = {"mu7": 0.02, "phi": 0.01, "Z": 0.03}  # relative: the engines agree within this
 PACK = """

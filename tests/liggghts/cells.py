@@ -7,7 +7,7 @@ packing (harness.NOT_PACKING)."""
 # test_wall_servo (steady at I = 0.01 and 0.3, the pressure step): 600 grains,
 # layer ~6 d~, the paper's stiffness 1e4
 SERVO = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=30, stiff=1e4)
-# test_dissipation_shear, test_kinetic_profile, test_wall_state (LIGGGHTS) and
+# test_dissipation_shear, test_wall_state (LIGGGHTS) and
 # test_lammps_shear, test_cross_engine (LAMMPS): 600 grains, stiffness 1e3
 SHEAR = dict(N=600, hd=6, nthermo=100000, np_pack=20000, tcomp=20, stiff=1e3)
 # test_hard's cells (300 grains, stiffness 1e3) and test_misuse's sheared packing

@@ -34,11 +34,7 @@ import friction_env  # noqa: E402
 
 EXE = friction_env.EXE
 INPUTS = friction_env.INPUTS
-# Open MPI's ranks wait for messages by spinning: on a loaded machine (more
-# ranks than free cores: ctest -j, other users) a descheduled partner makes a
-# two-rank run many times slower; yielding while idle keeps it near the
-# unloaded time (and costs nothing measurable when the cores are free).
-_ENV = dict(friction_env.ENV, OMPI_MCA_mpi_yield_when_idle="1")
+_ENV = friction_env.ENV
 
 
 class Result:

@@ -12,7 +12,7 @@ single collision's residual depends on where in a step its contact begins
 over the phases does not.
 
 Measured on this machine (2026-12-22), R / lost at dt = t_c/44, t_c/89, t_c/178:
-  head-on (vn 0.5 m/s)       9.5e-4, 2.4e-4, 6.0e-5  (ratios 4.01, 4.00)
+  head-on (vn 0.5 m/s)       9.5e-4, 2.4e-4, 6.0e-5  (ratios 4.00, 3.99)
   stick-slip (vt 0.3 m/s)    9.4e-4, 2.4e-4, 5.9e-5  (3.99, 3.99)
   sliding (vt 1.0 m/s)       5.3e-5, 1.4e-5, 3.5e-6  (3.91, 3.87)
 so the closure is second order, as velocity Verlet with the rates of the
@@ -28,8 +28,9 @@ window's first step (dt/2 P_N at its end, here 0): measured R/lost 4.3e-3,
 and R - (dt/2) P0 2.7e-3, 6.6e-4, 1.6e-4 (ratios 4.05, 4.02). Asserted: the raw
 ratio at the finest pair < 3, the corrected ratios within [3, 5]. This is
 why a landing pile measured over a window cut through its contacts (or with
-gravity's work summed as m g.v(t+dt) dt, the same rectangle rule) closes
-at first order.
+gravity's work summed as m g.v(t+dt) dt, the same rectangle rule: a grain
+in free fall for a time T gets m g^2 T dt/2 too much) closes at first order,
+unless the rates at the window's two ends are equal.
 
     test_dissipation_dt.py
 """

@@ -1,5 +1,6 @@
 """fix pressure/wall servo: the time-averaged normal stress that the grains
-exert on the servo wall equals the target P within 1 % in steady shear, and
+exert on the servo wall equals the target P within 1 % in steady shear (its
+block standard error at most 0.5 %, half of that), and
 the wall settles after a 2x step in P without growing oscillation.
 
 The wall stress is measured by LIGGGHTS itself (`compute reduce sum fy` over
@@ -61,6 +62,7 @@ run ${{nwin}}
     print(f"I={I}: <sigma_yy>/P = {mean / P:.5f} +- {err / P:.5f} (block std error), "
           f"window {window} strain after {settle}, blocks {['%.4f' % (b / P) for b in blocks]}")
     checks.check(abs(mean / P - 1.0) < 0.01, f"I={I}: |<sigma_yy>/P - 1| = {abs(mean / P - 1):.4f} < 0.01")
+    checks.check(err / P <= 0.005, f"I={I}: its block standard error {err / P:.5f} <= 0.005 (half the tolerance)")
     rel = max(abs(a - b) / abs(b) for a, b in zip(fix_blocks, blocks))
     checks.check(rel < 1e-9, f"I={I}: fix column [1] equals LIGGGHTS' own wall force sum / area (max rel diff {rel:.2e})")
     ratios = [row[-1] for row in zip(*tabs[-2].values())] + shear["v_ratio"]
