@@ -140,7 +140,7 @@ set_tests_properties(test_figures PROPERTIES
 # (packs its own cell on 2 ranks, not the shared one: its check that the lab frame is far off, sum m v_x^2 / V
 # >= 10 x the fluctuation stress, has a margin of the realization's: 11.2 on its own packing, 9.1 on the shared one)
 friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile" PROCESSORS 4)
-friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical" PROCESSORS 2)
+friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical;slow" PROCESSORS 2)
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi"
                        PROCESSORS 4 PACKINGS)
 friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi"
@@ -160,6 +160,7 @@ friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(speed_error smoke)
 if(TEST benchmark_scaling_smoke)
   set_tests_properties(benchmark_scaling_smoke PROPERTIES PROCESSORS 2)  # --ranks 1,2
+  set_tests_properties(benchmark_speed_error_smoke PROPERTIES PROCESSORS 2)  # --jobs 2: two runs side by side
 endif()
 # LIGGGHTS' own tutorials (Debian's liggghts package) with compute dissipation added: the grains' energy
 # balance closes within 1 % (packing: primitive walls; movingMeshGran: moving mesh and primitive walls, hooke;
@@ -232,3 +233,16 @@ else()
   add_test(NAME lammps_not_built COMMAND ${CMAKE_COMMAND} -E echo "LAMMPS (liblammps-dev and the headers of tools/install-deps.sh) not found: the LAMMPS tests are skipped")
   set_tests_properties(lammps_not_built PROPERTIES LABELS lammps SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
+# Scheduling hints for a run without CTest's own record of the times (a fresh build, CI): the longest
+# first, so that the tests that take both cores are not all left for the end (seconds, 2026-12-22).
+foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_hard_long:60 test_momentum_balance:60
+        test_wall_servo_steady_I0.3:25 test_shear_checks:20 test_sweep:20 test_tutorials:20 test_dissipation_shear_I0.1:18
+        test_valgrind:15 benchmark_scaling_smoke:14 test_misuse:12 benchmark_speed_error_smoke:12 test_hard_stiffness:12)
+  string(REPLACE ":" ";" t_cost ${t_cost})
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+endforeach()
