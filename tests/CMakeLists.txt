@@ -143,8 +143,8 @@ friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi
 friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical;slow" PROCESSORS 2)
 friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi"
                        PROCESSORS 4 PACKINGS)
-friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi"
-                       PROCESSORS 4 PACKINGS)
+friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi;slow"
+                       PROCESSORS 4 PACKINGS)  # the same checks as I0.1, a 10-strain window
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
 function(friction_benchmark_smoke name)
   if(NOT TARGET liggghts-friction)
@@ -153,7 +153,7 @@ function(friction_benchmark_smoke name)
   add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
   set_tests_properties(benchmark_${name}_smoke PROPERTIES
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 600 LABELS "bench")
+    TIMEOUT 600 LABELS "bench;slow")  # keep the benchmark programs working: not needed for a quick check
 endfunction()
 friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
@@ -226,7 +226,7 @@ if(TARGET lammps-friction)
            --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)
   set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
     ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 600 LABELS "lammps;bench" PROCESSORS 2)  # --ranks 1,2
+    TIMEOUT 600 LABELS "lammps;bench;slow" PROCESSORS 2)  # --ranks 1,2
   # the same packing on both engines (skipped without LIGGGHTS)
   friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
 else()
