@@ -103,19 +103,45 @@ def _remove_tmp():
 
 
 def _on_term(signum, frame):
-    sys.exit(128 + signum)  # CTest's timeout and Ctrl-C: atexit still removes the directories
+    sys.exit(128 + signum)  # CTest's timeout (SIGTERM): atexit still removes the directories
+
+
+if threading.current_thread() is threading.main_thread():
+    for _sig in (signal.SIGTERM, signal.SIGHUP):
+        if signal.getsignal(_sig) in (signal.SIG_DFL, None):
+            signal.signal(_sig, _on_term)
+
+
+def _remove_stale():
+    """The roots of test processes that were killed (CTest's timeout sends
+    SIGKILL, which no atexit sees): friction-test-PID-* of a PID that is gone,
+    unless made with FRICTION_KEEP_TMP=1 (a file KEEP in it)."""
+    base = tempfile.gettempdir()
+    for name in os.listdir(base):
+        m = re.match(r"friction-test-(\d+)-", name)
+        path = os.path.join(base, name)
+        if not m or os.path.exists(os.path.join(path, "KEEP")):
+            continue
+        try:
+            os.kill(int(m.group(1)), 0)
+        except ProcessLookupError:
+            shutil.rmtree(path, ignore_errors=True)
+        except OSError:
+            pass
 
 
 def tmpdir(prefix="run-"):
     """A new directory under this process' temporary root, which is removed at
-    exit (normal end, failure, exception, SIGTERM) unless FRICTION_KEEP_TMP=1."""
+    exit (normal end, failure, exception, SIGTERM; after a SIGKILL, by the next
+    test that starts) unless FRICTION_KEEP_TMP=1."""
     with _TMP_LOCK:
         if not _TMP_ROOT:
-            _TMP_ROOT.append(tempfile.mkdtemp(prefix="friction-test-"))
+            _remove_stale()
+            root = tempfile.mkdtemp(prefix=f"friction-test-{os.getpid()}-")
+            if os.environ.get("FRICTION_KEEP_TMP") == "1":
+                open(os.path.join(root, "KEEP"), "w").close()
+            _TMP_ROOT.append(root)
             atexit.register(_remove_tmp)
-            if threading.current_thread() is threading.main_thread():
-                for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
-                    signal.signal(sig, _on_term)
     return tempfile.mkdtemp(prefix=prefix, dir=_TMP_ROOT[0])
 
 
