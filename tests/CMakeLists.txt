@@ -29,11 +29,28 @@ set(FRICTION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with Deb
 # The Python package (python/friction) and the paper's study (studies/hurley2015) on the tests' path;
 # FRICTION_TEST=1: the package lets Open MPI run as root and oversubscribe (tests and CI only).
 set(FRICTION_PY_ENV "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/studies/hurley2015;FRICTION_TEST=1;PYTHONDONTWRITEBYTECODE=1")
+# Options of the LIGGGHTS and LAMMPS tests: PROCESSORS N, the most MPI ranks
+# (or parallel runs) the test starts at once, so that `ctest -j` does not
+# oversubscribe the cores; PACKINGS, the test reads shared packings (fixture
+# `packings` below); RESOURCE_LOCK, files it shares with other tests.
+set(FRICTION_PACKINGS ${CMAKE_CURRENT_BINARY_DIR}/packings)
+function(friction_test_properties name packings processors resource_lock)
+  if(processors)
+    set_tests_properties(${name} PROPERTIES PROCESSORS ${processors})
+  endif()
+  if(packings)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "FRICTION_PACKINGS=${FRICTION_PACKINGS}")
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED packings)
+  endif()
+  if(resource_lock)
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK "${resource_lock}")
+  endif()
+endfunction()
 function(friction_liggghts_test name)
   if(NOT TARGET liggghts-friction)  # LIGGGHTS not found: its tests are not registered
     return()
   endif()
-  cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "PACKINGS" "TIMEOUT;SCRIPT;PROCESSORS" "ARGS;LABELS;RESOURCE_LOCK" ${ARGN})
   if(NOT T_SCRIPT)
     set(T_SCRIPT ${name})
   endif()
@@ -41,14 +58,35 @@ function(friction_liggghts_test name)
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  friction_test_properties(${name} "${T_PACKINGS}" "${T_PROCESSORS}" "${T_RESOURCE_LOCK}")
 endfunction()
-friction_liggghts_test(test_wall_bad_input TIMEOUT 600 LABELS "wall;input")
-friction_liggghts_test(test_wall_servo_steady_I0.3 SCRIPT test_wall_servo ARGS steady 0.3 TIMEOUT 1500 LABELS "wall;servo")
-friction_liggghts_test(test_wall_servo_steady_I0.01 SCRIPT test_wall_servo ARGS steady 0.01 TIMEOUT 1500 LABELS "wall;servo")
-friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIMEOUT 1500 LABELS "wall;servo")
-friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart")
+# Fixture `packings`: the cells several tests pack with the same parameters
+# (tests/liggghts/cells.py), packed once on one rank into build/tests/packings
+# (kept while the executables and inputs/ are unchanged). A test run alone
+# (ctest -R) brings the fixture with it; the scripts run by hand pack as before.
+if(TARGET liggghts-friction)
+  add_test(NAME packings COMMAND ${FRICTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/pack_cells.py)
+  set(env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;FRICTION_PACKINGS=${FRICTION_PACKINGS};${FRICTION_PY_ENV}")
+  if(TARGET lammps-friction)
+    list(APPEND env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>")
+  else()
+    list(APPEND env "FRICTION_LAMMPS_EXE=${CMAKE_BINARY_DIR}/no-lammps-friction")
+  endif()
+  set_tests_properties(packings PROPERTIES ENVIRONMENT "${env}" TIMEOUT 1800 LABELS "fixture" PROCESSORS 2
+                       FIXTURES_SETUP packings RESOURCE_LOCK packings)
+endif()
+friction_liggghts_test(test_wall_bad_input TIMEOUT 600 LABELS "wall;input" PROCESSORS 2)
+friction_liggghts_test(test_wall_servo_steady_I0.3 SCRIPT test_wall_servo ARGS steady 0.3 TIMEOUT 1500 LABELS "wall;servo"
+                       PROCESSORS 2 PACKINGS)
+friction_liggghts_test(test_wall_servo_steady_I0.01 SCRIPT test_wall_servo ARGS steady 0.01 TIMEOUT 1500 LABELS "wall;servo;slow"
+                       PROCESSORS 2 PACKINGS)
+friction_liggghts_test(test_wall_servo_step SCRIPT test_wall_servo ARGS step TIMEOUT 1500 LABELS "wall;servo;slow" PROCESSORS 2 PACKINGS)
+friction_liggghts_test(test_wall_state TIMEOUT 1500 LABELS "wall;mpi;restart" PROCESSORS 2 PACKINGS)
 friction_liggghts_test(test_dissipation_collision TIMEOUT 900 LABELS "dissipation")
-friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input")
+friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipation;input" PROCESSORS 2)
+# The energy closure at dt, dt/2, dt/4 (phase-averaged collisions): second order; a window cut through
+# contacts: first order, its half sample (label convergence)
+friction_liggghts_test(test_dissipation_dt TIMEOUT 300 LABELS "dissipation;convergence" PROCESSORS 2)
 # Each supported contact law against LIGGGHTS' forces and energy (label laws).
 foreach(law hertz hooke hooke/stiffness hertz/stiffness)
   string(REPLACE "/" "_" tag ${law})
@@ -56,7 +94,7 @@ foreach(law hertz hooke hooke/stiffness hertz/stiffness)
   friction_liggghts_test(test_contact_law_${tag}_no_history SCRIPT test_contact_laws ARGS ${law} no_history
                          TIMEOUT 900 LABELS "dissipation;laws")
 endforeach()
-friction_liggghts_test(test_tutorial_hertz TIMEOUT 1500 LABELS "dissipation;laws;mpi")
+friction_liggghts_test(test_tutorial_hertz TIMEOUT 1500 LABELS "dissipation;laws;mpi" PROCESSORS 2)
 # One grain on a fix wall/gran wall: forces against LIGGGHTS', energy, a moving wall (label walls).
 foreach(law hertz hertz/stiffness hooke hooke/stiffness)
   string(REPLACE "/" "_" tag ${law})
@@ -82,24 +120,33 @@ endforeach()
 # Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
 foreach(scene packing drum)
   friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
-                         LABELS "dissipation;laws;walls;mpi")
+                         LABELS "dissipation;laws;walls;mpi" PROCESSORS 2)
 endforeach()
-friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input")
+friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input" PROCESSORS 2 PACKINGS)
 friction_liggghts_test(test_restart_records TIMEOUT 600 LABELS "dissipation;restart")
 friction_liggghts_test(test_named_outputs TIMEOUT 600 LABELS "dissipation;wall;input")
 friction_liggghts_test(test_quickstart TIMEOUT 600 LABELS "dissipation;docs")
-friction_liggghts_test(test_wall_extremes TIMEOUT 600 LABELS "wall;input")
-friction_liggghts_test(test_force_check TIMEOUT 900 LABELS "dissipation;walls;mpi")
 set_tests_properties(test_quickstart PROPERTIES SKIP_RETURN_CODE 77)
-friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi")
-friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene")
+friction_liggghts_test(test_wall_extremes TIMEOUT 600 LABELS "wall;input")
+friction_liggghts_test(test_force_check TIMEOUT 900 LABELS "dissipation;walls;mpi" PROCESSORS 2)
+friction_liggghts_test(test_deform_ghosts TIMEOUT 900 LABELS "dissipation;mpi" PROCESSORS 2)
+friction_liggghts_test(test_shear_checks TIMEOUT 900 LABELS "input;scene" PROCESSORS 2)
 friction_liggghts_test(test_restitution TIMEOUT 300 LABELS "restitution")
 friction_liggghts_test(test_restitution_bad_input SCRIPT test_restitution ARGS bad_input TIMEOUT 300 LABELS "restitution;input")
-friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep")
+friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep" PROCESSORS 2)
 friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 # Hard cases (label hard): each either completes sane or stops with a named ERROR.
+# (one rank each; the cases on the shared cells cells.HARD and HARD_SOFT read the fixture's packings)
 foreach(case quasistatic rapid friction elastic limitforce timestep stiffness geometry steps long)
-  friction_liggghts_test(test_hard_${case} SCRIPT test_hard ARGS ${case} TIMEOUT 1800 LABELS "hard")
+  set(packings "")
+  if(case MATCHES "^(quasistatic|rapid|timestep|stiffness|steps)$")
+    set(packings PACKINGS)
+  endif()
+  set(labels "hard")
+  if(case STREQUAL "long")
+    set(labels "hard;slow")  # 1e6 steps
+  endif()
+  friction_liggghts_test(test_hard_${case} SCRIPT test_hard ARGS ${case} TIMEOUT 1800 LABELS "${labels}" ${packings})
 endforeach()
 # The Python tools' tests (tests/tools/, label tools): the package and the study on the path
 # (FRICTION_PY_ENV); the figures need friction-restitution.
@@ -115,10 +162,14 @@ friction_tools_test(test_decumulate TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_sweep_files TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_sweep_input TIMEOUT 600 LABELS "tools;sweep;input")
 friction_tools_test(test_figures TIMEOUT 300 LABELS "tools")
-friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile")
-friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical")
-friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi")
-friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi")
+# (packs its own cell on 2 ranks, not the shared one: its check that the lab frame is far off, sum m v_x^2 / V
+# >= 10 x the fluctuation stress, has a margin of the realization's: 11.2 on its own packing, 9.1 on the shared one)
+friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile" PROCESSORS 4)
+friction_liggghts_test(test_momentum_balance TIMEOUT 1800 LABELS "dissipation;mpi;statistical;slow" PROCESSORS 2)
+friction_liggghts_test(test_dissipation_shear_I0.1 SCRIPT test_dissipation_shear ARGS 0.1 TIMEOUT 1500 LABELS "dissipation;mpi"
+                       PROCESSORS 4 PACKINGS)
+friction_liggghts_test(test_dissipation_shear_I0.3 SCRIPT test_dissipation_shear ARGS 0.3 TIMEOUT 1500 LABELS "dissipation;mpi;slow"
+                       PROCESSORS 4 PACKINGS)  # the same checks as I0.1, a 10-strain window
 # Keeps the benchmark programs working on a tiny case (no timing is asserted).
 function(friction_benchmark_smoke name)
   if(NOT TARGET liggghts-friction)
@@ -127,11 +178,15 @@ function(friction_benchmark_smoke name)
   add_test(NAME benchmark_${name}_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/${name}.py ${ARGN})
   set_tests_properties(benchmark_${name}_smoke PROPERTIES
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_RESTITUTION=$<TARGET_FILE:friction-restitution>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
-    TIMEOUT 600 LABELS "bench")
+    TIMEOUT 600 LABELS "bench;slow")  # keep the benchmark programs working: not needed for a quick check
 endfunction()
 friction_benchmark_smoke(overhead --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(scaling --grains 400 --hd 6 --steps 200 --rounds 1)
 friction_benchmark_smoke(speed_error smoke)
+if(TEST benchmark_scaling_smoke)
+  set_tests_properties(benchmark_scaling_smoke PROPERTIES PROCESSORS 2)  # --ranks 1,2
+  set_tests_properties(benchmark_speed_error_smoke PROPERTIES PROCESSORS 2)  # --jobs 2: two runs side by side
+endif()
 # LIGGGHTS' own tutorials (Debian's liggghts package) with compute dissipation added: the grains' energy
 # balance closes within 1 % (packing: primitive walls; movingMeshGran: moving mesh and primitive walls, hooke;
 # conveyor: a moving mesh belt) and the laws it refuses stop with the ERROR naming them.
@@ -157,7 +212,7 @@ friction_tools_test(test_table_readers TIMEOUT 600 LABELS "tools;input")
 # LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by
 # Python scripts like the LIGGGHTS ones; without LAMMPS one skipped test says so.
 function(friction_lammps_test name)
-  cmake_parse_arguments(T "" "TIMEOUT;SCRIPT" "ARGS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "PACKINGS" "TIMEOUT;SCRIPT;PROCESSORS" "ARGS;LABELS;RESOURCE_LOCK" ${ARGN})
   if(NOT T_SCRIPT)
     set(T_SCRIPT ${name})
   endif()
@@ -167,9 +222,11 @@ function(friction_lammps_test name)
     list(APPEND env "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>")
   else()
     list(APPEND env "FRICTION_EXE=")  # test_cross_engine skips
+    set(T_PACKINGS FALSE)  # the fixture is LIGGGHTS' test
   endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${T_TIMEOUT} LABELS "lammps;${T_LABELS}"
                        SKIP_RETURN_CODE 77)
+  friction_test_properties(${name} "${T_PACKINGS}" "${T_PROCESSORS}" "${T_RESOURCE_LOCK}")
 endfunction()
 if(TARGET lammps-friction)
   # lammps-friction plus a test-only fix that compares the compute's contact
@@ -178,26 +235,26 @@ if(TARGET lammps-friction)
   target_link_libraries(lammps-friction-check PRIVATE friction_lammps_styles)
   set_target_properties(lammps-friction-check PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:friction_lammps_styles>"
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  friction_lammps_test(test_lammps_forces TIMEOUT 300 LABELS "dissipation;mpi")
+  friction_lammps_test(test_lammps_forces TIMEOUT 300 LABELS "dissipation;mpi" PROCESSORS 2)
   friction_lammps_test(test_lammps_collision TIMEOUT 300 LABELS "dissipation")
-  friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart")
-  friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input")
-  friction_lammps_test(test_lammps_force_check TIMEOUT 900 LABELS "dissipation;mpi")
+  friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart" PROCESSORS 4 PACKINGS)
+  friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input" PROCESSORS 2)
+  friction_lammps_test(test_lammps_force_check TIMEOUT 900 LABELS "dissipation;mpi" PROCESSORS 2)
   # keeps the LAMMPS benchmark program working on a tiny case (no timing is asserted)
   add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
            --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)
   set_tests_properties(benchmark_lammps_overhead_smoke PROPERTIES
     ENVIRONMENT "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
-    TIMEOUT 600 LABELS "lammps;bench")
+    TIMEOUT 600 LABELS "lammps;bench;slow" PROCESSORS 2)  # --ranks 1,2
   # the same packing on both engines (skipped without LIGGGHTS)
-  friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical")
+  friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
   # the `plugin load` route: lammpsplugin_init of the styles library, loaded into a LAMMPS without our styles
   if(LAMMPS_PLUGIN_HEADER_DIR)
     add_executable(lammps-plugin-load lammps/plugin_load.cpp)
     target_include_directories(lammps-plugin-load SYSTEM PRIVATE ${LAMMPS_PLUGIN_HEADER_DIR} ${LAMMPS_EXTRA_INCLUDE_DIR})
     target_link_libraries(lammps-plugin-load PRIVATE LAMMPS::lammps MPI::MPI_CXX ${CMAKE_DL_LIBS})
     set_target_properties(lammps-plugin-load PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-    friction_lammps_test(test_lammps_plugin TIMEOUT 600 LABELS "plugin;mpi")
+    friction_lammps_test(test_lammps_plugin TIMEOUT 600 LABELS "plugin;mpi" PROCESSORS 2)
     set_property(TEST test_lammps_plugin APPEND PROPERTY ENVIRONMENT
                  "FRICTION_LAMMPS_PLUGIN_LOADER=$<TARGET_FILE:lammps-plugin-load>;FRICTION_LAMMPS_STYLES_LIB=$<TARGET_FILE:friction_lammps_styles>")
   endif()
@@ -205,3 +262,16 @@ else()
   add_test(NAME lammps_not_built COMMAND ${CMAKE_COMMAND} -E echo "LAMMPS (liblammps-dev and the headers of tools/install-deps.sh) not found: the LAMMPS tests are skipped")
   set_tests_properties(lammps_not_built PROPERTIES LABELS lammps SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
+# Scheduling hints for a run without CTest's own record of the times (a fresh build, CI): the longest
+# first, so that the tests that take both cores are not all left for the end (seconds, 2026-12-22).
+foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_hard_long:60 test_momentum_balance:60
+        test_wall_servo_steady_I0.3:25 test_shear_checks:20 test_sweep:20 test_tutorials:20 test_dissipation_shear_I0.1:18
+        test_valgrind:15 benchmark_scaling_smoke:14 test_misuse:12 benchmark_speed_error_smoke:12 test_hard_stiffness:12)
+  string(REPLACE ":" ";" t_cost ${t_cost})
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+endforeach()
