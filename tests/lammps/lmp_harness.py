@@ -7,7 +7,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "liggghts"))
 import cells  # noqa: E402
 import harness  # noqa: E402
-from harness import Checks, block_mean_error, diss  # noqa: E402,F401
+from harness import Checks, block_mean_error, diss, wall  # noqa: E402,F401
 from friction import engine as friction_env  # noqa: E402  (harness put python/ on the path)
 
 LAMMPS = friction_env.LAMMPS_EXE

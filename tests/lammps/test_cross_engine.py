@@ -58,7 +58,7 @@ fix walls all pressure/wall bottom bot top top pressure ${{P}} vx {vw}
 thermo_modify lost error norm no
 thermo 10000
 run 1
-variable nstrain equal ceil(f_walls[5]/(2*{vw}*{dt})/10)*10
+variable nstrain equal ceil({gap}/(2*{vw}*{dt})/10)*10
 variable nblk equal ceil({window}/{blocks}*v_nstrain/10)*10
 variable nblk equal ${{nblk}}
 run $(ceil({settle}*v_nstrain/v_nblk)*v_nblk-step)  # settle; thermo writes at multiples of nblk
@@ -117,7 +117,7 @@ for wall in ("bot", "top"):
 one_type(os.path.join(pack.workdir, "cross.data"), data)
 stats = {}
 for engine, exe in (("LIGGGHTS", h.LIGGGHTS), ("LAMMPS", h.LAMMPS)):
-    script = BODY.format(head=HEAD[engine].format(data=data), dt=repr(p["dt"]), vw=repr(p["Vw"]), bot=ids["bot"],
+    script = BODY.format(head=HEAD[engine].format(data=data), dt=repr(p["dt"]), vw=repr(p["Vw"]), gap=h.wall("gap"), bot=ids["bot"],
                          top=ids["top"], window=WINDOW, blocks=BLOCKS, settle=SETTLE,
                          cols=" ".join(f"c_diss[{h.diss(k)}]" for k in KEYS))
     r = h.run(script, np=2, variables=CELL, exe=exe, timeout=1500)

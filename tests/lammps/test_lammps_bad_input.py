@@ -10,7 +10,7 @@ import lmp_harness as h
 W = "fix walls all pressure/wall"
 OK = f"{W} bottom bot top top pressure 1000 vx 0.01"
 C = "compute d flow dissipation wall walls"
-USE = "\nthermo_style custom step c_d[1]"
+USE = f"\nthermo_style custom step c_d[{h.diss('mu7')}]"
 WALL_CASES = [
     ("missing pressure", dict(walls_fix=f"{W} bottom bot top top vx 0.01"), "keyword 'pressure': required"),
     ("zero pressure", dict(walls_fix=f"{W} bottom bot top top pressure 0"), "keyword 'pressure': must be > 0"),

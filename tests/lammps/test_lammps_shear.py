@@ -59,15 +59,15 @@ if checks.check(a.returncode == 0, f"statistics restart: first run ({a.errors()[
                      f"(max relative difference {rel:.1e})")
 
 # ---- energy balance, Eq. 6 vs Eq. 7 and the servo over a window
-WIN = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
+WIN = [("work", h.wall("work")), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
        ("samples", f"c_diss[{D('samples')}]")]
 WIN_END = WIN + [(c, f"c_diss[{D(c)}]") for c in
                  ("diss", "gs_act_sum", "gs_sum", "mu7_of_means", "mu6_of_means", "Z", "phi", "I",
-                  "sliding_fraction", "stick_power", "gamma_t")] + [("sig_lmp", "f_avg"), ("P", "f_walls[2]")]
+                  "sliding_fraction", "stick_power", "gamma_t")] + [("sig_lmp", "f_avg"), ("P", h.wall("pressure"))]
 window = f"""
 compute fyt top reduce sum fy
 variable sig_lmp equal c_fyt/(lx*lz)
-variable ratio equal f_walls[1]/v_sig_lmp
+variable ratio equal {h.wall("sigma_top")}/v_sig_lmp
 variable nwin equal ceil({WINDOW}*{pv['gap']}/(2*{pv['Vw']}*{pv['dt']}))
 fix avg all ave/time 1 $(v_nwin) $(v_nwin+step) v_sig_lmp
 thermo_style custom step {" ".join(k for _, k in WIN)}

@@ -45,7 +45,7 @@ class Result:
 
     def runs(self, names=None):
         """Thermo tables, one per `run`: dicts column -> list of floats. LIGGGHTS
-        shortens the header names (f_walls[1] prints as walls[1]), so callers
+        shortens the header names (f_ID[n] prints as ID[n]), so callers
         may pass `names`, the thermo_style keywords in order, to key by those."""
         tables = []
         # LIGGGHTS' own log: stdout may interleave MPI runtime messages
@@ -197,7 +197,7 @@ NOT_PACKING = ("I", "strain", "every", "nthermo")
 # What stage (4) leaves, re-created around the restart file: fix integ, fix
 # walls (vx v_vwall = 0, the wall speed stage (5) sets), the packing's thermo
 # settings and the line shear_pack.lmp prints (tests read dt from it). `run 0`:
-# the walls' gap (f_walls[5]) is current for shear_start.lmp.
+# the walls' gap is current for shear_start.lmp.
 PACKED_HEAD = {"liggghts": """print "in.shear: N ${{N}} L ${{L}} Lz ${{Lz}} kn ${{kn}} gamman ${{gn}} t_c ${{tc}} dt ${{dt}} t_P ${{tP}}"
 processors      * 1 *
 read_restart    {restart}
@@ -221,7 +221,7 @@ PACKED_TAIL = """print "in.shear: walls bottom $(count(bot)) top $(count(top)) f
 variable vwall equal 0.0
 fix integ flow nve/sphere
 fix walls all pressure/wall bottom bot top top pressure ${{P}} vx v_vwall
-thermo_style    custom step atoms ke f_walls[1] f_walls[5] f_walls[6]
+thermo_style    custom step atoms ke f_walls[${{col_wall_sigma_top}}] f_walls[${{col_wall_gap}}] f_walls[${{col_wall_vy}}]
 thermo_modify   lost error norm no
 thermo          ${{nthermo}}
 run 0
@@ -410,6 +410,11 @@ def diss(name, std=False):
     return columns.diss_index(name, std)
 
 
+def wall(key):
+    """A fix pressure/wall column of the fix `walls` by key, as a script names it: f_walls[n] of key gap."""
+    return f"f_walls[{columns.wall_index(key)}]"
+
+
 # A sheared packing of inputs/in.shear written to base.restart (the starting
 # state of the restart-based tests and benchmarks).
 PREPARE = """
@@ -417,7 +422,8 @@ include ${inputs}/shear_params.lmp
 include ${inputs}/shear_pack.lmp
 include ${inputs}/shear_start.lmp
 run ${nshear}
-print "prepared Vw ${Vw} dt ${dt} gap $(f_walls[5]) lx $(lx)"
+variable prepared_gap equal f_walls[${col_wall_gap}]
+print "prepared Vw ${Vw} dt ${dt} gap $(v_prepared_gap) lx $(lx)"
 write_restart base.restart
 """
 

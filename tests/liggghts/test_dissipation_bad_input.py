@@ -4,7 +4,7 @@ tiny lattice cell (two at a time: harness.run_many)."""
 import harness
 
 C = "compute d flow dissipation"
-USE = "\nthermo_style custom step c_d[1]"
+USE = f"\nthermo_style custom step c_d[{harness.diss('mu7')}]"
 CASES = [
     ("unknown keyword", C + " sample 3" + USE, "keyword 'sample': unknown keyword"),
     ("missing value", C + " every" + USE, "keyword 'every': missing value"),

@@ -87,7 +87,7 @@ if checks.check(a.returncode == 0, f"statistics restart: first run ({a.errors()[
 
 # ---- energy balance and Eq. 6 vs Eq. 7 over a window
 # (label, thermo keyword) of the window run's last line
-WIN = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
+WIN = [("work", harness.wall("work")), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
        ("samples", f"c_diss[{D('samples')}]")]
 WIN_END = WIN + [(c, f"c_diss[{D(c)}]") for c in
                  ("diss", "diss_paper", "gs_act_sum", "gs_sum", "mu7", "mu6", "mu6_paper", "mu7_of_means",

@@ -26,10 +26,11 @@ import cells
 import harness
 
 D = harness.diss
+W = harness.wall
 BASE = cells.HARD  # the quasistatic and stiffness cases' soft cell is cells.HARD_SOFT
 
-WINDOW_KEYS = [("work", "f_walls[8]"), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
-               ("samples", f"c_diss[{D('samples')}]"), ("gap", "f_walls[5]")]
+WINDOW_KEYS = [("work", W("work")), ("ekin", "v_ekin"), ("elastic", f"c_diss[{D('last_elastic')}]"),
+               ("samples", f"c_diss[{D('samples')}]"), ("gap", W("gap"))]
 END_KEYS = WINDOW_KEYS + [(c, f"c_diss[{D(c)}]") for c in
                           ("diss", "stick_power", "gn_sum", "gs_sum", "gs_act_sum", "mu7_of_means", "mu6_of_means",
                            "mu_n", "mu_s", "Z", "phi", "I", "gammadot", "sliding_fraction", "detached_fraction")] + \
@@ -46,14 +47,14 @@ include ${{inputs}}/shear_params.lmp
 include ${{inputs}}/shear_pack.lmp
 include ${{inputs}}/shear_start.lmp
 run ${{nshear}}
-variable nwin equal ceil({window_strain}*f_walls[5]/(2*${{Vw}}*${{dt}}))
+variable nwin equal ceil({window_strain}*{W("gap")}/(2*${{Vw}}*${{dt}}))
 variable nhalf equal floor(v_nwin/2)
 {before}
 compute diss flow dissipation wall walls every 1 start $(step+1) {compute_opts}
 compute ke flow ke
 compute rke flow erotate/sphere
 variable ekin equal c_ke+c_rke
-fix sum all ave/time 1 1 1 f_walls[1] f_walls[3] f_walls[4] ave running
+fix sum all ave/time 1 1 1 {W("sigma_top")} {W("sigma_bottom")} {W("shear")} ave running
 thermo_style custom step {keys}
 thermo_modify format float %.17g
 thermo 1
@@ -272,7 +273,7 @@ def case_steps(c):
     imposed wall speed) and the flow dilates (phi falls)."""
     refix = "unfix walls\nfix walls all pressure/wall bottom bot top top pressure {p} vx {v}\n"
     before = ("variable Pnow equal ${P}*(1+(step>=$(step+v_nhalf)))\n" + refix.format(p="v_Pnow", v="${vwall}"))
-    mid = ("run $(floor(v_nwin/8))\nfix sum2 all ave/time 1 1 1 f_walls[1] ave running\n")
+    mid = (f"run $(floor(v_nwin/8))\nfix sum2 all ave/time 1 1 1 {W('sigma_top')} ave running\n")
     after = 'print "pstep after $(f_sum2/v_P)"'
     w = measure(dict(I=0.1), 1.0, 2.0, before=before, mid=mid, after=after, extra_runs=1)
     if c.check(w.ok, f"pressure step: completed ({w.errors[:1]})"):
@@ -313,7 +314,7 @@ thermo 250000
         body += f"""compute q{q} flow dissipation wall walls every 100 start $(step+1)
 thermo_style custom step c_q{q}[{D('mu7_of_means')}] c_q{q}[{D('phi')}] c_q{q}[{D('phi', True)}] c_q{q}[{D('mu7', True)}] c_q{q}[{D('samples')}]
 run 250000
-print "quarter{q} mu $(c_q{q}[{D('mu7_of_means')}]) phi $(c_q{q}[{D('phi')}]) phi_std $(c_q{q}[{D('phi', True)}]) mu_std $(c_q{q}[{D('mu7', True)}]) strain $(250000*v_dt*2*v_Vw/f_walls[5])"
+print "quarter{q} mu $(c_q{q}[{D('mu7_of_means')}]) phi $(c_q{q}[{D('phi')}]) phi_std $(c_q{q}[{D('phi', True)}]) mu_std $(c_q{q}[{D('mu7', True)}]) strain $(250000*v_dt*2*v_Vw/{W('gap')})"
 print "memory-mark {q}"
 uncompute q{q}
 """

@@ -14,6 +14,7 @@ import harness
 
 WALLS = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01"
 D = harness.diss
+W = harness.wall
 checks = harness.Checks("test_misuse")
 # cases 3 and 5 run on a sheared packing: it is made (and its runs are done) in
 # the background while the lattice cases run (PROCESSORS 2)
@@ -72,7 +73,7 @@ if checks.check(prep.returncode == 0, f"prepare a sheared packing ({prep.errors(
 
 # 4. fix pressure/wall follows its groups by name (before: after `group top delete`,
 # a new group took the old bit: one set of grains moved, another counted)
-probe = "thermo_style custom step f_walls[5] f_walls[1]\nthermo_modify format float %.17g\n"
+probe = f"thermo_style custom step {W('gap')} {W('sigma_top')}\nthermo_modify format float %.17g\n"
 ref = run(probe)
 dance = probe + ("run 0\ngroup top delete\nregion far block INF INF 0.004 0.005 INF INF units box\n"
                  "group other region far\ngroup top region rt\n")
@@ -88,7 +89,7 @@ if prep.returncode == 0:
     # fix deform changes the box at the end of a step: the forces of step n act in the box of step n-1
     deform = ("compute fy top reduce sum fy\n"
               "fix def all deform 1 x scale 1.1 remap x\n"
-              "thermo_style custom step f_walls[1] c_fy lx lz\nthermo_modify format float %.17g\nthermo 1\n"
+              f"thermo_style custom step {W('sigma_top')} c_fy lx lz\nthermo_modify format float %.17g\nthermo 1\n"
               "run 200\n")
     r = harness.run(head + deform, variables=CELL)
     if checks.check(r.returncode == 0, f"fix deform in x runs ({r.errors()[:1]})"):
@@ -161,7 +162,7 @@ run 20
 
 # 14. triclinic boxes are refused by the compute (LIGGGHTS 3.8 itself loses grains in them)
 r = harness.run(harness.lattice_script(walls_fix="", extra="change_box all triclinic\n"
-                                       "compute d flow dissipation\nthermo_style custom step c_d[1]"),
+                                       f"compute d flow dissipation\nthermo_style custom step c_d[{D('mu7')}]"),
                 timeout=300)
 ok, lines = has(r, "ERROR", "compute dissipation", "triclinic")
 checks.check(r.returncode != 0 and ok, f"triclinic box: ERROR ({lines})")

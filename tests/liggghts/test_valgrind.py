@@ -25,7 +25,7 @@ def main():
     first = harness.lattice_script(
         walls_fix="fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01",
         extra="compute diss flow dissipation wall walls every 5 tangential_damping off\n"
-              f"thermo_style custom step f_walls[1] f_walls[5] c_diss[{D('mu7')}] c_diss[{D('Z')}] "
+              f"thermo_style custom step {harness.wall('sigma_top')} {harness.wall('gap')} c_diss[{D('mu7')}] c_diss[{D('Z')}] "
               f"c_diss[{D('samples')}]")
     first += "write_restart vg.restart\n"
     second = """
@@ -40,9 +40,9 @@ neigh_modify delay 0
 """ + harness.LATTICE_CONTACT_LAW + """fix integ flow nve/sphere
 fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.01
 compute diss flow dissipation wall walls every 5 tangential_damping off
-thermo_style custom step f_walls[1] c_diss[%d] c_diss[%d]
+thermo_style custom step %s c_diss[%d] c_diss[%d]
 run 50
-""" % (D("mu7"), D("samples"))
+""" % (harness.wall("sigma_top"), D("mu7"), D("samples"))
     for name, text in (("in.first", first), ("in.second", second)):
         with open(os.path.join(work, name), "w") as f:
             f.write(text)

@@ -21,7 +21,7 @@ CELL = cells.SERVO
 MEASURE = """
 compute fyt top reduce sum fy
 variable sig_lig equal c_fyt/(lx*lz)
-variable ratio equal f_walls[1]/v_sig_lig
+variable ratio equal f_walls[${col_wall_sigma_top}]/v_sig_lig
 """
 
 
@@ -32,15 +32,15 @@ include ${{inputs}}/shear_params.lmp
 include ${{inputs}}/shear_pack.lmp
 include ${{inputs}}/shear_start.lmp
 {MEASURE}
-thermo_style custom step v_strain_now f_walls[1] f_walls[5] v_sig_lig v_ratio
+thermo_style custom step v_strain_now f_walls[${{col_wall_sigma_top}}] f_walls[${{col_wall_gap}}] v_sig_lig v_ratio
 thermo_modify lost error norm no
 thermo 5000
 run ${{nshear}}
 variable nwin equal ceil({window}/{settle}*${{nshear}}/10)*10
 variable nblk equal ${{nwin}}/10
 print "window nblk ${{nblk}}"
-fix avg all ave/time 1 ${{nblk}} ${{nblk}} v_sig_lig f_walls[1] f_walls[5] f_walls[2]
-thermo_style custom step v_strain_now f_walls[1] v_sig_lig v_ratio f_avg[1] f_avg[2] f_avg[3] f_avg[4]
+fix avg all ave/time 1 ${{nblk}} ${{nblk}} v_sig_lig f_walls[${{col_wall_sigma_top}}] f_walls[${{col_wall_gap}}] f_walls[${{col_wall_pressure}}]
+thermo_style custom step v_strain_now f_walls[${{col_wall_sigma_top}}] v_sig_lig v_ratio f_avg[1] f_avg[2] f_avg[3] f_avg[4]
 thermo_modify lost error norm no
 thermo ${{nblk}}
 run ${{nwin}}
@@ -49,7 +49,7 @@ run ${{nwin}}
     if not checks.check(res.returncode == 0, f"I={I}: run completed ({res.errors()[:1]})"):
         return
     tabs = res.runs()
-    shear = res.runs("step v_strain_now f_walls[1] v_sig_lig v_ratio f_avg[1] f_avg[2] f_avg[3] f_avg[4]".split())[-1]
+    shear = res.runs("step v_strain_now sigma_top v_sig_lig v_ratio f_avg[1] f_avg[2] f_avg[3] f_avg[4]".split())[-1]
     # fix ave/time writes a mean of the nblk steps before each multiple of nblk
     # (absolute step numbers); the first multiple in the run has no complete block.
     nblk = res.printed("window")["nblk"]
@@ -81,7 +81,7 @@ variable ptarget equal ${P}*(1+(step>${s0}))
 variable tnow equal (step-${s0})*${dt}/${tP}
 unfix walls
 fix walls all pressure/wall bottom bot top top pressure v_ptarget vx 0.0
-thermo_style custom step v_tnow f_walls[1] f_walls[2] f_walls[5] f_walls[6]
+thermo_style custom step v_tnow f_walls[${col_wall_sigma_top}] f_walls[${col_wall_pressure}] f_walls[${col_wall_gap}] f_walls[${col_wall_vy}]
 thermo_modify lost error norm no
 thermo 50
 run $(ceil(60*v_tP/v_dt))
@@ -89,8 +89,8 @@ run $(ceil(60*v_tP/v_dt))
     res = harness.run(script, np=2, variables=dict(CELL, stiff=1e4), timeout=1500)
     if not checks.check(res.returncode == 0, f"pressure step: run completed ({res.errors()[:1]})"):
         return
-    t = res.runs("step v_tnow f_walls[1] f_walls[2] f_walls[5] f_walls[6]".split())[-1]
-    time, gap, sig, target = t["v_tnow"], t["f_walls[5]"], t["f_walls[1]"], t["f_walls[2]"]
+    t = res.runs("step v_tnow sigma_top pressure gap vy".split())[-1]
+    time, gap, sig, target = t["v_tnow"], t["gap"], t["sigma_top"], t["pressure"]
     P = target[0]
     final = [g for tt, g in zip(time, gap) if tt > 40]
     g_end = sum(final) / len(final)

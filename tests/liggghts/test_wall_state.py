@@ -17,12 +17,13 @@ NSTEP = 2000  # steps compared after the restart point (~4 t_P, ~0.4 strain)
 # the box, contact history and fix pressure/wall's state, but not pair/fix
 # settings), then runs with thermo every 100 steps.
 CONTINUE = harness.CONTINUE_HEAD + """group walls union bot top
-thermo_style custom step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]
+thermo_style custom step f_walls[${{col_wall_sigma_top}}] f_walls[${{col_wall_gap}}] f_walls[${{col_wall_vy}}] &
+             f_walls[${{col_wall_power}}] f_walls[${{col_wall_work}}]
 thermo_modify lost error norm no format float %.15g
 thermo 100
 {body}
 """
-COLS = "step f_walls[1] f_walls[5] f_walls[6] f_walls[7] f_walls[8]".split()
+COLS = "step sigma_top gap vy power work".split()  # the columns above, by key
 
 checks = harness.Checks("test_wall_state")
 prep, pv, base = harness.prepare(CELL, np=1, timeout=900)
@@ -103,18 +104,18 @@ def rel_diff(ta, tb, col, scale):
     return max(abs(x - y) / scale for x, y in zip(ta[col], tb[col]))
 
 
-gap_scale = t1[0]["f_walls[5]"][0]
+gap_scale = t1[0]["gap"][0]
 P = float(CELL.get("P", 1000))
 for k in range(2):
-    dgap = rel_diff(t1[k], t2[k], "f_walls[5]", gap_scale)
-    dsig = rel_diff(t1[k], t2[k], "f_walls[1]", P)
+    dgap = rel_diff(t1[k], t2[k], "gap", gap_scale)
+    dsig = rel_diff(t1[k], t2[k], "sigma_top", P)
     print(f"1 vs 2 ranks, part {k + 1}: max |gap1-gap2|/gap {dgap:.2e}, max |sig1-sig2|/P {dsig:.2e}")
 # The force sums differ in the order of additions between rank counts; the
 # granular dynamics amplifies that round-off (~1e-16) chaotically, so over
 # 2000 steps we allow 1e-9 of the gap and 1e-6 of P.
-checks.check(max(rel_diff(t1[k], t2[k], "f_walls[5]", gap_scale) for k in range(2)) < 1e-9,
+checks.check(max(rel_diff(t1[k], t2[k], "gap", gap_scale) for k in range(2)) < 1e-9,
              "1 and 2 ranks: same gap trajectory within 1e-9 relative")
-checks.check(max(rel_diff(t1[k], t2[k], "f_walls[1]", P) for k in range(2)) < 1e-6,
+checks.check(max(rel_diff(t1[k], t2[k], "sigma_top", P) for k in range(2)) < 1e-6,
              "1 and 2 ranks: same wall stress trajectory within 1e-6 P")
 
 # (c) Restart in the middle, continued on 1 rank.
@@ -122,8 +123,8 @@ mid = cont(1, os.path.join(one.workdir, "mid.restart"), f"run {NSTEP // 2}")
 checks.check(mid.returncode == 0, f"restarted run: exit {mid.returncode} {mid.errors()[:1]}")
 tm = mid.runs(COLS)[0]
 ref = t1[1]
-for col, scale, tol in (("f_walls[5]", gap_scale, 1e-12), ("f_walls[6]", vw, 1e-9), ("f_walls[1]", P, 1e-9),
-                        ("f_walls[8]", max(abs(v) for v in ref["f_walls[8]"]), 1e-9)):
+for col, scale, tol in (("gap", gap_scale, 1e-12), ("vy", vw, 1e-9), ("sigma_top", P, 1e-9),
+                        ("work", max(abs(v) for v in ref["work"]), 1e-9)):
     d = rel_diff(ref, tm, col, scale)
     checks.check(tm["step"] == ref["step"] and d < tol,
                  f"restart continues as uninterrupted: {col} max diff {d:.2e} (relative) < {tol}")

@@ -39,7 +39,7 @@ GENERATED = {os.path.join(ROOT, p) for p in columns.generated()}
 # the code block) defines it so, and diss / walls, the names the project's
 # scripts use, everywhere; a definition with `values` allows literal indices.
 LITERAL = re.compile(r"\b([cf])_(\w+)\[(\d+)\]")
-DEFINED = re.compile(r"\b(compute|fix)\s+(\w+)\s+\S+\s+(dissipation|pressure/wall)\b(.*)")
+DEFINED = re.compile(r"\b(compute|fix)\s+(\w+)\s+\S+\s+(dissipation|pressure/wall)(?=\s|$)(.*)", re.M)
 
 
 def literal_hits(text):
