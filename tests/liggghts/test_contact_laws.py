@@ -175,7 +175,8 @@ def collide(vn, vt, dt_fraction):
     lost = t["etot"][0] - t["etot"][-1]
     work = (t["diss"][-1] + t["stick"][-1]) * samples * dt
     return dict(lost=lost, work=work, err=work / lost - 1, e0=t["etot"][0], contact=t["nc"][-1] * samples,
-                sliding=t["slide"][-1] * samples, gs=t["gs"][-1] * samples * dt), res
+                # sliding_fraction is the mean over the samples with a contact (NaN in the others)
+                sliding=t["slide"][-1] * t["nc"][-1] * samples, gs=t["gs"][-1] * samples * dt), res
 
 
 for label, vn, vt, frac, tol in (("head-on", 0.5, 0.0, 100, 5e-3),
