@@ -29,6 +29,9 @@ every point that misses it:
                   total-stress mu) <= 2 % or <= 2 standard errors
   Eq. 6           |r_eq6| (Eq. 6 with the total sigma_yy against the
                   total-stress mu) <= 2 % or <= 2 standard errors
+A target that allows 2 standard errors judges a point only where its
+standard error is at most half the limit (so 2 errors never exceed it): a
+noisier point is "undetermined", named with its error, neither met nor missed.
 
 The table is read by friction.tableio: a file that is not a sweep table
 stops it with one line naming the file; a row without a finite I or steady
@@ -108,8 +111,13 @@ def allowance(e, limit, nsig):
     return max(limit, nsig * e) if nsig is not None and math.isfinite(e) else limit
 
 
+def determined(e, limit, nsig):
+    """A target with an allowance of nsig errors judges a point only if its error is at most half the limit."""
+    return nsig is None or (math.isfinite(e) and e <= limit / 2)
+
+
 def meets(v, e, limit, nsig):
-    return abs(v) <= allowance(e, limit, nsig)
+    return determined(e, limit, nsig) and abs(v) <= allowance(e, limit, nsig)
 
 
 def targets(rows):
@@ -125,11 +133,17 @@ def targets(rows):
         if not have:
             out.append(f"- {name}: not measured (the table predates the balance columns)")
             continue
-        rule = f"|{key}| <= {limit:.0%}" + (f" or {nsig:g} standard errors" if nsig else "")
-        miss = [r for r in have if not meets(num(r, key), num(r, key + "_err"), limit, nsig)]
-        worst = max(have, key=lambda r: abs(num(r, key)) / allowance(num(r, key + "_err"), limit, nsig))
-        text = (f"- {name} ({rule}): met at {len(have) - len(miss)} of {len(have)} points; nearest its limit "
-                f"{percent(worst, key, digits=2)} % at I = {num(worst, 'I'):.2g}")
+        rule = f"|{key}| <= {limit:.0%}" + (f" or {nsig:g} standard errors, each at most {limit / 2:.0%}" if nsig else "")
+        open_ = [r for r in have if not determined(num(r, key + "_err"), limit, nsig)]
+        judged = [r for r in have if r not in open_]
+        miss = [r for r in judged if not meets(num(r, key), num(r, key + "_err"), limit, nsig)]
+        text = f"- {name} ({rule}): met at {len(judged) - len(miss)} of {len(have)} points"
+        if judged:
+            worst = max(judged, key=lambda r: abs(num(r, key)) / allowance(num(r, key + "_err"), limit, nsig))
+            text += f"; nearest its limit {percent(worst, key, digits=2)} % at I = {num(worst, 'I'):.2g}"
+        if open_:
+            text += ("; undetermined (standard error above half the limit) at " +
+                     ", ".join(f"I = {num(r, 'I'):.2g} ({percent(r, key, digits=2)} %)" for r in open_))
         if miss:
             text += "; **missed** at " + ", ".join(f"I = {num(r, 'I'):.2g} ({percent(r, key, digits=2)} %)" for r in miss)
         out.append(text)
