@@ -60,7 +60,7 @@ variable tut_pe atom -mass*({gx}*x+{gy}*y+{gz}*z)
 compute tut_pe all reduce sum v_tut_pe
 compute tut_ke all ke
 compute tut_rot all erotate/sphere
-compute tut_d all dissipation start $(step+1) every 1
+compute tut_d all dissipation start $(step+1) every 1 check_forces yes
 variable tut_e equal c_tut_ke+c_tut_rot+c_tut_pe+c_tut_d[{last_elastic}]+c_tut_d[{last_wg_elastic}]
 variable tut_w equal c_tut_d[{diss}]+c_tut_d[{stick_power}]+c_tut_d[{wg_diss}]+c_tut_d[{wg_stick_power}]
 variable tut_dt equal dt

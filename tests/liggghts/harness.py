@@ -60,6 +60,9 @@ class Result:
                 i += 1
                 while i < len(lines):
                     parts = lines[i].split()
+                    if lines[i].startswith(("WARNING", "compute dissipation", "fix pressure/wall")):
+                        i += 1  # a message printed during the run (e.g. check_forces' line): the table goes on
+                        continue
                     if len(parts) != len(cols):
                         break
                     try:

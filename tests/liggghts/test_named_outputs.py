@@ -9,7 +9,7 @@ compute dissipation and fix pressure/wall, on a tiny sheared lattice cell.
   time-step advice are the same as with the full-layout fix; they were read by
   position, so a reordered fix gave gammadot_wall 135 instead of 180).
 - The log names every published index (the key map), for the full layout
-  and for `values`.
+  and for `values`. The comparisons on 1 and 2 ranks.
 """
 import harness
 
@@ -23,9 +23,9 @@ REORDERED = "fix walls all pressure/wall bottom bot top top pressure 1000 vx 0.0
 KEYS = ["phi", "mu7", "mu7:std", "samples", "gammadot_wall", "Z"]
 
 
-def run(walls, extra):
+def run(walls, extra, np=1):
     r = harness.run(harness.lattice_script(walls_fix=walls, extra=extra + "\nthermo_modify format float %.17g"),
-                    timeout=300)
+                    np=np, timeout=300)
     return r, (r.runs()[-1] if r.returncode == 0 and r.runs() else {})
 
 
@@ -36,28 +36,30 @@ def full_index(key):
 both = (f"compute full flow dissipation wall walls every 5\n"
         f"compute some flow dissipation wall walls every 5 values {' '.join(KEYS)}\n"
         "thermo_style custom step " + " ".join(f"c_full[{full_index(k)}] c_some[{n + 1}]" for n, k in enumerate(KEYS)))
-r, t = run(WALLS, both)
-if checks.check(bool(t), f"compute values beside the full layout ({r.errors()[:1]})"):
-    cols = list(t)[1:]
-    same = all(repr(t[cols[2 * n]]) == repr(t[cols[2 * n + 1]]) for n in range(len(KEYS)))
-    checks.check(same, f"c_some[n] of `values {' '.join(KEYS)}` = the full layout's columns, at every thermo step")
-    full_map = ", ".join(f"c_full[{n + 1}] {k}" for n, k in enumerate(harness.columns.diss_vector_keys()[:2]))
+for np in (1, 2):
+    r, t = run(WALLS, both, np)
+    if checks.check(bool(t), f"{np} rank(s): compute values beside the full layout ({r.errors()[:1]})"):
+        cols = list(t)[1:]
+        same = all(repr(t[cols[2 * n]]) == repr(t[cols[2 * n + 1]]) for n in range(len(KEYS)))
+        checks.check(same, f"{np} rank(s): c_some[n] of `values {' '.join(KEYS)}` = the full layout's columns, at "
+                           "every thermo step")
+    full_map = ", ".join(f"c_full[{n + 1}] {k}" for n, k in enumerate(harness.columns.diss_vector_keys()[:2]))  # noqa
     checks.check("compute dissipation some: vector of 6 values (keyword values):" in r.output and
                  "c_some[3] mu7_std," in r.output and full_map + "," in r.output, "the log has both key maps")
 
-# fix pressure/wall values, reordered, against the full layout of another run of the same cell
-fixed = "thermo_style custom step " + " ".join(f"f_walls[{n + 1}]" for n in range(3))
-r_full, t_full = run(WALLS, "compute d flow dissipation wall walls every 5\nthermo_style custom step "
-                     f"f_walls[{W('gammadot')}] f_walls[{W('vx')}] f_walls[{W('gap')}] c_d[{D('gammadot_wall')}]")
+# fix pressure/wall values, reordered, against the full layout of another run of the same cell (2 ranks)
 r_re, t_re = run(REORDERED, "compute d flow dissipation wall walls every 5\nthermo_style custom step "
-                 f"f_walls[1] f_walls[2] f_walls[3] c_d[{D('gammadot_wall')}]")
-if checks.check(bool(t_full) and bool(t_re), f"fix values runs ({r_re.errors()[:1]})"):
-    a, b = (list(t.values())[1:] for t in (t_full, t_re))
+                 f"f_walls[1] f_walls[2] f_walls[3] c_d[{D('gammadot_wall')}]", np=2)
+r_full2, t_full2 = run(WALLS, "compute d flow dissipation wall walls every 5\nthermo_style custom step "
+                       f"f_walls[{W('gammadot')}] f_walls[{W('vx')}] f_walls[{W('gap')}] c_d[{D('gammadot_wall')}]",
+                       np=2)
+if checks.check(bool(t_full2) and bool(t_re), f"fix values runs (2 ranks) ({r_re.errors()[:1]})"):
+    a, b = (list(t.values())[1:] for t in (t_full2, t_re))
     checks.check(repr(a[:3]) == repr(b[:3]), "f_walls[1..3] of `values gammadot vx gap ...` = the full layout's "
                                              "gammadot, vx, gap")
     checks.check(repr(a[3]) == repr(b[3]), f"the compute's gammadot_wall is read by key from a reordered wall fix "
                                            f"({a[3][-1]} and {b[3][-1]})")
-    advice = [[l for l in x.output.splitlines() if l.startswith("compute dissipation: dt ")] for x in (r_full, r_re)]
+    advice = [[l for l in x.output.splitlines() if l.startswith("compute dissipation: dt ")] for x in (r_full2, r_re)]
     checks.check(advice[0] and advice[0] == advice[1], f"the same time-step advice ({advice[1][:1]})")
     checks.check("fix pressure/wall walls: vector of 14 values (keyword values):" in r_re.output and
                  "f_walls[1] gammadot, f_walls[2] vx," in r_re.output, "the fix's key map of keyword values")

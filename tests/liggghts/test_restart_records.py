@@ -31,7 +31,7 @@ def full_index(k):
     return harness.diss(k[:-4], std=True) if k.endswith("_std") else harness.diss(k)
 
 
-def restored(restart, extra="", keys=KEYS, index=full_index):
+def restored(restart, extra="", keys=KEYS, index=full_index, np=1):
     """read_restart, compute diss, run 0; prints every key of `keys`, c_diss[index(key)]."""
     defs = "\n".join(f"variable r_{k} equal c_diss[{index(k)}]" for k in keys)
     shown = " ".join(f"{k} $(v_r_{k})" for k in keys)
@@ -41,13 +41,16 @@ run 0
 print "restored {shown}"
 """
     work = tempfile.mkdtemp(prefix="friction-test-")
-    return harness.run(harness.CONTINUE_HEAD.format(restart=restart, vw=0.0) + body, workdir=work, timeout=600)
+    return harness.run(harness.CONTINUE_HEAD.format(restart=restart, vw=0.0) + body, workdir=work, np=np, timeout=600)
 
 
-# ---- 1. a version-3 file of a committed sweep point
+# ---- 1. a version-3 file of a committed sweep point, on 1 and 2 ranks
 seg = json.load(open(os.path.join(POINT, "seg_04.json")))
-r = restored(os.path.join(POINT, "seg_04.restart"))
-if checks.check(r.returncode == 0, f"version-3 restart (results/sweep-state/ds1-fast/point_05) read ({r.errors()[:2]})"):
+for np in (1, 2):
+    r = restored(os.path.join(POINT, "seg_04.restart"), np=np)
+    if not checks.check(r.returncode == 0, f"{np} rank(s): version-3 restart (results/sweep-state/ds1-fast/point_05) "
+                                           f"read ({r.errors()[:2]})"):
+        continue
     got = r.printed("restored")
     bad = []
     for k in KEYS:
@@ -57,9 +60,9 @@ if checks.check(r.returncode == 0, f"version-3 restart (results/sweep-state/ds1-
         if not (a == b or abs(a - b) <= 1e-9 * max(abs(a), abs(b))):
             bad.append(f"{k} {a!r} vs {b!r}")
     compared = [k for k in KEYS if k in seg]
-    checks.check(not bad and len(compared) > 50,
-                 f"the restored means equal those printed when it was written, {len(compared)} keys ({bad[:3]})")
-    checks.check(got["samples"] == seg["samples"] == 13215, f"samples {got['samples']:.0f} (13215)")
+    checks.check(not bad and len(compared) > 50, f"{np} rank(s): the restored means equal those printed when it was "
+                                                 f"written, {len(compared)} keys ({bad[:3]})")
+    checks.check(got["samples"] == seg["samples"] == 13215, f"{np} rank(s): samples {got['samples']:.0f} (13215)")
 
 # ---- 2. a corrupted record
 work = tempfile.mkdtemp(prefix="friction-test-")

@@ -111,7 +111,7 @@ run		3000
 
 WINDOW = """
 #---- added: compute dissipation and the energy balance over a window
-compute		diss nve_group dissipation every 1 start $(step+1)
+compute		diss nve_group dissipation every 1 start $(step+1) check_forces yes
 compute		ke nve_group ke
 compute		rke nve_group erotate/sphere
 variable	ekin equal c_ke+c_rke

@@ -19,8 +19,8 @@ OK = W + " vx 0.01"
 checks = harness.Checks("test_wall_extremes")
 
 
-def run(walls, extra=""):
-    return harness.run(harness.lattice_script(walls_fix=walls, extra=extra), timeout=120)
+def run(walls, extra="", np=1):
+    return harness.run(harness.lattice_script(walls_fix=walls, extra=extra), np=np, timeout=120)
 
 
 for name, walls, extra, style, named in (
@@ -28,10 +28,11 @@ for name, walls, extra, style, named in (
         ("mass 1e-300", OK + " mass 1e-300", "", "fix pressure/wall", "keyword 'mass': the piston's dashpot relaxes"),
         ("vx 1e3", W + " vx 1e3", "", "fix pressure/wall", "keyword 'vx': the walls move"),
         ):
-    r = run(walls, extra)
-    errs = r.errors()
-    checks.check(r.returncode != 0 and any(style in e and named in e for e in errs),
-                 f"{name}: ERROR naming it ({errs[:1] or r.output[-300:]})")
+    for np in (1, 2):  # (an ERROR of all ranks: the same on 2)
+        r = run(walls, extra, np)
+        errs = r.errors()
+        checks.check(r.returncode != 0 and any(style in e and named in e for e in errs),
+                     f"{name}, {np} rank(s): ERROR naming it ({errs[:1] or r.output[-300:]})")
 # LIGGGHTS 3.8 neither sets up nor calls what was defined before a `run pre no`: said at the first init
 for name, extra, style in (
         ("a compute defined, then run pre no", "run 10\ncompute d flow dissipation wall walls\nrun 10 pre no post no",
