@@ -116,6 +116,8 @@ foreach(case "hertz;primitive;-;tangential_damping off"
   string(REPLACE " " "_" tag "${tag}")
   friction_liggghts_test(test_wall_settings_${tag} SCRIPT test_wall_contacts ARGS ${case}
                          TIMEOUT 900 LABELS "dissipation;laws;walls")
+  friction_liggghts_test(test_wall_settings_${tag}_np2 SCRIPT test_wall_contacts ARGS --np 2 ${case}
+                         TIMEOUT 900 LABELS "dissipation;laws;walls;mpi" PROCESSORS 2)
 endforeach()
 # Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
 foreach(scene packing drum)

@@ -104,19 +104,24 @@ checks.check(res.returncode == 0, f"valid arguments run: exit {res.returncode} {
 # first insertion): no sample is taken of it, a WARNING at the end of the run
 # says so, and the columns stay NaN (samples 0). Grains that join the group
 # later are measured: the group's checks are made at its first sample.
-res = harness.run(harness.lattice_script(extra="compute d empty dissipation every 10\nthermo_style custom step "
-                                                f"c_d[{harness.diss('samples')}] c_d[{harness.diss('phi')}]"), timeout=120)
-warned = [l for l in res.output.splitlines() if l.startswith("WARNING") and "had no grains in any" in l]
-t = res.runs()[-1] if res.returncode == 0 and res.runs() else {}
-last = [v[-1] for v in t.values()] if t else []
-checks.check(res.returncode == 0 and warned and last[1:2] == [0.0] and last[2] != last[2],
-             f"empty group: runs, WARNING ({warned[:1]}), samples 0 and phi NaN at the end ({last})")
-late = harness.lattice_script(extra=f"group later subtract all all\ncompute d later dissipation every 10\nthermo_style custom step "
-                                     f"c_d[{harness.diss('samples')}] c_d[{harness.diss('phi')}]\nrun 20\n"
-                                     "group later union later flow\nrun 20")
-res = harness.run(late, timeout=120)
-runs = res.runs() if res.returncode == 0 else []
-checks.check(len(runs) >= 2 and runs[-1][list(runs[-1])[1]][-1] > 0,
-             f"a group that gets its grains after the compute was defined is measured from then on "
-             f"({res.errors()[:1] or [r[list(r)[1]][-1] for r in runs]})")
+# On 1 and 2 ranks (the ranks agree that the group is empty: no rank waits in a
+# reduction that the others skip).
+for np in (1, 2):
+    res = harness.run(harness.lattice_script(extra="compute d empty dissipation every 10\nthermo_style custom step "
+                                                    f"c_d[{harness.diss('samples')}] c_d[{harness.diss('phi')}]"),
+                      np=np, timeout=120)
+    warned = [l for l in res.output.splitlines() if l.startswith("WARNING") and "had no grains in any" in l]
+    t = res.runs()[-1] if res.returncode == 0 and res.runs() else {}
+    last = [v[-1] for v in t.values()] if t else []
+    checks.check(res.returncode == 0 and len(warned) == 1 and last[1:2] == [0.0] and last[2] != last[2],
+                 f"empty group, {np} rank(s): runs, one WARNING ({warned[:1]}), samples 0 and phi NaN at the end "
+                 f"({last})")
+    late = harness.lattice_script(extra=f"group later subtract all all\ncompute d later dissipation every 10\n"
+                                        f"thermo_style custom step c_d[{harness.diss('samples')}] "
+                                        f"c_d[{harness.diss('phi')}]\nrun 20\ngroup later union later flow\nrun 20")
+    res = harness.run(late, np=np, timeout=120)
+    runs = res.runs() if res.returncode == 0 else []
+    checks.check(len(runs) >= 2 and runs[-1][list(runs[-1])[1]][-1] > 0,
+                 f"{np} rank(s): a group that gets its grains after the compute was defined is measured from then "
+                 f"on ({res.errors()[:1] or [r[list(r)[1]][-1] for r in runs]})")
 checks.done()

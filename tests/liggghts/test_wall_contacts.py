@@ -1,7 +1,10 @@
 """compute dissipation on one grain and one `fix wall/gran` wall, against
 LIGGGHTS' own force on the grain and the energy LIGGGHTS' integration loses.
 
-    test_wall_contacts.py MODEL WALL [PAIR_OPTIONS WALL_OPTIONS [COMPUTE_OPTIONS]]
+    test_wall_contacts.py [--np N] MODEL WALL [PAIR_OPTIONS WALL_OPTIONS [COMPUTE_OPTIONS]]
+
+--np N: every run on N MPI ranks (default 1; the grain is on one of them, the
+wall fix and its model on each).
 
 MODEL: hertz, hertz/stiffness, hooke or hooke/stiffness (fix wall/gran model MODEL tangential history,
 tangential damping on, the pair style the same); WALL: primitive (a zplane,
@@ -34,6 +37,11 @@ import tempfile
 
 import harness
 
+ARGS = sys.argv[1:]
+NP = 1
+if ARGS[:1] == ["--np"]:
+    NP, ARGS = int(ARGS[1]), ARGS[2:]
+sys.argv[1:] = ARGS
 MODEL = sys.argv[1]
 WALL = sys.argv[2]
 # the pair style's and the wall's own contact settings (e.g. "tangential_damping off"; "-": none), which may
@@ -42,7 +50,7 @@ PAIR_OPTS = sys.argv[3].replace("-", "") if len(sys.argv) > 3 else ""
 WALL_OPTS = sys.argv[4].replace("-", "") if len(sys.argv) > 4 else ""
 COMPUTE_OPTS = sys.argv[5] if len(sys.argv) > 5 else ""  # the compute's keywords (inputs/in.shear's way)
 D_GRAIN, RHO = 0.001, 2500.0
-NAME = f"{WALL} wall, model {MODEL}" + (f", pair '{PAIR_OPTS}'" if PAIR_OPTS else "") + \
+NAME = f"{WALL} wall, model {MODEL}" + (f", {NP} ranks" if NP > 1 else "") + (f", pair '{PAIR_OPTS}'" if PAIR_OPTS else "") + \
     (f", wall '{WALL_OPTS}'" if WALL_OPTS else "")
 MASS = RHO * math.pi / 6 * D_GRAIN ** 3
 MATERIAL = {
@@ -173,7 +181,7 @@ def force_rows(label, vn, vt, vz):
                  f"c_d{k}[{D('wg_fz')}] c_d{k}[{D('wg_sliding_fraction')}] c_d{k}[{D('wg_nc')}] c_d{k}[{D('nc')}]",
                  "thermo_modify format float %.17g", "run 1", f"uncompute d{k}"]
     res = harness.run(script("\n".join(body) + "\n"), variables=dict(setup(vn, vt, vz, 0.0), dt=T_C / 60),
-                      workdir=tempfile.mkdtemp(dir=WORK), timeout=900)
+                      np=NP, workdir=tempfile.mkdtemp(dir=WORK), timeout=900)
     if not checks.check(res.returncode == 0, f"{NAME} {label}: force runs ({res.errors()[:2] or res.output[-500:]})"):
         checks.done()
     checks.check("are not counted" not in res.output, f"{NAME}: no WARNING that the wall's contacts are not counted")
@@ -230,7 +238,7 @@ def collide(vn, vt, dt_fraction, moving=0.0):
     dt = contact_time(vn) / dt_fraction
     n = int(round(3 * contact_time(vn) / dt))  # contact, then free flight
     variables = dict(setup(vn, vt, 0.0, 0.2 * vn * contact_time(vn)), dt=dt, nsteps=n)
-    res = harness.run(script(ENERGY, moving), variables=variables, workdir=tempfile.mkdtemp(dir=WORK),
+    res = harness.run(script(ENERGY, moving), variables=variables, np=NP, workdir=tempfile.mkdtemp(dir=WORK),
                       timeout=600)
     if res.returncode != 0:
         return None, res

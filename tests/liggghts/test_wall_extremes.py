@@ -34,20 +34,23 @@ for name, walls, extra, style, named in (
         checks.check(r.returncode != 0 and any(style in e and named in e for e in errs),
                      f"{name}, {np} rank(s): ERROR naming it ({errs[:1] or r.output[-300:]})")
 # LIGGGHTS 3.8 neither sets up nor calls what was defined before a `run pre no`: said at the first init
-for name, extra, style in (
-        ("a compute defined, then run pre no", "run 10\ncompute d flow dissipation wall walls\nrun 10 pre no post no",
-         "compute dissipation"),
-        ("the wall fix replaced, then run pre no", f"run 10\nunfix walls\n{OK}\nrun 10 pre no post no",
-         "fix pressure/wall"),
-        # (the compute's sampler is not called either in that run; it checks at every sample and set-up that
-        # its wall fix is the one it initialised with, so it never reads a freed fix)
-        ("the wall fix replaced under a compute, then run pre no",
-         f"compute d flow dissipation wall walls\nrun 10\nunfix walls\n{OK}\nrun 10 pre no post no",
-         "fix pressure/wall")):
-    r = run(OK, extra)
-    warned = [l for l in r.output.splitlines() if l.startswith("WARNING") and style in l and "missed 10 steps" in l]
-    checks.check(r.returncode == 0 and warned, f"{name}: a WARNING naming the missed steps at its first init "
-                                               f"({warned[:1] or r.errors()[:1]})")
+for np in (1, 2):  # the WARNING once, and no rank left waiting
+    for name, extra, style in (
+            ("a compute defined, then run pre no",
+             "run 10\ncompute d flow dissipation wall walls\nrun 10 pre no post no", "compute dissipation"),
+            ("the wall fix replaced, then run pre no", f"run 10\nunfix walls\n{OK}\nrun 10 pre no post no",
+             "fix pressure/wall"),
+            # (the compute's sampler is not called either in that run; it checks at every sample and set-up that
+            # its wall fix is the one it initialised with, so it never reads a freed fix)
+            ("the wall fix replaced under a compute, then run pre no",
+             f"compute d flow dissipation wall walls\nrun 10\nunfix walls\n{OK}\nrun 10 pre no post no",
+             "fix pressure/wall")):
+        r = run(OK, extra, np=np)
+        warned = [l for l in r.output.splitlines()
+                  if l.startswith("WARNING") and style in l and "missed 10 steps" in l]
+        checks.check(r.returncode == 0 and len(warned) == 1,
+                     f"{name}, {np} rank(s): one WARNING naming the missed steps at its first init "
+                     f"({warned[:1] or r.errors()[:1]})")
 r = run(OK, f"compute d flow dissipation wall walls every 5\nrun 10\nrun 10 pre no post no\n"
             f"thermo_style custom step f_walls[{harness.columns.wall_index('gap')}] c_d[{harness.diss('samples')}]")
 t = r.runs()[-1] if r.returncode == 0 and r.runs() else {}
