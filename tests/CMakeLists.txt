@@ -4,6 +4,7 @@ add_executable(core_tests
   core/test_pressure_servo.cpp
   core/test_dissipation_args.cpp
   core/test_contact_power.cpp
+  core/test_contact_rolling.cpp
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
   core/test_lammps_hertz_history.cpp
@@ -120,9 +121,22 @@ foreach(case "hertz;primitive;-;tangential_damping off"
                          TIMEOUT 900 LABELS "dissipation;laws;walls;mpi" PROCESSORS 2)
 endforeach()
 # Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
+# A sphere rolling on a floor with rolling resistance: its deceleration against the closed form, the energy it loses
+# against the rolling dissipation (issue 26).
+foreach(rolling cdt epsd2)
+  foreach(wall primitive mesh)
+    friction_liggghts_test(test_rolling_sphere_${rolling}_${wall} SCRIPT test_rolling_sphere ARGS ${rolling} ${wall}
+                           TIMEOUT 600 LABELS "dissipation;walls;rolling;mpi" PROCESSORS 2)
+  endforeach()
+endforeach()
+# The same with rolling resistance on the pair style and every wall (issue 26): forces and torques checked.
 foreach(scene packing drum)
   friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
                          LABELS "dissipation;laws;walls;mpi" PROCESSORS 2)
+  foreach(rolling cdt epsd2)
+    friction_liggghts_test(test_tutorial_walls_${scene}_${rolling} SCRIPT test_tutorial_walls ARGS ${scene} ${rolling}
+                           TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling" PROCESSORS 2)
+  endforeach()
 endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input" PROCESSORS 2 PACKINGS)
 friction_liggghts_test(test_restart_records TIMEOUT 600 LABELS "dissipation;restart;mpi" PROCESSORS 2)

@@ -78,6 +78,23 @@ def diss_vector_keys():
     return keys
 
 
+# All the work of the contact forces and torques of the pair style's contacts
+# (compute dissipation's columns, energy/time), what the grains' energy
+# balance counts: the dissipation plus the work of LIGGGHTS' incremental
+# springs, tangential and rolling. The same for the fix wall/gran walls.
+CONTACT_WORK = ("diss", "stick_power", "roll_spring_power")
+WALL_CONTACT_WORK = ("wg_diss", "wg_stick_power", "wg_roll_spring_power")
+# keys appended after rows and segments were written by earlier builds, 0 in
+# all of those (the compute refused the rolling models then)
+ADDED_ZERO = ("roll_spring_power", "wg_roll_spring_power")
+
+
+def contact_work_rate(row, keys=CONTACT_WORK):
+    """Sum of the `keys` of a row (a dict of the compute's means); a key of
+    ADDED_ZERO that an older row lacks counts 0."""
+    return sum(row[k] if k in row or k not in ADDED_ZERO else 0.0 for k in keys)
+
+
 def diss_index(key, std=False):
     """c_ID[n] of a compute dissipation column of the full vector (1-based): diss_index("nc") -> 22."""
     keys = diss_vector_keys()
@@ -139,7 +156,7 @@ SUMMARY = [
     ("friction",
      [("I", "c:I"), ("mu_Eq7", "c:mu7_of_means"), ("mu_Eq6", "c:mu6_of_means"),
       ("mu_total_stress", "c:mu_total_of_means"), ("mu_Eq6_paper_form", "c:mu6_paper"), ("mu_n", "c:mu_n"),
-      ("mu_s", "c:mu_s"), ("mu_s_actual", "c:mu_s_actual")]),
+      ("mu_s", "c:mu_s"), ("mu_s_actual", "c:mu_s_actual"), ("mu_r", "c:mu_r")]),  # (mu_r appended: issue 26)
     ("factors",
      [("Z", "c:Z"), ("phi", "c:phi"), ("Z*phi/I", "c:zphi_over_i"), ("Gn/Gtilde", "c:gn_norm"),
       ("Gs/Gtilde", "c:gs_norm"), ("sliding_fraction", "c:sliding_fraction"), ("samples", "c:samples")]),

@@ -116,10 +116,10 @@ def decumulate(segs):
 
             def gdot_v(x):  # mean |gammadot| V per sample, from mu6_of_means = work / (sigma_yy gdot_v)
                 den = x["mu6_of_means"] * x["sigma_yy"]
-                return (x["diss"] + x["stick_power"]) / den if den else 0.0
+                return columns.contact_work_rate(x) / den if den else 0.0
 
             gv = (n * gdot_v(s) - n0 * gdot_v(prev)) / nb
-            work = b["diss"] + b["stick_power"]
+            work = columns.contact_work_rate(b)
             b["mu6_of_means"] = work / (b["sigma_yy"] * gv) if b["sigma_yy"] * gv > 0 else 0.0
             b["mu7_of_means"] = b["sigma_yx"] / b["sigma_yy"] if b["sigma_yy"] > 0 else 0.0
             if "sigma_yy_total" in b:
@@ -141,7 +141,8 @@ def decumulate(segs):
 # gas), each with a jackknife standard error over the blocks:
 #   energy    r_energy = (W - D - dKE - dU) / W: wall work W = wall power x
 #             duration (fix pressure/wall, every step) against the sampled contact
-#             work D = (diss + stick_power) x duration and the change of the
+#             work D = (diss + stick_power + roll_spring_power) x duration
+#             (columns.contact_work_rate) and the change of the
 #             group's kinetic and elastic energy from the last sample before the
 #             window to its last sample
 #   momentum  r_momentum = mu_wall_of_means / mu_total_window - 1: the walls'
@@ -168,7 +169,8 @@ def balances(blocks):
             return
         duration = b["steps"] * b["dt"]
         b["wall_work"] = b["wall_power"] * duration
-        b["contact_work"] = (b["diss"] + b["stick_power"]) * duration
+        b["contact_rate"] = columns.contact_work_rate(b)
+        b["contact_work"] = b["contact_rate"] * duration
         nan = float("nan")
         b["d_kinetic"] = b["last_kinetic"] - prev["last_kinetic"] if prev is not None else nan
         b["d_elastic"] = b["last_elastic"] - prev["last_elastic"] if prev is not None else nan
@@ -176,7 +178,7 @@ def balances(blocks):
         b["wall_shear"] = b["mu_wall"] * b["sigma_top_over_P"] * P  # the fix's mean shear stress
         b[BALANCE_STEADY_KEY] = b["wall_shear"] / b["sigma_yx_total"] if b["sigma_yx_total"] else nan
         syy = b["sigma_yy_total"]
-        b["gdot_v"] = (b["diss"] + b["stick_power"]) / (b["mu6_total_of_means"] * syy) \
+        b["gdot_v"] = b["contact_rate"] / (b["mu6_total_of_means"] * syy) \
             if b["mu6_total_of_means"] * syy else nan
         prev = b
 
@@ -188,7 +190,7 @@ def _window_values(m):
     w = m["wall_work"]
     mu_wall = div(m["wall_shear"], m["wall_sigma"])
     mu_tot = div(m["sigma_yx_total"], m["sigma_yy_total"])
-    mu6 = div(m["diss"] + m["stick_power"], m["sigma_yy_total"] * m["gdot_v"])
+    mu6 = div(columns.contact_work_rate(m), m["sigma_yy_total"] * m["gdot_v"])
     return dict(r_energy=div(w - m["contact_work"] - m["d_kinetic"] - m["d_elastic"], w),
                 r_momentum=div(mu_wall, mu_tot) - 1, r_shear=div(m["wall_shear"], m["sigma_yx_total"]) - 1,
                 r_normal=div(m["wall_sigma"], m["sigma_yy_total"]) - 1, r_eq6=div(mu6, mu_tot) - 1,
@@ -206,6 +208,8 @@ def window_balances(blocks, min_block=1):
             "sigma_yy_total", "diss", "stick_power", "gdot_v", "sigma_yx", "sigma_yy")
     if not blocks or any(k not in b for b in blocks for k in keys):
         return {}
+    if all("roll_spring_power" in b for b in blocks):  # (blocks of builds before rolling resistance: 0)
+        keys += ("roll_spring_power",)
     g = max(1, int(min_block))
     if len(blocks) // g >= 3:  # super-blocks (a few trailing blocks left out of the error only)
         sup = [{k: float(np.mean([b[k] for b in blocks[i * g:(i + 1) * g]])) for k in keys}

@@ -21,7 +21,7 @@ import numpy as np
 from .errors import FrictionError
 from .files import tmp_name
 
-TEXT_COLUMNS = ("dataset", "preset", "status")
+TEXT_COLUMNS = ("dataset", "preset", "status", "rolling")
 
 
 class TableError(FrictionError):

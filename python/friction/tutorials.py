@@ -18,7 +18,9 @@ the grains over the window:
 
     E = KE_trans + KE_rot - sum m g.x + last_elastic + last_wg_elastic
     residual = (Delta E + W_contacts - W_walls_in) / W_contacts,
-    W_contacts = integral of (diss + stick_power + wg_diss + wg_stick_power) dt,
+    W_contacts = integral of the contact work (columns.CONTACT_WORK and
+                 WALL_CONTACT_WORK: diss + stick_power + roll_spring_power,
+                 the same of the walls) dt,
     W_walls_in = integral of wg_power_in dt (moving meshes, shearing walls).
 
 The integrals are the compute's running means times the samples (every step:
@@ -62,7 +64,7 @@ compute tut_ke all ke
 compute tut_rot all erotate/sphere
 compute tut_d all dissipation start $(step+1) every 1 check_forces yes
 variable tut_e equal c_tut_ke+c_tut_rot+c_tut_pe+c_tut_d[{last_elastic}]+c_tut_d[{last_wg_elastic}]
-variable tut_w equal c_tut_d[{diss}]+c_tut_d[{stick_power}]+c_tut_d[{wg_diss}]+c_tut_d[{wg_stick_power}]
+variable tut_w equal {work}
 variable tut_dt equal dt
 thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w c_tut_d[{wg_power_in}] c_tut_d[{nc}] c_tut_d[{wg_nc}]
 thermo_modify norm no lost ignore format float %.15g
@@ -74,8 +76,8 @@ THERMO_KEYS = ["step", "atoms", "dt", "samples", "E", "W", "P", "nc", "wg_nc"]
 
 
 def columns():
-    keys = ("nc", "wg_nc", "diss", "stick_power", "wg_diss", "wg_stick_power", "wg_power_in", "samples",
-            "last_elastic", "last_wg_elastic")
+    keys = ("nc", "wg_nc", "wg_power_in", "samples", "last_elastic", "last_wg_elastic") + \
+        column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK
     return {k: column_list.diss_index(k) for k in keys}
 
 
@@ -111,7 +113,8 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     script = open(os.path.join(src, inp)).read()
     cols = columns()
     gx, gy, gz = gravity(script)
-    text = cap_runs(script, cap) + WINDOW.format(gx=gx, gy=gy, gz=gz, window=window, **cols)
+    work_rate = "+".join(f"c_tut_d[{cols[k]}]" for k in column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK)
+    text = cap_runs(script, cap) + WINDOW.format(gx=gx, gy=gy, gz=gz, window=window, work=work_rate, **cols)
     with open(os.path.join(work, "in.tutorial"), "w") as f:
         f.write(text)
     t0 = time.time()

@@ -244,7 +244,7 @@ void ComputeDissipation::print_output_map() {
   if (comm->me != 0) return;
   const std::string c = "c_" + std::string(id);
   std::string text = "compute dissipation " + std::string(id) + ": vector of " + std::to_string(size_vector) +
-                     " values" + (vector_at_.empty() ? " (layout 1, docs/compute-dissipation.md)" : " (keyword values)") +
+                     " values" + (vector_at_.empty() ? " (the full layout, docs/compute-dissipation.md)" : " (keyword values)") +
                      ":\n" + friction::diss::vector_layout().layout.map_text(c, vector_at_);
   if (array_flag)
     text += "compute dissipation " + std::string(id) + ": array of " + std::to_string(size_array_rows) +

@@ -64,6 +64,7 @@ class ContactRecorder {
   ContactRecorder(std::vector<StoredContact>& stored, int groupbit, int top_bit, int bottom_bit)
       : stored_(stored), groupbit(groupbit), top_bit_(top_bit), bottom_bit_(bottom_bit) {}
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;  // elastic: sum F_n^el deltan
+  double n_roll_limit = 0.0, roll_elastic = 0.0;  // rolling torques at their limit; their springs' energy
   double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
   // One contact of the force pass: i local, j local or ghost; in_i, in_j: in the group.
   void record(int i, int j, bool in_i, bool in_j, const friction::ContactForcePass& c,
@@ -73,6 +74,8 @@ class ContactRecorder {
     stored_.push_back({i, j, forces, {delta[0], delta[1], delta[2]},
                        {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
     elastic += c.fn_elastic * c.deltan;  // times the law's elastic factor in sample_forces()
+    n_roll_limit += c.roll.at_limit ? 1.0 : 0.0;
+    roll_elastic += friction::rolling_spring_energy(c.roll);
     if (in_i != in_j) {
       const int w = in_i ? j : i;  // the partner outside the group
       const int side = (mask[w] & top_bit_) ? 0 : (mask[w] & bottom_bit_) ? 1 : -1;
@@ -168,7 +171,7 @@ class ComputeDissipation : public Compute {
   // the first sample of a run (post_force), then their comparison (end of step)
   void save_engine_forces();
   void check_forces();
-  std::vector<double> engine_forces_;
+  std::vector<double> engine_forces_;  // force and torque, 6 per local grain
   bool run_checked_ = false, check_pending_ = false;
 
   std::string sampler_id_;

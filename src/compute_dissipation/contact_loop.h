@@ -11,13 +11,15 @@
 namespace LAMMPS_NS {
 
 // Every touching pair with a grain of the recorder's group, the history of
-// (i, jj) at first_history[i][stride jj] (none: nullptr). A pair of a local
+// (i, jj) at first_history[i][stride jj] (none: nullptr): the shear at
+// offset 0 (with shear_history), the rolling model's stored torque at
+// roll_offset (-1: none). A pair of a local
 // and a ghost atom that is listed on both ranks (newton off) is kept where
 // tag i < tag j. law(in, i, j, &forces) returns the force pass of a contact
 // and sets its ContactForces.
 template <class Law>
 void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** first_history, int stride,
-                    bool ghost_pairs_on_two_ranks, const Law& law) {
+                    bool shear_history, int roll_offset, bool ghost_pairs_on_two_ranks, const Law& law) {
   const int groupbit = t.groupbit;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
   int* mask = atom->mask;
@@ -50,7 +52,8 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
         in.v_j[k] = v[j][k];
         in.omega_i[k] = omega[i][k];
         in.omega_j[k] = omega[j][k];
-        in.shear[k] = allhist ? allhist[stride * jj + k] : 0.0;
+        in.shear[k] = allhist && shear_history ? allhist[stride * jj + k] : 0.0;
+        in.roll_history[k] = allhist && roll_offset >= 0 ? allhist[stride * jj + roll_offset + k] : 0.0;
       }
       in.radi = radi;
       in.radj = radius[j];

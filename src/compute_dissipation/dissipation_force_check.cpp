@@ -1,9 +1,10 @@
 // compute dissipation, keyword check_forces: at the first sample of each run,
-// the contact forces the compute re-evaluates, summed per grain of the group
-// (pair contacts, fix wall/gran walls, gravity), against the engine's own
-// force on each grain in that force pass (src/core/force_check.h). A law or a
-// setting the compute does not model shows as a difference: an ERROR naming
-// the grain. Data movement only.
+// the contact forces and torques the compute re-evaluates, summed per grain
+// of the group (pair contacts, fix wall/gran walls, gravity), against the
+// engine's own force and torque on each grain in that force pass
+// (src/core/force_check.h; the torques: contact_torques of contact_power.h,
+// tangential and rolling). A law or a setting the compute does not model
+// shows as a difference: an ERROR naming the grain. Data movement only.
 //
 // What the engine's force holds when the sampler's post_force runs: the pair
 // style's forces and those of the fixes whose post_force ran before it (the
@@ -32,9 +33,12 @@ using namespace LAMMPS_NS;
 
 void ComputeDissipation::save_engine_forces() {
   const int n = atom->nlocal;
-  engine_forces_.assign(3 * static_cast<std::size_t>(n), 0.0);
+  engine_forces_.assign(6 * static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) engine_forces_[3 * i + k] = atom->f[i][k];
+    for (int k = 0; k < 3; ++k) {
+      engine_forces_[6 * i + k] = atom->f[i][k];
+      engine_forces_[6 * i + 3 + k] = atom->torque[i][k];
+    }
 }
 
 void ComputeDissipation::check_forces() {
@@ -78,15 +82,21 @@ void ComputeDissipation::check_forces() {
     return;
   }
   const std::size_t n = static_cast<std::size_t>(max_tag);
+  // forces and torques per tag: ours, the engine's
   std::vector<double> ours(3 * n, 0.0), engine(3 * n, 0.0), checked(n, 0.0);
+  std::vector<double> ours_t(3 * n, 0.0), engine_t(3 * n, 0.0);
   for (const StoredContact& c : stored_) {
     const std::size_t ti = static_cast<std::size_t>(tag[c.i]) - 1, tj = static_cast<std::size_t>(tag[c.j]) - 1;
+    double torque_i[3], torque_j[3];
+    friction::contact_torques(c.forces, torque_i, torque_j);
     for (int d = 0; d < 3; ++d) {
       ours[3 * ti + d] += c.f[d];
       ours[3 * tj + d] -= c.f[d];
+      ours_t[3 * ti + d] += torque_i[d];
+      ours_t[3 * tj + d] += torque_j[d];
     }
   }
-  std::vector<double> wall_forces(3 * static_cast<std::size_t>(nlocal), 0.0);
+  std::vector<double> wall_forces(6 * static_cast<std::size_t>(nlocal), 0.0);  // force, torque per grain
   for (const Fix* w : walls)
     if (!seam_->gran_wall_forces(w, groupbit, wall_forces.data())) {
       warn(std::string("check_forces: not checked: the contacts of fix ") + w->id + " (" + w->style +
@@ -98,34 +108,43 @@ void ComputeDissipation::check_forces() {
     const std::size_t t = static_cast<std::size_t>(tag[i]) - 1;
     checked[t] = 1.0;
     for (int d = 0; d < 3; ++d) {
-      ours[3 * t + d] += wall_forces[3 * i + d];
-      engine[3 * t + d] = engine_forces_[3 * i + d];
+      ours[3 * t + d] += wall_forces[6 * i + d];
+      engine[3 * t + d] = engine_forces_[6 * i + d];
+      ours_t[3 * t + d] += wall_forces[6 * i + 3 + d];
+      engine_t[3 * t + d] = engine_forces_[6 * i + 3 + d];
     }
     for (const Gravity& gr : gravity)
       if (mask[i] & gr.groupbit)
         for (int d = 0; d < 3; ++d) ours[3 * t + d] += atom->rmass[i] * gr.g[d];
   }
-  for (std::vector<double>* a : {&ours, &engine, &checked})
+  for (std::vector<double>* a : {&ours, &engine, &checked, &ours_t, &engine_t})
     MPI_Allreduce(MPI_IN_PLACE, a->data(), static_cast<int>(a->size()), MPI_DOUBLE, MPI_SUM, world);
   const friction::ForceCheck r = friction::compare_forces(ours, engine, checked);
-  char line[600];
+  const friction::ForceCheck rt = friction::compare_forces(ours_t, engine_t, checked);
+  char line[800];
   std::snprintf(line, sizeof line,
                 "compute dissipation %s: check_forces at step %ld: %ld grains, the largest difference from %s's "
-                "force %.3g of the largest force (%.4g; tolerance %.0e)",
+                "force %.3g of the largest force (%.4g), from its torque %.3g of the largest torque (%.4g; tolerance "
+                "%.0e)",
                 id, static_cast<long>(update->ntimestep), r.checked, seam_->engine_name(), r.worst, r.scale,
-                friction::kForceCheckTolerance);
+                rt.worst, rt.scale, friction::kForceCheckTolerance);
   if (comm->me == 0) {
     if (screen) std::fprintf(screen, "%s\n", line);
     if (logfile) std::fprintf(logfile, "%s\n", line);
   }
-  if (!r.passed()) {
+  // a difference beyond the tolerance: an ERROR naming the grain, both values and the likely cause
+  auto refuse = [&](const friction::ForceCheck& c, const char* what, const char* cause) {
     std::snprintf(line, sizeof line,
-                  "check_forces: on grain %ld the re-evaluated force (%.10g %.10g %.10g) differs from %s's "
-                  "(%.10g %.10g %.10g) by %.3g of the largest force: the pair style or a wall uses a law or a setting "
-                  "this compute does not model (or declares otherwise: keywords tangential_damping, limitForce, "
-                  "limit_damping), and its dissipation columns are not those of the run",
-                  r.worst_tag, r.ours[0], r.ours[1], r.ours[2], seam_->engine_name(), r.engine[0], r.engine[1],
-                  r.engine[2], r.worst);
+                  "check_forces: on grain %ld the re-evaluated %s (%.10g %.10g %.10g) differs from %s's "
+                  "(%.10g %.10g %.10g) by %.3g of the largest %s: the pair style or a wall uses %s, and its "
+                  "dissipation columns are not those of the run",
+                  c.worst_tag, what, c.ours[0], c.ours[1], c.ours[2], seam_->engine_name(), c.engine[0], c.engine[1],
+                  c.engine[2], c.worst, what, cause);
     fail(line);
-  }
+  };
+  if (!r.passed())
+    refuse(r, "force", "a law or a setting this compute does not model (or declares otherwise: keywords "
+                       "tangential_damping, limitForce, limit_damping)");
+  if (!rt.passed())
+    refuse(rt, "torque", "a rolling or tangential law or a setting this compute does not model (e.g. torsionTorque)");
 }

@@ -49,6 +49,8 @@ void ComputeDissipation::sample_forces() {
   force_pass_.n_contacts = t.n_contacts;
   force_pass_.n_sliding = t.n_sliding;
   force_pass_.elastic = law_.elastic_factor * t.elastic;
+  force_pass_.n_roll_limit = t.n_roll_limit;
+  force_pass_.roll_elastic = t.roll_elastic;
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
   force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
   if (seam_->has_gran_walls()) seam_->save_half_step();  // the engine's wall contacts are taken at the end of the step

@@ -62,9 +62,10 @@ class DissipationSeam {
   virtual void save_half_step() = 0;
   virtual void gather_gran_walls(int groupbit, friction::GranWallSums& out) const = 0;
 
-  // keyword check_forces: the force of one fix wall/gran wall on each local
-  // grain of the group, added to per_atom[3 i .. 3 i + 2] (the contacts
-  // gather_gran_walls counts, re-evaluated); false if the wall is not counted.
+  // keyword check_forces: the force and torque of one fix wall/gran wall on
+  // each local grain of the group, added to per_atom[6 i .. 6 i + 2] and
+  // [6 i + 3 .. 6 i + 5] (the contacts gather_gran_walls counts,
+  // re-evaluated); false if the wall is not counted.
   virtual bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const = 0;
 
   // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.

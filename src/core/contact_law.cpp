@@ -67,6 +67,20 @@ inline void law_forces(ContactForcePass& out, const double shear[3], double reff
   out.fn_elastic = fn_contact;
 }
 
+// The rolling model's torque into out.roll (after law_forces: it reads Fn,
+// kn deltan and kt). One switch per contact on the rolling model, which every
+// contact of a run shares (a branch the processor predicts).
+inline void rolling_forces(ContactForcePass& out, const double wr[3], const double history[3], double reff,
+                           const ContactLaw& p, double limit_eps) {
+  switch (p.rolling) {
+    case RollingLaw::kOff: out.roll = RollingTorque(); return;
+    case RollingLaw::kCdt:
+      out.roll = cdt_rolling_torque(wr, out.en, reff, out.fn_elastic, p.mu_r, p.torsion_torque);
+      return;
+    case RollingLaw::kEpsd2: out.roll = epsd2_rolling_torque(history, reff, out.fn, out.kt, p.mu_r, limit_eps); return;
+  }
+}
+
 // The kernel of one combination of models. The law is a template argument,
 // so each instantiation has no law test in its arithmetic.
 template <NormalLaw N, TangentialLaw T>
@@ -97,6 +111,10 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
   // the normal and tangential models
   const double reff = in.radi * in.radj / (in.radi + in.radj);
   law_forces<N, T>(out, in.shear, reff, meff, p, sliding_eps);
+  // the rolling model sees the spins' difference
+  const double w_rel[3] = {in.omega_i[0] - in.omega_j[0], in.omega_i[1] - in.omega_j[1],
+                           in.omega_i[2] - in.omega_j[2]};
+  rolling_forces(out, w_rel, in.roll_history, reff, p, sliding_eps);
   return out;
 }
 
@@ -120,8 +138,10 @@ ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLa
   const double wr[3] = {cr * in.omega_i[0] * rinv, cr * in.omega_i[1] * rinv, cr * in.omega_i[2] * rinv};
   surface_kinematics(out, vr, en, in.delta, wr, deltan);
 
-  // the wall branches of the models: reff = radi, meff = the grain's mass
+  // the wall branches of the models: reff = radi, meff = the grain's mass;
+  // the rolling model sees the surface model's wr
   law_forces<N, T>(out, in.shear, in.radi, in.mi, p, sliding_eps);
+  rolling_forces(out, wr, in.roll_history, in.radi, p, sliding_eps);
   return out;
 }
 
@@ -188,8 +208,24 @@ bool law_from_name(const char* name, const Law (&laws)[N], const char* (*name_of
 }  // namespace
 
 const char* describe(const ContactLaw& law, char* buf, int size) {
-  std::snprintf(buf, size, "model %s tangential %s", normal_law_name(law.normal), tangential_law_name(law.tangential));
+  std::snprintf(buf, size, "model %s tangential %s%s%s", normal_law_name(law.normal),
+                tangential_law_name(law.tangential), law.rolling == RollingLaw::kOff ? "" : " rolling_friction ",
+                law.rolling == RollingLaw::kOff ? "" : rolling_law_name(law.rolling));
   return buf;
+}
+
+const char* rolling_law_name(RollingLaw law) {
+  switch (law) {
+    case RollingLaw::kOff: return "off";
+    case RollingLaw::kCdt: return "cdt";
+    case RollingLaw::kEpsd2: return "epsd2";
+  }
+  return "?";
+}
+
+bool rolling_law_from_name(const char* name, RollingLaw* law) {
+  static const RollingLaw laws[] = {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2};
+  return law_from_name(name, laws, rolling_law_name, law);
 }
 
 const char* normal_law_name(NormalLaw law) {

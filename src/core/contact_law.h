@@ -1,6 +1,7 @@
 // One sphere-sphere contact of LIGGGHTS 3.8's `pair_style gran model N
-// tangential T` (N: hertz/stiffness, hertz, hooke, hooke/stiffness; T: history,
-// no_history; no cohesion, no rolling friction, surface default) re-evaluated
+// tangential T [rolling_friction R]` (N: hertz/stiffness, hertz, hooke,
+// hooke/stiffness; T: history, no_history; R: off, cdt, epsd2
+// (contact_rolling.h); no cohesion, surface default) re-evaluated
 // after the force pass, engine-independent; and one contact of a grain with a
 // `fix wall/gran` wall of the same laws (wall_law_force_pass, below). Its per-contact dissipation rates
 // (Hurley & Andrade 2015, Eqs. 8-9) are contact_rates of contact_power.h.
@@ -33,6 +34,7 @@
 #pragma once
 
 #include "contact_normal.h"
+#include "contact_rolling.h"
 #include "contact_tangential.h"
 
 namespace friction {
@@ -55,6 +57,11 @@ struct ContactLaw {
   bool tangential_damping = true;  // LIGGGHTS default: on
   bool limit_force = false;        // LIGGGHTS default: off
   double nktv2p = 1.0;             // force->nktv2p, 1 for units si
+  // rolling resistance (contact_rolling.h): the model, its coefficient
+  // ("coefficientRollingFriction") and its setting torsionTorque (cdt)
+  RollingLaw rolling = RollingLaw::kOff;
+  double mu_r = 0.0;
+  bool torsion_torque = false;
 };
 
 // "model hooke tangential no_history" etc.
@@ -69,6 +76,9 @@ struct ContactInput {
   // stored history of pair (i,j) [length]; (j,i) holds -shear. Unused by
   // no_history, and must be 0 there (contact_forces reads it).
   double shear[3] = {0, 0, 0};
+  // epsd2's stored rolling torque of pair (i,j) (LIGGGHTS' r_torque_old)
+  // [force length]; 0 for the other rolling models.
+  double roll_history[3] = {0, 0, 0};
 };
 
 // One contact of a grain with a `fix wall/gran` wall (primitive or mesh), as
@@ -88,6 +98,7 @@ struct WallContactInput {
   // velocities interpolated at the contact point (fix move/mesh) [length/time]
   double v_wall[3] = {0, 0, 0};
   double shear[3] = {0, 0, 0};  // the contact's stored history (tangential history; 0 for no_history) [length]
+  double roll_history[3] = {0, 0, 0};  // epsd2's stored rolling torque [force length]; else 0
 };
 
 // The force pass: the forces, the sliding state and the contact geometry
@@ -111,6 +122,9 @@ struct ContactForcePass {
   bool force_limited;
   double f_t[3];            // tangential force on i [force]
   bool sliding;
+  // the rolling model's torque (contact_rolling.h: -roll.t on i, +roll.t on
+  // j); all 0 without a rolling model
+  RollingTorque roll;
 };
 
 // The kernel of one combination of models (instantiated for each in

@@ -18,6 +18,8 @@ ContactForces forces_of(const double shear[3], const ContactForcePass& c, double
   f.cri = cri;
   f.crj = crj;
   f.sliding = c.sliding;
+  for (int k = 0; k < 3; ++k) f.t_roll[k] = c.roll.t[k];
+  f.roll_at_limit = c.roll.at_limit;
   return f;
 }
 }  // namespace
@@ -28,6 +30,16 @@ ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c) 
 
 ContactForces wall_contact_forces(const WallContactInput& in, const ContactForcePass& c) {
   return forces_of(in.shear, c, in.radi - 0.5 * in.overlap, 0.0);
+}
+
+void contact_torques(const ContactForces& f, double torque_i[3], double torque_j[3]) {
+  const double* en = f.en;
+  const double* ft = f.f_t;
+  const double tor[3] = {en[1] * ft[2] - en[2] * ft[1], en[2] * ft[0] - en[0] * ft[2], en[0] * ft[1] - en[1] * ft[0]};
+  for (int k = 0; k < 3; ++k) {
+    torque_i[k] = -f.cri * tor[k] - f.t_roll[k];
+    torque_j[k] = -f.crj * tor[k] + f.t_roll[k];
+  }
 }
 
 ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],
@@ -54,6 +66,10 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
     r.gamma_t_damp = -(f.f_t_damp[0] * vt[0] + f.f_t_damp[1] * vt[1] + f.f_t_damp[2] * vt[2]);
     r.sticking_spring_power = -ft_vt - r.gamma_t_damp;
   }
+  const double* t = f.t_roll;
+  const double p_roll = t[0] * (omega_i[0] - omega_j[0]) + t[1] * (omega_i[1] - omega_j[1]) +
+                        t[2] * (omega_i[2] - omega_j[2]);
+  (f.roll_at_limit ? r.gamma_r : r.roll_spring_power) = p_roll;
   return r;
 }
 

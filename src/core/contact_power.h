@@ -8,7 +8,10 @@
 // and the contact geometry are taken from the force pass
 // (contact_law.h) and the rates are F . v at the full step:
 // Gamma_n = -F_n^v . v_n,  Gamma_s = -F_t . v_t (actual) or |F_t| |v_t|
-// (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t. How well they
+// (paper) for sliding contacts, Gamma_t = -F_t^damp . v_t; the rolling
+// torque's power P_r = t . (w_i - w_j) (contact_rolling.h) is Gamma_r, the
+// rolling dissipation, when the torque is at its limit, else the rolling
+// spring's work. How well they
 // close the energy balance is measured by tests/liggghts/
 // test_dissipation_collision.py (sliding and head-on collisions) and
 // test_dissipation_shear.py (dense shear).
@@ -26,6 +29,8 @@ struct ContactForces {
   double f_t_damp[3] = {0, 0, 0};  // its tangential-damping part (sticking contacts) [force]
   double cri = 0.0, crj = 0.0;   // contact radii r - deltan/2 (LIGGGHTS' lever arms for spin) [length]
   bool sliding = false;
+  double t_roll[3] = {0, 0, 0};  // the rolling model's t: -t on i, +t on j [force length]
+  bool roll_at_limit = false;    // the rolling torque at its limit (contact_rolling.h)
 };
 
 ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
@@ -45,7 +50,20 @@ struct ContactRates {
   // (stiffness kt ~ sqrt(deltan), history projected every step) is not
   // conservative, and the mean of this term is the energy it loses.
   double sticking_spring_power = 0.0;
+  // the rolling torque's power t . (w_i - w_j): at the limit, Gamma_r (all
+  // dissipated: cdt always, epsd2 when capped) ...
+  double gamma_r = 0.0;
+  // ... else the work of epsd2's spring (not a potential either: its mean is
+  // the energy the spring loses) [energy/time]
+  double roll_spring_power = 0.0;
 };
+
+// The contact's torques on i and j [force length]: the tangential force's,
+// -cr (en x F_t) on each (levers cri, crj: the contact point sits at -cri en
+// from i and +crj en from j, where -F_t acts), and the rolling model's, -t on
+// i and +t on j (pair_gran_base.h, tangential_model_*.h, rolling_model_*.h).
+// For a wall contact torque_j is not a grain's.
+void contact_torques(const ContactForces& f, double torque_i[3], double torque_j[3]);
 
 // Velocities and spins of i and j at the full step t+dt.
 ContactRates contact_rates(const ContactForces& f, const double v_i[3], const double v_j[3],

@@ -7,8 +7,8 @@
 namespace friction {
 
 void GranWallSums::to_array(double* out) const {
-  const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual,
-                           gamma_t,    stick,     power_in, force[0], force[1],      force[2]};
+  const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual, gamma_t,
+                           stick,      power_in,  force[0], force[1], force[2],      gamma_r,        roll_spring};
   for (int k = 0; k < kSize; ++k) out[k] = v[k];
 }
 
@@ -17,6 +17,7 @@ GranWallSums GranWallSums::from_array(const double* in) {
   s.n_contacts = in[0], s.n_sliding = in[1], s.elastic = in[2], s.gamma_n = in[3], s.gamma_s_paper = in[4];
   s.gamma_s_actual = in[5], s.gamma_t = in[6], s.stick = in[7], s.power_in = in[8];
   s.force[0] = in[9], s.force[1] = in[10], s.force[2] = in[11];
+  s.gamma_r = in[12], s.roll_spring = in[13];
   return s;
 }
 
@@ -62,6 +63,8 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   fs.sum_gamma_s_actual = c.gamma_s_actual;
   fs.sum_gamma_t_damp = c.gamma_t;
   fs.sum_stick_power = c.stick;
+  fs.sum_gamma_r = c.gamma_r;
+  fs.sum_roll_spring_power = c.roll_spring;
   fs.solid_volume = in.grains.solid_volume;
   fs.volume = g.volume;
   // friction_quantities divides by the layer volume: the slab's sums scaled to it
@@ -84,7 +87,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
 
   SampleValues out;
   out.quantities = fq;
-  out.contact_work = fq.total_dissipation + c.stick;
+  out.contact_work = fq.total_dissipation + (c.stick + c.roll_spring);
   out.gdot_v = std::fabs(fs.shear_rate) * g.volume;  // (v_top - v_bottom) A between walls
   double* q = out.column;
   // A ratio whose denominator is not positive is undefined in this sample:
@@ -140,7 +143,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   const GranWallSums& w = in.gran_walls;
   q[kWgNc] = w.n_contacts;
   q[kWgSlidingFrac] = defined(w.n_contacts > 0, w.n_sliding / w.n_contacts);
-  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t;
+  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r;
   q[kWgGammaNSum] = w.gamma_n;
   q[kWgGammaSSum] = w.gamma_s_paper;
   q[kWgGammaSActSum] = w.gamma_s_actual;
@@ -151,6 +154,14 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kWgFx] = w.force[0];
   q[kWgFy] = w.force[1];
   q[kWgFz] = w.force[2];
+  // rolling resistance (appended after layout 1)
+  q[kMuR] = defined(eq6, fq.mu_r);
+  q[kGammaRSum] = c.gamma_r;
+  q[kRollSpringPower] = c.roll_spring;
+  q[kRollLimitFrac] = defined(in.n_contacts > 0.0, in.n_roll_limit / in.n_contacts);
+  q[kRollElastic] = in.roll_elastic;
+  q[kWgGammaRSum] = w.gamma_r;
+  q[kWgRollSpringPower] = w.roll_spring;
   return out;
 }
 

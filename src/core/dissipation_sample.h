@@ -42,7 +42,8 @@ struct GranWallSums {
   double gamma_n = 0.0, gamma_s_paper = 0.0, gamma_s_actual = 0.0, gamma_t = 0.0, stick = 0.0;
   double power_in = 0.0;  // sum F . v_wall [energy/time]
   double force[3] = {0.0, 0.0, 0.0};  // sum of the walls' forces on the grains [force]
-  static constexpr int kSize = 12;
+  double gamma_r = 0.0, roll_spring = 0.0;  // the wall laws' rolling resistance (contact_power.h) [energy/time]
+  static constexpr int kSize = 14;
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };
@@ -54,6 +55,8 @@ struct SampleInput {
   WallSums top_contacts, bottom_contacts;  // per contact of the group with that wall's grains
   double n_contacts = 0.0, n_sliding = 0.0;
   double elastic = 0.0;  // Hertz elastic energy of the counted contacts [energy]
+  double n_roll_limit = 0.0;  // contacts whose rolling torque is at its limit
+  double roll_elastic = 0.0;  // stored energy of their rolling springs (rolling_spring_energy) [energy]
   GranWallSums gran_walls;  // contacts with fix wall/gran walls
 };
 
@@ -103,6 +106,7 @@ SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, con
 // Stage 2 sums over the stored contacts (rates with the full-step velocities).
 struct ContactSums {
   double gamma_n = 0.0, gamma_s_paper = 0.0, gamma_s_actual = 0.0, gamma_t = 0.0, stick = 0.0;
+  double gamma_r = 0.0, roll_spring = 0.0;  // rolling: Gamma_r, the springs' work
   double slab_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};   // sum w_slab l_a f_b
   double layer_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum w_layer l_a f_b
 };
@@ -127,7 +131,7 @@ inline StressWeights stress_weights(const SampleGeometry& g, bool fractions, dou
 
 struct SampleValues {
   double column[diss::kNumSample] = {};
-  double contact_work = 0.0;  // all contact work: total dissipation + sticking-spring work
+  double contact_work = 0.0;  // all contact work: total dissipation + the springs' (sticking, rolling) work
   double gdot_v = 0.0;        // |gammadot| V
   FrictionQuantities quantities;
 };

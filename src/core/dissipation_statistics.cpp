@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "output_layout.h"
 
@@ -35,6 +36,21 @@ bool get_text(const double* in, int n, std::string* out) {
 int count_of(double x, int limit) {
   return (x >= 0.0 && x <= limit && x == std::floor(x)) ? static_cast<int>(x) : -1;
 }
+// Keys appended after a restart file was written, whose value was 0 in every
+// sample an earlier version could take (it refused the scenes where they are
+// not 0: rolling resistance before 2026-12-22), each with a key of the file
+// that was defined (not NaN) in the same samples. A file without such a key
+// restores it as 0 in that many samples; any other missing key is refused.
+const char* zero_before_added(const std::string& key) {
+  static const std::pair<const char*, const char*> added[] = {
+      {"mu_r", "mu_n"},          {"gr_sum", "gn_sum"},       {"roll_spring_power", "gn_sum"},
+      {"rolling_limit_fraction", "sliding_fraction"}, {"roll_elastic", "elastic"},
+      {"wg_gr_sum", "wg_gn_sum"}, {"wg_roll_spring_power", "wg_gn_sum"}};
+  for (const auto& a : added)
+    if (key == a.first) return a.second;
+  return nullptr;
+}
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::istringstream words(s);
@@ -166,10 +182,15 @@ std::string DissipationStatistics::from_array(const double* in, int n) {
   }
   if (static_cast<int>(file_keys.size()) != nfile) return "they are corrupt (key list)";
   std::vector<int> from(kNumSample, -1);  // file position of each current key
+  std::vector<int> zero_like(kNumSample, -1);  // a key the file lacks: 0 in the samples of this file key
   for (int k = 0; k < kNumSample; ++k) {
     for (int f = 0; f < nfile; ++f)
       if (file_keys[f] == keys[k]) from[k] = f;
-    if (from[k] < 0)
+    if (from[k] >= 0) continue;
+    const char* like = zero_before_added(keys[k]);
+    for (int f = 0; like && f < nfile; ++f)
+      if (file_keys[f] == like) zero_like[k] = f;
+    if (zero_like[k] < 0)
       return "they hold no statistics of '" + keys[k] + "' (written by an earlier version of compute dissipation)";
   }
   for (const std::string& f : file_keys)
@@ -182,8 +203,14 @@ std::string DissipationStatistics::from_array(const double* in, int n) {
   DissipationStatistics next(profile.bins());
   next.label = label;
   const double* stats = in + head;
-  for (int k = 0; k < kNumSample; ++k)
+  for (int k = 0; k < kNumSample; ++k) {
+    if (from[k] < 0) {  // 0 in every sample where its stand-in was defined
+      const double zero[ks] = {stats[zero_like[k] * ks], 0.0, 0.0};
+      if (!RunningStats::from_array(zero, &next.stats_[k])) return "they are corrupt";
+      continue;
+    }
     if (!RunningStats::from_array(stats + from[k] * ks, &next.stats_[k])) return "they are corrupt";
+  }
   const double* p = stats + nfile * ks;
   for (RunningStats* st : {&next.gdot_v_, &next.work_, &next.detached_}) {
     if (!RunningStats::from_array(p, st)) return "they are corrupt";
@@ -193,7 +220,7 @@ std::string DissipationStatistics::from_array(const double* in, int n) {
     if (!RunningCovariance::from_array(p, c)) return "they are corrupt";
     p += kc;
   }
-  for (int k = 0; k < kNumSample; ++k) next.last_[k] = p[from[k]];
+  for (int k = 0; k < kNumSample; ++k) next.last_[k] = from[k] >= 0 ? p[from[k]] : 0.0;
   p += nfile;
   next.memory.top_offset = *p++;
   next.memory.bottom_offset = *p++;

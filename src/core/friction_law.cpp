@@ -57,7 +57,8 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
     q.sliding_fraction = s.n_sliding / s.n_contacts;
   }
   if (s.n_sliding > 0.0) q.mean_gamma_s_paper_sliding = s.sum_gamma_s_paper / s.n_sliding;
-  q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp;
+  q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp + s.sum_gamma_r;
+  const double spring_work = s.sum_stick_power + s.sum_roll_spring_power;  // the incremental springs'
   q.total_dissipation_paper = s.sum_gamma_n + s.sum_gamma_s_paper;
 
   const double p = q.pressure;
@@ -72,7 +73,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
     q.shear_stress = q.mu_stress * p;
     if (abs_rate > 0.0) {
       q.mu_eq4 = q.total_dissipation / (p * abs_rate * s.volume);
-      q.mu_eq4_work = (q.total_dissipation + s.sum_stick_power) / (p * (abs_rate * s.volume));
+      q.mu_eq4_work = (q.total_dissipation + spring_work) / (p * (abs_rate * s.volume));
     }
   }
   q.pressure_kinetic = s.kinetic_stress[1][1];
@@ -82,7 +83,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
   if (q.pressure_total > 0.0) {
     q.mu_total = q.shear_total / q.pressure_total;
     if (abs_rate > 0.0 && s.volume > 0.0)
-      q.mu_eq4_total = (q.total_dissipation + s.sum_stick_power) / (q.pressure_total * (abs_rate * s.volume));
+      q.mu_eq4_total = (q.total_dissipation + spring_work) / (q.pressure_total * (abs_rate * s.volume));
   }
   if (q.inertial_number > 0.0 && q.gamma_tilde > 0.0) {
     q.zphi_over_i = q.z * q.phi / q.inertial_number;
@@ -94,6 +95,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
     q.mu_eq6_paper = q.mu_n + q.mu_s_paper;
     q.mu_eq6_actual = q.mu_n + q.mu_s_actual;
     q.mu_eq6_all = q.mu_n + q.mu_s_actual + q.mu_t_damp;
+    if (s.n_contacts > 0.0) q.mu_r = f * ((s.sum_gamma_r + s.sum_roll_spring_power) / s.n_contacts);
   }
   q.status = st;
   return q;

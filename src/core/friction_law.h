@@ -64,6 +64,11 @@ struct FrictionSample {
   double shear_rate = 0.0;    // gammadot = du_x/dy [1/time], > 0 for top moving +x
   double density = 0.0;       // grain density rho [mass/length^3]
   double sum_stick_power = 0.0;  // sticking-spring work rate -F_t^spring . v_t [energy/time]
+  // rolling resistance (contact_power.h): Gamma_r, the dissipation of the
+  // rolling torques at their limit, and the work of the rolling springs below
+  // it [energy/time]; 0 without a rolling model
+  double sum_gamma_r = 0.0;
+  double sum_roll_spring_power = 0.0;
   // Kinetic stress sum m v' v' / V of the volume the stress averages over,
   // compressive-positive (kinetic_stress.h) [force/area]; 0 if not measured.
   double kinetic_stress[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
@@ -84,20 +89,24 @@ struct FrictionQuantities {
          mean_gamma_t_damp = 0.0;
   double mean_gamma_s_paper_sliding = 0.0;  // sum_s_paper / n_sliding (0 if none)
   double sliding_fraction = 0.0;            // n_sliding / N_c
-  double total_dissipation = 0.0;           // sum_n + sum_s_actual + sum_t_damp [energy/time]
+  double total_dissipation = 0.0;           // sum_n + sum_s_actual + sum_t_damp + sum_gamma_r [energy/time]
   double total_dissipation_paper = 0.0;     // sum_n + sum_s_paper
   // Eq. 9 terms and Eq. 6 sums
   double mu_n = 0.0, mu_s_paper = 0.0, mu_s_actual = 0.0, mu_t_damp = 0.0;
   double mu_eq6_paper = 0.0;   // mu_n + mu_s_paper (the paper's Eq. 8)
   double mu_eq6_actual = 0.0;  // mu_n + mu_s_actual
   double mu_eq6_all = 0.0;     // mu_n + mu_s_actual + mu_t_damp: all dissipation
-  double mu_eq4 = 0.0;         // total_dissipation / (sigma_yy |gammadot| V) = mu_eq6_all
+  double mu_eq4 = 0.0;         // total_dissipation / (sigma_yy |gammadot| V) = mu_eq6_all + the rolling dissipation's
   double mu_stress = 0.0;      // Eq. 7, -sigma_yx sgn(gammadot) / sigma_yy
   double shear_stress = 0.0;   // mu_stress sigma_yy: contact shear stress, > 0 in the sense of shearing
   // Eq. 4 with all the work of the contact forces on the relative motion,
-  // total_dissipation + sum_stick_power (the energy balance of LIGGGHTS'
-  // non-conservative incremental spring), over sigma_yy |gammadot| V.
+  // total_dissipation + sum_stick_power + sum_roll_spring_power (the energy
+  // balance of LIGGGHTS' non-conservative incremental springs), over
+  // sigma_yy |gammadot| V.
   double mu_eq4_work = 0.0;
+  // Eq. 9's term of the rolling resistance: all the work of its torques,
+  // (Z phi / I) (sum_gamma_r + sum_roll_spring_power) / N_c / Gamma~
+  double mu_r = 0.0;
   // Total stress = contact + kinetic (sigma + kinetic_stress).
   double pressure_kinetic = 0.0, shear_kinetic = 0.0;  // kinetic sigma_yy, -sigma^k_yx sgn(gammadot)
   double pressure_total = 0.0, shear_total = 0.0;

@@ -22,7 +22,7 @@ void add_group_grain(SampleInput& in, double mass, double radius, const double v
 }
 
 namespace {
-constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 3;
+constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 5;
 }
 
 int stage1_size() { return kGrainFields + 4 * kWallFields + kTallyFields + GranWallSums::kSize; }
@@ -41,6 +41,8 @@ void stage1_to_array(const SampleInput& in, double* out) {
   w[0] = in.n_contacts;
   w[1] = in.n_sliding;
   w[2] = in.elastic;
+  w[3] = in.n_roll_limit;
+  w[4] = in.roll_elastic;
   in.gran_walls.to_array(w + kTallyFields);
 }
 
@@ -56,6 +58,8 @@ SampleInput stage1_from_array(const double* in) {
   s.n_contacts = w[0];
   s.n_sliding = w[1];
   s.elastic = w[2];
+  s.n_roll_limit = w[3];
+  s.roll_elastic = w[4];
   s.gran_walls = GranWallSums::from_array(w + kTallyFields);
   return s;
 }
@@ -70,7 +74,7 @@ double SlopeSums::slope() const {
 }
 
 namespace {
-constexpr int kRates = 5, kTensor = 9, kSlopeFields = 5;
+constexpr int kRates = 7, kTensor = 9, kSlopeFields = 5;
 constexpr int kMom = MomentumSums::kSize;
 }  // namespace
 
@@ -90,6 +94,8 @@ void SecondStageSums::add_contact(const ContactRates& r, double y_i, const doubl
   rates_[2] += r.gamma_s_actual;
   rates_[3] += r.gamma_t_damp;
   rates_[4] += r.sticking_spring_power;
+  rates_[5] += r.gamma_r;
+  rates_[6] += r.roll_spring_power;
   const double y_j = y_i - delta[1];
   const StressWeights w = stress_weights(g_, fractions_, y_i, y_j);
   for (int a = 0; a < 3; ++a)
@@ -169,6 +175,8 @@ ContactSums SecondStageSums::contacts() const {
   ContactSums c;
   c.gamma_n = rates_[0], c.gamma_s_paper = rates_[1], c.gamma_s_actual = rates_[2], c.gamma_t = rates_[3];
   c.stick = rates_[4];
+  c.gamma_r = rates_[5];
+  c.roll_spring = rates_[6];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       c.slab_lf[a][b] = slab_lf_[3 * a + b];

@@ -384,7 +384,7 @@ void FixPressureWall::print_output_map() {
   map_printed_ = true;
   if (comm->me != 0) return;
   const std::string text = "fix pressure/wall " + std::string(id) + ": vector of " + std::to_string(size_vector) +
-                           " values" + (values_at_.empty() ? " (layout 1, docs/fix-pressure-wall.md)" : " (keyword values)") +
+                           " values" + (values_at_.empty() ? " (the full layout, docs/fix-pressure-wall.md)" : " (keyword values)") +
                            ":\n" + friction::pressure_wall_layout().map_text("f_" + std::string(id), values_at_);
   if (screen) std::fputs(text.c_str(), screen);
   if (logfile) std::fputs(text.c_str(), logfile);

@@ -6,6 +6,7 @@
 #include "contact_model_settings_liggghts.h"
 
 #include <cstring>
+#include <type_traits>
 #include <typeinfo>
 
 #include "contact_models.h"
@@ -44,6 +45,8 @@ using HookeStiffness = NormalModel<HOOKE_STIFFNESS>;
 using History = TangentialModel<TANGENTIAL_HISTORY>;
 using NoHistory = TangentialModel<TANGENTIAL_NO_HISTORY>;
 using Surface = SurfaceModel<SURFACE_DEFAULT>;
+using Cdt = RollingModel<ROLLING_CDT>;
+using Epsd2 = RollingModel<ROLLING_EPSD2>;
 
 FRICTION_EXPOSE(HertzDamp, Hertz, bool, tangential_damping)
 FRICTION_EXPOSE(HertzLimit, Hertz, bool, limitForce)
@@ -77,6 +80,9 @@ FRICTION_EXPOSE(HistoryDissipated, History, bool, dissipatedflag_)
 FRICTION_EXPOSE(HistoryBack, History, ContactModelBase*, cmb)
 FRICTION_EXPOSE(NoHistoryBonded, NoHistory, bool, disable_when_bonded_)
 FRICTION_EXPOSE(NoHistoryDissipated, NoHistory, bool, dissipatedflag_)
+FRICTION_EXPOSE(CdtTorsion, Cdt, bool, torsion_torque)
+FRICTION_EXPOSE(Epsd2Torsion, Epsd2, bool, torsion_torque)
+FRICTION_EXPOSE(Epsd2HistoryOffset, Epsd2, int, history_offset)
 FRICTION_EXPOSE(SurfaceElastic, Surface, bool, elasticpotflag_)
 FRICTION_EXPOSE(SurfaceDissipated, Surface, bool, dissipatedflag_)
 
@@ -158,6 +164,32 @@ bool settings_of(const Surface& m, const ContactModelBase* cm, Out& o) {
                                           {"computeDissipatedEnergy", member(SurfaceDissipated{})}};
   return read_settings(m, list, static_cast<ContactModelBase* Surface::*>(nullptr), cm, "surface", o);
 }
+bool settings_of(const Cdt& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Cdt> list[] = {{"torsionTorque", member(CdtTorsion{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* Cdt::*>(nullptr), cm, "rolling", o);
+}
+bool settings_of(const Epsd2& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Epsd2> list[] = {{"torsionTorque", member(Epsd2Torsion{})}};
+  if (!read_settings(m, list, static_cast<ContactModelBase* Epsd2::*>(nullptr), cm, "rolling", o)) return false;
+  o.rolling_history_offset = m.*member(Epsd2HistoryOffset{});  // where it keeps its stored torque
+  return true;
+}
+
+// A model given by its base class: the settings of the model it is (by its
+// dynamic type), false (o.problem set) if it is none of `Models`.
+template <class... Models, class Base>
+bool settings_of_any(const Base* m, const ContactModelBase* cm, const char* kind, Out& o) {
+  bool read = false, found = false;
+  auto try_one = [&](auto* tag) {
+    using Model = std::remove_pointer_t<decltype(tag)>;
+    if (found || !m || typeid(*m) != typeid(Model)) return;
+    found = true;
+    read = settings_of(static_cast<const Model&>(*m), cm, o);
+  };
+  (try_one(static_cast<Models*>(nullptr)), ...);
+  if (!found) o.problem = std::string("its ") + kind + " model is none whose settings compute dissipation reads";
+  return found && read;
+}
 
 // A keyword registered by several models is one setting: keep its first value
 // (the engine's Settings propagates one value to every target).
@@ -171,45 +203,79 @@ void unique(Out& o) {
   o.settings = kept;
 }
 
-// ---- one supported law: its contact model inside a pair style's or a wall's implementation
-template <int M, int T>
+// ---- the contact model inside a pair style's or a wall's implementation:
+// either one of LIGGGHTS' whitelisted laws (a ContactModel<GranStyle<...>>
+// holding its models as members), or, for a combination Debian's build did
+// not whitelist (e.g. hertz + history + epsd2), the generic
+// ContactModel<GranStyle<>>, which holds them through base-class pointers.
+template <int M, int T, int R>
 struct Law {
-  using CM = ContactModel<GranStyle<M, T, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT>>;
+  using CM = ContactModel<GranStyle<M, T, COHESION_OFF, R, SURFACE_DEFAULT>>;
   using Pair = LIGGGHTS::PairStyles::Granular<CM>;
   using Wall = LIGGGHTS::Walls::Granular<CM>;
 };
 
-#define FRICTION_LAW(N, M, T)                                                                  \
-  using Law_##N = Law<M, T>;                                                                   \
+#define FRICTION_LAW(N, M, T, R)                                                               \
+  using Law_##N = Law<M, T, R>;                                                                \
   FRICTION_EXPOSE(PairModel_##N, Law_##N::Pair, Law_##N::CM, cmodel)                           \
   FRICTION_EXPOSE(WallModel_##N, Law_##N::Wall, Law_##N::CM, cmodel)                           \
   FRICTION_EXPOSE(Normal_##N, Law_##N::CM, NormalModel<M>, normalModel)                        \
   FRICTION_EXPOSE(Tangential_##N, Law_##N::CM, TangentialModel<T>, tangentialModel)            \
-  FRICTION_EXPOSE(Surface_##N, Law_##N::CM, Surface, surfaceModel)
+  FRICTION_EXPOSE(Surface_##N, Law_##N::CM, Surface, surfaceModel)                             \
+  FRICTION_EXPOSE(Rolling_##N, Law_##N::CM, RollingModel<R>, rollingModel)
 
-FRICTION_LAW(HzH, HERTZ, TANGENTIAL_HISTORY)
-FRICTION_LAW(HzN, HERTZ, TANGENTIAL_NO_HISTORY)
-FRICTION_LAW(HsH, HERTZ_STIFFNESS, TANGENTIAL_HISTORY)
-FRICTION_LAW(HsN, HERTZ_STIFFNESS, TANGENTIAL_NO_HISTORY)
-FRICTION_LAW(HkH, HOOKE, TANGENTIAL_HISTORY)
-FRICTION_LAW(HkN, HOOKE, TANGENTIAL_NO_HISTORY)
-FRICTION_LAW(KsH, HOOKE_STIFFNESS, TANGENTIAL_HISTORY)
-FRICTION_LAW(KsN, HOOKE_STIFFNESS, TANGENTIAL_NO_HISTORY)
+// every normal x tangential model read, without rolling resistance (O), with cdt (C), with epsd2 (E)
+#define FRICTION_LAWS_OF(N, M, T)                \
+  FRICTION_LAW(N##O, M, T, ROLLING_OFF)          \
+  FRICTION_LAW(N##C, M, T, ROLLING_CDT)          \
+  FRICTION_LAW(N##E, M, T, ROLLING_EPSD2)
+FRICTION_LAWS_OF(HzH, HERTZ, TANGENTIAL_HISTORY)
+FRICTION_LAWS_OF(HzN, HERTZ, TANGENTIAL_NO_HISTORY)
+FRICTION_LAWS_OF(HsH, HERTZ_STIFFNESS, TANGENTIAL_HISTORY)
+FRICTION_LAWS_OF(HsN, HERTZ_STIFFNESS, TANGENTIAL_NO_HISTORY)
+FRICTION_LAWS_OF(HkH, HOOKE, TANGENTIAL_HISTORY)
+FRICTION_LAWS_OF(HkN, HOOKE, TANGENTIAL_NO_HISTORY)
+FRICTION_LAWS_OF(KsH, HOOKE_STIFFNESS, TANGENTIAL_HISTORY)
+FRICTION_LAWS_OF(KsN, HOOKE_STIFFNESS, TANGENTIAL_NO_HISTORY)
 
-// The settings of the contact model `cm`, if `is_wall` is what the model says of itself.
-template <class CM, class NormalTag, class TangentialTag, class SurfaceTag>
-Out settings_of_model(CM& cm, bool is_wall) {
+using Generic = ContactModel<GranStyle<>>;
+FRICTION_EXPOSE(GenericPairModel, LIGGGHTS::PairStyles::Granular<Generic>, Generic, cmodel)
+FRICTION_EXPOSE(GenericWallModel, LIGGGHTS::Walls::Granular<Generic>, Generic, cmodel)
+FRICTION_EXPOSE(GenericNormal, Generic, NormalModelBase*, normalModel)
+FRICTION_EXPOSE(GenericTangential, Generic, TangentialModelBase*, tangentialModel)
+FRICTION_EXPOSE(GenericSurface, Generic, SurfaceModelBase*, surfaceModel)
+FRICTION_EXPOSE(GenericRolling, Generic, RollingModelBase*, rollingModel)
+
+// The settings of a contact model's four models (cohesion off), if `is_wall`
+// is what the model says of itself.
+Out settings_of_models(const ContactModelBase& cm, bool is_wall, const NormalModelBase* normal,
+                       const TangentialModelBase* tangential, const SurfaceModelBase* surface,
+                       const RollingModelBase* rolling) {
   Out o;
-  if (cm.is_wall() != is_wall) {
+  if (const_cast<ContactModelBase&>(cm).is_wall() != is_wall) {
     o.problem = "the contact model's wall flag is not where the headers put it";
     return o;
   }
   const ContactModelBase* base = &cm;
-  if (!(settings_of(cm.*member(NormalTag{}), base, o) && settings_of(cm.*member(TangentialTag{}), base, o) &&
-        settings_of(cm.*member(SurfaceTag{}), base, o)))
+  const bool rolling_read =
+      rolling && typeid(*rolling) == typeid(RollingModel<ROLLING_OFF>) ? true
+                                                                        : settings_of_any<Cdt, Epsd2>(rolling, base, "rolling", o);
+  if (!(settings_of_any<Hertz, HertzStiffness, Hooke, HookeStiffness>(normal, base, "normal", o) &&
+        settings_of_any<History, NoHistory>(tangential, base, "tangential", o) &&
+        settings_of_any<Surface>(surface, base, "surface", o) && rolling_read))
     o.settings.clear();
   unique(o);
   return o;
+}
+
+template <class CM, class NormalTag, class TangentialTag, class SurfaceTag, class RollingTag>
+Out settings_of_model(CM& cm, bool is_wall) {
+  return settings_of_models(cm, is_wall, &(cm.*member(NormalTag{})), &(cm.*member(TangentialTag{})),
+                            &(cm.*member(SurfaceTag{})), &(cm.*member(RollingTag{})));
+}
+Out settings_of_generic(Generic& cm, bool is_wall) {
+  return settings_of_models(cm, is_wall, cm.*member(GenericNormal{}), cm.*member(GenericTangential{}),
+                            cm.*member(GenericSurface{}), cm.*member(GenericRolling{}));
 }
 
 // The implementation `impl` (of a pair style or a wall) if it is the law's, by its type's name.
@@ -219,14 +285,18 @@ Object* as_law(Impl* impl) {
                                                                                 : nullptr;
 }
 
-#define FRICTION_TRY_PAIR(N)                                                                                    \
-  if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, Law_##N::Pair>(impl))                        \
-    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N>(p->*member(PairModel_##N{}), \
-                                                                                   false);
-#define FRICTION_TRY_WALL(N)                                                                                    \
-  if (auto* w = as_law<LIGGGHTS::Walls::IGranularWall, Law_##N::Wall>(impl))                                  \
-    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N>(w->*member(WallModel_##N{}), \
-                                                                                   true);
+#define FRICTION_TRY_PAIR(N)                                                                                  \
+  if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, Law_##N::Pair>(impl))                      \
+    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N, Rolling_##N>(             \
+        p->*member(PairModel_##N{}), false);
+#define FRICTION_TRY_WALL(N)                                                                                  \
+  if (auto* w = as_law<LIGGGHTS::Walls::IGranularWall, Law_##N::Wall>(impl))                                \
+    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N, Rolling_##N>(             \
+        w->*member(WallModel_##N{}), true);
+#define FRICTION_TRY_ALL(TRY, N) TRY(N##O) TRY(N##C) TRY(N##E)
+#define FRICTION_TRY_EVERY(TRY)                                                                              \
+  FRICTION_TRY_ALL(TRY, HzH) FRICTION_TRY_ALL(TRY, HzN) FRICTION_TRY_ALL(TRY, HsH) FRICTION_TRY_ALL(TRY, HsN) \
+  FRICTION_TRY_ALL(TRY, HkH) FRICTION_TRY_ALL(TRY, HkN) FRICTION_TRY_ALL(TRY, KsH) FRICTION_TRY_ALL(TRY, KsN)
 
 }  // namespace
 
@@ -240,16 +310,18 @@ ContactModelSettings read_model_settings(LAMMPS_NS::PairGran* pair) {
     return none;
   }
   LIGGGHTS::PairStyles::IGranularPairStyle* impl = proxy->*member(PairImpl{});
-  FRICTION_TRY_PAIR(HzH) FRICTION_TRY_PAIR(HzN) FRICTION_TRY_PAIR(HsH) FRICTION_TRY_PAIR(HsN)
-  FRICTION_TRY_PAIR(HkH) FRICTION_TRY_PAIR(HkN) FRICTION_TRY_PAIR(KsH) FRICTION_TRY_PAIR(KsN)
+  FRICTION_TRY_EVERY(FRICTION_TRY_PAIR)
+  if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, LIGGGHTS::PairStyles::Granular<Generic>>(impl))
+    return settings_of_generic(p->*member(GenericPairModel{}), false);
   none.problem = "its contact model is none of the laws whose settings compute dissipation reads";
   return none;
 }
 
 ContactModelSettings read_model_settings(LAMMPS_NS::FixWallGran* wall) {
   LIGGGHTS::Walls::IGranularWall* impl = wall->*member(WallImpl{});
-  FRICTION_TRY_WALL(HzH) FRICTION_TRY_WALL(HzN) FRICTION_TRY_WALL(HsH) FRICTION_TRY_WALL(HsN)
-  FRICTION_TRY_WALL(HkH) FRICTION_TRY_WALL(HkN) FRICTION_TRY_WALL(KsH) FRICTION_TRY_WALL(KsN)
+  FRICTION_TRY_EVERY(FRICTION_TRY_WALL)
+  if (auto* w = as_law<LIGGGHTS::Walls::IGranularWall, LIGGGHTS::Walls::Granular<Generic>>(impl))
+    return settings_of_generic(w->*member(GenericWallModel{}), true);
   ContactModelSettings none;
   none.problem = "its contact model is none of the laws whose settings compute dissipation reads";
   return none;

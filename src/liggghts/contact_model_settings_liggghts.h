@@ -4,7 +4,8 @@
 // keywords a user repeats: `tangential_damping`, `limitForce`, hooke's
 // `viscous` and `ktToKnUser`, hooke/stiffness's `absolute_damping`,
 // `computeElasticPotential`, `computeDissipatedEnergy`, the `heating_*` and
-// `disable*WhenBonded` switches, each by its LIGGGHTS keyword.
+// `disable*WhenBonded` switches, the rolling models' `torsionTorque`, each by
+// its LIGGGHTS keyword (and where epsd2 keeps its stored torque).
 //
 // LIGGGHTS parses them into private members of its model templates
 // (normal_model_*.h, tangential_model_*.h, surface_model_default.h) and keeps
@@ -12,7 +13,9 @@
 // src/register_styles.cpp reaches Modify's style maps (an explicit template
 // instantiation may name a private member), for the laws compute dissipation
 // supports (model hertz, hertz/stiffness, hooke, hooke/stiffness; tangential
-// history, no_history; no cohesion or rolling model; surface default), and
+// history, no_history; rolling_friction off, cdt, epsd2; no cohesion; surface
+// default), in LIGGGHTS' whitelisted (templated) contact models and in its
+// generic one (combinations its build did not whitelist), and
 // checks that what it reads is laid out as the headers say (the model's own
 // back pointers and its is_wall flag) before it trusts a value.
 #pragma once
@@ -31,6 +34,7 @@ namespace friction_liggghts {
 struct ContactModelSettings {
   std::string problem;  // "": read; else why they could not be read (then `settings` is empty)
   std::vector<std::pair<std::string, bool>> settings;  // every on/off setting, by its LIGGGHTS keyword
+  int rolling_history_offset = -1;  // epsd2: where its stored torque sits in a contact's history; else -1
   // The setting's value; false for a name the model does not have.
   bool on(const std::string& name) const {
     for (const auto& s : settings)

@@ -49,8 +49,8 @@ const ModelKind kKinds[] = {
     {"surface", "surface", 24, {"default", "multicontact", "superquadric"}},
 };
 const std::string kSupportedWallLaws =
-    "model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | no_history, without cohesion and "
-    "rolling_friction, surface default";
+    "model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | no_history, rolling_friction off | "
+    "cdt | epsd2, without cohesion, surface default";
 const std::string kSupportedLaws = "supported: pair_style gran " + kSupportedWallLaws;
 
 // The model of kind k that a pair style or a fix wall/gran uses (their contact_match).
@@ -81,16 +81,36 @@ LawFound law_of(Styled* styled) {
   }
   if (!friction::normal_law_from_name(names[0].c_str(), &r.law.normal)) r.bad += ", model " + names[0];
   if (!friction::tangential_law_from_name(names[1].c_str(), &r.law.tangential)) r.bad += ", tangential " + names[1];
-  for (int k = 2; k < 5; ++k)
-    if (names[k] != kKinds[k].names[0]) r.bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
+  for (int k = 2; k < 5; ++k) {  // cohesion (none modelled), rolling_friction, surface (default only)
+    const bool ok = k == 3 ? friction::rolling_law_from_name(names[k].c_str(), &r.law.rolling)
+                           : names[k] == kKinds[k].names[0];
+    if (!ok) r.bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
+  }
   if (!r.bad.empty()) r.bad = r.bad.substr(2);
   r.tangential = names[1];
   return r;
 }
 
-// The history values per contact the law keeps: 3 (the shear) with tangential history.
+// The history values per contact the law keeps: 3 (the shear) with tangential
+// history, then epsd2's stored torque (3).
+int shear_values(const friction::ContactLaw& law) { return law.tangential == friction::TangentialLaw::kHistory ? 3 : 0; }
 int history_values(const friction::ContactLaw& law) {
-  return law.tangential == friction::TangentialLaw::kHistory ? 3 : 0;
+  return shear_values(law) + friction::rolling_history_values(law.rolling);
+}
+
+// Where the rolling model keeps its stored torque in the contact history, as
+// the model says (settings.rolling_history_offset), -1 if it keeps none; ""
+// or why that is not where the layout expects it (after the shear).
+std::string rolling_offset_of(const friction::ContactLaw& law, const friction_liggghts::ContactModelSettings& s,
+                              int* offset) {
+  *offset = -1;
+  if (friction::rolling_history_values(law.rolling) == 0) return "";
+  *offset = s.rolling_history_offset;
+  if (*offset != shear_values(law))
+    return "unexpected contact history layout (rolling_friction " + std::string(friction::rolling_law_name(law.rolling)) +
+           " keeps its torque at offset " + std::to_string(*offset) + ", expected " + std::to_string(shear_values(law)) +
+           ")";
+  return "";
 }
 
 
@@ -108,6 +128,9 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
     return static_cast<FixPropertyGlobal*>(f);
   };
   FixPropertyGlobal* mu = find("coefficientFriction", "peratomtypepair", nt, nt);
+  FixPropertyGlobal* mu_r = law.rolling == friction::RollingLaw::kOff
+                                ? nullptr
+                                : find("coefficientRollingFriction", "peratomtypepair", nt, nt);
   FixPropertyGlobal* pair_props[4] = {nullptr, nullptr, nullptr, nullptr};  // kn kt gamman gammat
   FixPropertyGlobal *youngs = nullptr, *poisson = nullptr, *restitution = nullptr;
   double char_vel = 0.0;
@@ -124,6 +147,7 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
     for (int b = 0; b < nt; ++b) {
       friction::ContactLaw& p = params[a * nt + b];
       p.mu = mu->compute_array(a, b);
+      p.mu_r = mu_r ? mu_r->compute_array(a, b) : 0.0;
       if (stiffness) {
         p.k_n = pair_props[0]->compute_array(a, b);
         p.k_t = pair_props[1]->compute_array(a, b);
@@ -155,6 +179,7 @@ std::string apply_model_settings(const ContactModelSettings& s, friction::Contac
     if (s.on(name)) return std::string("its setting ") + name + " is on, which compute dissipation does not model";
   law.tangential_damping = s.on("tangential_damping");
   law.limit_force = s.on("limitForce");
+  law.torsion_torque = s.on("torsionTorque");
   return "";
 }
 
@@ -187,6 +212,9 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
              k.first + " " + (settings.on(k.first) ? "on" : "off") + " (" + pair_name + "); the compute reads it "
              "from the pair style on LIGGGHTS 3.8: drop the keyword or make them agree");
   } else {
+    if (law_.rolling != friction::RollingLaw::kOff)
+      fail("the settings of the pair style's contact model could not be read (" + settings.problem + "), and with "
+           "rolling_friction " + friction::rolling_law_name(law_.rolling) + " they are needed (" + pair_name + ")");
     law_.tangential_damping = args.tangential_damping;
     law_.limit_force = args.limit_force;
     m.warn("the settings of the pair style's contact model could not be read (" + settings.problem + "): keywords "
@@ -201,6 +229,8 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
          std::to_string(expected) + " of tangential " + f.tangential +
          "): options such as computeElasticPotential are not supported");
   shear_history_ = law.tangential == friction::TangentialLaw::kHistory;
+  const std::string roll_problem = rolling_offset_of(law, settings, &roll_offset_);
+  if (!roll_problem.empty()) fail(roll_problem + " (" + pair_name + ")");
   kernel_ = friction::contact_kernel(law);
   Law out;
   out.elastic_factor = friction::elastic_energy_factor(law.normal);
@@ -232,12 +262,14 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
 void LiggghtsDissipationSeam::contact_pass(ContactRecorder& recorder) {
   // newton off, LIGGGHTS' only setting for these laws: a pair (i, ghost j) is listed on both ranks
   PairGran* pair = pair_;
-  NeighList* hist = shear_history_ ? pair->listgranhistory : nullptr;  // none: tangential no_history
+  // the contact history: none with tangential no_history and no rolling spring
+  NeighList* hist = shear_history_ || roll_offset_ >= 0 ? pair->listgranhistory : nullptr;
   const int* type = atom->type;
   const int nt = ntypes_;
   const friction::ContactLaw* params = params_.data();
   const friction::ContactKernel kernel = kernel_;  // the law's force pass, chosen once (init_contact_law)
-  visit_contacts(atom, recorder, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), true,
+  visit_contacts(atom, recorder, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), shear_history_,
+                 roll_offset_, true,
                  [type, nt, params, kernel](const friction::ContactInput& in, int i, int j,
                                             friction::ContactForces* f) {
                    const friction::ContactForcePass c =
@@ -270,7 +302,7 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
     if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
     auto* wall = dynamic_cast<FixWallGran*>(f);
     std::string why;  // why its contacts cannot be counted
-    GranWall w{wall, nullptr, {}, 0.0, -1, nullptr, {}};
+    GranWall w{wall, nullptr, {}, 0.0, -1, -1, nullptr, {}};
     if (!wall) {
       why = "not a fix wall/gran of LIGGGHTS 3.8";
     } else {
@@ -299,7 +331,10 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
       else if (!wall->is_mesh_wall() && !wall->primitiveWall())
         why = "neither a primitive nor a mesh wall";
       if (why.empty()) {
-        if (!settings.problem.empty()) {
+        if (!settings.problem.empty() && wall_law.rolling != friction::RollingLaw::kOff) {
+          why = "the settings of its contact model could not be read (" + settings.problem + "), and with "
+                "rolling_friction " + friction::rolling_law_name(wall_law.rolling) + " they are needed";
+        } else if (!settings.problem.empty()) {
           wall_law.tangential_damping = args.tangential_damping;
           wall_law.limit_force = args.limit_force;
           m.warn(std::string("the settings of the contact model of fix ") + wall->id + " could not be read (" +
@@ -314,14 +349,16 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
         w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
         // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
         // know it: the model does not register its name), as for the pair style
-        w.history_offset = expected > 0 ? 0 : -1;
+        w.history_offset = shear_values(law.law) > 0 ? 0 : -1;
+        const std::string roll_problem = rolling_offset_of(law.law, settings, &w.roll_offset);
+        if (!roll_problem.empty()) why = roll_problem;
         if (wall->is_mesh_wall()) {
           for (int m = 0; m < wall->n_meshes(); ++m) {
             FixMeshSurface* mesh = wall->mesh_list()[m];
             if (!mesh->contactHistory() || !mesh->hasNeighList()) why = "mesh " + std::string(mesh->id) + " has no contact list";
             w.meshes.push_back({mesh, mesh->atomTypeWall()});
           }
-        } else if (expected > 0) {
+        } else if (expected > 0 && why.empty()) {
           const int h = modify->find_fix(("history_" + std::string(wall->id)).c_str());
           w.primitive_history = h >= 0 ? dynamic_cast<FixPropertyAtom*>(modify->fix[h]) : nullptr;
           if (!w.primitive_history) why = "its contact history (fix history_" + std::string(wall->id) + ") is missing";

@@ -36,12 +36,14 @@ struct GranWall {
   std::vector<friction::ContactLaw> params;  // per type pair, (i-1)*ntypes + (j-1)
   double elastic_factor;
   int history_offset;                  // of the shear in the contact's history; -1: no_history
+  int roll_offset;                     // of epsd2's stored torque; -1: none
   FixPropertyAtom* primitive_history;  // primitive wall with history: its per-atom history
   std::vector<GranMesh> meshes;        // mesh wall: its meshes; primitive: none
 };
 
-// The seam of LIGGGHTS 3.8: `pair_style gran model M tangential T` (M:
-// hertz/stiffness, hertz, hooke, hooke/stiffness; T: history, no_history),
+// The seam of LIGGGHTS 3.8: `pair_style gran model M tangential T
+// [rolling_friction R]` (M: hertz/stiffness, hertz, hooke, hooke/stiffness; T:
+// history, no_history; R: cdt, epsd2),
 // per type pair from fix property/global (src/core/contact_law.h); newton off
 // (LIGGGHTS refuses newton on for it); primitive and mesh fix wall/gran walls.
 class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
@@ -61,6 +63,7 @@ class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
   PairGran* pair_ = nullptr;
   friction::ContactLaw law_;          // the pair style's models, coefficients unset
   bool shear_history_ = true;         // tangential history: read the stored shear
+  int roll_offset_ = -1;              // epsd2: its stored torque's offset in the contact history; else -1
   friction::ContactKernel kernel_ = nullptr;  // the force pass of law_'s models, chosen once per run
   int ntypes_ = 0;
   std::vector<friction::ContactLaw> params_;  // per type pair, (i-1)*ntypes + (j-1)
@@ -76,8 +79,8 @@ std::string primitive_wall_state_problem(FixWallGran* wall);
 // This rank's contacts of the group (groupbit) with one wall into out, in the
 // state of the walls' force pass (positions, the saved half-step velocities
 // half_step) with rates from the full-step velocities.
-// per_atom (optional): each contact's force on the grain also added to
-// per_atom[3 i .. 3 i + 2] (keyword check_forces).
+// per_atom (optional): each contact's force and torque on the grain also added to
+// per_atom[6 i .. 6 i + 5] (keyword check_forces).
 void gather_gran_wall(const Atom* atom, int groupbit, int ntypes, const GranWall& w,
                       const std::vector<double>& half_step, friction::GranWallSums& out, double* per_atom = nullptr);
 

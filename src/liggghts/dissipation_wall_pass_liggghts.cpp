@@ -63,12 +63,12 @@ struct WallGranState : FixWallGran {
 // and spin.
 void add_contact(const friction::WallContactInput& in, friction::WallContactKernel kernel,
                  const friction::ContactLaw& law, double elastic_factor, const double* v_full,
-                 const double* omega_full, friction::GranWallSums& out, double* grain_force) {
+                 const double* omega_full, friction::GranWallSums& out, double* grain_force_torque) {
   const friction::ContactForcePass c = kernel(in, law, friction::kSlidingEps);
   if (!c.in_contact) return;
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
-  const friction::ContactRates r =
-      friction::contact_rates(friction::wall_contact_forces(in, c), v_full, in.v_wall, omega_full, kNoSpin);
+  const friction::ContactForces forces = friction::wall_contact_forces(in, c);
+  const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
   out.n_contacts += 1.0;
   out.n_sliding += c.sliding ? 1.0 : 0.0;
   out.elastic += elastic_factor * c.fn_elastic * c.deltan;
@@ -77,12 +77,20 @@ void add_contact(const friction::WallContactInput& in, friction::WallContactKern
   out.gamma_s_actual += r.gamma_s_actual;
   out.gamma_t += r.gamma_t_damp;
   out.stick += r.sticking_spring_power;
+  out.gamma_r += r.gamma_r;
+  out.roll_spring += r.roll_spring_power;
   out.power_in += friction::wall_power_input(c, in.v_wall);
   double f[3];
   friction::total_force(c, f);
   for (int k = 0; k < 3; ++k) out.force[k] += f[k];
-  if (grain_force)
-    for (int k = 0; k < 3; ++k) grain_force[k] += f[k];
+  if (grain_force_torque) {
+    double torque[3], none[3];
+    friction::contact_torques(forces, torque, none);
+    for (int k = 0; k < 3; ++k) {
+      grain_force_torque[k] += f[k];
+      grain_force_torque[3 + k] += torque[k];
+    }
+  }
 }
 
 void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
@@ -146,13 +154,14 @@ void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const Gr
       in.delta[d] = -delta[d];
       in.v_i[d] = half[d];
       in.omega_i[d] = half[3 + d];
-      in.shear[d] = history ? history[i][w.history_offset + d] : 0.0;
+      in.shear[d] = history && w.history_offset >= 0 ? history[i][w.history_offset + d] : 0.0;
+      in.roll_history[d] = history && w.roll_offset >= 0 ? history[i][w.roll_offset + d] : 0.0;
     }
     in.overlap = -distance;
     in.radi = radius[i];
     in.mi = rmass[i];
     add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
-                per_atom ? per_atom + 3 * static_cast<std::size_t>(i) : nullptr);
+                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr);
   }
 }
 
@@ -187,13 +196,16 @@ void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWal
         for (int s = 0; s < contacts->nneighs(i) && slot < 0; ++s)
           if (contacts->get_partner_idTri(i, s) == id) slot = s;
         if (slot < 0) continue;  // a coplanar neighbour carries the contact
-        const double* history = w.history_offset >= 0 ? contacts->contacthistory(i, slot) + w.history_offset : nullptr;
+        const double* all = contacts->contacthistory(i, slot);
+        const double* history = w.history_offset >= 0 ? all + w.history_offset : nullptr;
+        const double* roll = w.roll_offset >= 0 ? all + w.roll_offset : nullptr;
         const double* half = half_step_.data() + 6 * static_cast<std::size_t>(i);
         for (int d = 0; d < 3; ++d) {
           in.delta[d] = -delta[d];
           in.v_i[d] = half[d];
           in.omega_i[d] = half[3 + d];
           in.shear[d] = history ? history[d] : 0.0;
+          in.roll_history[d] = roll ? roll[d] : 0.0;
           in.v_wall[d] = v_nodes ? bary[0] * v_nodes[tri][0][d] + bary[1] * v_nodes[tri][1][d] +
                                        bary[2] * v_nodes[tri][2][d]
                                  : 0.0;
@@ -202,7 +214,7 @@ void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWal
         in.radi = radius[i];
         in.mi = rmass[i];
         add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
-                per_atom ? per_atom + 3 * static_cast<std::size_t>(i) : nullptr);
+                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr);
       }
     }
   }

@@ -10,6 +10,7 @@
 #include "core/dissipation_profile.h"
 #include "core/dissipation_sample.h"
 #include "core/dissipation_statistics.h"
+#include "core/output_layout.h"
 
 using namespace friction;
 
@@ -273,10 +274,11 @@ TEST(DissipationStatistics, VectorAndRestart) {
   st.vector(vec.data());
   using namespace diss;
   EXPECT_NEAR(vec[kMu7], 0.5, 1e-12);                              // mean of 0.4 and 0.6
-  EXPECT_NEAR(vec[kNumSample + kMu7], std::sqrt(0.02), 1e-12);     // their std dev
-  EXPECT_EQ(vec[2 * kNumSample + kSamples], 2.0);
-  EXPECT_NEAR(vec[2 * kNumSample + kDetached], 0.5, 1e-15);
-  EXPECT_NEAR(vec[2 * kNumSample + kMuTotalOfMeans], 0.5, 1e-12);
+  const VectorLayout& at = diss::vector_layout();
+  EXPECT_NEAR(vec[at.std_at[kMu7]], std::sqrt(0.02), 1e-12);     // their std dev
+  EXPECT_EQ(vec[at.extra_at[kSamples]], 2.0);
+  EXPECT_NEAR(vec[at.extra_at[kDetached]], 0.5, 1e-15);
+  EXPECT_NEAR(vec[at.extra_at[kMuTotalOfMeans]], 0.5, 1e-12);
   const std::vector<double> a = st.to_array();
   DissipationStatistics back(2), other_profile(3);
   EXPECT_EQ(back.from_array(a.data(), static_cast<int>(a.size())), "");
@@ -299,7 +301,7 @@ TEST(DissipationStatistics, NothingBeforeTheFirstSampleAndLabels) {
   std::vector<double> vec(diss::kVectorSize);
   st.vector(vec.data());
   for (int k = 0; k < diss::kVectorSize; ++k) {
-    if (k == 2 * diss::kNumSample + diss::kSamples || k == 2 * diss::kNumSample + diss::kTimeShare)
+    if (k == diss::vector_layout().extra_at[diss::kSamples] || k == diss::vector_layout().extra_at[diss::kTimeShare])
       EXPECT_EQ(vec[k], 0.0);
     else
       EXPECT_TRUE(std::isnan(vec[k])) << "column " << k + 1;

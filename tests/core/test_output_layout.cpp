@@ -201,18 +201,37 @@ TEST(StatisticsRestart, RoundTripAndVersion3) {
   const std::vector<double> v = vector_of(st), vb = vector_of(back);
   for (int k = 0; k < diss::kVectorSize; ++k)
     if (!(std::isnan(v[k]) && std::isnan(vb[k]))) EXPECT_EQ(vb[k], v[k]) << k;
-  // a version 3 file (layout 1's statistics in .def order, no keys, no sample count)
+  // a version 3 file: layout 1's statistics alone, in .def order, no keys, no sample count
+  constexpr int ks = RunningStats::kArraySize, kc = RunningCovariance::kArraySize;
+  const int n = diss::kNumSample, n1 = kLayout1Samples;
   const Parts p = parts(a);
-  std::vector<double> v3 = {3, static_cast<double>(kLayout1Samples), static_cast<double>(kLayout1Extras), a[3], a[4]};
+  std::vector<double> v3 = {3, static_cast<double>(n1), static_cast<double>(kLayout1Extras), a[3], a[4]};
   v3.insert(v3.end(), a.begin() + 6, a.begin() + 6 + p.nlabel);
-  v3.insert(v3.end(), a.begin() + p.head, a.end());
-  if (diss::kNumSample == kLayout1Samples) {
-    DissipationStatistics old;
-    old.label = st.label;
-    ASSERT_EQ(old.from_array(v3.data(), static_cast<int>(v3.size())), "");
-    EXPECT_EQ(vector_of(old)[diss::vector_layout().mean_at[diss::kMu7]], v[diss::vector_layout().mean_at[diss::kMu7]]);
-    EXPECT_EQ(old.samples(), 3.0);
+  const auto stats = a.begin() + p.head;
+  v3.insert(v3.end(), stats, stats + n1 * ks);
+  v3.insert(v3.end(), stats + n * ks, stats + n * ks + 3 * ks + 2 * kc);  // gdot_v, work, detached; the covariances
+  const auto last = stats + n * ks + 3 * ks + 2 * kc;
+  v3.insert(v3.end(), last, last + n1);
+  v3.insert(v3.end(), last + n, a.end());  // the wall memory, the profile
+  DissipationStatistics old;
+  old.label = st.label;
+  ASSERT_EQ(old.from_array(v3.data(), static_cast<int>(v3.size())), "");
+  EXPECT_EQ(old.samples(), 3.0);
+  const std::vector<double> vo = vector_of(old);
+  const diss::VectorLayout& at = diss::vector_layout();
+  for (int k = 0; k < n; ++k) {
+    const std::string key = diss::kSampleInfo[k].key;
+    if (k < n1) {  // as written
+      for (int pos : {at.mean_at[k], at.std_at[k]})
+        if (!(std::isnan(v[pos]) && std::isnan(vo[pos]))) EXPECT_EQ(vo[pos], v[pos]) << key;
+    } else {  // appended since: 0 in every sample (the scenes version 3 took had no rolling resistance)
+      EXPECT_EQ(vo[at.mean_at[k]], 0.0) << key;
+      EXPECT_EQ(vo[at.std_at[k]], 0.0) << key;
+    }
   }
+  for (int e = 0; e < kLayout1Extras; ++e)
+    if (e != diss::kTimeShare && !(std::isnan(v[at.extra_at[e]]) && std::isnan(vo[at.extra_at[e]])))
+      EXPECT_EQ(vo[at.extra_at[e]], v[at.extra_at[e]]) << diss::kExtraInfo[e].key;
 }
 
 TEST(StatisticsRestart, RestoredByKeyNotByPosition) {

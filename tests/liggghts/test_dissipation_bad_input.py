@@ -34,11 +34,12 @@ fix p9 all property/global coefficientAdhesionStiffness peratomtypepair 1 0.2
 fix p10 all property/global coefficientPlasticityDepth peratomtypepair 1 0.05
 """
 SUPPORTED = "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | " \
-            "no_history, without cohesion and rolling_friction, surface default"
+            "no_history, rolling_friction off | cdt | epsd2, without cohesion, surface default"
+# (rolling_friction cdt and epsd2 are modelled since issue 26: tests/liggghts/test_rolling_sphere.py)
 REFUSED = [
     ("hertz tangential history cohesion sjkr", "cohesion sjkr"),
-    ("hertz tangential history rolling_friction cdt", "rolling_friction cdt"),
-    ("hertz tangential history rolling_friction epsd2", "rolling_friction epsd2"),
+    ("hertz tangential history rolling_friction epsd", "rolling_friction epsd"),
+    ("hooke tangential no_history rolling_friction epsd", "rolling_friction epsd"),
     ("hertz tangential history surface multicontact", "surface multicontact"),
     ("hooke/hysteresis tangential history", "model hooke/hysteresis"),
     ("hertz tangential history cohesion sjkr rolling_friction epsd", "cohesion sjkr, rolling_friction epsd"),

@@ -33,9 +33,11 @@ def main():
 
     # ---- the column list printed by the segment script is the compute's
     text = open(os.path.join(harness.INPUTS, "sweep_print.lmp")).read()
-    cols = harness.DISS_MEANS + [m + "_std" for m in harness.DISS_MEANS] + harness.DISS_EXTRAS
+    cols = harness.columns.diss_vector_keys()  # the published order: layout 1, then the appended keys
     found = dict(re.findall(r"(\w+) \$\(c_diss\[(\d+)\]\)", text))
-    c.check(all(found.get(n) == str(k + 1) for k, n in enumerate(cols)) and len(found) == len(cols),
+    c.check(all(found.get(n) == str(k + 1) for k, n in enumerate(cols)) and len(found) == len(cols)
+            and sorted(cols) == sorted(harness.DISS_MEANS + [m + "_std" for m in harness.DISS_MEANS] +
+                                       harness.DISS_EXTRAS),
             f"sweep_print.lmp prints all {len(cols)} compute columns at their indices")
 
     # ---- A: the whole tiny data set, uninterrupted

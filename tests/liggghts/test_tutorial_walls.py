@@ -2,7 +2,13 @@
 walls, with compute dissipation added; the energy balance of the grains over a
 window closes within 1 % on 1 and 2 MPI ranks.
 
-    test_tutorial_walls.py SCENE
+    test_tutorial_walls.py SCENE [ROLLING]
+
+ROLLING: a rolling-resistance model (cdt, epsd2) for the pair style and every
+wall, `rolling_friction ROLLING` with coefficientRollingFriction 0.1 (the
+mix of LIGGGHTS-style scripts: hertz, history, epsd2, wall/gran walls); then
+the rolling torques' work (gr_sum in diss, roll_spring_power,
+wg_roll_spring_power) is a large share of the balance (checked).
 
 SCENE:
 - packing (after examples/LIGGGHTS/Tutorials_public/packing): `model hertz`
@@ -18,8 +24,8 @@ SCENE:
 Over the window the work of gravity on the grains, sum over steps of sum m
 g.v(t+dt) dt (an atom-style variable reduced and averaged every step), plus
 the power the walls put in (wg_power_in, the moving drum) must equal the
-integral of the contact work, grain-grain (diss + stick_power) and
-grain-wall (wg_diss + wg_stick_power), plus the change of the grains' kinetic
+integral of the contact work, grain-grain (diss + stick_power + roll_spring_power) and
+grain-wall (wg_diss + wg_stick_power + wg_roll_spring_power), plus the change of the grains' kinetic
 energy (LIGGGHTS' compute ke and erotate/sphere) and of the elastic energies
 (last_elastic + last_wg_elastic). The walls' share is large (checked), so the
 balance does not close without them.
@@ -31,12 +37,14 @@ import sys
 import harness
 
 SCENE = sys.argv[1]
+ROLLING = sys.argv[2] if len(sys.argv) > 2 else ""
+ROLL = f" rolling_friction {ROLLING}" if ROLLING else ""
 
 MATERIAL = """fix		m1 all property/global youngsModulus peratomtype 5.e6 5.e6
 fix		m2 all property/global poissonsRatio peratomtype 0.45 0.45
 fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
 fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-pair_style	gran model hertz tangential history
+{rolling_material}pair_style	gran model hertz tangential history{roll}
 pair_coeff	* *
 timestep	0.00001
 fix		gravi all gravity 9.81 vector 0.0 0.0 -1.0
@@ -58,8 +66,8 @@ create_box	2 reg
 neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
-fix		zwalls all wall/gran model hertz tangential history primitive type 2 zplane 0.0
-fix		cylwalls all wall/gran model hertz tangential history primitive type 2 zcylinder 0.025 0. 0.
+fix		zwalls all wall/gran model hertz tangential history{roll} primitive type 2 zplane 0.0
+fix		cylwalls all wall/gran model hertz tangential history{roll} primitive type 2 zcylinder 0.025 0. 0.
 region		ins cylinder z 0. 0. 0.022 0.005 0.08 units box
 group		nve_group region ins
 fix		ins nve_group insert/pack seed 32452867 distributiontemplate pdd1 maxattempt 200 insert_every once &
@@ -88,9 +96,9 @@ neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
 fix		drum all mesh/surface file {stl} type 2
-fix		walls all wall/gran model hertz tangential history mesh n_meshes 1 meshes drum
-fix		ends1 all wall/gran model hertz tangential history primitive type 2 yplane -0.02
-fix		ends2 all wall/gran model hertz tangential history primitive type 2 yplane 0.02
+fix		walls all wall/gran model hertz tangential history{roll} mesh n_meshes 1 meshes drum
+fix		ends1 all wall/gran model hertz tangential history{roll} primitive type 2 yplane -0.02
+fix		ends2 all wall/gran model hertz tangential history{roll} primitive type 2 yplane 0.02
 region		incyl cylinder y 0. 0. 0.036 -0.017 0.017 units box
 region		inlow block INF INF INF INF INF 0.005 units box
 region		ins intersect 2 incyl inlow
@@ -126,12 +134,14 @@ thermo		${nwin}
 run		$(v_nwin-1)
 thermo_style	custom step v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}] c_diss[{diss}] &
 		c_diss[{stick_power}] c_diss[{wg_diss}] c_diss[{wg_stick_power}] c_diss[{wg_power_in}] &
-		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}]
+		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}] &
+		c_diss[{roll_spring_power}] c_diss[{wg_roll_spring_power}] c_diss[{gr_sum}] c_diss[{wg_gr_sum}]
 thermo_modify	format float %.17g
 run		0
 """
 LAST = ["step", "ekin", "last_elastic", "last_wg_elastic", "diss", "stick_power", "wg_diss", "wg_stick_power",
-        "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction"]
+        "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction", "roll_spring_power",
+        "wg_roll_spring_power", "gr_sum", "wg_gr_sum"]
 for key in set(LAST) - {"step", "ekin", "pgavg"}:
     WINDOW = WINDOW.replace("{" + key + "}", str(harness.diss(key)))
 NWIN = 3000
@@ -159,7 +169,8 @@ def drum_stl(path, radius=0.04, half_length=0.021, facets=24):
         f.write("endsolid drum\n")
 
 
-checks = harness.Checks(f"test_tutorial_walls {SCENE}")
+checks = harness.Checks(f"test_tutorial_walls {SCENE} {ROLLING}".strip())
+NAME = f"{SCENE}{', rolling_friction ' + ROLLING if ROLLING else ''}"
 for np in (1, 2):
     workdir = None
     if SCENE == "drum":
@@ -168,34 +179,44 @@ for np in (1, 2):
         script = DRUM.replace("{stl}", "drum.stl")
     else:
         script = PACKING
-    script = script.replace("{material}", MATERIAL) + WINDOW
+    rolling_material = "fix\t\tm5 all property/global coefficientRollingFriction peratomtypepair 2 0.1 0.1 0.1 0.1\n"
+    script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material if ROLLING else "")
+    script = script.replace("{roll}", ROLL) + WINDOW
     res = harness.run(script, np=np, variables=dict(nwin=NWIN), workdir=workdir, timeout=1500)
-    if not checks.check(res.returncode == 0, f"{SCENE}, {np} ranks: the script with the compute runs "
+    if not checks.check(res.returncode == 0, f"{NAME}, {np} ranks: the script with the compute runs "
                                              f"({res.errors()[:2] or res.output[-500:]})"):
         continue
-    checks.check("not counted" not in res.output, f"{SCENE}, {np} ranks: every wall's contacts are counted")
+    checks.check("not counted" not in res.output, f"{NAME}, {np} ranks: every wall's contacts are counted")
     first = res.runs(["step", "atoms", "ekin", "last_elastic", "last_wg_elastic"])[-3]  # run 1: before the window
     end = {k: v[-1] for k, v in res.runs(LAST)[-1].items()}
     samples = end["samples"]
     gravity = end["pgavg"] * samples * DT
     walls_in = end["wg_power_in"] * samples * DT
-    pair_work = (end["diss"] + end["stick_power"]) * samples * DT
-    wall_work = (end["wg_diss"] + end["wg_stick_power"]) * samples * DT
+    pair_work = (end["diss"] + end["stick_power"] + end["roll_spring_power"]) * samples * DT
+    wall_work = (end["wg_diss"] + end["wg_stick_power"] + end["wg_roll_spring_power"]) * samples * DT
+    rolling = (end["gr_sum"] + end["roll_spring_power"] + end["wg_gr_sum"] + end["wg_roll_spring_power"]) * samples * DT
     d_kin = end["ekin"] - first["ekin"][0]
     d_el = (end["last_elastic"] - first["last_elastic"][1]) + (end["last_wg_elastic"] - first["last_wg_elastic"][1])
     supplied = gravity + walls_in
     bal = (pair_work + wall_work + d_kin + d_el) / supplied - 1
-    print(f"{SCENE}, {np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work "
+    print(f"{NAME}, {np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work "
           f"{gravity:.6e} J + walls' power input {walls_in:.6e} J = contact work grain-grain {pair_work:.6e} J + "
           f"grain-wall {wall_work:.6e} J (sliding {end['wg_gs_act_sum'] * samples * DT:.3e}) + dKE {d_kin:+.6e} J + "
           f"dU {d_el:+.3e} J; balance {bal:+.3e}; contacts at the end: {end['nc']:.0f} grain-grain, "
-          f"{end['wg_nc']:.0f} grain-wall (sliding fraction, mean {end['wg_sliding_fraction']:.3f})")
-    checks.check(samples == NWIN, f"{SCENE}, {np} ranks: {samples:.0f} samples in the window")
+          f"{end['wg_nc']:.0f} grain-wall (sliding fraction, mean {end['wg_sliding_fraction']:.3f}); rolling "
+          f"resistance's work {rolling:.6e} J")
+    checks.check(samples == NWIN, f"{NAME}, {np} ranks: {samples:.0f} samples in the window")
     checks.check(wall_work > 0.05 * supplied and end["wg_nc"] > 20,
-                 f"{SCENE}, {np} ranks: the walls carry a large share (grain-wall work {wall_work / supplied:.0%} of "
+                 f"{NAME}, {np} ranks: the walls carry a large share (grain-wall work {wall_work / supplied:.0%} of "
                  f"the energy supplied, {end['wg_nc']:.0f} contacts)")
     if SCENE == "drum":
-        checks.check(walls_in > 0.3 * supplied, f"{SCENE}, {np} ranks: the turning drum puts in "
+        checks.check(walls_in > 0.3 * supplied, f"{NAME}, {np} ranks: the turning drum puts in "
                                                 f"{walls_in / supplied:.0%} of the energy")
-    checks.check(abs(bal) < 0.01, f"{SCENE}, {np} ranks: energy balance closes within 1 % ({bal:+.2e})")
+    if ROLLING:
+        checks.check(rolling > 0.05 * supplied, f"{NAME}, {np} ranks: the rolling resistance does "
+                                                f"{rolling / supplied:.0%} of the work (> 5 %)")
+    else:
+        checks.check(rolling == 0.0, f"{NAME}, {np} ranks: no rolling work without a rolling model")
+    checks.check("check_forces at step" in res.output, f"{NAME}, {np} ranks: forces and torques checked")
+    checks.check(abs(bal) < 0.01, f"{NAME}, {np} ranks: energy balance closes within 1 % ({bal:+.2e})")
 checks.done()

@@ -17,6 +17,8 @@ DATASETS = {
     "ds1": dict(e_ref=0.5, mu_p=0.3, I=[10 ** (-3 + 3 * k / 25) for k in range(26)]),
     # DS2: higher restitution, same grains otherwise, 18 points
     "ds2": dict(e_ref=0.9, mu_p=0.3, I=[10 ** (-3 + 3 * k / 17) for k in range(18)]),
+    # DS3: DS1's grains with rolling resistance (epsd2, mu_r 0.1), 14 points over I = 1e-3 .. 0.5 (issue 26)
+    "ds3": dict(e_ref=0.5, mu_p=0.3, rolling="epsd2", mu_roll=0.1, I=[10 ** (-3 + 2.7 * k / 13) for k in range(14)]),
     # a 3-point set for the CI end-to-end test
     "tiny": dict(e_ref=0.5, mu_p=0.3, I=[0.05, 0.15, 0.4]),
 }
@@ -105,10 +107,11 @@ def presets_markdown():
 
 def datasets_markdown():
     """The data sets as a markdown table (docs/sweeps.md's generated block)."""
-    lines = ["| data set | points | I | restitution | mu_p |", "|---|---|---|---|---|"]
+    lines = ["| data set | points | I | restitution | mu_p | rolling resistance |", "|---|---|---|---|---|---|"]
     for name, d in DATASETS.items():
         I = d["I"]
+        roll = f"{d['rolling']}, mu_r {_num(d['mu_roll'])}" if "rolling" in d else "none"
         lines.append(f"| `{name}` | {len(I)} | {min(I):.3g} .. {max(I):.3g} | e = {_num(d['e_ref'])} at v = sqrt(P/rho) "
-                     f"| {_num(d['mu_p'])} |")
+                     f"| {_num(d['mu_p'])} | {roll} |")
     return "\n".join(lines)
 

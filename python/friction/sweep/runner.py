@@ -189,8 +189,11 @@ class Sweep:
 
     def variables(self):
         p = self.pr
-        return dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], mu_p=self.ds["mu_p"],
-                    gstar=self.gstar())
+        v = dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], mu_p=self.ds["mu_p"],
+                 gstar=self.gstar())
+        if "rolling" in self.ds:  # (the data sets without rolling resistance run the scripts' defaults: off)
+            v.update(rolling=self.ds["rolling"], mu_roll=self.ds["mu_roll"])
+        return v
 
     def gstar(self):
         """gamma* of the data set at this preset: e(v_ref) = e_ref (friction-restitution)."""
@@ -540,6 +543,7 @@ class Sweep:
         settings = dict(dataset=self.dataset, preset=self.preset, grains=self.pr["N"], hd=self.pr["hd"],
                         stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
                         gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
+                        rolling=self.ds.get("rolling", "off"), mu_roll=self.ds.get("mu_roll", 0.0),
                         seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
         try:
             tableio.write(self.csv, TABLE_COLUMNS, [{**settings, **row} for row in rows])

@@ -1,1 +1,3 @@
-// See style_normal_model.h: no rolling model is read.
+// See style_normal_model.h.
+#include "rolling_model_cdt.h"
+#include "rolling_model_epsd2.h"
