@@ -5,6 +5,8 @@ add_executable(core_tests
   core/test_dissipation_args.cpp
   core/test_contact_power.cpp
   core/test_contact_rolling.cpp
+  core/test_contact_cohesion.cpp
+  core/test_contact_hysteresis.cpp
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
   core/test_lammps_hertz_history.cpp
@@ -129,6 +131,19 @@ foreach(rolling cdt epsd2)
                            TIMEOUT 600 LABELS "dissipation;walls;rolling;mpi" PROCESSORS 2)
   endforeach()
 endforeach()
+# Cohesive collisions (issue 26): the cohesion's energy given back by an undamped contact, the balance of a
+# damped one that sticks, on a pair and on primitive and mesh walls.
+foreach(cohesion sjkr sjkr2)
+  foreach(target pair primitive mesh)
+    friction_liggghts_test(test_cohesion_${cohesion}_${target} SCRIPT test_cohesion ARGS ${cohesion} ${target}
+                           TIMEOUT 600 LABELS "dissipation;laws;cohesion;mpi" PROCESSORS 2)
+  endforeach()
+endforeach()
+# Head-on collisions under hooke/hysteresis (issue 26): e against the Walton-Braun closed form, the loss in Gamma_p.
+foreach(target pair primitive mesh)
+  friction_liggghts_test(test_hysteresis_${target} SCRIPT test_hysteresis ARGS ${target}
+                         TIMEOUT 600 LABELS "dissipation;laws;hysteresis;mpi" PROCESSORS 2)
+endforeach()
 # The same with rolling resistance on the pair style and every wall (issue 26): forces and torques checked.
 foreach(scene packing drum)
   friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
@@ -136,6 +151,12 @@ foreach(scene packing drum)
   foreach(rolling cdt epsd2)
     friction_liggghts_test(test_tutorial_walls_${scene}_${rolling} SCRIPT test_tutorial_walls ARGS ${scene} ${rolling}
                            TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling" PROCESSORS 2)
+  endforeach()
+  # with cohesion too (the public scripts' sjkr + cdt; sjkr2 + epsd2), on the pair style and every wall
+  foreach(mix sjkr+cdt sjkr2+epsd2)
+    string(REPLACE "+" "_" tag ${mix})
+    friction_liggghts_test(test_tutorial_walls_${scene}_${tag} SCRIPT test_tutorial_walls ARGS ${scene} ${mix}
+                           TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling;cohesion" PROCESSORS 2)
   endforeach()
 endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input" PROCESSORS 2 PACKINGS)
@@ -178,6 +199,7 @@ friction_tools_test(test_decumulate TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_sweep_files TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_sweep_input TIMEOUT 600 LABELS "tools;sweep;input")
 friction_tools_test(test_figures TIMEOUT 300 LABELS "tools")
+friction_tools_test(test_rolling TIMEOUT 300 LABELS "tools")
 # (packs its own cell on 2 ranks, not the shared one: its check that the lab frame is far off, sum m v_x^2 / V
 # >= 10 x the fluctuation stress, has a margin of the realization's: 11.2 on its own packing, 9.1 on the shared one)
 friction_liggghts_test(test_kinetic_profile TIMEOUT 1500 LABELS "dissipation;mpi;profile" PROCESSORS 4)
@@ -205,7 +227,7 @@ if(TEST benchmark_scaling_smoke)
 endif()
 # LIGGGHTS' own tutorials (Debian's liggghts package) with compute dissipation added: the grains' energy
 # balance closes within 1 % (packing: primitive walls; movingMeshGran: moving mesh and primitive walls, hooke;
-# conveyor: a moving mesh belt) and the laws it refuses stop with the ERROR naming them.
+# conveyor: a moving mesh belt; cohesion: cohesion sjkr; hysteresis: model hooke/hysteresis).
 if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public)
   add_test(NAME test_tutorials COMMAND ${FRICTION_PYTHON} -m friction tutorials
            --only packing,movingMeshGran,conveyor,cohesion,hysteresis --cap 5000 --window 500 --check 0.01

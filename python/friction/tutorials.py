@@ -54,7 +54,7 @@ CASES = {
 }
 
 # the tutorials whose law the compute refuses, and the model its ERROR must name
-REFUSED = {"cohesion": "cohesion sjkr", "hysteresis": "model hooke/hysteresis"}
+REFUSED = {}  # (cohesion sjkr and hooke/hysteresis are counted since issue 26)
 
 WINDOW = """
 # ---- appended by `tools/friction tutorials`: the energy balance of the grains over a window
@@ -178,7 +178,7 @@ def add_parser(sub):
     ap.add_argument("--work", default=os.path.join(ROOT, "runs", "tutorials"), help="where the copies run")
     ap.add_argument("--check", type=float, default=None, metavar="TOL",
                     help="exit 1 unless every balance closes within TOL (relative), the supported laws run and the "
-                         "refused ones (cohesion, hysteresis) stop with an ERROR naming the law")
+                         "refused ones (none of these) stop with an ERROR naming the law")
 
 
 def main(a, out):

@@ -65,14 +65,19 @@ class ContactRecorder {
       : stored_(stored), groupbit(groupbit), top_bit_(top_bit), bottom_bit_(bottom_bit) {}
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;  // elastic: sum F_n^el deltan
   double n_roll_limit = 0.0, roll_elastic = 0.0;  // rolling torques at their limit; their springs' energy
+  double cohesive = 0.0;  // the cohesion's potential energy (<= 0)
+  double hysteresis = 0.0;  // hooke/hysteresis's stored energy (its elastic factor is 0)
   double wall_y[2] = {0.0, 0.0}, wall_vx[2] = {0.0, 0.0}, wall_n[2] = {0.0, 0.0};  // top, bottom
   // One contact of the force pass: i local, j local or ghost; in_i, in_j: in the group.
   void record(int i, int j, bool in_i, bool in_j, const friction::ContactForcePass& c,
               const friction::ContactForces& forces, const double delta[3], double** x, double** v, const int* mask) {
     n_contacts += 1.0;
     n_sliding += c.sliding ? 1.0 : 0.0;
-    stored_.push_back({i, j, forces, {delta[0], delta[1], delta[2]},
-                       {c.fn * c.en[0] + c.f_t[0], c.fn * c.en[1] + c.f_t[1], c.fn * c.en[2] + c.f_t[2]}});
+    StoredContact s{i, j, forces, {delta[0], delta[1], delta[2]}, {0.0, 0.0, 0.0}};
+    friction::total_force(c, s.f);
+    stored_.push_back(s);
+    cohesive += c.cohesion_energy;
+    hysteresis += c.hysteresis_energy;
     elastic += c.fn_elastic * c.deltan;  // times the law's elastic factor in sample_forces()
     n_roll_limit += c.roll.at_limit ? 1.0 : 0.0;
     roll_elastic += friction::rolling_spring_energy(c.roll);

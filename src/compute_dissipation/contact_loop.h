@@ -11,15 +11,14 @@
 namespace LAMMPS_NS {
 
 // Every touching pair with a grain of the recorder's group, the history of
-// (i, jj) at first_history[i][stride jj] (none: nullptr): the shear at
-// offset 0 (with shear_history), the rolling model's stored torque at
-// roll_offset (-1: none). A pair of a local
+// (i, jj) at first_history[i][stride jj] (none: nullptr), its values where
+// `layout` puts them. A pair of a local
 // and a ghost atom that is listed on both ranks (newton off) is kept where
 // tag i < tag j. law(in, i, j, &forces) returns the force pass of a contact
 // and sets its ContactForces.
 template <class Law>
 void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** first_history, int stride,
-                    bool shear_history, int roll_offset, bool ghost_pairs_on_two_ranks, const Law& law) {
+                    const HistoryLayout& layout, bool ghost_pairs_on_two_ranks, const Law& law) {
   const int groupbit = t.groupbit;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
   int* mask = atom->mask;
@@ -52,9 +51,10 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
         in.v_j[k] = v[j][k];
         in.omega_i[k] = omega[i][k];
         in.omega_j[k] = omega[j][k];
-        in.shear[k] = allhist && shear_history ? allhist[stride * jj + k] : 0.0;
-        in.roll_history[k] = allhist && roll_offset >= 0 ? allhist[stride * jj + roll_offset + k] : 0.0;
+        in.shear[k] = allhist && layout.shear >= 0 ? allhist[stride * jj + layout.shear + k] : 0.0;
+        in.roll_history[k] = allhist && layout.roll >= 0 ? allhist[stride * jj + layout.roll + k] : 0.0;
       }
+      in.normal_history = allhist && layout.normal >= 0 ? allhist[stride * jj + layout.normal] : 0.0;
       in.radi = radi;
       in.radj = radius[j];
       in.mi = rmass[i];

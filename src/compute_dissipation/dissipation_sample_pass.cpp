@@ -48,7 +48,8 @@ void ComputeDissipation::sample_forces() {
   force_pass_ = friction::SampleInput();
   force_pass_.n_contacts = t.n_contacts;
   force_pass_.n_sliding = t.n_sliding;
-  force_pass_.elastic = law_.elastic_factor * t.elastic;
+  force_pass_.elastic = law_.elastic_factor * t.elastic + t.cohesive + t.hysteresis;  // the contacts' stored energy
+  force_pass_.cohesive = t.cohesive;
   force_pass_.n_roll_limit = t.n_roll_limit;
   force_pass_.roll_elastic = t.roll_elastic;
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};

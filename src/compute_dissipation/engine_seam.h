@@ -26,6 +26,14 @@ namespace LAMMPS_NS {
 class Fix;
 class ContactRecorder;
 
+// Where a contact's history values sit in its per-contact history (-1: the
+// law keeps none): the tangential model's shear (3), the rolling model's
+// stored torque (3), the normal model's largest overlap (1, hooke/hysteresis).
+struct HistoryLayout {
+  int shear = -1, roll = -1, normal = -1;
+  bool any() const { return shear >= 0 || roll >= 0 || normal >= 0; }
+};
+
 class DissipationSeam {
  public:
   virtual ~DissipationSeam() = default;

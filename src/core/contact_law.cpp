@@ -30,9 +30,26 @@ inline void surface_kinematics(ContactForcePass& out, const double vr[3], const 
 // tangential model. Shared by the sphere-sphere and the wall kernels; the
 // statements keep LIGGGHTS' order (scalar locals: the compiler keeps them in
 // registers).
+// The cohesion model's force and energy into out (before law_forces: with
+// tangential_reduce its force enters the Coulomb caps). rj < 0: a wall. One
+// switch per contact, on a model every contact of a run shares.
+inline void cohesion_forces(ContactForcePass& out, double r, double ri, double rj, const ContactLaw& p) {
+  CohesionForce f;
+  const bool wall = rj < 0.0;
+  switch (p.cohesion) {
+    case CohesionLaw::kOff: break;
+    case CohesionLaw::kSjkr: f = wall ? sjkr_wall(r, ri, p.cohesion_k) : sjkr_pair(r, ri, rj, p.cohesion_k); break;
+    case CohesionLaw::kSjkr2:
+      f = wall ? sjkr2_wall(r, ri, p.cohesion_k) : sjkr2_pair(r, ri, rj, p.cohesion_k);
+      break;
+  }
+  out.fn_cohesion = f.fn;
+  out.cohesion_energy = f.energy;
+}
+
 template <NormalLaw N, TangentialLaw T>
-inline void law_forces(ContactForcePass& out, const double shear[3], double reff, double meff, const ContactLaw& p,
-                       double sliding_eps) {
+inline void law_forces(ContactForcePass& out, const double shear[3], double normal_history, double reff, double meff,
+                       const ContactLaw& p, double sliding_eps) {
   const double deltan = out.deltan, vn = out.vn;
   NormalCoefficients k;
   if constexpr (N == NormalLaw::kHertzStiffness)
@@ -42,19 +59,33 @@ inline void law_forces(ContactForcePass& out, const double shear[3], double reff
     k = hertz_coefficients(p.y_eff, p.g_eff, p.beta, p.tangential_damping, p.nktv2p, reff, meff, deltan);
   else if constexpr (N == NormalLaw::kHooke)
     k = hooke_coefficients(p.y_eff, p.log_e, p.char_vel, p.tangential_damping, p.nktv2p, reff, meff);
+  else if constexpr (N == NormalLaw::kHookeHysteresis)
+    k = hooke_hysteresis_coefficients(p.y_eff, p.log_e, p.char_vel, p.tangential_damping, p.nktv2p, reff, meff);
   else
     k = hooke_stiffness_coefficients(p.k_n, p.k_t, p.gamma_n, p.gamma_t, p.tangential_damping, p.nktv2p, meff);
   const double fn_damping = -k.gamman * vn;
-  const double fn_contact = k.kn * deltan;
+  double fn_contact;
+  if constexpr (N == NormalLaw::kHookeHysteresis) {
+    // the hysteretic force; the header has no limitForce
+    const HysteresisForce h =
+        hysteresis_force(k.kn, deltan, normal_history, reff, p.k2max_ratio, p.kc_ratio, p.phi_f);
+    fn_contact = h.f;
+    out.hysteresis_energy = h.energy;
+    out.plastic_slope = h.plastic_slope;
+  } else {
+    fn_contact = k.kn * deltan;
+  }
   double fn = fn_damping + fn_contact;
-  out.force_limited = p.limit_force && fn < 0.0;
+  out.force_limited = N != NormalLaw::kHookeHysteresis && p.limit_force && fn < 0.0;
   if (out.force_limited) fn = 0.0;
 
-  // the tangential model
+  // the tangential model, whose Coulomb cap reads the normal force with the
+  // cohesion's when tangential_reduce is on (LIGGGHTS' sidata.Fn)
+  const double fn_cap = p.tangential_reduce ? fn + out.fn_cohesion : fn;
   if constexpr (T == TangentialLaw::kHistory)
-    out.sliding = history_tangential_force(shear, out.vtr, k.kt, k.gammat, p.mu, fn, sliding_eps, out.f_t);
+    out.sliding = history_tangential_force(shear, out.vtr, k.kt, k.gammat, p.mu, fn_cap, sliding_eps, out.f_t);
   else
-    out.sliding = no_history_tangential_force(out.vtr, k.gammat, p.mu, fn, out.f_t);
+    out.sliding = no_history_tangential_force(out.vtr, k.gammat, p.mu, fn_cap, out.f_t);
 
   // Viscous part as applied; taken directly (not fn - fn_contact) to avoid the
   // cancellation against the much larger elastic part of stiff grains.
@@ -75,9 +106,14 @@ inline void rolling_forces(ContactForcePass& out, const double wr[3], const doub
   switch (p.rolling) {
     case RollingLaw::kOff: out.roll = RollingTorque(); return;
     case RollingLaw::kCdt:
-      out.roll = cdt_rolling_torque(wr, out.en, reff, out.fn_elastic, p.mu_r, p.torsion_torque);
+      // (LIGGGHTS' kn deltan: fn_elastic, but for hooke/hysteresis's hysteretic force)
+      out.roll = cdt_rolling_torque(wr, out.en, reff, out.kn * out.deltan, p.mu_r, p.torsion_torque);
       return;
-    case RollingLaw::kEpsd2: out.roll = epsd2_rolling_torque(history, reff, out.fn, out.kt, p.mu_r, limit_eps); return;
+    case RollingLaw::kEpsd2: {
+      const double fn_cap = p.tangential_reduce ? out.fn + out.fn_cohesion : out.fn;  // sidata.Fn
+      out.roll = epsd2_rolling_torque(history, reff, fn_cap, out.kt, p.mu_r, limit_eps);
+      return;
+    }
   }
 }
 
@@ -108,9 +144,10 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
                         (cri * in.omega_i[2] + crj * in.omega_j[2]) * rinv};
   surface_kinematics(out, vr, en, in.delta, wr, deltan);
 
-  // the normal and tangential models
+  // the cohesion, normal and tangential models
   const double reff = in.radi * in.radj / (in.radi + in.radj);
-  law_forces<N, T>(out, in.shear, reff, meff, p, sliding_eps);
+  cohesion_forces(out, r, in.radi, in.radj, p);
+  law_forces<N, T>(out, in.shear, in.normal_history, reff, meff, p, sliding_eps);
   // the rolling model sees the spins' difference
   const double w_rel[3] = {in.omega_i[0] - in.omega_j[0], in.omega_i[1] - in.omega_j[1],
                            in.omega_i[2] - in.omega_j[2]};
@@ -140,7 +177,8 @@ ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLa
 
   // the wall branches of the models: reff = radi, meff = the grain's mass;
   // the rolling model sees the surface model's wr
-  law_forces<N, T>(out, in.shear, in.radi, in.mi, p, sliding_eps);
+  cohesion_forces(out, r, in.radi, -1.0, p);
+  law_forces<N, T>(out, in.shear, in.normal_history, in.radi, in.mi, p, sliding_eps);
   rolling_forces(out, wr, in.roll_history, in.radi, p, sliding_eps);
   return out;
 }
@@ -158,6 +196,7 @@ FRICTION_KERNELS_OF(NormalLaw::kHertzStiffness)
 FRICTION_KERNELS_OF(NormalLaw::kHertz)
 FRICTION_KERNELS_OF(NormalLaw::kHooke)
 FRICTION_KERNELS_OF(NormalLaw::kHookeStiffness)
+FRICTION_KERNELS_OF(NormalLaw::kHookeHysteresis)
 #undef FRICTION_KERNELS_OF
 
 namespace {
@@ -185,6 +224,7 @@ typename K::Type kernel_of_law(const ContactLaw& p) {
     case NormalLaw::kHertz: return kernel_of<K, NormalLaw::kHertz>(p.tangential);
     case NormalLaw::kHooke: return kernel_of<K, NormalLaw::kHooke>(p.tangential);
     case NormalLaw::kHookeStiffness: return kernel_of<K, NormalLaw::kHookeStiffness>(p.tangential);
+    case NormalLaw::kHookeHysteresis: return kernel_of<K, NormalLaw::kHookeHysteresis>(p.tangential);
     case NormalLaw::kHertzStiffness: break;
   }
   return kernel_of<K, NormalLaw::kHertzStiffness>(p.tangential);
@@ -208,10 +248,25 @@ bool law_from_name(const char* name, const Law (&laws)[N], const char* (*name_of
 }  // namespace
 
 const char* describe(const ContactLaw& law, char* buf, int size) {
-  std::snprintf(buf, size, "model %s tangential %s%s%s", normal_law_name(law.normal),
-                tangential_law_name(law.tangential), law.rolling == RollingLaw::kOff ? "" : " rolling_friction ",
-                law.rolling == RollingLaw::kOff ? "" : rolling_law_name(law.rolling));
+  const bool coh = law.cohesion != CohesionLaw::kOff, roll = law.rolling != RollingLaw::kOff;
+  std::snprintf(buf, size, "model %s tangential %s%s%s%s%s", normal_law_name(law.normal),
+                tangential_law_name(law.tangential), coh ? " cohesion " : "", coh ? cohesion_law_name(law.cohesion) : "",
+                roll ? " rolling_friction " : "", roll ? rolling_law_name(law.rolling) : "");
   return buf;
+}
+
+const char* cohesion_law_name(CohesionLaw law) {
+  switch (law) {
+    case CohesionLaw::kOff: return "off";
+    case CohesionLaw::kSjkr: return "sjkr";
+    case CohesionLaw::kSjkr2: return "sjkr2";
+  }
+  return "?";
+}
+
+bool cohesion_law_from_name(const char* name, CohesionLaw* law) {
+  static const CohesionLaw laws[] = {CohesionLaw::kOff, CohesionLaw::kSjkr, CohesionLaw::kSjkr2};
+  return law_from_name(name, laws, cohesion_law_name, law);
 }
 
 const char* rolling_law_name(RollingLaw law) {
@@ -234,13 +289,14 @@ const char* normal_law_name(NormalLaw law) {
     case NormalLaw::kHertz: return "hertz";
     case NormalLaw::kHooke: return "hooke";
     case NormalLaw::kHookeStiffness: return "hooke/stiffness";
+    case NormalLaw::kHookeHysteresis: return "hooke/hysteresis";
   }
   return "?";
 }
 
 bool normal_law_from_name(const char* name, NormalLaw* law) {
   static const NormalLaw laws[] = {NormalLaw::kHertzStiffness, NormalLaw::kHertz, NormalLaw::kHooke,
-                                   NormalLaw::kHookeStiffness};
+                                   NormalLaw::kHookeStiffness, NormalLaw::kHookeHysteresis};
   return law_from_name(name, laws, normal_law_name, law);
 }
 

@@ -1,7 +1,8 @@
 // One sphere-sphere contact of LIGGGHTS 3.8's `pair_style gran model N
-// tangential T [rolling_friction R]` (N: hertz/stiffness, hertz, hooke,
-// hooke/stiffness; T: history, no_history; R: off, cdt, epsd2
-// (contact_rolling.h); no cohesion, surface default) re-evaluated
+// tangential T [cohesion C] [rolling_friction R]` (N: hertz/stiffness, hertz,
+// hooke, hooke/stiffness; T: history, no_history; C: off, sjkr, sjkr2
+// (contact_cohesion.h); R: off, cdt, epsd2 (contact_rolling.h); surface
+// default) re-evaluated
 // after the force pass, engine-independent; and one contact of a grain with a
 // `fix wall/gran` wall of the same laws (wall_law_force_pass, below). Its per-contact dissipation rates
 // (Hurley & Andrade 2015, Eqs. 8-9) are contact_rates of contact_power.h.
@@ -33,6 +34,7 @@
 // law, is hertz_history_force_pass.
 #pragma once
 
+#include "contact_cohesion.h"
 #include "contact_normal.h"
 #include "contact_rolling.h"
 #include "contact_tangential.h"
@@ -53,6 +55,9 @@ struct ContactLaw {
   double beta = 0.0;      // hertz: restitution_beta(coefficientRestitution)
   double log_e = 0.0;     // hooke: ln(coefficientRestitution)
   double char_vel = 0.0;  // hooke: characteristicVelocity [length/time]
+  // hooke/hysteresis (contact_normal.h, hysteresis_force): "coefficientMaxElasticStiffness",
+  // "coefficientAdhesionStiffness", "coefficientPlasticityDepth" (peratomtypepair)
+  double k2max_ratio = 1.0, kc_ratio = 0.0, phi_f = 0.0;
   double mu = 0.0;        // interparticle friction coefficient ("coefficientFriction")
   bool tangential_damping = true;  // LIGGGHTS default: on
   bool limit_force = false;        // LIGGGHTS default: off
@@ -62,6 +67,11 @@ struct ContactLaw {
   RollingLaw rolling = RollingLaw::kOff;
   double mu_r = 0.0;
   bool torsion_torque = false;
+  // cohesion (contact_cohesion.h): the model, "cohesionEnergyDensity"
+  // [energy/volume] and its setting tangential_reduce
+  CohesionLaw cohesion = CohesionLaw::kOff;
+  double cohesion_k = 0.0;
+  bool tangential_reduce = false;
 };
 
 // "model hooke tangential no_history" etc.
@@ -79,6 +89,8 @@ struct ContactInput {
   // epsd2's stored rolling torque of pair (i,j) (LIGGGHTS' r_torque_old)
   // [force length]; 0 for the other rolling models.
   double roll_history[3] = {0, 0, 0};
+  // hooke/hysteresis: the largest overlap so far, as stored ("deltaMax") [length]
+  double normal_history = 0.0;
 };
 
 // One contact of a grain with a `fix wall/gran` wall (primitive or mesh), as
@@ -99,6 +111,7 @@ struct WallContactInput {
   double v_wall[3] = {0, 0, 0};
   double shear[3] = {0, 0, 0};  // the contact's stored history (tangential history; 0 for no_history) [length]
   double roll_history[3] = {0, 0, 0};  // epsd2's stored rolling torque [force length]; else 0
+  double normal_history = 0.0;  // hooke/hysteresis's stored largest overlap ("deltaMax") [length]
 };
 
 // The force pass: the forces, the sliding state and the contact geometry
@@ -120,6 +133,14 @@ struct ContactForcePass {
   // energy (kn deltan = dU/d(deltan) for every law here, d(deltan)/dt = -vn).
   double fn, fn_elastic, fn_viscous;
   bool force_limited;
+  // the cohesion model's attractive force along en (<= 0) and its potential
+  // energy (<= 0); 0 without cohesion. It is not in fn (the normal model's).
+  double fn_cohesion = 0.0, cohesion_energy = 0.0;
+  // hooke/hysteresis (contact_normal.h, HysteresisForce): fn_elastic is the
+  // hysteretic force, its stored energy is hysteresis_energy (not 0.5
+  // fn_elastic deltan) and its plastic loss plastic_slope d(deltan)/dt; 0 for
+  // the other laws
+  double hysteresis_energy = 0.0, plastic_slope = 0.0;
   double f_t[3];            // tangential force on i [force]
   bool sliding;
   // the rolling model's torque (contact_rolling.h: -roll.t on i, +roll.t on
@@ -169,6 +190,7 @@ inline ContactForcePass contact_force_pass(const ContactInput& in, const Contact
     case NormalLaw::kHertz: return tangential_dispatch<NormalLaw::kHertz>(in, p, sliding_eps);
     case NormalLaw::kHooke: return tangential_dispatch<NormalLaw::kHooke>(in, p, sliding_eps);
     case NormalLaw::kHookeStiffness: return tangential_dispatch<NormalLaw::kHookeStiffness>(in, p, sliding_eps);
+    case NormalLaw::kHookeHysteresis: return tangential_dispatch<NormalLaw::kHookeHysteresis>(in, p, sliding_eps);
     case NormalLaw::kHertzStiffness: break;
   }
   return tangential_dispatch<NormalLaw::kHertzStiffness>(in, p, sliding_eps);
@@ -180,7 +202,9 @@ inline ContactForcePass contact_force_pass(const ContactInput& in, const Contact
 // sticking-spring power, contact_power.h.)
 inline double hertz_elastic_energy(const ContactForcePass& c) { return hertz_spring_energy(c.fn_elastic, c.deltan); }
 inline double hooke_elastic_energy(const ContactForcePass& c) { return hooke_spring_energy(c.fn_elastic, c.deltan); }
+// hooke/hysteresis: the force pass's hysteresis_energy (its factor below is 0).
 inline double elastic_energy(NormalLaw law, const ContactForcePass& c) {
+  if (law == NormalLaw::kHookeHysteresis) return c.hysteresis_energy;
   return normal_law_exponent(law) == 1.5 ? hertz_elastic_energy(c) : hooke_elastic_energy(c);
 }
 // The same as a factor: elastic_energy(law, c) = elastic_energy_factor(law) F_el deltan
@@ -191,10 +215,10 @@ inline double elastic_energy_factor(NormalLaw law) {
   return elastic_energy(law, unit);
 }
 
-// Total force of the contact on i, fn en + f_t [force]; -out on j. 0 when
-// the grains do not touch.
+// Total force of the contact on i, fn en + fn_cohesion en + f_t [force] (in
+// the order LIGGGHTS adds them); -out on j. 0 when the grains do not touch.
 inline void total_force(const ContactForcePass& c, double out[3]) {
-  for (int k = 0; k < 3; ++k) out[k] = c.in_contact ? c.fn * c.en[k] + c.f_t[k] : 0.0;
+  for (int k = 0; k < 3; ++k) out[k] = c.in_contact ? c.fn * c.en[k] + c.fn_cohesion * c.en[k] + c.f_t[k] : 0.0;
 }
 
 }  // namespace friction

@@ -16,9 +16,10 @@
 
 namespace friction {
 
-enum class NormalLaw { kHertzStiffness, kHertz, kHooke, kHookeStiffness };
+enum class NormalLaw { kHertzStiffness, kHertz, kHooke, kHookeStiffness, kHookeHysteresis };
 
-// "hertz/stiffness", "hertz", "hooke", "hooke/stiffness": LIGGGHTS' model names.
+// "hertz/stiffness", "hertz", "hooke", "hooke/stiffness", "hooke/hysteresis":
+// LIGGGHTS' model names.
 const char* normal_law_name(NormalLaw law);
 // The law of a LIGGGHTS model name; false (and *law unchanged) for any other name.
 bool normal_law_from_name(const char* name, NormalLaw* law);
@@ -112,6 +113,101 @@ inline NormalCoefficients hooke_stiffness_coefficients(double k_n, double k_t, d
   c.kn /= nktv2p;
   c.kt /= nktv2p;
   return c;
+}
+
+// hooke/hysteresis (normal_model_hooke_hysteresis.h, `viscous off`): kn, kt
+// as hooke's, the damping in that header's own form,
+//   gamman = sqrt(4 meff kn / (1 + (pi / ln e)^2)), gammat = gamman (0 without
+//   tangential damping); e = 1 gives gamman = 0.
+inline NormalCoefficients hooke_hysteresis_coefficients(double y_eff, double log_e, double char_vel,
+                                                        bool tangential_damping, double nktv2p, double reff,
+                                                        double meff) {
+  const double sqrtval = std::sqrt(reff);
+  NormalCoefficients c;
+  c.kn = 16. / 15. * sqrtval * y_eff * std::pow(15. * meff * char_vel * char_vel / (16. * sqrtval * y_eff), 0.2);
+  c.kt = c.kn;
+  c.gamman = std::sqrt(4. * meff * c.kn / (1. + (M_PI / log_e) * (M_PI / log_e)));
+  c.gammat = tangential_damping ? c.gamman : 0.0;
+  c.kn /= nktv2p;
+  c.kt /= nktv2p;
+  return c;
+}
+
+// The hysteretic (Walton-Braun, with Luding's adhesion) force of
+// hooke/hysteresis at overlap deltan with the contact's largest overlap so far
+// delta_max (LIGGGHTS' history value "deltaMax"), from kn (hooke's) and the
+// type pair's coefficientMaxElasticStiffness k2max_ratio (k2Max = ratio kn),
+// coefficientAdhesionStiffness kc_ratio (kc = ratio kn) and
+// coefficientPlasticityDepth phi_f:
+//   delta_max <- max(delta_max, deltan);  deltaMaxLim = k2Max/(k2Max - kn) phi_f 2 reff
+//   k2 = kn + (k2Max - kn) delta_max/deltaMaxLim (k2Max beyond deltaMaxLim)
+//   loading (deltan = delta_max < deltaMaxLim): f = kn deltan
+//   un-/reloading:                              f = k2 (deltan - delta_max) + kn delta_max
+//                                               (beyond deltaMaxLim: k2Max (deltan - deltaMaxLim) + kn deltaMaxLim)
+//   adhesive, where that would fall below -kc deltan: f = -kc deltan, and
+//     delta_max moves to 0.5 (deltan + sqrt(deltan^2 + 4 (kn + kc) deltan deltaMaxLim / (k2Max - kn)))
+// [force, length]. The stored energy is the un-/reloading line's, U = f^2 / (2
+// k2) (that line is f = k2 (deltan - delta_0)); it is continuous across the
+// branches. The plastic loss is the power the force puts into the contact
+// less the rate of U: on the loading and adhesive branches Gamma_p =
+// plastic_slope d(deltan)/dt (>= 0 when the branch is followed: loading
+// deltan grows, adhesive it shrinks), with plastic_slope = f - dU/d(deltan)
+// along the branch (delta_max moving with deltan); 0 on the un-/reloading line
+// (elastic).
+struct HysteresisForce {
+  double f = 0.0;              // the hysteretic normal force along en [force]
+  double k2 = 0.0;             // the un-/reloading stiffness [force/length]
+  double energy = 0.0;         // U = f^2 / (2 k2) [energy]
+  double plastic_slope = 0.0;  // Gamma_p / (d deltan / dt) on the plastic branches [force]
+  double delta_max = 0.0;      // as LIGGGHTS leaves it in the history [length]
+};
+// Re-evaluated after LIGGGHTS' pass, the stored delta_max of an adhesive
+// contact is already the moved one, which puts the un-/reloading line through
+// (deltan, -kc deltan) up to rounding: a line within 1e-10 kn deltan of the
+// adhesive force counts as adhesive (the force LIGGGHTS applied).
+inline HysteresisForce hysteresis_force(double kn, double deltan, double delta_max_stored, double reff,
+                                        double k2max_ratio, double kc_ratio, double phi_f) {
+  HysteresisForce h;
+  const double k2_max = kn * k2max_ratio, kc = kn * kc_ratio;
+  const double delta_max = deltan > delta_max_stored ? deltan : delta_max_stored;
+  h.delta_max = delta_max;
+  const double delta_max_lim = (k2_max / (k2_max - kn)) * phi_f * 2 * reff;
+  const double slope_k2 = (k2_max - kn) / delta_max_lim;  // dk2/d(delta_max) below deltaMaxLim
+  const double adhesive_line = -kc * deltan + 1e-10 * kn * deltan;
+  // the adhesive branch: delta_max(deltan), k2 there, and
+  // U = kc^2 deltan^2 / (2 k2(delta_max(deltan)))
+  auto adhesive = [&]() {
+    h.f = -kc * deltan;
+    const double c = 4 * (kn + kc) * delta_max_lim / (k2_max - kn);
+    const double root = std::sqrt(deltan * deltan + c * deltan);
+    h.delta_max = 0.5 * (deltan + root);
+    const bool below = h.delta_max < delta_max_lim;
+    h.k2 = below ? kn + slope_k2 * h.delta_max : k2_max;
+    const double dk2 = below ? slope_k2 * 0.5 * (1 + (2 * deltan + c) / (2 * root)) : 0.0;
+    const double du = kc * kc * deltan / h.k2 - kc * kc * deltan * deltan * dk2 / (2 * h.k2 * h.k2);
+    h.plastic_slope = h.f - du;
+  };
+  if (delta_max >= delta_max_lim) {  // big overlap: the k2Max line
+    h.k2 = k2_max;
+    const double f_tmp = k2_max * (deltan - delta_max_lim) + kn * delta_max_lim;
+    if (f_tmp >= adhesive_line)
+      h.f = f_tmp;
+    else
+      adhesive();
+  } else {
+    h.k2 = kn + slope_k2 * delta_max;
+    const double f_tmp = h.k2 * (deltan - delta_max) + kn * delta_max;
+    if (f_tmp >= kn * deltan) {  // loading: U = kn^2 deltan^2 / (2 k2(deltan))
+      h.f = kn * deltan;
+      h.plastic_slope = h.f - (kn * kn * deltan / h.k2 - kn * kn * deltan * deltan * slope_k2 / (2 * h.k2 * h.k2));
+    } else if (f_tmp >= adhesive_line) {
+      h.f = f_tmp;
+    } else {
+      adhesive();
+    }
+  }
+  h.energy = h.f * h.f / (2 * h.k2);
+  return h;
 }
 
 // Elastic energy of the normal spring, the integral of Fn_el over the overlap:

@@ -20,6 +20,7 @@ ContactForces forces_of(const double shear[3], const ContactForcePass& c, double
   f.sliding = c.sliding;
   for (int k = 0; k < 3; ++k) f.t_roll[k] = c.roll.t[k];
   f.roll_at_limit = c.roll.at_limit;
+  f.plastic_slope = c.plastic_slope;
   return f;
 }
 }  // namespace
@@ -57,6 +58,7 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
                         vr[2] - vn * en[2] - (w[0] * en[1] - w[1] * en[0])};
   ContactRates r;
   r.gamma_n = -f.fn_viscous * vn;
+  if (f.plastic_slope != 0.0) r.gamma_p = std::fmax(0.0, -f.plastic_slope * vn);  // d(deltan)/dt = -vn
   const double ft_vt = f.f_t[0] * vt[0] + f.f_t[1] * vt[1] + f.f_t[2] * vt[2];
   if (f.sliding) {
     r.gamma_s_actual = -ft_vt;

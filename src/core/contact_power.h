@@ -31,6 +31,7 @@ struct ContactForces {
   bool sliding = false;
   double t_roll[3] = {0, 0, 0};  // the rolling model's t: -t on i, +t on j [force length]
   bool roll_at_limit = false;    // the rolling torque at its limit (contact_rolling.h)
+  double plastic_slope = 0.0;    // hooke/hysteresis: Gamma_p = max(0, plastic_slope d(deltan)/dt) [force]
 };
 
 ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
@@ -56,6 +57,10 @@ struct ContactRates {
   // ... else the work of epsd2's spring (not a potential either: its mean is
   // the energy the spring loses) [energy/time]
   double roll_spring_power = 0.0;
+  // hooke/hysteresis's plastic loss: the hysteretic force's power less the
+  // rate of its stored energy on the loading and adhesive branches, >= 0
+  // (contact_normal.h, hysteresis_force); 0 for the other laws
+  double gamma_p = 0.0;
 };
 
 // The contact's torques on i and j [force length]: the tangential force's,

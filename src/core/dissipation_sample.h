@@ -43,7 +43,9 @@ struct GranWallSums {
   double power_in = 0.0;  // sum F . v_wall [energy/time]
   double force[3] = {0.0, 0.0, 0.0};  // sum of the walls' forces on the grains [force]
   double gamma_r = 0.0, roll_spring = 0.0;  // the wall laws' rolling resistance (contact_power.h) [energy/time]
-  static constexpr int kSize = 14;
+  double cohesive = 0.0;  // the cohesion's potential energy (in elastic too) [energy]
+  double gamma_p = 0.0;   // hooke/hysteresis's plastic loss (contact_power.h) [energy/time]
+  static constexpr int kSize = 16;
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };
@@ -54,7 +56,8 @@ struct SampleInput {
   WallSums top_grains, bottom_grains;      // all grains of each wall (count, sum y, sum v_x)
   WallSums top_contacts, bottom_contacts;  // per contact of the group with that wall's grains
   double n_contacts = 0.0, n_sliding = 0.0;
-  double elastic = 0.0;  // Hertz elastic energy of the counted contacts [energy]
+  double elastic = 0.0;  // stored energy of the counted contacts: the law's spring + the cohesion's [energy]
+  double cohesive = 0.0;  // the cohesion's potential energy, <= 0 (contact_cohesion.h) [energy]
   double n_roll_limit = 0.0;  // contacts whose rolling torque is at its limit
   double roll_elastic = 0.0;  // stored energy of their rolling springs (rolling_spring_energy) [energy]
   GranWallSums gran_walls;  // contacts with fix wall/gran walls
@@ -107,6 +110,7 @@ SampleGeometry sample_geometry(const SampleInput& in, const LayerSpec& spec, con
 struct ContactSums {
   double gamma_n = 0.0, gamma_s_paper = 0.0, gamma_s_actual = 0.0, gamma_t = 0.0, stick = 0.0;
   double gamma_r = 0.0, roll_spring = 0.0;  // rolling: Gamma_r, the springs' work
+  double gamma_p = 0.0;  // hooke/hysteresis: Gamma_p
   double slab_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};   // sum w_slab l_a f_b
   double layer_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum w_layer l_a f_b
 };

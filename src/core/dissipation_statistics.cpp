@@ -38,14 +38,16 @@ int count_of(double x, int limit) {
 }
 // Keys appended after a restart file was written, whose value was 0 in every
 // sample an earlier version could take (it refused the scenes where they are
-// not 0: rolling resistance before 2026-12-22), each with a key of the file
+// not 0: rolling resistance and cohesion before 2026-12-22), each with a key of the file
 // that was defined (not NaN) in the same samples. A file without such a key
 // restores it as 0 in that many samples; any other missing key is refused.
 const char* zero_before_added(const std::string& key) {
   static const std::pair<const char*, const char*> added[] = {
       {"mu_r", "mu_n"},          {"gr_sum", "gn_sum"},       {"roll_spring_power", "gn_sum"},
       {"rolling_limit_fraction", "sliding_fraction"}, {"roll_elastic", "elastic"},
-      {"wg_gr_sum", "wg_gn_sum"}, {"wg_roll_spring_power", "wg_gn_sum"}};
+      {"wg_gr_sum", "wg_gn_sum"}, {"wg_roll_spring_power", "wg_gn_sum"},
+      {"cohesive_energy", "elastic"}, {"wg_cohesive_energy", "wg_elastic"},
+      {"mu_plastic", "mu_n"},          {"gp_sum", "gn_sum"},       {"wg_gp_sum", "wg_gn_sum"}};
   for (const auto& a : added)
     if (key == a.first) return a.second;
   return nullptr;
@@ -114,6 +116,8 @@ void DissipationStatistics::vector(double* out) const {
   extra[kLastKinetic] = last_[kKinetic];
   extra[kLastElastic] = last_[kElastic];
   extra[kLastWgElastic] = last_[kWgElastic];
+  extra[kLastCohesive] = last_[kCohesiveEnergy];
+  extra[kLastWgCohesive] = last_[kWgCohesiveEnergy];
   extra[kDetached] = detached_.mean();
   const double tyy = stats_[kSigmaYYTotal].mean();
   extra[kMuTotalOfMeans] = ratio(stats_[kSigmaYXTotal].mean(), tyy);

@@ -152,7 +152,9 @@ double elastic_constant(const CollisionSetup& s) {
   switch (s.law) {
     case NormalLaw::kHertzStiffness: return s.k_n * std::sqrt(q.reff);
     case NormalLaw::kHertz: return 4. / 3. * s.y_eff * std::sqrt(q.reff);
-    case NormalLaw::kHooke: return hooke_coefficients(s.y_eff, 0.0, s.char_vel, false, 1.0, q.reff, q.meff).kn;
+    case NormalLaw::kHooke:
+    case NormalLaw::kHookeHysteresis:  // its loading stiffness (the time-step advice's)
+      return hooke_coefficients(s.y_eff, 0.0, s.char_vel, false, 1.0, q.reff, q.meff).kn;
     case NormalLaw::kHookeStiffness: break;
   }
   return s.k_n;

@@ -22,7 +22,7 @@ void add_group_grain(SampleInput& in, double mass, double radius, const double v
 }
 
 namespace {
-constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 5;
+constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 6;
 }
 
 int stage1_size() { return kGrainFields + 4 * kWallFields + kTallyFields + GranWallSums::kSize; }
@@ -43,6 +43,7 @@ void stage1_to_array(const SampleInput& in, double* out) {
   w[2] = in.elastic;
   w[3] = in.n_roll_limit;
   w[4] = in.roll_elastic;
+  w[5] = in.cohesive;
   in.gran_walls.to_array(w + kTallyFields);
 }
 
@@ -60,6 +61,7 @@ SampleInput stage1_from_array(const double* in) {
   s.elastic = w[2];
   s.n_roll_limit = w[3];
   s.roll_elastic = w[4];
+  s.cohesive = w[5];
   s.gran_walls = GranWallSums::from_array(w + kTallyFields);
   return s;
 }
@@ -74,7 +76,7 @@ double SlopeSums::slope() const {
 }
 
 namespace {
-constexpr int kRates = 7, kTensor = 9, kSlopeFields = 5;
+constexpr int kRates = 8, kTensor = 9, kSlopeFields = 5;
 constexpr int kMom = MomentumSums::kSize;
 }  // namespace
 
@@ -96,6 +98,7 @@ void SecondStageSums::add_contact(const ContactRates& r, double y_i, const doubl
   rates_[4] += r.sticking_spring_power;
   rates_[5] += r.gamma_r;
   rates_[6] += r.roll_spring_power;
+  rates_[7] += r.gamma_p;
   const double y_j = y_i - delta[1];
   const StressWeights w = stress_weights(g_, fractions_, y_i, y_j);
   for (int a = 0; a < 3; ++a)
@@ -177,6 +180,7 @@ ContactSums SecondStageSums::contacts() const {
   c.stick = rates_[4];
   c.gamma_r = rates_[5];
   c.roll_spring = rates_[6];
+  c.gamma_p = rates_[7];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       c.slab_lf[a][b] = slab_lf_[3 * a + b];

@@ -92,7 +92,9 @@ DissipationSeam::Law LammpsDissipationSeam::init_contact_law(const friction::Dis
 void LammpsDissipationSeam::contact_pass(ContactRecorder& recorder) {
   const State& e = state_;
   const friction::LammpsHertzHistoryParams p = e.params;
-  visit_contacts(atom, recorder, e.pair->list, e.history->firstvalue, kHistoryValues, true, -1, !e.newton,
+  HistoryLayout layout;
+  layout.shear = 0;  // pair_style granular's hertz/history: the shear only
+  visit_contacts(atom, recorder, e.pair->list, e.history->firstvalue, kHistoryValues, layout, !e.newton,
                  [&p](const friction::ContactInput& in, int, int, friction::ContactForces* f) {
                    const friction::ContactForcePass c = friction::lammps_hertz_history_force_pass(in, p);
                    if (c.in_contact) *f = friction::lammps_contact_forces(in, c);

@@ -42,9 +42,12 @@ using Hertz = NormalModel<HERTZ>;
 using HertzStiffness = NormalModel<HERTZ_STIFFNESS>;
 using Hooke = NormalModel<HOOKE>;
 using HookeStiffness = NormalModel<HOOKE_STIFFNESS>;
+using HookeHysteresis = NormalModel<HOOKE_HYSTERESIS>;  // a NormalModel<HOOKE> with deltaMax in the history
 using History = TangentialModel<TANGENTIAL_HISTORY>;
 using NoHistory = TangentialModel<TANGENTIAL_NO_HISTORY>;
 using Surface = SurfaceModel<SURFACE_DEFAULT>;
+using Sjkr = CohesionModel<COHESION_SJKR>;
+using Sjkr2 = CohesionModel<COHESION_SJKR2>;
 using Cdt = RollingModel<ROLLING_CDT>;
 using Epsd2 = RollingModel<ROLLING_EPSD2>;
 
@@ -78,8 +81,12 @@ FRICTION_EXPOSE(HistoryHeatTrack, History, bool, heating_track)
 FRICTION_EXPOSE(HistoryElastic, History, bool, elasticpotflag_)
 FRICTION_EXPOSE(HistoryDissipated, History, bool, dissipatedflag_)
 FRICTION_EXPOSE(HistoryBack, History, ContactModelBase*, cmb)
+FRICTION_EXPOSE(HistoryOffset, History, int, history_offset)
+FRICTION_EXPOSE(HysteresisOffset, HookeHysteresis, int, history_offset)
 FRICTION_EXPOSE(NoHistoryBonded, NoHistory, bool, disable_when_bonded_)
 FRICTION_EXPOSE(NoHistoryDissipated, NoHistory, bool, dissipatedflag_)
+FRICTION_EXPOSE(SjkrReduce, Sjkr, bool, tangentialReduce_)
+FRICTION_EXPOSE(Sjkr2Reduce, Sjkr2, bool, tangentialReduce_)
 FRICTION_EXPOSE(CdtTorsion, Cdt, bool, torsion_torque)
 FRICTION_EXPOSE(Epsd2Torsion, Epsd2, bool, torsion_torque)
 FRICTION_EXPOSE(Epsd2HistoryOffset, Epsd2, int, history_offset)
@@ -148,11 +155,20 @@ bool settings_of(const HookeStiffness& m, const ContactModelBase* cm, Out& o) {
       {"computeDissipatedEnergy", member(HookeStiffDissipated{})}};
   return read_settings(m, list, static_cast<ContactModelBase* HookeStiffness::*>(nullptr), cm, "normal", o);
 }
+// hooke/hysteresis registers hooke's settings (its header uses viscous and
+// tangential_damping; it has no limitForce, whatever the keyword says)
+bool settings_of(const HookeHysteresis& m, const ContactModelBase* cm, Out& o) {
+  if (!settings_of(static_cast<const Hooke&>(m), cm, o)) return false;
+  o.normal_history_offset = m.*member(HysteresisOffset{});  // where it keeps deltaMax
+  return true;
+}
 bool settings_of(const History& m, const ContactModelBase* cm, Out& o) {
   static const Setting<History> list[] = {
       {"heating_tangential_history", member(HistoryHeat{})}, {"heating_tracking", member(HistoryHeatTrack{})},
       {"computeElasticPotential", member(HistoryElastic{})}, {"computeDissipatedEnergy", member(HistoryDissipated{})}};
-  return read_settings(m, list, member(HistoryBack{}), cm, "tangential", o);
+  if (!read_settings(m, list, member(HistoryBack{}), cm, "tangential", o)) return false;
+  o.shear_history_offset = m.*member(HistoryOffset{});  // where it keeps the shear
+  return true;
 }
 bool settings_of(const NoHistory& m, const ContactModelBase* cm, Out& o) {
   static const Setting<NoHistory> list[] = {{"disableTangentialWhenBonded", member(NoHistoryBonded{})},
@@ -163,6 +179,14 @@ bool settings_of(const Surface& m, const ContactModelBase* cm, Out& o) {
   static const Setting<Surface> list[] = {{"computeElasticPotential", member(SurfaceElastic{})},
                                           {"computeDissipatedEnergy", member(SurfaceDissipated{})}};
   return read_settings(m, list, static_cast<ContactModelBase* Surface::*>(nullptr), cm, "surface", o);
+}
+bool settings_of(const Sjkr& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Sjkr> list[] = {{"tangential_reduce", member(SjkrReduce{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* Sjkr::*>(nullptr), cm, "cohesion", o);
+}
+bool settings_of(const Sjkr2& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Sjkr2> list[] = {{"tangential_reduce", member(Sjkr2Reduce{})}};
+  return read_settings(m, list, static_cast<ContactModelBase* Sjkr2::*>(nullptr), cm, "cohesion", o);
 }
 bool settings_of(const Cdt& m, const ContactModelBase* cm, Out& o) {
   static const Setting<Cdt> list[] = {{"torsionTorque", member(CdtTorsion{})}};
@@ -208,27 +232,33 @@ void unique(Out& o) {
 // holding its models as members), or, for a combination Debian's build did
 // not whitelist (e.g. hertz + history + epsd2), the generic
 // ContactModel<GranStyle<>>, which holds them through base-class pointers.
-template <int M, int T, int R>
+template <int M, int T, int C, int R>
 struct Law {
-  using CM = ContactModel<GranStyle<M, T, COHESION_OFF, R, SURFACE_DEFAULT>>;
+  using CM = ContactModel<GranStyle<M, T, C, R, SURFACE_DEFAULT>>;
   using Pair = LIGGGHTS::PairStyles::Granular<CM>;
   using Wall = LIGGGHTS::Walls::Granular<CM>;
 };
 
-#define FRICTION_LAW(N, M, T, R)                                                               \
-  using Law_##N = Law<M, T, R>;                                                                \
+#define FRICTION_LAW(N, M, T, C, R)                                                            \
+  using Law_##N = Law<M, T, C, R>;                                                             \
   FRICTION_EXPOSE(PairModel_##N, Law_##N::Pair, Law_##N::CM, cmodel)                           \
   FRICTION_EXPOSE(WallModel_##N, Law_##N::Wall, Law_##N::CM, cmodel)                           \
   FRICTION_EXPOSE(Normal_##N, Law_##N::CM, NormalModel<M>, normalModel)                        \
   FRICTION_EXPOSE(Tangential_##N, Law_##N::CM, TangentialModel<T>, tangentialModel)            \
   FRICTION_EXPOSE(Surface_##N, Law_##N::CM, Surface, surfaceModel)                             \
+  FRICTION_EXPOSE(Cohesion_##N, Law_##N::CM, CohesionModel<C>, cohesionModel)                 \
   FRICTION_EXPOSE(Rolling_##N, Law_##N::CM, RollingModel<R>, rollingModel)
 
-// every normal x tangential model read, without rolling resistance (O), with cdt (C), with epsd2 (E)
-#define FRICTION_LAWS_OF(N, M, T)                \
-  FRICTION_LAW(N##O, M, T, ROLLING_OFF)          \
-  FRICTION_LAW(N##C, M, T, ROLLING_CDT)          \
-  FRICTION_LAW(N##E, M, T, ROLLING_EPSD2)
+// every normal x tangential model read, with each cohesion (no cohesion X, sjkr S, sjkr2 Z) and rolling
+// model (none O, cdt C, epsd2 E)
+#define FRICTION_LAWS_WITH(N, M, T, CN, COH)        \
+  FRICTION_LAW(N##CN##O, M, T, COH, ROLLING_OFF)   \
+  FRICTION_LAW(N##CN##C, M, T, COH, ROLLING_CDT)   \
+  FRICTION_LAW(N##CN##E, M, T, COH, ROLLING_EPSD2)
+#define FRICTION_LAWS_OF(N, M, T)                 \
+  FRICTION_LAWS_WITH(N, M, T, X, COHESION_OFF)   \
+  FRICTION_LAWS_WITH(N, M, T, S, COHESION_SJKR)  \
+  FRICTION_LAWS_WITH(N, M, T, Z, COHESION_SJKR2)
 FRICTION_LAWS_OF(HzH, HERTZ, TANGENTIAL_HISTORY)
 FRICTION_LAWS_OF(HzN, HERTZ, TANGENTIAL_NO_HISTORY)
 FRICTION_LAWS_OF(HsH, HERTZ_STIFFNESS, TANGENTIAL_HISTORY)
@@ -237,20 +267,24 @@ FRICTION_LAWS_OF(HkH, HOOKE, TANGENTIAL_HISTORY)
 FRICTION_LAWS_OF(HkN, HOOKE, TANGENTIAL_NO_HISTORY)
 FRICTION_LAWS_OF(KsH, HOOKE_STIFFNESS, TANGENTIAL_HISTORY)
 FRICTION_LAWS_OF(KsN, HOOKE_STIFFNESS, TANGENTIAL_NO_HISTORY)
+// hooke/hysteresis without cohesion (with it: the generic model)
+FRICTION_LAWS_WITH(HyH, HOOKE_HYSTERESIS, TANGENTIAL_HISTORY, X, COHESION_OFF)
+FRICTION_LAWS_WITH(HyN, HOOKE_HYSTERESIS, TANGENTIAL_NO_HISTORY, X, COHESION_OFF)
 
 using Generic = ContactModel<GranStyle<>>;
 FRICTION_EXPOSE(GenericPairModel, LIGGGHTS::PairStyles::Granular<Generic>, Generic, cmodel)
 FRICTION_EXPOSE(GenericWallModel, LIGGGHTS::Walls::Granular<Generic>, Generic, cmodel)
 FRICTION_EXPOSE(GenericNormal, Generic, NormalModelBase*, normalModel)
 FRICTION_EXPOSE(GenericTangential, Generic, TangentialModelBase*, tangentialModel)
+FRICTION_EXPOSE(GenericCohesion, Generic, CohesionModelBase*, cohesionModel)
 FRICTION_EXPOSE(GenericSurface, Generic, SurfaceModelBase*, surfaceModel)
 FRICTION_EXPOSE(GenericRolling, Generic, RollingModelBase*, rollingModel)
 
-// The settings of a contact model's four models (cohesion off), if `is_wall`
-// is what the model says of itself.
+// The settings of a contact model's five models, if `is_wall` is what the
+// model says of itself.
 Out settings_of_models(const ContactModelBase& cm, bool is_wall, const NormalModelBase* normal,
-                       const TangentialModelBase* tangential, const SurfaceModelBase* surface,
-                       const RollingModelBase* rolling) {
+                       const TangentialModelBase* tangential, const CohesionModelBase* cohesion,
+                       const SurfaceModelBase* surface, const RollingModelBase* rolling) {
   Out o;
   if (const_cast<ContactModelBase&>(cm).is_wall() != is_wall) {
     o.problem = "the contact model's wall flag is not where the headers put it";
@@ -260,7 +294,10 @@ Out settings_of_models(const ContactModelBase& cm, bool is_wall, const NormalMod
   const bool rolling_read =
       rolling && typeid(*rolling) == typeid(RollingModel<ROLLING_OFF>) ? true
                                                                         : settings_of_any<Cdt, Epsd2>(rolling, base, "rolling", o);
-  if (!(settings_of_any<Hertz, HertzStiffness, Hooke, HookeStiffness>(normal, base, "normal", o) &&
+  const bool cohesion_read =
+      cohesion && typeid(*cohesion) == typeid(CohesionModel<COHESION_OFF>) ? true
+                                                                           : settings_of_any<Sjkr, Sjkr2>(cohesion, base, "cohesion", o);
+  if (!(cohesion_read && settings_of_any<Hertz, HertzStiffness, Hooke, HookeStiffness, HookeHysteresis>(normal, base, "normal", o) &&
         settings_of_any<History, NoHistory>(tangential, base, "tangential", o) &&
         settings_of_any<Surface>(surface, base, "surface", o) && rolling_read))
     o.settings.clear();
@@ -268,14 +305,14 @@ Out settings_of_models(const ContactModelBase& cm, bool is_wall, const NormalMod
   return o;
 }
 
-template <class CM, class NormalTag, class TangentialTag, class SurfaceTag, class RollingTag>
+template <class CM, class NormalTag, class TangentialTag, class CohesionTag, class SurfaceTag, class RollingTag>
 Out settings_of_model(CM& cm, bool is_wall) {
   return settings_of_models(cm, is_wall, &(cm.*member(NormalTag{})), &(cm.*member(TangentialTag{})),
-                            &(cm.*member(SurfaceTag{})), &(cm.*member(RollingTag{})));
+                            &(cm.*member(CohesionTag{})), &(cm.*member(SurfaceTag{})), &(cm.*member(RollingTag{})));
 }
 Out settings_of_generic(Generic& cm, bool is_wall) {
   return settings_of_models(cm, is_wall, cm.*member(GenericNormal{}), cm.*member(GenericTangential{}),
-                            cm.*member(GenericSurface{}), cm.*member(GenericRolling{}));
+                            cm.*member(GenericCohesion{}), cm.*member(GenericSurface{}), cm.*member(GenericRolling{}));
 }
 
 // The implementation `impl` (of a pair style or a wall) if it is the law's, by its type's name.
@@ -287,16 +324,18 @@ Object* as_law(Impl* impl) {
 
 #define FRICTION_TRY_PAIR(N)                                                                                  \
   if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, Law_##N::Pair>(impl))                      \
-    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N, Rolling_##N>(             \
+    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Cohesion_##N, Surface_##N, Rolling_##N>( \
         p->*member(PairModel_##N{}), false);
 #define FRICTION_TRY_WALL(N)                                                                                  \
   if (auto* w = as_law<LIGGGHTS::Walls::IGranularWall, Law_##N::Wall>(impl))                                \
-    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Surface_##N, Rolling_##N>(             \
+    return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Cohesion_##N, Surface_##N, Rolling_##N>( \
         w->*member(WallModel_##N{}), true);
-#define FRICTION_TRY_ALL(TRY, N) TRY(N##O) TRY(N##C) TRY(N##E)
+#define FRICTION_TRY_WITH(TRY, N) TRY(N##O) TRY(N##C) TRY(N##E)
+#define FRICTION_TRY_ALL(TRY, N) FRICTION_TRY_WITH(TRY, N##X) FRICTION_TRY_WITH(TRY, N##S) FRICTION_TRY_WITH(TRY, N##Z)
 #define FRICTION_TRY_EVERY(TRY)                                                                              \
   FRICTION_TRY_ALL(TRY, HzH) FRICTION_TRY_ALL(TRY, HzN) FRICTION_TRY_ALL(TRY, HsH) FRICTION_TRY_ALL(TRY, HsN) \
-  FRICTION_TRY_ALL(TRY, HkH) FRICTION_TRY_ALL(TRY, HkN) FRICTION_TRY_ALL(TRY, KsH) FRICTION_TRY_ALL(TRY, KsN)
+  FRICTION_TRY_ALL(TRY, HkH) FRICTION_TRY_ALL(TRY, HkN) FRICTION_TRY_ALL(TRY, KsH) FRICTION_TRY_ALL(TRY, KsN) \
+  FRICTION_TRY_WITH(TRY, HyHX) FRICTION_TRY_WITH(TRY, HyNX)
 
 }  // namespace
 

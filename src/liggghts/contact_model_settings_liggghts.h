@@ -13,8 +13,8 @@
 // src/register_styles.cpp reaches Modify's style maps (an explicit template
 // instantiation may name a private member), for the laws compute dissipation
 // supports (model hertz, hertz/stiffness, hooke, hooke/stiffness; tangential
-// history, no_history; rolling_friction off, cdt, epsd2; no cohesion; surface
-// default), in LIGGGHTS' whitelisted (templated) contact models and in its
+// history, no_history; rolling_friction off, cdt, epsd2; cohesion off, sjkr,
+// sjkr2; surface default; and hooke/hysteresis, read as hooke's settings), in LIGGGHTS' whitelisted (templated) contact models and in its
 // generic one (combinations its build did not whitelist), and
 // checks that what it reads is laid out as the headers say (the model's own
 // back pointers and its is_wall flag) before it trusts a value.
@@ -35,6 +35,8 @@ struct ContactModelSettings {
   std::string problem;  // "": read; else why they could not be read (then `settings` is empty)
   std::vector<std::pair<std::string, bool>> settings;  // every on/off setting, by its LIGGGHTS keyword
   int rolling_history_offset = -1;  // epsd2: where its stored torque sits in a contact's history; else -1
+  int normal_history_offset = -1;   // hooke/hysteresis: where its deltaMax sits; else -1
+  int shear_history_offset = -1;    // tangential history: where its shear sits; else -1
   // The setting's value; false for a name the model does not have.
   bool on(const std::string& name) const {
     for (const auto& s : settings)

@@ -49,8 +49,8 @@ const ModelKind kKinds[] = {
     {"surface", "surface", 24, {"default", "multicontact", "superquadric"}},
 };
 const std::string kSupportedWallLaws =
-    "model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | no_history, rolling_friction off | "
-    "cdt | epsd2, without cohesion, surface default";
+    "model hertz | hertz/stiffness | hooke | hooke/stiffness | hooke/hysteresis, tangential history | no_history, "
+    "cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd2, surface default";
 const std::string kSupportedLaws = "supported: pair_style gran " + kSupportedWallLaws;
 
 // The model of kind k that a pair style or a fix wall/gran uses (their contact_match).
@@ -81,9 +81,10 @@ LawFound law_of(Styled* styled) {
   }
   if (!friction::normal_law_from_name(names[0].c_str(), &r.law.normal)) r.bad += ", model " + names[0];
   if (!friction::tangential_law_from_name(names[1].c_str(), &r.law.tangential)) r.bad += ", tangential " + names[1];
-  for (int k = 2; k < 5; ++k) {  // cohesion (none modelled), rolling_friction, surface (default only)
-    const bool ok = k == 3 ? friction::rolling_law_from_name(names[k].c_str(), &r.law.rolling)
-                           : names[k] == kKinds[k].names[0];
+  for (int k = 2; k < 5; ++k) {  // cohesion, rolling_friction, surface (default only)
+    const bool ok = k == 2   ? friction::cohesion_law_from_name(names[k].c_str(), &r.law.cohesion)
+                    : k == 3 ? friction::rolling_law_from_name(names[k].c_str(), &r.law.rolling)
+                             : names[k] == kKinds[k].names[0];
     if (!ok) r.bad += std::string(", ") + kKinds[k].keyword + " " + names[k];
   }
   if (!r.bad.empty()) r.bad = r.bad.substr(2);
@@ -91,26 +92,48 @@ LawFound law_of(Styled* styled) {
   return r;
 }
 
-// The history values per contact the law keeps: 3 (the shear) with tangential
-// history, then epsd2's stored torque (3).
+// The history values per contact the law keeps, in the order LIGGGHTS'
+// contact model constructs its models (contact_models.h): hooke/hysteresis's
+// deltaMax (1), tangential history's shear (3), epsd2's stored torque (3).
+int normal_values(const friction::ContactLaw& law) {
+  return law.normal == friction::NormalLaw::kHookeHysteresis ? 1 : 0;
+}
 int shear_values(const friction::ContactLaw& law) { return law.tangential == friction::TangentialLaw::kHistory ? 3 : 0; }
 int history_values(const friction::ContactLaw& law) {
-  return shear_values(law) + friction::rolling_history_values(law.rolling);
+  return normal_values(law) + shear_values(law) + friction::rolling_history_values(law.rolling);
 }
 
-// Where the rolling model keeps its stored torque in the contact history, as
-// the model says (settings.rolling_history_offset), -1 if it keeps none; ""
-// or why that is not where the layout expects it (after the shear).
-std::string rolling_offset_of(const friction::ContactLaw& law, const friction_liggghts::ContactModelSettings& s,
-                              int* offset) {
-  *offset = -1;
-  if (friction::rolling_history_values(law.rolling) == 0) return "";
-  *offset = s.rolling_history_offset;
-  if (*offset != shear_values(law))
-    return "unexpected contact history layout (rolling_friction " + std::string(friction::rolling_law_name(law.rolling)) +
-           " keeps its torque at offset " + std::to_string(*offset) + ", expected " + std::to_string(shear_values(law)) +
-           ")";
-  return "";
+// Where the models keep their history values, as the models say (the
+// settings' offsets; the generic model and the whitelisted ones alike), into
+// *layout; "" or why that is not the layout above. Without readable settings
+// (their problem set) the layout is the expected one if the law keeps only
+// the shear, else it is a problem.
+std::string history_layout_of(const friction::ContactLaw& law, const friction_liggghts::ContactModelSettings& s,
+                              LAMMPS_NS::HistoryLayout* layout) {
+  *layout = LAMMPS_NS::HistoryLayout();
+  const int n = normal_values(law), sh = shear_values(law), r = friction::rolling_history_values(law.rolling);
+  const bool read = s.problem.empty();
+  if (!read && (n > 0 || r > 0)) return "the settings of the contact model could not be read (" + s.problem + ")";
+  auto check = [&](int expected, int model_says, const std::string& what) -> std::string {
+    if (model_says == expected) return "";
+    return "unexpected contact history layout (" + what + " at offset " + std::to_string(model_says) + ", expected " +
+           std::to_string(expected) + ")";
+  };
+  std::string problem;
+  if (n > 0) {
+    layout->normal = 0;
+    problem = check(0, s.normal_history_offset, "model hooke/hysteresis keeps deltaMax");
+  }
+  if (sh > 0 && problem.empty()) {
+    layout->shear = n;
+    if (read) problem = check(n, s.shear_history_offset, "tangential history keeps its shear");
+  }
+  if (r > 0 && problem.empty()) {
+    layout->roll = n + sh;
+    problem = check(n + sh, s.rolling_history_offset,
+                    std::string("rolling_friction ") + friction::rolling_law_name(law.rolling) + " keeps its torque");
+  }
+  return problem;
 }
 
 
@@ -128,6 +151,9 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
     return static_cast<FixPropertyGlobal*>(f);
   };
   FixPropertyGlobal* mu = find("coefficientFriction", "peratomtypepair", nt, nt);
+  FixPropertyGlobal* cohesion = law.cohesion == friction::CohesionLaw::kOff
+                                    ? nullptr
+                                    : find("cohesionEnergyDensity", "peratomtypepair", nt, nt);
   FixPropertyGlobal* mu_r = law.rolling == friction::RollingLaw::kOff
                                 ? nullptr
                                 : find("coefficientRollingFriction", "peratomtypepair", nt, nt);
@@ -141,13 +167,27 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
     youngs = find("youngsModulus", "peratomtype", nt, 0);
     poisson = find("poissonsRatio", "peratomtype", nt, 0);
     restitution = find("coefficientRestitution", "peratomtypepair", nt, nt);
-    if (law.normal == friction::NormalLaw::kHooke) char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
+    if (law.normal == friction::NormalLaw::kHooke || law.normal == friction::NormalLaw::kHookeHysteresis)
+      char_vel = find("characteristicVelocity", "scalar", 0, 0)->compute_scalar();
+  }
+  // hooke/hysteresis's k2Max / kn, kc / kn, phi_f
+  FixPropertyGlobal* hysteresis[3] = {nullptr, nullptr, nullptr};
+  if (law.normal == friction::NormalLaw::kHookeHysteresis) {
+    const char* names[3] = {"coefficientMaxElasticStiffness", "coefficientAdhesionStiffness",
+                            "coefficientPlasticityDepth"};
+    for (int k = 0; k < 3; ++k) hysteresis[k] = find(names[k], "peratomtypepair", nt, nt);
   }
   for (int a = 0; a < nt; ++a)
     for (int b = 0; b < nt; ++b) {
       friction::ContactLaw& p = params[a * nt + b];
       p.mu = mu->compute_array(a, b);
       p.mu_r = mu_r ? mu_r->compute_array(a, b) : 0.0;
+      p.cohesion_k = cohesion ? cohesion->compute_array(a, b) : 0.0;
+      if (hysteresis[0]) {
+        p.k2max_ratio = hysteresis[0]->compute_array(a, b);
+        p.kc_ratio = hysteresis[1]->compute_array(a, b);
+        p.phi_f = hysteresis[2]->compute_array(a, b);
+      }
       if (stiffness) {
         p.k_n = pair_props[0]->compute_array(a, b);
         p.k_t = pair_props[1]->compute_array(a, b);
@@ -180,6 +220,9 @@ std::string apply_model_settings(const ContactModelSettings& s, friction::Contac
   law.tangential_damping = s.on("tangential_damping");
   law.limit_force = s.on("limitForce");
   law.torsion_torque = s.on("torsionTorque");
+  law.tangential_reduce = s.on("tangential_reduce");
+  // hooke/hysteresis registers hooke's limitForce but does not use it
+  if (law.normal == friction::NormalLaw::kHookeHysteresis) law.limit_force = false;
   return "";
 }
 
@@ -212,9 +255,11 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
              k.first + " " + (settings.on(k.first) ? "on" : "off") + " (" + pair_name + "); the compute reads it "
              "from the pair style on LIGGGHTS 3.8: drop the keyword or make them agree");
   } else {
-    if (law_.rolling != friction::RollingLaw::kOff)
+    if (law_.rolling != friction::RollingLaw::kOff || law_.cohesion != friction::CohesionLaw::kOff ||
+        law_.normal == friction::NormalLaw::kHookeHysteresis)
       fail("the settings of the pair style's contact model could not be read (" + settings.problem + "), and with "
-           "rolling_friction " + friction::rolling_law_name(law_.rolling) + " they are needed (" + pair_name + ")");
+           "rolling resistance, cohesion or hooke/hysteresis (torsionTorque, tangential_reduce, the history's "
+           "layout) they are needed (" + pair_name + ")");
     law_.tangential_damping = args.tangential_damping;
     law_.limit_force = args.limit_force;
     m.warn("the settings of the pair style's contact model could not be read (" + settings.problem + "): keywords "
@@ -228,9 +273,8 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
     fail("unexpected contact history layout (" + std::to_string(pair->dnum_pair()) + " values per contact, expected " +
          std::to_string(expected) + " of tangential " + f.tangential +
          "): options such as computeElasticPotential are not supported");
-  shear_history_ = law.tangential == friction::TangentialLaw::kHistory;
-  const std::string roll_problem = rolling_offset_of(law, settings, &roll_offset_);
-  if (!roll_problem.empty()) fail(roll_problem + " (" + pair_name + ")");
+  const std::string layout_problem = history_layout_of(law, settings, &history_);
+  if (!layout_problem.empty()) fail(layout_problem + " (" + pair_name + ")");
   kernel_ = friction::contact_kernel(law);
   Law out;
   out.elastic_factor = friction::elastic_energy_factor(law.normal);
@@ -262,14 +306,13 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
 void LiggghtsDissipationSeam::contact_pass(ContactRecorder& recorder) {
   // newton off, LIGGGHTS' only setting for these laws: a pair (i, ghost j) is listed on both ranks
   PairGran* pair = pair_;
-  // the contact history: none with tangential no_history and no rolling spring
-  NeighList* hist = shear_history_ || roll_offset_ >= 0 ? pair->listgranhistory : nullptr;
+  // the contact history: none with tangential no_history and no model keeping one
+  NeighList* hist = history_.any() ? pair->listgranhistory : nullptr;
   const int* type = atom->type;
   const int nt = ntypes_;
   const friction::ContactLaw* params = params_.data();
   const friction::ContactKernel kernel = kernel_;  // the law's force pass, chosen once (init_contact_law)
-  visit_contacts(atom, recorder, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), shear_history_,
-                 roll_offset_, true,
+  visit_contacts(atom, recorder, pair->list, hist ? hist->firstdouble : nullptr, pair->dnum(), history_, true,
                  [type, nt, params, kernel](const friction::ContactInput& in, int i, int j,
                                             friction::ContactForces* f) {
                    const friction::ContactForcePass c =
@@ -302,7 +345,7 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
     if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
     auto* wall = dynamic_cast<FixWallGran*>(f);
     std::string why;  // why its contacts cannot be counted
-    GranWall w{wall, nullptr, {}, 0.0, -1, -1, nullptr, {}};
+    GranWall w{wall, nullptr, {}, 0.0, {}, nullptr, {}};
     if (!wall) {
       why = "not a fix wall/gran of LIGGGHTS 3.8";
     } else {
@@ -331,9 +374,12 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
       else if (!wall->is_mesh_wall() && !wall->primitiveWall())
         why = "neither a primitive nor a mesh wall";
       if (why.empty()) {
-        if (!settings.problem.empty() && wall_law.rolling != friction::RollingLaw::kOff) {
+        if (!settings.problem.empty() &&
+            (wall_law.rolling != friction::RollingLaw::kOff || wall_law.cohesion != friction::CohesionLaw::kOff ||
+             wall_law.normal == friction::NormalLaw::kHookeHysteresis)) {
           why = "the settings of its contact model could not be read (" + settings.problem + "), and with "
-                "rolling_friction " + friction::rolling_law_name(wall_law.rolling) + " they are needed";
+                "rolling resistance, cohesion or hooke/hysteresis (torsionTorque, tangential_reduce, the history's "
+                "layout) they are needed";
         } else if (!settings.problem.empty()) {
           wall_law.tangential_damping = args.tangential_damping;
           wall_law.limit_force = args.limit_force;
@@ -347,11 +393,8 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
         w.kernel = friction::wall_contact_kernel(wall_law);
         w.params = type_pair_laws(modify, force, atom->ntypes, wall_law, m.fail);
         w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
-        // tangential history's shear is the only history then, at offset 0 (get_history_offset does not
-        // know it: the model does not register its name), as for the pair style
-        w.history_offset = shear_values(law.law) > 0 ? 0 : -1;
-        const std::string roll_problem = rolling_offset_of(law.law, settings, &w.roll_offset);
-        if (!roll_problem.empty()) why = roll_problem;
+        const std::string layout_problem = history_layout_of(law.law, settings, &w.history);
+        if (!layout_problem.empty()) why = layout_problem;
         if (wall->is_mesh_wall()) {
           for (int m = 0; m < wall->n_meshes(); ++m) {
             FixMeshSurface* mesh = wall->mesh_list()[m];

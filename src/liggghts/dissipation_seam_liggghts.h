@@ -35,15 +35,15 @@ struct GranWall {
   friction::WallContactKernel kernel;
   std::vector<friction::ContactLaw> params;  // per type pair, (i-1)*ntypes + (j-1)
   double elastic_factor;
-  int history_offset;                  // of the shear in the contact's history; -1: no_history
-  int roll_offset;                     // of epsd2's stored torque; -1: none
+  HistoryLayout history;               // where the contact's history holds the shear, epsd2's torque, deltaMax
   FixPropertyAtom* primitive_history;  // primitive wall with history: its per-atom history
   std::vector<GranMesh> meshes;        // mesh wall: its meshes; primitive: none
 };
 
 // The seam of LIGGGHTS 3.8: `pair_style gran model M tangential T
-// [rolling_friction R]` (M: hertz/stiffness, hertz, hooke, hooke/stiffness; T:
-// history, no_history; R: cdt, epsd2),
+// [cohesion C] [rolling_friction R]` (M: hertz/stiffness, hertz, hooke,
+// hooke/stiffness, hooke/hysteresis; T: history, no_history; C: sjkr, sjkr2;
+// R: cdt, epsd2),
 // per type pair from fix property/global (src/core/contact_law.h); newton off
 // (LIGGGHTS refuses newton on for it); primitive and mesh fix wall/gran walls.
 class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
@@ -62,8 +62,7 @@ class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
  private:
   PairGran* pair_ = nullptr;
   friction::ContactLaw law_;          // the pair style's models, coefficients unset
-  bool shear_history_ = true;         // tangential history: read the stored shear
-  int roll_offset_ = -1;              // epsd2: its stored torque's offset in the contact history; else -1
+  HistoryLayout history_;             // where the pair's contact history holds what the law keeps
   friction::ContactKernel kernel_ = nullptr;  // the force pass of law_'s models, chosen once per run
   int ntypes_ = 0;
   std::vector<friction::ContactLaw> params_;  // per type pair, (i-1)*ntypes + (j-1)

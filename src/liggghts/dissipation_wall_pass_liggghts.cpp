@@ -71,13 +71,15 @@ void add_contact(const friction::WallContactInput& in, friction::WallContactKern
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
   out.n_contacts += 1.0;
   out.n_sliding += c.sliding ? 1.0 : 0.0;
-  out.elastic += elastic_factor * c.fn_elastic * c.deltan;
+  out.elastic += elastic_factor * c.fn_elastic * c.deltan + c.cohesion_energy + c.hysteresis_energy;
+  out.cohesive += c.cohesion_energy;
   out.gamma_n += r.gamma_n;
   out.gamma_s_paper += r.gamma_s_paper;
   out.gamma_s_actual += r.gamma_s_actual;
   out.gamma_t += r.gamma_t_damp;
   out.stick += r.sticking_spring_power;
   out.gamma_r += r.gamma_r;
+  out.gamma_p += r.gamma_p;
   out.roll_spring += r.roll_spring_power;
   out.power_in += friction::wall_power_input(c, in.v_wall);
   double f[3];
@@ -154,9 +156,10 @@ void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const Gr
       in.delta[d] = -delta[d];
       in.v_i[d] = half[d];
       in.omega_i[d] = half[3 + d];
-      in.shear[d] = history && w.history_offset >= 0 ? history[i][w.history_offset + d] : 0.0;
-      in.roll_history[d] = history && w.roll_offset >= 0 ? history[i][w.roll_offset + d] : 0.0;
+      in.shear[d] = history && w.history.shear >= 0 ? history[i][w.history.shear + d] : 0.0;
+      in.roll_history[d] = history && w.history.roll >= 0 ? history[i][w.history.roll + d] : 0.0;
     }
+    in.normal_history = history && w.history.normal >= 0 ? history[i][w.history.normal] : 0.0;
     in.overlap = -distance;
     in.radi = radius[i];
     in.mi = rmass[i];
@@ -197,8 +200,9 @@ void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWal
           if (contacts->get_partner_idTri(i, s) == id) slot = s;
         if (slot < 0) continue;  // a coplanar neighbour carries the contact
         const double* all = contacts->contacthistory(i, slot);
-        const double* history = w.history_offset >= 0 ? all + w.history_offset : nullptr;
-        const double* roll = w.roll_offset >= 0 ? all + w.roll_offset : nullptr;
+        const double* history = w.history.shear >= 0 ? all + w.history.shear : nullptr;
+        const double* roll = w.history.roll >= 0 ? all + w.history.roll : nullptr;
+        in.normal_history = w.history.normal >= 0 ? all[w.history.normal] : 0.0;
         const double* half = half_step_.data() + 6 * static_cast<std::size_t>(i);
         for (int d = 0; d < 3; ++d) {
           in.delta[d] = -delta[d];

@@ -125,8 +125,9 @@ int main(int argc, char** argv) {
     else if (key == "--law") {
       if (i + 1 >= argc) fail("keyword '--law': missing value");
       law_name = argv[++i];
-      if (!friction::normal_law_from_name(law_name.c_str(), &s.law))
-        fail("keyword '--law': unknown law '" + law_name + "' (known: hertz/stiffness hertz hooke hooke/stiffness)");
+      if (!friction::normal_law_from_name(law_name.c_str(), &s.law) || s.law == friction::NormalLaw::kHookeHysteresis)
+        fail("keyword '--law': unknown law '" + law_name + "' (known: hertz/stiffness hertz hooke hooke/stiffness; "
+             "hooke/hysteresis's restitution is set by its stiffness ratio, not by damping)");
     }
     else if (key == "--e") e_target = number(i, argc, argv);
     else if (key == "--v-ref") v_ref = number(i, argc, argv);

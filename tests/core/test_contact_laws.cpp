@@ -203,13 +203,14 @@ TEST(ContactLaws, HistoryTangentialIsTheSameForEveryNormalLaw) {
 }
 
 TEST(ContactLaws, NamesRoundTrip) {
-  for (NormalLaw l : {NormalLaw::kHertzStiffness, NormalLaw::kHertz, NormalLaw::kHooke, NormalLaw::kHookeStiffness}) {
+  for (NormalLaw l : {NormalLaw::kHertzStiffness, NormalLaw::kHertz, NormalLaw::kHooke, NormalLaw::kHookeStiffness,
+                      NormalLaw::kHookeHysteresis}) {
     NormalLaw back = NormalLaw::kHertz;
     ASSERT_TRUE(normal_law_from_name(normal_law_name(l), &back));
     EXPECT_EQ(back, l);
   }
   NormalLaw n = NormalLaw::kHooke;
-  EXPECT_FALSE(normal_law_from_name("hooke/hysteresis", &n));
+  EXPECT_FALSE(normal_law_from_name("thornton_ning", &n));  // (hooke/hysteresis is modelled since issue 26)
   EXPECT_EQ(n, NormalLaw::kHooke);
   TangentialLaw t = TangentialLaw::kHistory;
   EXPECT_TRUE(tangential_law_from_name("no_history", &t));

@@ -32,17 +32,28 @@ fix p7 all property/global coefficientRollingViscousDamping peratomtypepair 1 0.
 fix p8 all property/global coefficientMaxElasticStiffness peratomtypepair 1 2.
 fix p9 all property/global coefficientAdhesionStiffness peratomtypepair 1 0.2
 fix p10 all property/global coefficientPlasticityDepth peratomtypepair 1 0.05
+fix p11 all property/global surfaceLiquidContentInitial scalar 0.01
+fix p12 all property/global surfaceTension scalar 0.07
+fix p13 all property/global fluidViscosity scalar 0.001
+fix p14 all property/global contactAngle peratomtype 0.5
+fix p15 all property/global minSeparationDistanceRatio scalar 1.01
+fix p16 all property/global maxSeparationDistanceRatio scalar 1.1
+fix p17 all property/global surfaceEnergy peratomtypepair 1 0.1
+fix p18 all property/global coefficientYieldRatio peratomtype 0.5
 """
-SUPPORTED = "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness, tangential history | " \
-            "no_history, rolling_friction off | cdt | epsd2, without cohesion, surface default"
-# (rolling_friction cdt and epsd2 are modelled since issue 26: tests/liggghts/test_rolling_sphere.py)
+SUPPORTED = "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness | hooke/hysteresis, " \
+            "tangential history | no_history, cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd2, surface default"
+# (rolling_friction cdt and epsd2 are modelled since issue 26: tests/liggghts/test_rolling_sphere.py;
+# cohesion sjkr and sjkr2 too: tests/liggghts/test_cohesion.py)
 REFUSED = [
-    ("hertz tangential history cohesion sjkr", "cohesion sjkr"),
+    ("hertz tangential history cohesion easo/capillary/viscous", "cohesion easo/capillary/viscous"),
+    ("hooke tangential no_history cohesion washino/capillary/viscous", "cohesion washino/capillary/viscous"),
     ("hertz tangential history rolling_friction epsd", "rolling_friction epsd"),
     ("hooke tangential no_history rolling_friction epsd", "rolling_friction epsd"),
     ("hertz tangential history surface multicontact", "surface multicontact"),
-    ("hooke/hysteresis tangential history", "model hooke/hysteresis"),
-    ("hertz tangential history cohesion sjkr rolling_friction epsd", "cohesion sjkr, rolling_friction epsd"),
+    ("thornton_ning tangential history", "model thornton_ning"),
+    ("hertz tangential history cohesion easo/capillary/viscous rolling_friction epsd",
+     "cohesion easo/capillary/viscous, rolling_friction epsd"),
 ]
 nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
 # multicontact needs its fix (as in LIGGGHTS' hydrogel_multicontact tutorial)

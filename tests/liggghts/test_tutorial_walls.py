@@ -2,13 +2,22 @@
 walls, with compute dissipation added; the energy balance of the grains over a
 window closes within 1 % on 1 and 2 MPI ranks.
 
-    test_tutorial_walls.py SCENE [ROLLING]
+    test_tutorial_walls.py SCENE [OPTIONS]
 
-ROLLING: a rolling-resistance model (cdt, epsd2) for the pair style and every
-wall, `rolling_friction ROLLING` with coefficientRollingFriction 0.1 (the
-mix of LIGGGHTS-style scripts: hertz, history, epsd2, wall/gran walls); then
-the rolling torques' work (gr_sum in diss, roll_spring_power,
-wg_roll_spring_power) is a large share of the balance (checked).
+OPTIONS: a rolling-resistance model (cdt, epsd2), optionally after a cohesion
+model and a +, e.g. sjkr+cdt, for the pair style and every wall:
+`rolling_friction ROLLING` with coefficientRollingFriction 0.1 (the mix of
+LIGGGHTS-style scripts: hertz, history, epsd2, wall/gran walls; or sjkr +
+cdt); then the rolling torques' work (gr_sum in diss, roll_spring_power,
+wg_roll_spring_power) is a large share of the balance (checked). `cohesion
+COHESION` with cohesionEnergyDensity 1e5 (and tangential_reduce on): its
+potential (last_cohesive_energy + last_wg_cohesive_energy, in last_elastic and
+last_wg_elastic) changes over the window by more than 10 times the balance's
+residual (checked: the balance resolves it). (At 3e5 the grains sink into
+the walls by up to a fifth of their radius, and in the drum LIGGGHTS' mesh
+contacts then appear at such overlaps at once: the stored energy jumps with
+no work done, check_forces agreeing on both sides, and the balance misses by
+2-10 %; that is the scene's dynamics, not its measurement.)
 
 SCENE:
 - packing (after examples/LIGGGHTS/Tutorials_public/packing): `model hertz`
@@ -37,14 +46,19 @@ import sys
 import harness
 
 SCENE = sys.argv[1]
-ROLLING = sys.argv[2] if len(sys.argv) > 2 else ""
-ROLL = f" rolling_friction {ROLLING}" if ROLLING else ""
+OPTIONS = sys.argv[2] if len(sys.argv) > 2 else ""
+COHESION, _, ROLLING = OPTIONS.rpartition("+")
+if ROLLING in ("sjkr", "sjkr2"):  # a cohesion model alone
+    COHESION, ROLLING = ROLLING, ""
+ROLL = (f" cohesion {COHESION}" if COHESION else "") + (f" rolling_friction {ROLLING}" if ROLLING else "")
+REDUCE = " tangential_reduce on" if COHESION else ""  # a model setting: after the pair's models, a wall's geometry
+COHESION_K = 1e5
 
 MATERIAL = """fix		m1 all property/global youngsModulus peratomtype 5.e6 5.e6
 fix		m2 all property/global poissonsRatio peratomtype 0.45 0.45
 fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
 fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-{rolling_material}pair_style	gran model hertz tangential history{roll}
+{rolling_material}pair_style	gran model hertz tangential history{roll}{reduce}
 pair_coeff	* *
 timestep	0.00001
 fix		gravi all gravity 9.81 vector 0.0 0.0 -1.0
@@ -66,8 +80,8 @@ create_box	2 reg
 neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
-fix		zwalls all wall/gran model hertz tangential history{roll} primitive type 2 zplane 0.0
-fix		cylwalls all wall/gran model hertz tangential history{roll} primitive type 2 zcylinder 0.025 0. 0.
+fix		zwalls all wall/gran model hertz tangential history{roll} primitive type 2 zplane 0.0{reduce}
+fix		cylwalls all wall/gran model hertz tangential history{roll} primitive type 2 zcylinder 0.025 0. 0.{reduce}
 region		ins cylinder z 0. 0. 0.022 0.005 0.08 units box
 group		nve_group region ins
 fix		ins nve_group insert/pack seed 32452867 distributiontemplate pdd1 maxattempt 200 insert_every once &
@@ -96,9 +110,9 @@ neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
 fix		drum all mesh/surface file {stl} type 2
-fix		walls all wall/gran model hertz tangential history{roll} mesh n_meshes 1 meshes drum
-fix		ends1 all wall/gran model hertz tangential history{roll} primitive type 2 yplane -0.02
-fix		ends2 all wall/gran model hertz tangential history{roll} primitive type 2 yplane 0.02
+fix		walls all wall/gran model hertz tangential history{roll} mesh n_meshes 1 meshes drum{reduce}
+fix		ends1 all wall/gran model hertz tangential history{roll} primitive type 2 yplane -0.02{reduce}
+fix		ends2 all wall/gran model hertz tangential history{roll} primitive type 2 yplane 0.02{reduce}
 region		incyl cylinder y 0. 0. 0.036 -0.017 0.017 units box
 region		inlow block INF INF INF INF INF 0.005 units box
 region		ins intersect 2 incyl inlow
@@ -126,7 +140,8 @@ variable	ekin equal c_ke+c_rke
 variable	pg atom -mass*9.81*vz
 compute		pg nve_group reduce sum v_pg
 fix		pgavg all ave/time 1 1 1 c_pg ave running
-thermo_style	custom step atoms v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}]
+thermo_style	custom step atoms v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}] &
+		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}]
 thermo_modify	format float %.17g
 thermo		1
 run		1
@@ -135,13 +150,14 @@ run		$(v_nwin-1)
 thermo_style	custom step v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}] c_diss[{diss}] &
 		c_diss[{stick_power}] c_diss[{wg_diss}] c_diss[{wg_stick_power}] c_diss[{wg_power_in}] &
 		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}] &
-		c_diss[{roll_spring_power}] c_diss[{wg_roll_spring_power}] c_diss[{gr_sum}] c_diss[{wg_gr_sum}]
+		c_diss[{roll_spring_power}] c_diss[{wg_roll_spring_power}] c_diss[{gr_sum}] c_diss[{wg_gr_sum}] &
+		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}]
 thermo_modify	format float %.17g
 run		0
 """
 LAST = ["step", "ekin", "last_elastic", "last_wg_elastic", "diss", "stick_power", "wg_diss", "wg_stick_power",
         "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction", "roll_spring_power",
-        "wg_roll_spring_power", "gr_sum", "wg_gr_sum"]
+        "wg_roll_spring_power", "gr_sum", "wg_gr_sum", "last_cohesive_energy", "last_wg_cohesive_energy"]
 for key in set(LAST) - {"step", "ekin", "pgavg"}:
     WINDOW = WINDOW.replace("{" + key + "}", str(harness.diss(key)))
 NWIN = 3000
@@ -169,8 +185,8 @@ def drum_stl(path, radius=0.04, half_length=0.021, facets=24):
         f.write("endsolid drum\n")
 
 
-checks = harness.Checks(f"test_tutorial_walls {SCENE} {ROLLING}".strip())
-NAME = f"{SCENE}{', rolling_friction ' + ROLLING if ROLLING else ''}"
+checks = harness.Checks(f"test_tutorial_walls {SCENE} {OPTIONS}".strip())
+NAME = SCENE + ROLL.replace(" cohesion", ", cohesion").replace(" rolling_friction", ", rolling_friction")
 for np in (1, 2):
     workdir = None
     if SCENE == "drum":
@@ -179,15 +195,18 @@ for np in (1, 2):
         script = DRUM.replace("{stl}", "drum.stl")
     else:
         script = PACKING
-    rolling_material = "fix\t\tm5 all property/global coefficientRollingFriction peratomtypepair 2 0.1 0.1 0.1 0.1\n"
-    script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material if ROLLING else "")
-    script = script.replace("{roll}", ROLL) + WINDOW
+    rolling_material = ("fix\t\tm5 all property/global coefficientRollingFriction peratomtypepair 2 0.1 0.1 0.1 0.1\n"
+                        if ROLLING else "")
+    if COHESION:
+        rolling_material += f"fix\t\tm6 all property/global cohesionEnergyDensity peratomtypepair 2 {' '.join([repr(COHESION_K)] * 4)}\n"
+    script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material)
+    script = script.replace("{roll}", ROLL).replace("{reduce}", REDUCE) + WINDOW
     res = harness.run(script, np=np, variables=dict(nwin=NWIN), workdir=workdir, timeout=1500)
     if not checks.check(res.returncode == 0, f"{NAME}, {np} ranks: the script with the compute runs "
                                              f"({res.errors()[:2] or res.output[-500:]})"):
         continue
     checks.check("not counted" not in res.output, f"{NAME}, {np} ranks: every wall's contacts are counted")
-    first = res.runs(["step", "atoms", "ekin", "last_elastic", "last_wg_elastic"])[-3]  # run 1: before the window
+    first = res.runs(["step", "atoms", "ekin", "last_elastic", "last_wg_elastic", "last_coh", "last_wg_coh"])[-3]  # run 1
     end = {k: v[-1] for k, v in res.runs(LAST)[-1].items()}
     samples = end["samples"]
     gravity = end["pgavg"] * samples * DT
@@ -198,13 +217,14 @@ for np in (1, 2):
     d_kin = end["ekin"] - first["ekin"][0]
     d_el = (end["last_elastic"] - first["last_elastic"][1]) + (end["last_wg_elastic"] - first["last_wg_elastic"][1])
     supplied = gravity + walls_in
+    d_coh = (end["last_cohesive_energy"] - first["last_coh"][1]) + (end["last_wg_cohesive_energy"] - first["last_wg_coh"][1])
     bal = (pair_work + wall_work + d_kin + d_el) / supplied - 1
     print(f"{NAME}, {np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work "
           f"{gravity:.6e} J + walls' power input {walls_in:.6e} J = contact work grain-grain {pair_work:.6e} J + "
           f"grain-wall {wall_work:.6e} J (sliding {end['wg_gs_act_sum'] * samples * DT:.3e}) + dKE {d_kin:+.6e} J + "
           f"dU {d_el:+.3e} J; balance {bal:+.3e}; contacts at the end: {end['nc']:.0f} grain-grain, "
           f"{end['wg_nc']:.0f} grain-wall (sliding fraction, mean {end['wg_sliding_fraction']:.3f}); rolling "
-          f"resistance's work {rolling:.6e} J")
+          f"resistance's work {rolling:.6e} J; the cohesion's potential changed by {d_coh:+.3e} J")
     checks.check(samples == NWIN, f"{NAME}, {np} ranks: {samples:.0f} samples in the window")
     checks.check(wall_work > 0.05 * supplied and end["wg_nc"] > 20,
                  f"{NAME}, {np} ranks: the walls carry a large share (grain-wall work {wall_work / supplied:.0%} of "
@@ -217,6 +237,12 @@ for np in (1, 2):
                                                 f"{rolling / supplied:.0%} of the work (> 5 %)")
     else:
         checks.check(rolling == 0.0, f"{NAME}, {np} ranks: no rolling work without a rolling model")
+    if COHESION:
+        checks.check(abs(d_coh) > 10 * abs(bal) * supplied,
+                     f"{NAME}, {np} ranks: the cohesion's potential changes by {abs(d_coh) / supplied:.2%} of the "
+                     f"energy supplied, > 10 times the residual ({abs(bal):.1e})")
+    else:
+        checks.check(d_coh == 0.0, f"{NAME}, {np} ranks: no cohesive energy without a cohesion model")
     checks.check("check_forces at step" in res.output, f"{NAME}, {np} ranks: forces and torques checked")
     checks.check(abs(bal) < 0.01, f"{NAME}, {np} ranks: energy balance closes within 1 % ({bal:+.2e})")
 checks.done()

@@ -4,14 +4,18 @@ from .. import columns
 from ..stats import BALANCES
 
 COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipation_columns.def)
-COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic")]
+# (the values at the last sample are a state, not a sweep point's measurement)
+COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic", "last_cohesive_energy",
+                                                              "last_wg_cohesive_energy")]
 _N1, _E1 = columns._layout1_counts()
 # The compute's keys the table held first (layout 1) and those appended since,
 # by the change that added them; a new key goes into a new group at the end.
 _MEANS_1, _EXTRAS_1 = COMPUTE_MEANS[:_N1], [k for k in columns.DISS_EXTRAS[:_E1] if k in COMPUTE_EXTRAS]
 ROLLING_MEANS = ["mu_r", "gr_sum", "roll_spring_power", "rolling_limit_fraction", "roll_elastic", "wg_gr_sum",
                  "wg_roll_spring_power"]  # 2026-12-22, rolling resistance (issue 26)
-assert COMPUTE_MEANS == _MEANS_1 + ROLLING_MEANS and COMPUTE_EXTRAS == _EXTRAS_1, \
+COHESION_MEANS = ["cohesive_energy", "wg_cohesive_energy"]  # 2026-12-22, cohesion (issue 26)
+PLASTIC_MEANS = ["mu_plastic", "gp_sum", "wg_gp_sum"]  # 2026-12-22, hooke/hysteresis (issue 26)
+assert COMPUTE_MEANS == _MEANS_1 + ROLLING_MEANS + COHESION_MEANS + PLASTIC_MEANS and COMPUTE_EXTRAS == _EXTRAS_1, \
     "a key was appended to src/core/dissipation_columns.def: give it a group at the end of TABLE_COLUMNS"
 WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix",
         "mu_wall_top", "mu_wall_bottom", "wall_power_shear", "wall_power_piston", "piston_vy_rms", "gap_std"]
@@ -28,4 +32,6 @@ TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                     "wall_time", "pack_wall_time"]
                  # appended 2026-12-22: rolling resistance, its columns and the data set's model and coefficient
                  + [c for m in ROLLING_MEANS for c in (m, m + "_err", m + "_std")]
-                 + ["rolling", "mu_roll"])
+                 + ["rolling", "mu_roll"]
+                 + [c for m in COHESION_MEANS for c in (m, m + "_err", m + "_std")]
+                 + [c for m in PLASTIC_MEANS for c in (m, m + "_err", m + "_std")])

@@ -1,1 +1,3 @@
-// See style_normal_model.h: no cohesion model is read.
+// See style_normal_model.h.
+#include "cohesion_model_sjkr.h"
+#include "cohesion_model_sjkr2.h"
