@@ -153,7 +153,8 @@ foreach(scene packing drum)
                            TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling" PROCESSORS 2)
   endforeach()
   # with cohesion too (the public scripts' sjkr + cdt; sjkr2 + epsd2), on the pair style and every wall
-  foreach(mix sjkr+cdt sjkr2+epsd2)
+  # and hooke/hysteresis, alone and with cohesion and rolling resistance
+  foreach(mix sjkr+cdt sjkr2+epsd2 hysteresis hysteresis+sjkr+epsd2)
     string(REPLACE "+" "_" tag ${mix})
     friction_liggghts_test(test_tutorial_walls_${scene}_${tag} SCRIPT test_tutorial_walls ARGS ${scene} ${mix}
                            TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling;cohesion" PROCESSORS 2)

@@ -4,8 +4,11 @@ window closes within 1 % on 1 and 2 MPI ranks.
 
     test_tutorial_walls.py SCENE [OPTIONS]
 
-OPTIONS: a rolling-resistance model (cdt, epsd2), optionally after a cohesion
-model and a +, e.g. sjkr+cdt, for the pair style and every wall:
+OPTIONS: +-separated, for the pair style and every wall: hysteresis (model
+hooke/hysteresis instead of hertz, k2Max = 5 kn, kc = 0.2 kn, phi_f 0.05: the
+plastic loss gp_sum + wg_gp_sum, in diss, must be > 5 % of the energy
+supplied), a cohesion model (sjkr, sjkr2), a rolling-resistance model (cdt,
+epsd2), e.g. sjkr+cdt or hysteresis+sjkr+epsd2:
 `rolling_friction ROLLING` with coefficientRollingFriction 0.1 (the mix of
 LIGGGHTS-style scripts: hertz, history, epsd2, wall/gran walls; or sjkr +
 cdt); then the rolling torques' work (gr_sum in diss, roll_spring_power,
@@ -17,7 +20,10 @@ residual (checked: the balance resolves it). (At 3e5 the grains sink into
 the walls by up to a fifth of their radius, and in the drum LIGGGHTS' mesh
 contacts then appear at such overlaps at once: the stored energy jumps with
 no work done, check_forces agreeing on both sides, and the balance misses by
-2-10 %; that is the scene's dynamics, not its measurement.)
+2-10 %; that is the scene's dynamics, not its measurement. The drum with
+hysteresis+sjkr+epsd2 on 1 rank shows one such step too: +1.7e-5 J at once,
+4e-3 of the energy supplied, the residual flat within 1e-6 J before and
+after it.)
 
 SCENE:
 - packing (after examples/LIGGGHTS/Tutorials_public/packing): `model hertz`
@@ -47,9 +53,19 @@ import harness
 
 SCENE = sys.argv[1]
 OPTIONS = sys.argv[2] if len(sys.argv) > 2 else ""
-COHESION, _, ROLLING = OPTIONS.rpartition("+")
-if ROLLING in ("sjkr", "sjkr2"):  # a cohesion model alone
-    COHESION, ROLLING = ROLLING, ""
+PARTS = OPTIONS.split("+") if OPTIONS else []
+HYSTERESIS = "hysteresis" in PARTS  # model hooke/hysteresis instead of hertz
+COHESION = next((p for p in PARTS if p in ("sjkr", "sjkr2")), "")
+ROLLING = next((p for p in PARTS if p in ("cdt", "epsd2")), "")
+if set(PARTS) - {"hysteresis", "sjkr", "sjkr2", "cdt", "epsd2"}:
+    sys.exit(f"test_tutorial_walls: unknown option in {OPTIONS}")
+MODEL = "hooke/hysteresis" if HYSTERESIS else "hertz"
+# hooke/hysteresis's coefficients: k2Max = 5 kn, kc = 0.2 kn, phi_f 0.05 (and hooke's characteristic velocity)
+HYSTERESIS_MATERIAL = """fix		h1 all property/global characteristicVelocity scalar 0.5
+fix		h2 all property/global coefficientMaxElasticStiffness peratomtypepair 2 5. 5. 5. 5.
+fix		h3 all property/global coefficientAdhesionStiffness peratomtypepair 2 0.2 0.2 0.2 0.2
+fix		h4 all property/global coefficientPlasticityDepth peratomtypepair 2 0.05 0.05 0.05 0.05
+"""
 ROLL = (f" cohesion {COHESION}" if COHESION else "") + (f" rolling_friction {ROLLING}" if ROLLING else "")
 REDUCE = " tangential_reduce on" if COHESION else ""  # a model setting: after the pair's models, a wall's geometry
 COHESION_K = 1e5
@@ -58,7 +74,7 @@ MATERIAL = """fix		m1 all property/global youngsModulus peratomtype 5.e6 5.e6
 fix		m2 all property/global poissonsRatio peratomtype 0.45 0.45
 fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
 fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-{rolling_material}pair_style	gran model hertz tangential history{roll}{reduce}
+{rolling_material}pair_style	gran model {model} tangential history{roll}{reduce}
 pair_coeff	* *
 timestep	0.00001
 fix		gravi all gravity 9.81 vector 0.0 0.0 -1.0
@@ -80,8 +96,8 @@ create_box	2 reg
 neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
-fix		zwalls all wall/gran model hertz tangential history{roll} primitive type 2 zplane 0.0{reduce}
-fix		cylwalls all wall/gran model hertz tangential history{roll} primitive type 2 zcylinder 0.025 0. 0.{reduce}
+fix		zwalls all wall/gran model {model} tangential history{roll} primitive type 2 zplane 0.0{reduce}
+fix		cylwalls all wall/gran model {model} tangential history{roll} primitive type 2 zcylinder 0.025 0. 0.{reduce}
 region		ins cylinder z 0. 0. 0.022 0.005 0.08 units box
 group		nve_group region ins
 fix		ins nve_group insert/pack seed 32452867 distributiontemplate pdd1 maxattempt 200 insert_every once &
@@ -110,9 +126,9 @@ neighbor	0.002 bin
 neigh_modify	delay 0
 {material}
 fix		drum all mesh/surface file {stl} type 2
-fix		walls all wall/gran model hertz tangential history{roll} mesh n_meshes 1 meshes drum{reduce}
-fix		ends1 all wall/gran model hertz tangential history{roll} primitive type 2 yplane -0.02{reduce}
-fix		ends2 all wall/gran model hertz tangential history{roll} primitive type 2 yplane 0.02{reduce}
+fix		walls all wall/gran model {model} tangential history{roll} mesh n_meshes 1 meshes drum{reduce}
+fix		ends1 all wall/gran model {model} tangential history{roll} primitive type 2 yplane -0.02{reduce}
+fix		ends2 all wall/gran model {model} tangential history{roll} primitive type 2 yplane 0.02{reduce}
 region		incyl cylinder y 0. 0. 0.036 -0.017 0.017 units box
 region		inlow block INF INF INF INF INF 0.005 units box
 region		ins intersect 2 incyl inlow
@@ -151,13 +167,13 @@ thermo_style	custom step v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}]
 		c_diss[{stick_power}] c_diss[{wg_diss}] c_diss[{wg_stick_power}] c_diss[{wg_power_in}] &
 		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}] &
 		c_diss[{roll_spring_power}] c_diss[{wg_roll_spring_power}] c_diss[{gr_sum}] c_diss[{wg_gr_sum}] &
-		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}]
+		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}] c_diss[{gp_sum}] c_diss[{wg_gp_sum}]
 thermo_modify	format float %.17g
 run		0
 """
 LAST = ["step", "ekin", "last_elastic", "last_wg_elastic", "diss", "stick_power", "wg_diss", "wg_stick_power",
         "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction", "roll_spring_power",
-        "wg_roll_spring_power", "gr_sum", "wg_gr_sum", "last_cohesive_energy", "last_wg_cohesive_energy"]
+        "wg_roll_spring_power", "gr_sum", "wg_gr_sum", "last_cohesive_energy", "last_wg_cohesive_energy", "gp_sum", "wg_gp_sum"]
 for key in set(LAST) - {"step", "ekin", "pgavg"}:
     WINDOW = WINDOW.replace("{" + key + "}", str(harness.diss(key)))
 NWIN = 3000
@@ -186,7 +202,8 @@ def drum_stl(path, radius=0.04, half_length=0.021, facets=24):
 
 
 checks = harness.Checks(f"test_tutorial_walls {SCENE} {OPTIONS}".strip())
-NAME = SCENE + ROLL.replace(" cohesion", ", cohesion").replace(" rolling_friction", ", rolling_friction")
+NAME = SCENE + (", model hooke/hysteresis" if HYSTERESIS else "") + \
+    ROLL.replace(" cohesion", ", cohesion").replace(" rolling_friction", ", rolling_friction")
 for np in (1, 2):
     workdir = None
     if SCENE == "drum":
@@ -199,7 +216,10 @@ for np in (1, 2):
                         if ROLLING else "")
     if COHESION:
         rolling_material += f"fix\t\tm6 all property/global cohesionEnergyDensity peratomtypepair 2 {' '.join([repr(COHESION_K)] * 4)}\n"
+    if HYSTERESIS:
+        rolling_material += HYSTERESIS_MATERIAL
     script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material)
+    script = script.replace("{model}", MODEL)
     script = script.replace("{roll}", ROLL).replace("{reduce}", REDUCE) + WINDOW
     res = harness.run(script, np=np, variables=dict(nwin=NWIN), workdir=workdir, timeout=1500)
     if not checks.check(res.returncode == 0, f"{NAME}, {np} ranks: the script with the compute runs "
@@ -217,6 +237,7 @@ for np in (1, 2):
     d_kin = end["ekin"] - first["ekin"][0]
     d_el = (end["last_elastic"] - first["last_elastic"][1]) + (end["last_wg_elastic"] - first["last_wg_elastic"][1])
     supplied = gravity + walls_in
+    plastic = (end["gp_sum"] + end["wg_gp_sum"]) * samples * DT
     d_coh = (end["last_cohesive_energy"] - first["last_coh"][1]) + (end["last_wg_cohesive_energy"] - first["last_wg_coh"][1])
     bal = (pair_work + wall_work + d_kin + d_el) / supplied - 1
     print(f"{NAME}, {np} ranks: {first['atoms'][0]:.0f} atoms, window {samples:.0f} steps; gravity work "
@@ -237,6 +258,11 @@ for np in (1, 2):
                                                 f"{rolling / supplied:.0%} of the work (> 5 %)")
     else:
         checks.check(rolling == 0.0, f"{NAME}, {np} ranks: no rolling work without a rolling model")
+    if HYSTERESIS:
+        checks.check(plastic > 0.05 * supplied, f"{NAME}, {np} ranks: the plastic loss (gp_sum, wg_gp_sum) is "
+                                                f"{plastic / supplied:.0%} of the energy supplied (> 5 %)")
+    else:
+        checks.check(plastic == 0.0, f"{NAME}, {np} ranks: no plastic loss without hooke/hysteresis")
     if COHESION:
         checks.check(abs(d_coh) > 10 * abs(bal) * supplied,
                      f"{NAME}, {np} ranks: the cohesion's potential changes by {abs(d_coh) / supplied:.2%} of the "
