@@ -125,7 +125,7 @@ endforeach()
 # Tutorial-style scenes with fix wall/gran walls: the energy balance on 1 and 2 ranks.
 # A sphere rolling on a floor with rolling resistance: its deceleration against the closed form, the energy it loses
 # against the rolling dissipation (issue 26).
-foreach(rolling cdt epsd2)
+foreach(rolling cdt epsd2 epsd epsd3)
   foreach(wall primitive mesh)
     friction_liggghts_test(test_rolling_sphere_${rolling}_${wall} SCRIPT test_rolling_sphere ARGS ${rolling} ${wall}
                            TIMEOUT 600 LABELS "dissipation;walls;rolling;mpi" PROCESSORS 2)
@@ -148,7 +148,7 @@ endforeach()
 foreach(scene packing drum)
   friction_liggghts_test(test_tutorial_walls_${scene} SCRIPT test_tutorial_walls ARGS ${scene} TIMEOUT 1500
                          LABELS "dissipation;laws;walls;mpi" PROCESSORS 2)
-  foreach(rolling cdt epsd2)
+  foreach(rolling cdt epsd2 epsd epsd3)
     friction_liggghts_test(test_tutorial_walls_${scene}_${rolling} SCRIPT test_tutorial_walls ARGS ${scene} ${rolling}
                            TIMEOUT 1500 LABELS "dissipation;laws;walls;mpi;rolling" PROCESSORS 2)
   endforeach()

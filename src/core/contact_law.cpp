@@ -101,8 +101,10 @@ inline void law_forces(ContactForcePass& out, const double shear[3], double norm
 // The rolling model's torque into out.roll (after law_forces: it reads Fn,
 // kn deltan and kt). One switch per contact on the rolling model, which every
 // contact of a run shares (a branch the processor predicts).
+// r_inertia: the epsd models' 1.4 (1.5 in 2D) m r^2 of the contact (see
+// contact_rolling.h), computed by the caller only for them.
 inline void rolling_forces(ContactForcePass& out, const double wr[3], const double history[3], double reff,
-                           const ContactLaw& p, double limit_eps) {
+                           double r_inertia, const ContactLaw& p, double limit_eps) {
   switch (p.rolling) {
     case RollingLaw::kOff: out.roll = RollingTorque(); return;
     case RollingLaw::kCdt:
@@ -114,7 +116,28 @@ inline void rolling_forces(ContactForcePass& out, const double wr[3], const doub
       out.roll = epsd2_rolling_torque(history, reff, fn_cap, out.kt, p.mu_r, limit_eps);
       return;
     }
+    case RollingLaw::kEpsd:
+    case RollingLaw::kEpsd3: {
+      const double fn_cap = p.tangential_reduce ? out.fn + out.fn_cohesion : out.fn;  // sidata.Fn
+      const double kr_factor = p.rolling == RollingLaw::kEpsd ? 2.25 : p.roll_stiffness;
+      out.roll = epsd_rolling_torque(history, wr, out.en, reff, fn_cap, out.kn, p.mu_r, kr_factor, p.roll_visc,
+                                     r_inertia, p.torsion_torque, limit_eps);
+      return;
+    }
   }
+}
+
+// The epsd models' rotational inertia of a contact (rolling_model_epsd*.h)
+inline bool has_dashpot(const ContactLaw& p) {
+  return p.rolling == RollingLaw::kEpsd || p.rolling == RollingLaw::kEpsd3;
+}
+inline double pair_rolling_inertia(const ContactInput& in, const ContactLaw& p) {
+  if (!has_dashpot(p)) return 0.0;
+  const double a = in.mi * in.radi * in.radi, b = in.mj * in.radj * in.radj;
+  return p.roll_inertia_factor * a * b / (a + b);
+}
+inline double wall_rolling_inertia(const WallContactInput& in, const ContactLaw& p) {
+  return has_dashpot(p) ? p.roll_inertia_factor * in.mi * in.radi * in.radi : 0.0;
 }
 
 // The kernel of one combination of models. The law is a template argument,
@@ -151,7 +174,7 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
   // the rolling model sees the spins' difference
   const double w_rel[3] = {in.omega_i[0] - in.omega_j[0], in.omega_i[1] - in.omega_j[1],
                            in.omega_i[2] - in.omega_j[2]};
-  rolling_forces(out, w_rel, in.roll_history, reff, p, sliding_eps);
+  rolling_forces(out, w_rel, in.roll_history, reff, pair_rolling_inertia(in, p), p, sliding_eps);
   return out;
 }
 
@@ -179,7 +202,7 @@ ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLa
   // the rolling model sees the surface model's wr
   cohesion_forces(out, r, in.radi, -1.0, p);
   law_forces<N, T>(out, in.shear, in.normal_history, in.radi, in.mi, p, sliding_eps);
-  rolling_forces(out, wr, in.roll_history, in.radi, p, sliding_eps);
+  rolling_forces(out, wr, in.roll_history, in.radi, wall_rolling_inertia(in, p), p, sliding_eps);
   return out;
 }
 
@@ -274,12 +297,15 @@ const char* rolling_law_name(RollingLaw law) {
     case RollingLaw::kOff: return "off";
     case RollingLaw::kCdt: return "cdt";
     case RollingLaw::kEpsd2: return "epsd2";
+    case RollingLaw::kEpsd: return "epsd";
+    case RollingLaw::kEpsd3: return "epsd3";
   }
   return "?";
 }
 
 bool rolling_law_from_name(const char* name, RollingLaw* law) {
-  static const RollingLaw laws[] = {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2};
+  static const RollingLaw laws[] = {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2, RollingLaw::kEpsd,
+                                    RollingLaw::kEpsd3};
   return law_from_name(name, laws, rolling_law_name, law);
 }
 

@@ -66,6 +66,9 @@ struct ContactLaw {
   // ("coefficientRollingFriction") and its setting torsionTorque (cdt)
   RollingLaw rolling = RollingLaw::kOff;
   double mu_r = 0.0;
+  // epsd, epsd3: "coefficientRollingViscousDamping" (peratomtypepair), epsd3's
+  // "rollingStiffness" (scalar), and the inertia factor (1.4; 1.5 in 2D)
+  double roll_visc = 0.0, roll_stiffness = 0.0, roll_inertia_factor = 1.4;
   bool torsion_torque = false;
   // cohesion (contact_cohesion.h): the model, "cohesionEnergyDensity"
   // [energy/volume] and its setting tangential_reduce

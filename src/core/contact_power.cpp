@@ -19,6 +19,7 @@ ContactForces forces_of(const double shear[3], const ContactForcePass& c, double
   f.crj = crj;
   f.sliding = c.sliding;
   for (int k = 0; k < 3; ++k) f.t_roll[k] = c.roll.t[k];
+  for (int k = 0; k < 3; ++k) f.t_roll_damp[k] = c.roll.t_damp[k];
   f.roll_at_limit = c.roll.at_limit;
   f.plastic_slope = c.plastic_slope;
   return f;
@@ -71,7 +72,16 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
   const double* t = f.t_roll;
   const double p_roll = t[0] * (omega_i[0] - omega_j[0]) + t[1] * (omega_i[1] - omega_j[1]) +
                         t[2] * (omega_i[2] - omega_j[2]);
-  (f.roll_at_limit ? r.gamma_r : r.roll_spring_power) = p_roll;
+  if (f.roll_at_limit) {
+    r.gamma_r = p_roll;
+  } else {
+    // the spring's and the dashpot's parts (t_damp = 0 but for epsd, epsd3)
+    const double* d = f.t_roll_damp;
+    const double p_damp = d[0] * (omega_i[0] - omega_j[0]) + d[1] * (omega_i[1] - omega_j[1]) +
+                          d[2] * (omega_i[2] - omega_j[2]);
+    r.roll_spring_power = p_damp == 0.0 ? p_roll : p_roll - p_damp;
+    r.gamma_r_visc = p_damp;
+  }
   return r;
 }
 

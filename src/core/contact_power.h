@@ -30,6 +30,7 @@ struct ContactForces {
   double cri = 0.0, crj = 0.0;   // contact radii r - deltan/2 (LIGGGHTS' lever arms for spin) [length]
   bool sliding = false;
   double t_roll[3] = {0, 0, 0};  // the rolling model's t: -t on i, +t on j [force length]
+  double t_roll_damp[3] = {0, 0, 0};  // its dashpot's part (epsd, epsd3 below the limit) [force length]
   bool roll_at_limit = false;    // the rolling torque at its limit (contact_rolling.h)
   double plastic_slope = 0.0;    // hooke/hysteresis: Gamma_p = max(0, plastic_slope d(deltan)/dt) [force]
 };
@@ -60,6 +61,8 @@ struct ContactRates {
   // hooke/hysteresis's plastic loss: the hysteretic force's power less the
   // rate of its stored energy on the loading and adhesive branches, >= 0
   // (contact_normal.h, hysteresis_force); 0 for the other laws
+  // the epsd models' rolling dashpot below the limit, t_damp . (w_i - w_j) >= 0
+  double gamma_r_visc = 0.0;
   double gamma_p = 0.0;
 };
 

@@ -9,7 +9,7 @@ namespace friction {
 void GranWallSums::to_array(double* out) const {
   const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual, gamma_t,
                            stick,      power_in,  force[0], force[1], force[2],      gamma_r,        roll_spring,
-                           cohesive,   gamma_p};
+                           cohesive,   gamma_p,   gamma_r_visc};
   for (int k = 0; k < kSize; ++k) out[k] = v[k];
 }
 
@@ -19,6 +19,7 @@ GranWallSums GranWallSums::from_array(const double* in) {
   s.gamma_s_actual = in[5], s.gamma_t = in[6], s.stick = in[7], s.power_in = in[8];
   s.force[0] = in[9], s.force[1] = in[10], s.force[2] = in[11];
   s.gamma_r = in[12], s.roll_spring = in[13], s.cohesive = in[14], s.gamma_p = in[15];
+  s.gamma_r_visc = in[16];
   return s;
 }
 
@@ -67,6 +68,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   fs.sum_gamma_r = c.gamma_r;
   fs.sum_roll_spring_power = c.roll_spring;
   fs.sum_gamma_p = c.gamma_p;
+  fs.sum_gamma_r_visc = c.gamma_r_visc;
   fs.solid_volume = in.grains.solid_volume;
   fs.volume = g.volume;
   // friction_quantities divides by the layer volume: the slab's sums scaled to it
@@ -145,7 +147,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   const GranWallSums& w = in.gran_walls;
   q[kWgNc] = w.n_contacts;
   q[kWgSlidingFrac] = defined(w.n_contacts > 0, w.n_sliding / w.n_contacts);
-  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r + w.gamma_p;
+  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r + w.gamma_p + w.gamma_r_visc;
   q[kWgGammaNSum] = w.gamma_n;
   q[kWgGammaSSum] = w.gamma_s_paper;
   q[kWgGammaSActSum] = w.gamma_s_actual;
@@ -170,6 +172,9 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kMuPlastic] = defined(eq6, fq.mu_plastic);
   q[kGammaPSum] = c.gamma_p;
   q[kWgGammaPSum] = w.gamma_p;
+  // the epsd models' rolling dashpot (appended after them)
+  q[kGammaRViscSum] = c.gamma_r_visc;
+  q[kWgGammaRViscSum] = w.gamma_r_visc;
   return out;
 }
 

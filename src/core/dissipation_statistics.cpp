@@ -47,7 +47,8 @@ const char* zero_before_added(const std::string& key) {
       {"rolling_limit_fraction", "sliding_fraction"}, {"roll_elastic", "elastic"},
       {"wg_gr_sum", "wg_gn_sum"}, {"wg_roll_spring_power", "wg_gn_sum"},
       {"cohesive_energy", "elastic"}, {"wg_cohesive_energy", "wg_elastic"},
-      {"mu_plastic", "mu_n"},          {"gp_sum", "gn_sum"},       {"wg_gp_sum", "wg_gn_sum"}};
+      {"mu_plastic", "mu_n"},          {"gp_sum", "gn_sum"},       {"wg_gp_sum", "wg_gn_sum"},
+      {"gr_visc_sum", "gn_sum"},      {"wg_gr_visc_sum", "wg_gn_sum"}};
   for (const auto& a : added)
     if (key == a.first) return a.second;
   return nullptr;

@@ -57,7 +57,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
     q.sliding_fraction = s.n_sliding / s.n_contacts;
   }
   if (s.n_sliding > 0.0) q.mean_gamma_s_paper_sliding = s.sum_gamma_s_paper / s.n_sliding;
-  q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp + s.sum_gamma_r + s.sum_gamma_p;
+  q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp + s.sum_gamma_r + s.sum_gamma_p + s.sum_gamma_r_visc;
   const double spring_work = s.sum_stick_power + s.sum_roll_spring_power;  // the incremental springs'
   q.total_dissipation_paper = s.sum_gamma_n + s.sum_gamma_s_paper;
 
@@ -95,7 +95,8 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
     q.mu_eq6_paper = q.mu_n + q.mu_s_paper;
     q.mu_eq6_actual = q.mu_n + q.mu_s_actual;
     q.mu_eq6_all = q.mu_n + q.mu_s_actual + q.mu_t_damp;
-    if (s.n_contacts > 0.0) q.mu_r = f * ((s.sum_gamma_r + s.sum_roll_spring_power) / s.n_contacts);
+    if (s.n_contacts > 0.0)
+      q.mu_r = f * ((s.sum_gamma_r + s.sum_roll_spring_power + s.sum_gamma_r_visc) / s.n_contacts);
     if (s.n_contacts > 0.0) q.mu_plastic = f * (s.sum_gamma_p / s.n_contacts);
   }
   q.status = st;

@@ -76,7 +76,7 @@ double SlopeSums::slope() const {
 }
 
 namespace {
-constexpr int kRates = 8, kTensor = 9, kSlopeFields = 5;
+constexpr int kRates = 9, kTensor = 9, kSlopeFields = 5;
 constexpr int kMom = MomentumSums::kSize;
 }  // namespace
 
@@ -99,6 +99,7 @@ void SecondStageSums::add_contact(const ContactRates& r, double y_i, const doubl
   rates_[5] += r.gamma_r;
   rates_[6] += r.roll_spring_power;
   rates_[7] += r.gamma_p;
+  rates_[8] += r.gamma_r_visc;
   const double y_j = y_i - delta[1];
   const StressWeights w = stress_weights(g_, fractions_, y_i, y_j);
   for (int a = 0; a < 3; ++a)
@@ -181,6 +182,7 @@ ContactSums SecondStageSums::contacts() const {
   c.gamma_r = rates_[5];
   c.roll_spring = rates_[6];
   c.gamma_p = rates_[7];
+  c.gamma_r_visc = rates_[8];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       c.slab_lf[a][b] = slab_lf_[3 * a + b];

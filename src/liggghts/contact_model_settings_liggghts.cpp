@@ -50,6 +50,8 @@ using Sjkr = CohesionModel<COHESION_SJKR>;
 using Sjkr2 = CohesionModel<COHESION_SJKR2>;
 using Cdt = RollingModel<ROLLING_CDT>;
 using Epsd2 = RollingModel<ROLLING_EPSD2>;
+using Epsd = RollingModel<ROLLING_EPSD>;
+using Epsd3 = RollingModel<ROLLING_EPSD3>;
 
 FRICTION_EXPOSE(HertzDamp, Hertz, bool, tangential_damping)
 FRICTION_EXPOSE(HertzLimit, Hertz, bool, limitForce)
@@ -90,6 +92,10 @@ FRICTION_EXPOSE(Sjkr2Reduce, Sjkr2, bool, tangentialReduce_)
 FRICTION_EXPOSE(CdtTorsion, Cdt, bool, torsion_torque)
 FRICTION_EXPOSE(Epsd2Torsion, Epsd2, bool, torsion_torque)
 FRICTION_EXPOSE(Epsd2HistoryOffset, Epsd2, int, history_offset)
+FRICTION_EXPOSE(EpsdTorsion, Epsd, bool, torsion_torque)
+FRICTION_EXPOSE(EpsdHistoryOffset, Epsd, int, history_offset)
+FRICTION_EXPOSE(Epsd3Torsion, Epsd3, bool, torsion_torque)
+FRICTION_EXPOSE(Epsd3HistoryOffset, Epsd3, int, history_offset)
 FRICTION_EXPOSE(SurfaceElastic, Surface, bool, elasticpotflag_)
 FRICTION_EXPOSE(SurfaceDissipated, Surface, bool, dissipatedflag_)
 
@@ -198,6 +204,18 @@ bool settings_of(const Epsd2& m, const ContactModelBase* cm, Out& o) {
   o.rolling_history_offset = m.*member(Epsd2HistoryOffset{});  // where it keeps its stored torque
   return true;
 }
+bool settings_of(const Epsd& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Epsd> list[] = {{"torsionTorque", member(EpsdTorsion{})}};
+  if (!read_settings(m, list, static_cast<ContactModelBase* Epsd::*>(nullptr), cm, "rolling", o)) return false;
+  o.rolling_history_offset = m.*member(EpsdHistoryOffset{});
+  return true;
+}
+bool settings_of(const Epsd3& m, const ContactModelBase* cm, Out& o) {
+  static const Setting<Epsd3> list[] = {{"torsionTorque", member(Epsd3Torsion{})}};
+  if (!read_settings(m, list, static_cast<ContactModelBase* Epsd3::*>(nullptr), cm, "rolling", o)) return false;
+  o.rolling_history_offset = m.*member(Epsd3HistoryOffset{});
+  return true;
+}
 
 // A model given by its base class: the settings of the model it is (by its
 // dynamic type), false (o.problem set) if it is none of `Models`.
@@ -250,11 +268,13 @@ struct Law {
   FRICTION_EXPOSE(Rolling_##N, Law_##N::CM, RollingModel<R>, rollingModel)
 
 // every normal x tangential model read, with each cohesion (no cohesion X, sjkr S, sjkr2 Z) and rolling
-// model (none O, cdt C, epsd2 E)
+// model (none O, cdt C, epsd2 E, epsd D, epsd3 F)
 #define FRICTION_LAWS_WITH(N, M, T, CN, COH)        \
   FRICTION_LAW(N##CN##O, M, T, COH, ROLLING_OFF)   \
   FRICTION_LAW(N##CN##C, M, T, COH, ROLLING_CDT)   \
-  FRICTION_LAW(N##CN##E, M, T, COH, ROLLING_EPSD2)
+  FRICTION_LAW(N##CN##E, M, T, COH, ROLLING_EPSD2) \
+  FRICTION_LAW(N##CN##D, M, T, COH, ROLLING_EPSD)  \
+  FRICTION_LAW(N##CN##F, M, T, COH, ROLLING_EPSD3)
 #define FRICTION_LAWS_OF(N, M, T)                 \
   FRICTION_LAWS_WITH(N, M, T, X, COHESION_OFF)   \
   FRICTION_LAWS_WITH(N, M, T, S, COHESION_SJKR)  \
@@ -292,7 +312,7 @@ Out settings_of_models(const ContactModelBase& cm, bool is_wall, const NormalMod
   const ContactModelBase* base = &cm;
   const bool rolling_read =
       rolling && typeid(*rolling) == typeid(RollingModel<ROLLING_OFF>) ? true
-                                                                        : settings_of_any<Cdt, Epsd2>(rolling, base, "rolling", o);
+                                                                        : settings_of_any<Cdt, Epsd2, Epsd, Epsd3>(rolling, base, "rolling", o);
   const bool cohesion_read =
       cohesion && typeid(*cohesion) == typeid(CohesionModel<COHESION_OFF>) ? true
                                                                            : settings_of_any<Sjkr, Sjkr2>(cohesion, base, "cohesion", o);
@@ -329,7 +349,7 @@ Object* as_law(Impl* impl) {
   if (auto* w = as_law<LIGGGHTS::Walls::IGranularWall, Law_##N::Wall>(impl))                                \
     return settings_of_model<Law_##N::CM, Normal_##N, Tangential_##N, Cohesion_##N, Surface_##N, Rolling_##N>( \
         w->*member(WallModel_##N{}), true);
-#define FRICTION_TRY_WITH(TRY, N) TRY(N##O) TRY(N##C) TRY(N##E)
+#define FRICTION_TRY_WITH(TRY, N) TRY(N##O) TRY(N##C) TRY(N##E) TRY(N##D) TRY(N##F)
 #define FRICTION_TRY_ALL(TRY, N) FRICTION_TRY_WITH(TRY, N##X) FRICTION_TRY_WITH(TRY, N##S) FRICTION_TRY_WITH(TRY, N##Z)
 #define FRICTION_TRY_EVERY(TRY)                                                                              \
   FRICTION_TRY_ALL(TRY, HzH) FRICTION_TRY_ALL(TRY, HzN) FRICTION_TRY_ALL(TRY, HsH) FRICTION_TRY_ALL(TRY, HsN) \

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "domain.h"
 #include "fix.h"
 #include "fix_gravity.h"
 #include "fix_mesh_surface.h"
@@ -50,7 +51,7 @@ const ModelKind kKinds[] = {
 };
 const std::string kSupportedWallLaws =
     "model hertz | hertz/stiffness | hooke | hooke/stiffness | hooke/hysteresis, tangential history | no_history, "
-    "cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd2, surface default";
+    "cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd | epsd2 | epsd3, surface default";
 const std::string kSupportedLaws = "supported: pair_style gran " + kSupportedWallLaws;
 
 // The model of kind k that a pair style or a fix wall/gran uses (their contact_match).
@@ -141,7 +142,7 @@ std::string history_layout_of(const friction::ContactLaw& law, const friction_li
 // property/global entries the pair style (or a wall) reads; fail(msg) names a missing one.
 template <class Fail>
 std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, int nt, const friction::ContactLaw& law,
-                                                 const Fail& fail) {
+                                                 const Fail& fail, bool domain_2d) {
   std::vector<friction::ContactLaw> params(nt * nt, law);
   const bool stiffness = friction::stiffness_law(law.normal);
   const std::string model = std::string("model ") + friction::normal_law_name(law.normal);
@@ -157,6 +158,12 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
   FixPropertyGlobal* mu_r = law.rolling == friction::RollingLaw::kOff
                                 ? nullptr
                                 : find("coefficientRollingFriction", "peratomtypepair", nt, nt);
+  // the epsd models' dashpot and epsd3's stiffness factor
+  const bool dashpot = law.rolling == friction::RollingLaw::kEpsd || law.rolling == friction::RollingLaw::kEpsd3;
+  FixPropertyGlobal* roll_visc = dashpot ? find("coefficientRollingViscousDamping", "peratomtypepair", nt, nt) : nullptr;
+  const double roll_stiffness = law.rolling == friction::RollingLaw::kEpsd3
+                                    ? find("rollingStiffness", "scalar", 0, 0)->compute_scalar()
+                                    : 0.0;
   FixPropertyGlobal* pair_props[4] = {nullptr, nullptr, nullptr, nullptr};  // kn kt gamman gammat
   FixPropertyGlobal *youngs = nullptr, *poisson = nullptr, *restitution = nullptr;
   double char_vel = 0.0;
@@ -182,6 +189,9 @@ std::vector<friction::ContactLaw> type_pair_laws(Modify* modify, Force* force, i
       friction::ContactLaw& p = params[a * nt + b];
       p.mu = mu->compute_array(a, b);
       p.mu_r = mu_r ? mu_r->compute_array(a, b) : 0.0;
+      p.roll_visc = roll_visc ? roll_visc->compute_array(a, b) : 0.0;
+      p.roll_stiffness = roll_stiffness;
+      p.roll_inertia_factor = domain_2d ? 1.5 : 1.4;
       p.cohesion_k = cohesion ? cohesion->compute_array(a, b) : 0.0;
       if (hysteresis[0]) {
         p.k2max_ratio = hysteresis[0]->compute_array(a, b);
@@ -290,7 +300,7 @@ DissipationSeam::Law LiggghtsDissipationSeam::init_contact_law(const friction::D
          ": frozen grains and rigid bodies change the contact law's effective mass; not supported");
   }
   ntypes_ = atom->ntypes;
-  params_ = type_pair_laws(modify, force, ntypes_, law, fail);
+  params_ = type_pair_laws(modify, force, ntypes_, law, fail, domain->dimension == 2);
   // for the time-step advice: the stiffest type pair, largest k_n (stiffness laws) or Y* (hertz, hooke)
   const bool stiffness = friction::stiffness_law(law.normal);
   out.stiffest_pair.law = law.normal;
@@ -391,7 +401,7 @@ void LiggghtsDissipationSeam::find_gran_walls(const friction::DissipationArgs& a
       }
       if (why.empty()) {
         w.kernel = friction::wall_contact_kernel(wall_law);
-        w.params = type_pair_laws(modify, force, atom->ntypes, wall_law, m.fail);
+        w.params = type_pair_laws(modify, force, atom->ntypes, wall_law, m.fail, domain->dimension == 2);
         w.elastic_factor = friction::elastic_energy_factor(law.law.normal);
         const std::string layout_problem = history_layout_of(law.law, settings, &w.history);
         if (!layout_problem.empty()) why = layout_problem;

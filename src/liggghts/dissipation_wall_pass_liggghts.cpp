@@ -80,6 +80,7 @@ void add_contact(const friction::WallContactInput& in, friction::WallContactKern
   out.stick += r.sticking_spring_power;
   out.gamma_r += r.gamma_r;
   out.gamma_p += r.gamma_p;
+  out.gamma_r_visc += r.gamma_r_visc;
   out.roll_spring += r.roll_spring_power;
   out.power_in += friction::wall_power_input(c, in.v_wall);
   double f[3];

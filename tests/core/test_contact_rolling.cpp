@@ -42,15 +42,16 @@ ContactLaw law(RollingLaw rolling) {
 }  // namespace
 
 TEST(RollingModels, Names) {
-  for (RollingLaw l : {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2}) {
+  for (RollingLaw l : {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2, RollingLaw::kEpsd, RollingLaw::kEpsd3}) {
     RollingLaw back = RollingLaw::kOff;
     ASSERT_TRUE(rolling_law_from_name(rolling_law_name(l), &back));
     EXPECT_EQ(back, l);
   }
   RollingLaw none;
-  EXPECT_FALSE(rolling_law_from_name("epsd", &none));  // not modelled: refused by name
-  EXPECT_FALSE(rolling_law_from_name("epsd3", &none));
+  EXPECT_FALSE(rolling_law_from_name("luding", &none));  // not modelled: refused by name
   EXPECT_EQ(rolling_history_values(RollingLaw::kEpsd2), 3);
+  EXPECT_EQ(rolling_history_values(RollingLaw::kEpsd), 3);
+  EXPECT_EQ(rolling_history_values(RollingLaw::kEpsd3), 3);
   EXPECT_EQ(rolling_history_values(RollingLaw::kCdt), 0);
 }
 
@@ -113,10 +114,54 @@ TEST(RollingModels, Epsd2IsItsStoredTorqueCappedAtMuRFnReff) {
   EXPECT_NEAR(norm(c.roll.t), t_max, 1e-15 * t_max);
 }
 
+TEST(RollingModels, EpsdIsItsSpringPlusADashpotBelowTheCap) {
+  // epsd: kr = 2.25 kn mu_r^2 reff^2, the dashpot visc 2 sqrt(I_r kr) w_t with
+  // I_r = 1.4 (m r^2)(m r^2) / (2 m r^2), w_t the relative spin without its
+  // part along en; epsd3 the same with its own stiffness factor
+  ContactInput in = spinning_pair();
+  for (RollingLaw rl : {RollingLaw::kEpsd, RollingLaw::kEpsd3}) {
+    ContactLaw p = law(rl);
+    p.roll_visc = 0.4;
+    p.roll_stiffness = 1.7;
+    const ContactForcePass free = contact_force_pass(in, p);
+    const double reff = 0.25e-3, t_max = 0.1 * std::fabs(free.fn) * reff;
+    const double kr = (rl == RollingLaw::kEpsd ? 2.25 : 1.7) * free.kn * 0.1 * 0.1 * reff * reff;
+    const double mr2 = 1.3e-6 * 0.0005 * 0.0005, inertia = 1.4 * mr2 * mr2 / (2 * mr2);
+    const double r_coef = 0.4 * 2 * std::sqrt(inertia * kr);
+    in.roll_history[1] = 0.3 * t_max;
+    in.roll_history[2] = -0.4 * t_max;
+    ContactForcePass c = contact_force_pass(in, p);
+    EXPECT_FALSE(c.roll.at_limit);
+    EXPECT_NEAR(c.roll.kr, kr, 1e-15 * kr);
+    const double w_t[3] = {0.0, 30.0, -30.0};  // w_i - w_j = (-5, 30, -30) without its x (normal) part
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(c.roll.t_damp[k], r_coef * w_t[k], 1e-14 * r_coef * 30.0) << k;
+      EXPECT_NEAR(c.roll.t[k], in.roll_history[k] + r_coef * w_t[k], 1e-14 * (t_max + r_coef * 30.0)) << k;
+    }
+    ContactRates r = rates_at_force_pass(in, c);
+    const double w[3] = {-5.0, 30.0, -30.0};
+    EXPECT_NEAR(r.gamma_r_visc, r_coef * (30.0 * 30.0 + 30.0 * 30.0), 1e-13 * r.gamma_r_visc);  // >= 0
+    EXPECT_NEAR(r.roll_spring_power, in.roll_history[1] * w[1] + in.roll_history[2] * w[2],
+                1e-13 * t_max * 60.0);
+    EXPECT_EQ(r.gamma_r, 0.0);
+    EXPECT_NEAR(rolling_spring_energy(c.roll), 0.25 * t_max * t_max / (2 * kr), 1e-14 * t_max * t_max / kr);
+    // at the cap: the spring alone, all dissipated
+    in.roll_history[1] = 0.6 * t_max;
+    in.roll_history[2] = -0.8 * t_max;
+    c = contact_force_pass(in, p);
+    EXPECT_TRUE(c.roll.at_limit);
+    EXPECT_EQ(c.roll.t_damp[1], 0.0);
+    r = rates_at_force_pass(in, c);
+    EXPECT_EQ(r.gamma_r_visc, 0.0);
+    EXPECT_DOUBLE_EQ(r.gamma_r, dot(c.roll.t, w));
+    in.roll_history[1] = in.roll_history[2] = 0.0;
+  }
+}
+
 TEST(RollingModels, ContactTorquesConserveAngularMomentum) {
   // About the origin: x_i x F + x_j x (-F) + torque_i + torque_j = 0 for the
   // tangential force (levers cri + crj = r) and the rolling torque (-t + t).
-  for (RollingLaw rl : {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2}) {
+  for (RollingLaw rl : {RollingLaw::kOff, RollingLaw::kCdt, RollingLaw::kEpsd2, RollingLaw::kEpsd}) {
     ContactInput in = spinning_pair();
     in.delta[0] = 0.00097;  // an oblique contact, 9.6 um overlap
     in.delta[1] = 0.0002;

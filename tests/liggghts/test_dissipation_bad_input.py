@@ -40,20 +40,20 @@ fix p15 all property/global minSeparationDistanceRatio scalar 1.01
 fix p16 all property/global maxSeparationDistanceRatio scalar 1.1
 fix p17 all property/global surfaceEnergy peratomtypepair 1 0.1
 fix p18 all property/global coefficientYieldRatio peratomtype 0.5
+fix p19 all property/global coeffRollingStiffness peratomtypepair 1 0.5
 """
 SUPPORTED = "supported: pair_style gran model hertz | hertz/stiffness | hooke | hooke/stiffness | hooke/hysteresis, " \
-            "tangential history | no_history, cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd2, surface default"
-# (rolling_friction cdt and epsd2 are modelled since issue 26: tests/liggghts/test_rolling_sphere.py;
+            "tangential history | no_history, cohesion off | sjkr | sjkr2, rolling_friction off | cdt | epsd | epsd2 | epsd3, surface default"
+# (rolling_friction cdt, epsd, epsd2 and epsd3 are modelled since issue 26: tests/liggghts/test_rolling_sphere.py;
 # cohesion sjkr and sjkr2 too: tests/liggghts/test_cohesion.py)
 REFUSED = [
     ("hertz tangential history cohesion easo/capillary/viscous", "cohesion easo/capillary/viscous"),
     ("hooke tangential no_history cohesion washino/capillary/viscous", "cohesion washino/capillary/viscous"),
-    ("hertz tangential history rolling_friction epsd", "rolling_friction epsd"),
-    ("hooke tangential no_history rolling_friction epsd", "rolling_friction epsd"),
+    ("hertz tangential history rolling_friction luding", "rolling_friction luding"),
     ("hertz tangential history surface multicontact", "surface multicontact"),
     ("thornton_ning tangential history", "model thornton_ning"),
-    ("hertz tangential history cohesion easo/capillary/viscous rolling_friction epsd",
-     "cohesion easo/capillary/viscous, rolling_friction epsd"),
+    ("hertz tangential history cohesion easo/capillary/viscous rolling_friction luding",
+     "cohesion easo/capillary/viscous, rolling_friction luding"),
 ]
 nopair = base.replace("pair_style gran model hertz/stiffness tangential history tangential_damping off\npair_coeff * *\n", "")
 # multicontact needs its fix (as in LIGGGHTS' hydrogel_multicontact tutorial)

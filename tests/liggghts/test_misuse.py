@@ -118,14 +118,15 @@ if checks.check(r.returncode == 0 and "not counted" not in r.output,
                  abs(end["wg_fy"] / end["fyrow"] - 1) < 1e-12,
                  f"fix wall/gran: the {end['nrow']:.0f} grains on the wall counted (wg_nc {end['wg_nc']}), their wall "
                  f"force {end['wg_fy']!r} = LIGGGHTS' {end['fyrow']!r}")
-# (cohesion sjkr, counted since issue 26, was the example here; rolling_friction epsd is not modelled)
+# (cohesion sjkr, counted since issue 26, was the example here; rolling_friction luding is not modelled)
 roll = ("fix m6 all property/global coefficientRollingFriction peratomtypepair 1 0.1\n"
         "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 1 0.1\n"
-        "fix wg all wall/gran model hertz/stiffness tangential history rolling_friction epsd primitive type 1 "
+        "fix m8 all property/global coeffRollingStiffness peratomtypepair 1 0.5\n"
+        "fix wg all wall/gran model hertz/stiffness tangential history rolling_friction luding primitive type 1 "
         "yplane -0.0009\n")
 r = run(roll + "compute d flow dissipation wall walls")
-ok, lines = has(r, "WARNING", "compute dissipation", "fix wg (wall/gran", "not counted", "rolling_friction epsd")
-checks.check(r.returncode == 0 and ok, f"fix wall/gran with rolling_friction epsd: WARNING naming it and its law ({lines})")
+ok, lines = has(r, "WARNING", "compute dissipation", "fix wg (wall/gran", "not counted", "rolling_friction luding")
+checks.check(r.returncode == 0 and ok, f"fix wall/gran with rolling_friction luding: WARNING naming it and its law ({lines})")
 
 # 7. no sample yet: NaN and a WARNING, not zeros (before: mu, Z, phi read 0 and
 # variables built on them died with "Divide by 0")

@@ -3,7 +3,7 @@ form, with compute dissipation counting the wall contact.
 
     test_rolling_sphere.py MODEL WALL
 
-MODEL: cdt or epsd2 (`rolling_friction MODEL` of a `fix wall/gran model hertz
+MODEL: cdt, epsd, epsd2 or epsd3 (`rolling_friction MODEL` of a `fix wall/gran model hertz
 tangential history` floor, coefficientRollingFriction MU_R); WALL: primitive
 (a zplane) or mesh (a plate of two triangles).
 
@@ -38,6 +38,10 @@ import sys
 import harness
 
 MODEL, WALL = sys.argv[1], sys.argv[2]
+# epsd, epsd3: a rolling dashpot below the cap (rolling one way, the spring sits at the cap: no dashpot then)
+DASHPOT = ("fix m6 all property/global coefficientRollingViscousDamping peratomtypepair 2 0.3 0.3 0.3 0.3\n"
+           if MODEL in ("epsd", "epsd3") else "") + \
+    ("fix m7 all property/global rollingStiffness scalar 1.5\n" if MODEL == "epsd3" else "")
 R, RHO, G, MU_R, V0, DT = 0.0005, 2500.0, 9.81, 0.3, 0.03, 2e-7
 MASS = RHO * 4.0 / 3.0 * math.pi * R ** 3
 # 4 ms to settle (the normal contact's period is ~0.1 ms); 5 ms to roll (the slip V0 falls at (2 mu - mu_r / 0.4) g,
@@ -84,7 +88,7 @@ fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
 fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
 fix m5 all property/global coefficientRollingFriction peratomtypepair 2 {MU_R!r} {MU_R!r} {MU_R!r} {MU_R!r}
-pair_style gran model hertz tangential history rolling_friction {MODEL}
+{DASHPOT}pair_style gran model hertz tangential history rolling_friction {MODEL}
 pair_coeff * *
 timestep {DT!r}
 neighbor 0.0002 bin

@@ -8,7 +8,9 @@ OPTIONS: +-separated, for the pair style and every wall: hysteresis (model
 hooke/hysteresis instead of hertz, k2Max = 5 kn, kc = 0.2 kn, phi_f 0.05: the
 plastic loss gp_sum + wg_gp_sum, in diss, must be > 5 % of the energy
 supplied), a cohesion model (sjkr, sjkr2), a rolling-resistance model (cdt,
-epsd2), e.g. sjkr+cdt or hysteresis+sjkr+epsd2:
+epsd, epsd2, epsd3; epsd and epsd3 with coefficientRollingViscousDamping 0.5,
+epsd3 with rollingStiffness 2: their dashpot, gr_visc_sum + wg_gr_visc_sum,
+must take > 0.2 % of the energy), e.g. sjkr+cdt or hysteresis+sjkr+epsd2:
 `rolling_friction ROLLING` with coefficientRollingFriction 0.1 (the mix of
 LIGGGHTS-style scripts: hertz, history, epsd2, wall/gran walls; or sjkr +
 cdt); then the rolling torques' work (gr_sum in diss, roll_spring_power,
@@ -56,8 +58,8 @@ OPTIONS = sys.argv[2] if len(sys.argv) > 2 else ""
 PARTS = OPTIONS.split("+") if OPTIONS else []
 HYSTERESIS = "hysteresis" in PARTS  # model hooke/hysteresis instead of hertz
 COHESION = next((p for p in PARTS if p in ("sjkr", "sjkr2")), "")
-ROLLING = next((p for p in PARTS if p in ("cdt", "epsd2")), "")
-if set(PARTS) - {"hysteresis", "sjkr", "sjkr2", "cdt", "epsd2"}:
+ROLLING = next((p for p in PARTS if p in ("cdt", "epsd", "epsd2", "epsd3")), "")
+if set(PARTS) - {"hysteresis", "sjkr", "sjkr2", "cdt", "epsd", "epsd2", "epsd3"}:
     sys.exit(f"test_tutorial_walls: unknown option in {OPTIONS}")
 MODEL = "hooke/hysteresis" if HYSTERESIS else "hertz"
 # hooke/hysteresis's coefficients: k2Max = 5 kn, kc = 0.2 kn, phi_f 0.05 (and hooke's characteristic velocity)
@@ -167,13 +169,15 @@ thermo_style	custom step v_ekin c_diss[{last_elastic}] c_diss[{last_wg_elastic}]
 		c_diss[{stick_power}] c_diss[{wg_diss}] c_diss[{wg_stick_power}] c_diss[{wg_power_in}] &
 		c_diss[{samples}] f_pgavg c_diss[{nc}] c_diss[{wg_nc}] c_diss[{wg_gs_act_sum}] c_diss[{wg_sliding_fraction}] &
 		c_diss[{roll_spring_power}] c_diss[{wg_roll_spring_power}] c_diss[{gr_sum}] c_diss[{wg_gr_sum}] &
-		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}] c_diss[{gp_sum}] c_diss[{wg_gp_sum}]
+		c_diss[{last_cohesive_energy}] c_diss[{last_wg_cohesive_energy}] c_diss[{gp_sum}] c_diss[{wg_gp_sum}] &
+		c_diss[{gr_visc_sum}] c_diss[{wg_gr_visc_sum}]
 thermo_modify	format float %.17g
 run		0
 """
 LAST = ["step", "ekin", "last_elastic", "last_wg_elastic", "diss", "stick_power", "wg_diss", "wg_stick_power",
         "wg_power_in", "samples", "pgavg", "nc", "wg_nc", "wg_gs_act_sum", "wg_sliding_fraction", "roll_spring_power",
-        "wg_roll_spring_power", "gr_sum", "wg_gr_sum", "last_cohesive_energy", "last_wg_cohesive_energy", "gp_sum", "wg_gp_sum"]
+        "wg_roll_spring_power", "gr_sum", "wg_gr_sum", "last_cohesive_energy", "last_wg_cohesive_energy", "gp_sum", "wg_gp_sum",
+        "gr_visc_sum", "wg_gr_visc_sum"]
 for key in set(LAST) - {"step", "ekin", "pgavg"}:
     WINDOW = WINDOW.replace("{" + key + "}", str(harness.diss(key)))
 NWIN = 3000
@@ -216,6 +220,11 @@ for np in (1, 2):
                         if ROLLING else "")
     if COHESION:
         rolling_material += f"fix\t\tm6 all property/global cohesionEnergyDensity peratomtypepair 2 {' '.join([repr(COHESION_K)] * 4)}\n"
+    if ROLLING in ("epsd", "epsd3"):  # the rolling dashpot's coefficient; epsd3's stiffness factor
+        rolling_material += "fix\t\tm7 all property/global coefficientRollingViscousDamping peratomtypepair 2 " \
+                            "0.5 0.5 0.5 0.5\n"
+    if ROLLING == "epsd3":
+        rolling_material += "fix\t\tm8 all property/global rollingStiffness scalar 2.0\n"
     if HYSTERESIS:
         rolling_material += HYSTERESIS_MATERIAL
     script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material)
@@ -233,7 +242,9 @@ for np in (1, 2):
     walls_in = end["wg_power_in"] * samples * DT
     pair_work = (end["diss"] + end["stick_power"] + end["roll_spring_power"]) * samples * DT
     wall_work = (end["wg_diss"] + end["wg_stick_power"] + end["wg_roll_spring_power"]) * samples * DT
-    rolling = (end["gr_sum"] + end["roll_spring_power"] + end["wg_gr_sum"] + end["wg_roll_spring_power"]) * samples * DT
+    dashpot = (end["gr_visc_sum"] + end["wg_gr_visc_sum"]) * samples * DT
+    rolling = (end["gr_sum"] + end["roll_spring_power"] + end["wg_gr_sum"] + end["wg_roll_spring_power"] +
+               end["gr_visc_sum"] + end["wg_gr_visc_sum"]) * samples * DT
     d_kin = end["ekin"] - first["ekin"][0]
     d_el = (end["last_elastic"] - first["last_elastic"][1]) + (end["last_wg_elastic"] - first["last_wg_elastic"][1])
     supplied = gravity + walls_in
@@ -258,6 +269,11 @@ for np in (1, 2):
                                                 f"{rolling / supplied:.0%} of the work (> 5 %)")
     else:
         checks.check(rolling == 0.0, f"{NAME}, {np} ranks: no rolling work without a rolling model")
+    if ROLLING in ("epsd", "epsd3"):
+        checks.check(dashpot > 0.002 * supplied, f"{NAME}, {np} ranks: the rolling dashpot (gr_visc_sum, "
+                                                 f"wg_gr_visc_sum) takes {dashpot / supplied:.2%} of the energy")
+    else:
+        checks.check(dashpot == 0.0, f"{NAME}, {np} ranks: no rolling dashpot without epsd or epsd3")
     if HYSTERESIS:
         checks.check(plastic > 0.05 * supplied, f"{NAME}, {np} ranks: the plastic loss (gp_sum, wg_gp_sum) is "
                                                 f"{plastic / supplied:.0%} of the energy supplied (> 5 %)")

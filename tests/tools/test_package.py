@@ -51,7 +51,11 @@ TEXT = (".md", ".py", ".sh", ".txt", ".lmp", ".def", ".h", ".cpp", ".csv")
 SKIP = {"build", "runs", ".git", "__pycache__", "sweep-state"}
 FIXTURES = {"tests/tools/test_doc_blocks.py", "tests/tools/test_package.py"}  # fixture paths, this test's patterns
 stale, bad_commands = [], []
-cli = {"sweep", "table", "state", "figures", "columns", "profiles", "tutorials"}
+# the commands, from the package's own parser (one list)
+from friction import cli as _cli  # noqa: E402
+cli = set(next(a for a in _cli.parser()._actions if a.__class__.__name__ == "_SubParsersAction").choices)
+check({"sweep", "table", "state", "figures", "columns", "profiles", "tutorials", "rolling"} <= cli,
+      f"the parser's commands ({sorted(cli)})")
 sweep_what = {"run", "slurm", "table", "presets", "datasets"}
 for d, dirs, files in os.walk(ROOT):
     dirs[:] = [x for x in dirs if x not in SKIP and not x.startswith("build")]
