@@ -74,11 +74,11 @@ inline RollingTorque cdt_rolling_torque(const double wr[3], const double en[3], 
 // after a rescale) and the limit is detected as |t| >= mu_r |Fn| reff (1 - eps),
 // as tangential history's sliding (contact_tangential.h, kSlidingEps).
 // fn: the normal model's Fn (sidata.Fn, damping included); kt: its kt.
-inline RollingTorque epsd2_rolling_torque(const double history[3], double reff, double fn, double kt, double mu_r,
-                                          double limit_eps) {
-  RollingTorque out;
+// The stored spring torque `history` into out.t, capped at mu_r |fn| reff,
+// and whether it is at the cap (the epsd models').
+inline void capped_spring_torque(const double history[3], double reff, double fn, double mu_r, double limit_eps,
+                                 RollingTorque& out) {
   for (int k = 0; k < 3; ++k) out.t[k] = history[k];
-  out.kr = kt * reff * reff;
   const double t_mag = std::sqrt(history[0] * history[0] + history[1] * history[1] + history[2] * history[2]);
   const double t_max = std::fabs(fn) * reff * mu_r;
   out.at_limit = t_mag > 0.0 && t_mag >= t_max * (1.0 - limit_eps);
@@ -86,6 +86,12 @@ inline RollingTorque epsd2_rolling_torque(const double history[3], double reff, 
     const double factor = t_max / t_mag;
     for (int k = 0; k < 3; ++k) out.t[k] *= factor;
   }
+}
+inline RollingTorque epsd2_rolling_torque(const double history[3], double reff, double fn, double kt, double mu_r,
+                                          double limit_eps) {
+  RollingTorque out;
+  out.kr = kt * reff * reff;
+  capped_spring_torque(history, reff, fn, mu_r, limit_eps, out);
   return out;
 }
 
@@ -104,15 +110,8 @@ inline RollingTorque epsd_rolling_torque(const double history[3], const double w
                                          double fn, double kn, double mu_r, double kr_factor, double visc,
                                          double r_inertia, bool torsion_torque, double limit_eps) {
   RollingTorque out;
-  for (int k = 0; k < 3; ++k) out.t[k] = history[k];
   out.kr = kr_factor * kn * mu_r * mu_r * reff * reff;
-  const double t_mag = std::sqrt(history[0] * history[0] + history[1] * history[1] + history[2] * history[2]);
-  const double t_max = std::fabs(fn) * reff * mu_r;
-  out.at_limit = t_mag > 0.0 && t_mag >= t_max * (1.0 - limit_eps);
-  if (t_mag > t_max) {
-    const double factor = t_max / t_mag;
-    for (int k = 0; k < 3; ++k) out.t[k] *= factor;
-  }
+  capped_spring_torque(history, reff, fn, mu_r, limit_eps, out);
   if (out.at_limit) return out;  // no dashpot at full mobilisation
   double wr_tot[3] = {wr[0], wr[1], wr[2]};
   if (!torsion_torque) {
