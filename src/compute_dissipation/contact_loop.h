@@ -26,6 +26,7 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
   const int nlocal = atom->nlocal;
   friction::ContactInput in;
   friction::ContactForces forces;
+  const bool shear = layout.shear >= 0, roll = layout.roll >= 0, normal = layout.normal >= 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
@@ -46,15 +47,17 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
       in.delta[0] = dx;
       in.delta[1] = dy;
       in.delta[2] = dz;
+      const double* h = allhist ? allhist + stride * jj : nullptr;  // this pair's history
       for (int k = 0; k < 3; ++k) {
         in.v_i[k] = v[i][k];
         in.v_j[k] = v[j][k];
         in.omega_i[k] = omega[i][k];
         in.omega_j[k] = omega[j][k];
-        in.shear[k] = allhist && layout.shear >= 0 ? allhist[stride * jj + layout.shear + k] : 0.0;
-        in.roll_history[k] = allhist && layout.roll >= 0 ? allhist[stride * jj + layout.roll + k] : 0.0;
+        in.shear[k] = h && shear ? h[layout.shear + k] : 0.0;
       }
-      in.normal_history = allhist && layout.normal >= 0 ? allhist[stride * jj + layout.normal] : 0.0;
+      if (roll)  // (otherwise the input's zeros)
+        for (int k = 0; k < 3; ++k) in.roll_history[k] = h ? h[layout.roll + k] : 0.0;
+      if (normal) in.normal_history = h ? h[layout.normal] : 0.0;
       in.radi = radi;
       in.radj = radius[j];
       in.mi = rmass[i];

@@ -105,6 +105,7 @@ inline void law_forces(ContactForcePass& out, const double shear[3], double norm
 // contact_rolling.h), computed by the caller only for them.
 inline void rolling_forces(ContactForcePass& out, const double wr[3], const double history[3], double reff,
                            double r_inertia, const ContactLaw& p, double limit_eps) {
+  out.has_roll = p.rolling != RollingLaw::kOff;
   switch (p.rolling) {
     case RollingLaw::kOff: out.roll = RollingTorque(); return;
     case RollingLaw::kCdt:
@@ -142,7 +143,7 @@ inline double wall_rolling_inertia(const WallContactInput& in, const ContactLaw&
 
 // The kernel of one combination of models. The law is a template argument,
 // so each instantiation has no law test in its arithmetic.
-template <NormalLaw N, TangentialLaw T>
+template <NormalLaw N, TangentialLaw T, bool X>
 ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps) {
   ContactForcePass out;
   // pair_gran_base.h
@@ -169,18 +170,19 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
 
   // the cohesion, normal and tangential models
   const double reff = in.radi * in.radj / (in.radi + in.radj);
-  cohesion_forces(out, r, in.radi, in.radj, p);
+  if constexpr (X) cohesion_forces(out, r, in.radi, in.radj, p);
   law_forces<N, T>(out, in.shear, in.normal_history, reff, meff, p, sliding_eps);
-  // the rolling model sees the spins' difference
-  const double w_rel[3] = {in.omega_i[0] - in.omega_j[0], in.omega_i[1] - in.omega_j[1],
-                           in.omega_i[2] - in.omega_j[2]};
-  rolling_forces(out, w_rel, in.roll_history, reff, pair_rolling_inertia(in, p), p, sliding_eps);
+  if constexpr (X) {  // the rolling model sees the spins' difference
+    const double w_rel[3] = {in.omega_i[0] - in.omega_j[0], in.omega_i[1] - in.omega_j[1],
+                             in.omega_i[2] - in.omega_j[2]};
+    rolling_forces(out, w_rel, in.roll_history, reff, pair_rolling_inertia(in, p), p, sliding_eps);
+  }
   return out;
 }
 
 // The wall kernel: fix_wall_gran_base.h (Granular::compute_force) and the wall
 // branches of surface_model_default.h and the normal models.
-template <NormalLaw N, TangentialLaw T>
+template <NormalLaw N, TangentialLaw T, bool X>
 ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLaw& p, double sliding_eps) {
   ContactForcePass out;
   if (!(in.overlap >= 0.0)) return out;  // the wall's intersectflag: distance - radius <= 0
@@ -200,57 +202,65 @@ ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLa
 
   // the wall branches of the models: reff = radi, meff = the grain's mass;
   // the rolling model sees the surface model's wr
-  cohesion_forces(out, r, in.radi, -1.0, p);
+  if constexpr (X) cohesion_forces(out, r, in.radi, -1.0, p);
   law_forces<N, T>(out, in.shear, in.normal_history, in.radi, in.mi, p, sliding_eps);
-  rolling_forces(out, wr, in.roll_history, in.radi, wall_rolling_inertia(in, p), p, sliding_eps);
+  if constexpr (X) rolling_forces(out, wr, in.roll_history, in.radi, wall_rolling_inertia(in, p), p, sliding_eps);
   return out;
 }
 
-#define FRICTION_KERNELS_OF(N)                                                                             \
-  template ContactForcePass law_force_pass<N, TangentialLaw::kHistory>(const ContactInput&, const ContactLaw&,      \
-                                                                       double);                                    \
-  template ContactForcePass law_force_pass<N, TangentialLaw::kNoHistory>(const ContactInput&, const ContactLaw&,    \
-                                                                         double);                                  \
-  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kHistory>(const WallContactInput&,               \
-                                                                            const ContactLaw&, double);            \
-  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kNoHistory>(const WallContactInput&,             \
-                                                                              const ContactLaw&, double);
+#define FRICTION_KERNELS_WITH(N, X)                                                                            \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kHistory, X>(const ContactInput&, const ContactLaw&,  \
+                                                                          double);                                 \
+  template ContactForcePass law_force_pass<N, TangentialLaw::kNoHistory, X>(const ContactInput&, const ContactLaw&,\
+                                                                            double);                               \
+  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kHistory, X>(const WallContactInput&,           \
+                                                                               const ContactLaw&, double);        \
+  template ContactForcePass wall_law_force_pass<N, TangentialLaw::kNoHistory, X>(const WallContactInput&,         \
+                                                                                 const ContactLaw&, double);
+#define FRICTION_KERNELS_OF(N) FRICTION_KERNELS_WITH(N, true) FRICTION_KERNELS_WITH(N, false)
 FRICTION_KERNELS_OF(NormalLaw::kHertzStiffness)
 FRICTION_KERNELS_OF(NormalLaw::kHertz)
 FRICTION_KERNELS_OF(NormalLaw::kHooke)
 FRICTION_KERNELS_OF(NormalLaw::kHookeStiffness)
 FRICTION_KERNELS_OF(NormalLaw::kHookeHysteresis)
 #undef FRICTION_KERNELS_OF
+#undef FRICTION_KERNELS_WITH
 
 namespace {
 // The kernels of the sphere-sphere and of the wall contact, by models.
 struct PairKernels {
   using Type = ContactKernel;
-  template <NormalLaw N, TangentialLaw T>
-  static Type of() { return &law_force_pass<N, T>; }
+  template <NormalLaw N, TangentialLaw T, bool X>
+  static Type of() { return &law_force_pass<N, T, X>; }
 };
 struct WallKernels {
   using Type = WallContactKernel;
-  template <NormalLaw N, TangentialLaw T>
-  static Type of() { return &wall_law_force_pass<N, T>; }
+  template <NormalLaw N, TangentialLaw T, bool X>
+  static Type of() { return &wall_law_force_pass<N, T, X>; }
 };
 
+// with the cohesion and rolling models (X) only if the law has one
+template <class K, NormalLaw N, TangentialLaw T>
+typename K::Type kernel_of(bool extras) {
+  return extras ? K::template of<N, T, true>() : K::template of<N, T, false>();
+}
 template <class K, NormalLaw N>
-typename K::Type kernel_of(TangentialLaw t) {
-  return t == TangentialLaw::kHistory ? K::template of<N, TangentialLaw::kHistory>()
-                                      : K::template of<N, TangentialLaw::kNoHistory>();
+typename K::Type kernel_of(const ContactLaw& p) {
+  const bool extras = p.cohesion != CohesionLaw::kOff || p.rolling != RollingLaw::kOff;
+  return p.tangential == TangentialLaw::kHistory ? kernel_of<K, N, TangentialLaw::kHistory>(extras)
+                                                 : kernel_of<K, N, TangentialLaw::kNoHistory>(extras);
 }
 
 template <class K>
 typename K::Type kernel_of_law(const ContactLaw& p) {
   switch (p.normal) {
-    case NormalLaw::kHertz: return kernel_of<K, NormalLaw::kHertz>(p.tangential);
-    case NormalLaw::kHooke: return kernel_of<K, NormalLaw::kHooke>(p.tangential);
-    case NormalLaw::kHookeStiffness: return kernel_of<K, NormalLaw::kHookeStiffness>(p.tangential);
-    case NormalLaw::kHookeHysteresis: return kernel_of<K, NormalLaw::kHookeHysteresis>(p.tangential);
+    case NormalLaw::kHertz: return kernel_of<K, NormalLaw::kHertz>(p);
+    case NormalLaw::kHooke: return kernel_of<K, NormalLaw::kHooke>(p);
+    case NormalLaw::kHookeStiffness: return kernel_of<K, NormalLaw::kHookeStiffness>(p);
+    case NormalLaw::kHookeHysteresis: return kernel_of<K, NormalLaw::kHookeHysteresis>(p);
     case NormalLaw::kHertzStiffness: break;
   }
-  return kernel_of<K, NormalLaw::kHertzStiffness>(p.tangential);
+  return kernel_of<K, NormalLaw::kHertzStiffness>(p);
 }
 }  // namespace
 

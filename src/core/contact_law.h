@@ -147,14 +147,17 @@ struct ContactForcePass {
   double f_t[3];            // tangential force on i [force]
   bool sliding;
   // the rolling model's torque (contact_rolling.h: -roll.t on i, +roll.t on
-  // j); all 0 without a rolling model
+  // j); all 0 without a rolling model (has_roll false)
   RollingTorque roll;
+  bool has_roll = false;
 };
 
 // The kernel of one combination of models (instantiated for each in
 // contact_law.cpp). Leaves every field but in_contact uninitialised when
-// there is no contact.
-template <NormalLaw N, TangentialLaw T>
+// there is no contact. X = false: a kernel without the cohesion and rolling
+// models (their fields stay 0), for a law that has neither (contact_kernel
+// chooses it; the same numbers, fewer instructions).
+template <NormalLaw N, TangentialLaw T, bool X = true>
 ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, double sliding_eps);
 
 // The wall contact under the wall's law (fix_wall_gran_base.h,
@@ -163,7 +166,7 @@ ContactForcePass law_force_pass(const ContactInput& in, const ContactLaw& p, dou
 // not spinning, R* = radi, m* = mi, the grain's spin lever radi - overlap/2,
 // then the models' formulas as for two spheres. The force acts on the grain
 // alone. Leaves every field but in_contact uninitialised when overlap < 0.
-template <NormalLaw N, TangentialLaw T>
+template <NormalLaw N, TangentialLaw T, bool X = true>
 ContactForcePass wall_law_force_pass(const WallContactInput& in, const ContactLaw& p, double sliding_eps);
 
 // The paper's law, hertz/stiffness + tangential history.

@@ -18,9 +18,12 @@ ContactForces forces_of(const double shear[3], const ContactForcePass& c, double
   f.cri = cri;
   f.crj = crj;
   f.sliding = c.sliding;
-  for (int k = 0; k < 3; ++k) f.t_roll[k] = c.roll.t[k];
-  for (int k = 0; k < 3; ++k) f.t_roll_damp[k] = c.roll.t_damp[k];
-  f.roll_at_limit = c.roll.at_limit;
+  f.has_roll = c.has_roll;
+  if (c.has_roll) {
+    for (int k = 0; k < 3; ++k) f.t_roll[k] = c.roll.t[k];
+    for (int k = 0; k < 3; ++k) f.t_roll_damp[k] = c.roll.t_damp[k];
+    f.roll_at_limit = c.roll.at_limit;
+  }
   f.plastic_slope = c.plastic_slope;
   return f;
 }
@@ -69,6 +72,7 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
     r.gamma_t_damp = -(f.f_t_damp[0] * vt[0] + f.f_t_damp[1] * vt[1] + f.f_t_damp[2] * vt[2]);
     r.sticking_spring_power = -ft_vt - r.gamma_t_damp;
   }
+  if (!f.has_roll) return r;  // no rolling model: no rolling power
   const double* t = f.t_roll;
   const double p_roll = t[0] * (omega_i[0] - omega_j[0]) + t[1] * (omega_i[1] - omega_j[1]) +
                         t[2] * (omega_i[2] - omega_j[2]);

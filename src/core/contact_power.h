@@ -33,6 +33,7 @@ struct ContactForces {
   double t_roll_damp[3] = {0, 0, 0};  // its dashpot's part (epsd, epsd3 below the limit) [force length]
   bool roll_at_limit = false;    // the rolling torque at its limit (contact_rolling.h)
   double plastic_slope = 0.0;    // hooke/hysteresis: Gamma_p = max(0, plastic_slope d(deltan)/dt) [force]
+  bool has_roll = false;         // a rolling model: t_roll and the rolling rates are computed
 };
 
 ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
