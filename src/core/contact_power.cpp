@@ -83,7 +83,7 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
     const double* d = f.t_roll_damp;
     const double p_damp = d[0] * (omega_i[0] - omega_j[0]) + d[1] * (omega_i[1] - omega_j[1]) +
                           d[2] * (omega_i[2] - omega_j[2]);
-    r.roll_spring_power = p_damp == 0.0 ? p_roll : p_roll - p_damp;
+    r.roll_spring_power = p_roll - p_damp;  // (exactly p_roll without a dashpot)
     r.gamma_r_visc = p_damp;
   }
   return r;

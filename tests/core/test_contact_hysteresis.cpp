@@ -135,6 +135,7 @@ TEST(HysteresisModel, AContactHasNoLimitForceAndCountsGammaP) {
   EXPECT_EQ(c.hysteresis_energy, h.energy);
   EXPECT_EQ(elastic_energy(p.normal, c), h.energy);
   const ContactRates r = rates_at_force_pass(in, c);
-  EXPECT_NEAR(r.gamma_p, std::fmax(0.0, -h.plastic_slope * c.vn), 1e-15 * std::fabs(h.plastic_slope * c.vn));
-  EXPECT_GE(r.gamma_p, 0.0);
+  // separating on the adhesive branch: a loss (-plastic_slope vn > 0)
+  ASSERT_GT(-h.plastic_slope * c.vn, 0.0);
+  EXPECT_NEAR(r.gamma_p, -h.plastic_slope * c.vn, 1e-15 * std::fabs(h.plastic_slope * c.vn));
 }

@@ -43,23 +43,6 @@ checks = harness.Checks(f"test_cohesion {MODEL} {TARGET}")
 D = harness.diss
 COLS = ["step", "ke", "el", "wg_el", "coh", "wg_coh", "diss", "wg_diss", "stick", "wg_stick", "samples", "nc", "wg_nc"]
 
-PLATE = """solid plate
-  facet normal 0 0 1
-    outer loop
-      vertex -0.004 -0.004 0
-      vertex 0.004 -0.004 0
-      vertex 0.004 0.004 0
-    endloop
-  endfacet
-  facet normal 0 0 1
-    outer loop
-      vertex -0.004 -0.004 0
-      vertex 0.004 0.004 0
-      vertex -0.004 0.004 0
-    endloop
-  endfacet
-endsolid plate
-"""
 LAW = f"model hertz tangential history cohesion {MODEL}"
 SETTINGS = "tangential_reduce on"  # a pair style's after its models, a wall's after its geometry
 GAP = 1e-6  # the surfaces' gap at the start
@@ -117,8 +100,7 @@ def current(t, key):
 
 def collide(e, np, dt=DT):
     workdir = harness.tmpdir()
-    with open(os.path.join(workdir, "plate.stl"), "w") as f:
-        f.write(PLATE)
+    harness.plate_stl(os.path.join(workdir, "plate.stl"), 0.004)  # the mesh floor
     return harness.run(script(e, dt), np=np, workdir=workdir, timeout=600)
 
 

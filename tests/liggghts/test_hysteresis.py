@@ -78,23 +78,6 @@ def restitution(v):
     return math.sqrt(back / e_in), d_max
 
 
-PLATE = """solid plate
-  facet normal 0 0 1
-    outer loop
-      vertex -0.004 -0.004 0
-      vertex 0.004 -0.004 0
-      vertex 0.004 0.004 0
-    endloop
-  endfacet
-  facet normal 0 0 1
-    outer loop
-      vertex -0.004 -0.004 0
-      vertex 0.004 0.004 0
-      vertex -0.004 0.004 0
-    endloop
-  endfacet
-endsolid plate
-"""
 LAW = "model hooke/hysteresis tangential history"
 GAP = 1e-6
 
@@ -154,8 +137,7 @@ results = {}
 for np in (1, 2):
     for case, v, kc in (("slow", 0.3 * V_LIM, 0.0), ("fast", 1.6 * V_LIM, 0.0), ("adhesive", 0.3 * V_LIM, 0.5)):
         workdir = harness.tmpdir()
-        with open(os.path.join(workdir, "plate.stl"), "w") as f:
-            f.write(PLATE)
+        harness.plate_stl(os.path.join(workdir, "plate.stl"), 0.004)  # the mesh floor
         res = harness.run(script(v, kc), np=np, workdir=workdir, timeout=600)
         name = f"{TARGET}, {case} (v {v:.3g}), {np} rank(s)"
         if not checks.check(res.returncode == 0, f"{name}: runs ({res.errors()[:2] or res.output[-400:]})"):

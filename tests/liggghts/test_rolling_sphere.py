@@ -52,23 +52,6 @@ D = harness.diss
 COLS = ["step", "vx", "wy", "z", "ekin", "wg_diss", "wg_stick_power", "wg_roll_spring_power", "wg_gr_sum", "samples",
         "wg_sliding_fraction", "wg_nc"]
 
-PLATE = """solid plate
-  facet normal 0 0 1
-    outer loop
-      vertex -0.01 -0.01 0
-      vertex 0.01 -0.01 0
-      vertex 0.01 0.01 0
-    endloop
-  endfacet
-  facet normal 0 0 1
-    outer loop
-      vertex -0.01 -0.01 0
-      vertex 0.01 0.01 0
-      vertex -0.01 0.01 0
-    endloop
-  endfacet
-endsolid plate
-"""
 LAW = f"model hertz tangential history rolling_friction {MODEL}"
 FLOOR = (f"fix floor all wall/gran {LAW} primitive type 2 zplane 0.0\n" if WALL == "primitive" else
          f"fix plate all mesh/surface file plate.stl type 2\nfix floor all wall/gran {LAW} mesh n_meshes 1 meshes plate\n")
@@ -115,8 +98,7 @@ run {NWIN}
 
 for np in (1, 2):
     workdir = harness.tmpdir()
-    with open(os.path.join(workdir, "plate.stl"), "w") as f:
-        f.write(PLATE)
+    harness.plate_stl(os.path.join(workdir, "plate.stl"), 0.01)  # the mesh floor
     res = harness.run(SCRIPT, np=np, workdir=workdir, timeout=600)
     name = f"{MODEL}, {WALL} floor, {np} rank(s)"
     if not checks.check(res.returncode == 0, f"{name}: runs ({res.errors()[:2] or res.output[-400:]})"):

@@ -76,7 +76,7 @@ MATERIAL = """fix		m1 all property/global youngsModulus peratomtype 5.e6 5.e6
 fix		m2 all property/global poissonsRatio peratomtype 0.45 0.45
 fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.3 0.3 0.3 0.3
 fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-{rolling_material}pair_style	gran model {model} tangential history{roll}{reduce}
+{option_material}pair_style	gran model {model} tangential history{roll}{reduce}
 pair_coeff	* *
 timestep	0.00001
 fix		gravi all gravity 9.81 vector 0.0 0.0 -1.0
@@ -216,18 +216,18 @@ for np in (1, 2):
         script = DRUM.replace("{stl}", "drum.stl")
     else:
         script = PACKING
-    rolling_material = ("fix\t\tm5 all property/global coefficientRollingFriction peratomtypepair 2 0.1 0.1 0.1 0.1\n"
+    option_material = ("fix\t\tm5 all property/global coefficientRollingFriction peratomtypepair 2 0.1 0.1 0.1 0.1\n"
                         if ROLLING else "")
     if COHESION:
-        rolling_material += f"fix\t\tm6 all property/global cohesionEnergyDensity peratomtypepair 2 {' '.join([repr(COHESION_K)] * 4)}\n"
+        option_material += f"fix\t\tm6 all property/global cohesionEnergyDensity peratomtypepair 2 {' '.join([repr(COHESION_K)] * 4)}\n"
     if ROLLING in ("epsd", "epsd3"):  # the rolling dashpot's coefficient; epsd3's stiffness factor
-        rolling_material += "fix\t\tm7 all property/global coefficientRollingViscousDamping peratomtypepair 2 " \
+        option_material += "fix\t\tm7 all property/global coefficientRollingViscousDamping peratomtypepair 2 " \
                             "0.5 0.5 0.5 0.5\n"
     if ROLLING == "epsd3":
-        rolling_material += "fix\t\tm8 all property/global rollingStiffness scalar 2.0\n"
+        option_material += "fix\t\tm8 all property/global rollingStiffness scalar 2.0\n"
     if HYSTERESIS:
-        rolling_material += HYSTERESIS_MATERIAL
-    script = script.replace("{material}", MATERIAL).replace("{rolling_material}", rolling_material)
+        option_material += HYSTERESIS_MATERIAL
+    script = script.replace("{material}", MATERIAL).replace("{option_material}", option_material)
     script = script.replace("{model}", MODEL)
     script = script.replace("{roll}", ROLL).replace("{reduce}", REDUCE) + WINDOW
     res = harness.run(script, np=np, variables=dict(nwin=NWIN), workdir=workdir, timeout=1500)

@@ -89,22 +89,6 @@ T1 = tuple(c / math.sqrt(sum(x * x for x in t)) for c in t)
 T2 = (N[1] * T1[2] - N[2] * T1[1], N[2] * T1[0] - N[0] * T1[2], N[0] * T1[1] - N[1] * T1[0])
 
 
-def plate_stl(path, half=0.005):
-    """A square plate of side 2 half in the plane through the origin normal to N:
-    two triangles sharing the diagonal through the origin."""
-    corner = lambda a, b: tuple(half * (a * T1[k] + b * T2[k]) for k in range(3))  # noqa: E731
-    c = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)]
-    fmt = lambda p: " ".join(f"{x:.17g}" for x in p)  # noqa: E731
-    with open(path, "w") as f:
-        f.write("solid plate\n")
-        for tri in ((c[0], c[1], c[2]), (c[0], c[2], c[3])):
-            f.write(f"  facet normal {fmt(N)}\n    outer loop\n")
-            for p in tri:
-                f.write(f"      vertex {fmt(p)}\n")
-            f.write("    endloop\n  endfacet\n")
-        f.write("endsolid plate\n")
-
-
 def wall_fix(moving):
     """The wall/gran fix; `moving`: its velocity along T1 [m/s], or 0."""
     law = f"model {MODEL} tangential history"
@@ -162,7 +146,7 @@ def script(body, moving=0.0):
 
 
 WORK = harness.tmpdir(prefix="walls-")
-plate_stl(os.path.join(WORK, "plate.stl"))
+harness.plate_stl(os.path.join(WORK, "plate.stl"), 0.005, N, T1)
 checks = harness.Checks(f"test_wall_contacts {NAME}")
 D = harness.diss
 
