@@ -408,23 +408,28 @@ DISS_MEANS = columns.DISS_MEANS
 DISS_EXTRAS = columns.DISS_EXTRAS
 
 
-def plate_stl(path, half, normal=(0.0, 0.0, 1.0), t1=(1.0, 0.0, 0.0)):
-    """A square plate of side 2 half in the plane through the origin normal to
-    `normal` (unit), its edges along t1 (unit, in the plane) and normal x t1:
-    two triangles sharing the diagonal through the origin, as an ASCII STL."""
-    n = normal
-    t2 = (n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2], n[0] * t1[1] - n[1] * t1[0])
-    corner = lambda a, b: tuple(half * (a * t1[k] + b * t2[k]) for k in range(3))  # noqa: E731
-    c = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)]
+def write_stl(path, name, facets):
+    """An ASCII STL of `facets`, (normal, (p0, p1, p2)) each."""
     fmt = lambda p: " ".join(f"{x:.17g}" for x in p)  # noqa: E731
     with open(path, "w") as f:
-        f.write("solid plate\n")
-        for tri in ((c[0], c[1], c[2]), (c[0], c[2], c[3])):
+        f.write(f"solid {name}\n")
+        for n, tri in facets:
             f.write(f"  facet normal {fmt(n)}\n    outer loop\n")
             for p in tri:
                 f.write(f"      vertex {fmt(p)}\n")
             f.write("    endloop\n  endfacet\n")
-        f.write("endsolid plate\n")
+        f.write(f"endsolid {name}\n")
+
+
+def plate_stl(path, half, normal=(0.0, 0.0, 1.0), t1=(1.0, 0.0, 0.0)):
+    """A square plate of side 2 half in the plane through the origin normal to
+    `normal` (unit), its edges along t1 (unit, in the plane) and normal x t1:
+    two triangles sharing the diagonal through the origin."""
+    n = normal
+    t2 = (n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2], n[0] * t1[1] - n[1] * t1[0])
+    corner = lambda a, b: tuple(half * (a * t1[k] + b * t2[k]) for k in range(3))  # noqa: E731
+    c = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)]
+    write_stl(path, "plate", [(n, (c[0], c[1], c[2])), (n, (c[0], c[2], c[3]))])
 
 
 def diss(name, std=False):

@@ -186,23 +186,17 @@ DT = 1e-5
 
 def drum_stl(path, radius=0.04, half_length=0.021, facets=24):
     """The drum's lateral surface: `facets` quads of two triangles each, normals inwards."""
-    fmt = lambda p: " ".join(f"{x:.17g}" for x in p)  # noqa: E731
-    with open(path, "w") as f:
-        f.write("solid drum\n")
-        for k in range(facets):
-            a, b = 2 * math.pi * k / facets, 2 * math.pi * (k + 1) / facets
-            p = [(radius * math.cos(a), -half_length, radius * math.sin(a)),
-                 (radius * math.cos(b), -half_length, radius * math.sin(b)),
-                 (radius * math.cos(b), half_length, radius * math.sin(b)),
-                 (radius * math.cos(a), half_length, radius * math.sin(a))]
-            mid = (a + b) / 2
-            n = (-math.cos(mid), 0.0, -math.sin(mid))
-            for tri in ((p[0], p[1], p[2]), (p[0], p[2], p[3])):
-                f.write(f"  facet normal {fmt(n)}\n    outer loop\n")
-                for q in tri:
-                    f.write(f"      vertex {fmt(q)}\n")
-                f.write("    endloop\n  endfacet\n")
-        f.write("endsolid drum\n")
+    tris = []
+    for k in range(facets):
+        a, b = 2 * math.pi * k / facets, 2 * math.pi * (k + 1) / facets
+        p = [(radius * math.cos(a), -half_length, radius * math.sin(a)),
+             (radius * math.cos(b), -half_length, radius * math.sin(b)),
+             (radius * math.cos(b), half_length, radius * math.sin(b)),
+             (radius * math.cos(a), half_length, radius * math.sin(a))]
+        mid = (a + b) / 2
+        n = (-math.cos(mid), 0.0, -math.sin(mid))
+        tris += [(n, (p[0], p[1], p[2])), (n, (p[0], p[2], p[3]))]
+    harness.write_stl(path, "drum", tris)
 
 
 checks = harness.Checks(f"test_tutorial_walls {SCENE} {OPTIONS}".strip())
