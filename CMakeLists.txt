@@ -39,7 +39,8 @@ add_library(friction_core STATIC
   src/core/pressure_servo.cpp
   src/core/dissipation_args.cpp
   src/core/contact_law.cpp
-  src/core/lammps_hertz_history.cpp
+  src/core/lammps_gran_classic.cpp
+  src/core/lammps_granular.cpp
   src/core/friction_law.cpp
   src/core/running_stats.cpp
   src/core/contact_power.cpp
@@ -96,7 +97,8 @@ endif()
 if(FRICTION_HAVE_LAMMPS)
   # src/lammps/: what is LAMMPS' own, and its registration
   friction_engine(lammps-friction friction_lammps_styles LAMMPS::lammps
-                  src/lammps/dissipation_seam_lammps.cpp src/lammps/register_styles_lammps.cpp)
+                  src/lammps/dissipation_seam_lammps.cpp src/lammps/dissipation_wall_pass_lammps.cpp
+                  src/lammps/register_styles_lammps.cpp)
   target_include_directories(friction_lammps_styles SYSTEM PUBLIC ${LAMMPS_EXTRA_INCLUDE_DIR})
   if(LAMMPS_PLUGIN_HEADER_DIR)  # the lammpsplugin_init entry point (`plugin load` of a LAMMPS with PLUGIN)
     target_include_directories(friction_lammps_styles SYSTEM PRIVATE ${LAMMPS_PLUGIN_HEADER_DIR})

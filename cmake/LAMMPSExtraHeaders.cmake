@@ -18,6 +18,13 @@ if(NOT LAMMPS_EXTRA_INCLUDE_DIR OR NOT EXISTS "${LAMMPS_EXTRA_INCLUDE_DIR}/fmt/f
   set(LAMMPS_EXTRA_HEADERS_WHY "the headers liblammps-dev lacks (fmt/*.h, fix_neigh_history.h) are not installed: run tools/install-deps.sh")
   return()
 endif()
+# the granular styles' headers (settings read by compute dissipation), added later: an older copy lacks them
+foreach(_h pair_gran_hooke_history.h pair_granular.h fix_wall_gran.h pair_hybrid.h)
+  if(NOT EXISTS "${LAMMPS_EXTRA_INCLUDE_DIR}/${_h}")
+    set(LAMMPS_EXTRA_HEADERS_WHY "${LAMMPS_EXTRA_INCLUDE_DIR} has no ${_h} (an older copy): run tools/install-deps.sh")
+    return()
+  endif()
+endforeach()
 # version of the headers' source (src/version.h: LAMMPS_VERSION "29 Sep 2021") against the library's
 file(STRINGS "${LAMMPS_EXTRA_INCLUDE_DIR}/check/version.h" _line REGEX "define LAMMPS_VERSION")
 string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _m "${_line}")

@@ -9,7 +9,8 @@ add_executable(core_tests
   core/test_contact_hysteresis.cpp
   core/test_hertz_history_contact.cpp
   core/test_contact_laws.cpp
-  core/test_lammps_hertz_history.cpp
+  core/test_lammps_gran_classic.cpp
+  core/test_lammps_granular.cpp
   core/test_wall_contact.cpp
   core/test_friction_law.cpp
   core/test_running_stats.cpp
@@ -237,6 +238,23 @@ if(TARGET liggghts-friction AND EXISTS /usr/share/doc/liggghts/examples/LIGGGHTS
     ENVIRONMENT "FRICTION_EXE=$<TARGET_FILE:liggghts-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}"
     TIMEOUT 900 LABELS "dissipation;laws;walls;tools")
 endif()
+# LAMMPS' own granular examples (Debian's lammps-examples) with compute dissipation added: the grains' energy
+# balance closes within 1 % where the laws are counted (pour: gran/hooke/history and zplane walls; pour.2d:
+# gran/hertz/history, xplane/yplane walls, 2d; granregion.funnel: a wall/gran/region union; granregion.box,
+# hybrid gran/hooke and a rotating wall/gran/region block, at half its time step: at its own, 0.005 = t_c/5,
+# the residual is -1.2e-2, -3.9e-3 at dt/2); the others stop with an ERROR naming the rigid body fix or
+# pair_style granular, or (granregion.mixer) carry the WARNING of a region moving through its sub-regions.
+if(TARGET lammps-friction AND EXISTS /usr/share/doc/lammps-examples/examples/granregion)
+  set(_lex_env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}")
+  add_test(NAME test_lammps_examples COMMAND ${FRICTION_PYTHON} -m friction lammps-examples
+           --only pour,pour.2d,granregion.funnel,granregion.mixer,rigid.gravity,pour.2d.molecule,pour.drum,multi.granular
+           --cap 8000 --window 500 --check 0.01 --work ${CMAKE_CURRENT_BINARY_DIR}/lammps-examples)
+  add_test(NAME test_lammps_examples_box_half_dt COMMAND ${FRICTION_PYTHON} -m friction lammps-examples
+           --only granregion.box --dt-scale 0.5 --cap 5000 --window 1000 --check 0.01
+           --work ${CMAKE_CURRENT_BINARY_DIR}/lammps-examples-box)
+  set_tests_properties(test_lammps_examples test_lammps_examples_box_half_dt PROPERTIES ENVIRONMENT "${_lex_env}"
+                       TIMEOUT 900 LABELS "lammps;dissipation;walls;tools")
+endif()
 friction_tools_test(test_engine_output TIMEOUT 60 LABELS "tools")
 friction_tools_test(test_columns TIMEOUT 120 LABELS "tools;docs")
 friction_tools_test(test_paper_table TIMEOUT 120 LABELS "tools")
@@ -279,6 +297,20 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart" PROCESSORS 4 PACKINGS)
   friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input" PROCESSORS 2)
   friction_lammps_test(test_lammps_force_check TIMEOUT 900 LABELS "dissipation;mpi" PROCESSORS 2)
+  # fix wall/gran and wall/gran/region walls with each classic law: forces as LAMMPS', the energy balance
+  foreach(case "pour;hooke" "pour;hooke/history" "pour;hertz/history" "shaker;hooke/history" "drum;hertz/history"
+          "drum;hooke" "pour;hooke/history;hybrid" "pour;hooke;hybrid" "pour;hertz/history;freeze"
+          "shaker;hooke;limit_damping"
+          # pair_style granular and fix wall/gran granular walls (test_lammps_walls.py's GRANULAR sets)
+          "pour;granular/hooke_linear" "pour;granular/hooke_nohistory" "pour;granular/hertz_material_mindlin"
+          "pour;granular/hertz_rolling_twisting" "drum;granular/dmt_rescale_force"
+          "shaker;granular/hertz_material_mindlin;limit_damping" "pour;granular/hooke_linear;hybrid"
+          "pour;granular/hertz_rolling_twisting;freeze")
+    string(REPLACE ";" "_" tname "${case}")
+    string(REPLACE "/" "_" tname "${tname}")
+    friction_lammps_test(test_lammps_walls_${tname} SCRIPT test_lammps_walls ARGS ${case} TIMEOUT 600
+                         LABELS "dissipation;wall;mpi" PROCESSORS 2)
+  endforeach()
   # keeps the LAMMPS benchmark program working on a tiny case (no timing is asserted)
   add_test(NAME benchmark_lammps_overhead_smoke COMMAND ${FRICTION_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/lammps_overhead.py
            --grains 400 --hd 6 --steps 200 --rounds 1 --quick-pack)

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages this project needs, only those missing, and
 # the LAMMPS headers that Debian's liblammps-dev does not ship (fmt/*.h,
-# fix_neigh_history.h, lammpsplugin.h), taken from the Debian source package of the installed
+# fix_neigh_history.h, lammpsplugin.h; the granular styles' pair_gran_hooke_history.h,
+# pair_granular.h, fix_wall_gran.h and pair_hybrid.h, whose settings the compute reads), taken from the Debian source package of the installed
 # LAMMPS into $FRICTION_LAMMPS_HEADERS (default
 # /usr/local/share/friction-lammps-headers), outside the repository.
 # Nothing of LAMMPS or fmt is copied into the repository.
-# liggghts-doc carries LIGGGHTS' tutorials (test_tutorials, tools/friction tutorials).
+# liggghts-doc carries LIGGGHTS' tutorials (test_tutorials, tools/friction tutorials);
+# lammps-examples LAMMPS' granular inputs (test_lammps_examples, tools/friction lammps-examples).
 set -euo pipefail
 pkgs=(cmake g++ make libgtest-dev liggghts libliggghts-dev liggghts-doc openmpi-bin libopenmpi-dev
-      lammps liblammps-dev xz-utils
+      lammps liblammps-dev lammps-examples xz-utils
       python3 python3-numpy python3-scipy python3-matplotlib valgrind)
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
@@ -28,7 +30,9 @@ fail() { echo "install-deps.sh: ERROR: $*" >&2; exit 1; }
 src_version=$(dpkg-query -W -f='${source:Version}' liblammps0 2>/dev/null) ||
   fail "liblammps0 is not installed"
 if [ -f "$dest/VERSION" ] && [ "$(cat "$dest/VERSION")" = "$src_version" ] &&
-   [ -f "$dest/fmt/format.h" ] && [ -f "$dest/fix_neigh_history.h" ] && [ -f "$dest/plugin/lammpsplugin.h" ]; then
+   [ -f "$dest/fmt/format.h" ] && [ -f "$dest/fix_neigh_history.h" ] && [ -f "$dest/plugin/lammpsplugin.h" ] &&
+   [ -f "$dest/fix_wall_gran.h" ] && [ -f "$dest/pair_gran_hooke_history.h" ] && [ -f "$dest/pair_hybrid.h" ] &&
+   [ -f "$dest/pair_granular.h" ]; then
   exit 0  # already there, for this version
 fi
 echo "fetching the LAMMPS headers liblammps-dev lacks from Debian's source package lammps $src_version"
@@ -53,7 +57,8 @@ grep -q "^Version: $src_version\$" "$work"/lammps_*.dsc ||
   fail "the downloaded source is not version $src_version: $(grep '^Version:' "$work"/lammps_*.dsc)"
 mkdir "$work/x"
 tar -xf "$orig" -C "$work/x" --wildcards '*/src/fmt/*.h' '*/src/fix_neigh_history.h' '*/src/version.h' \
-  '*/src/lammpsplugin.h' \
+  '*/src/lammpsplugin.h' '*/src/pair_hybrid.h' '*/src/GRANULAR/fix_wall_gran.h' \
+  '*/src/GRANULAR/pair_gran_hooke_history.h' '*/src/GRANULAR/pair_granular.h' \
   $(for h in /usr/include/lammps/*.h; do echo "*/src/$(basename "$h")"; done)
 srcdir=$(ls -d "$work"/x/*/src)
 # The source must be the one the headers and the library were built from:
@@ -65,7 +70,8 @@ done
 $sudo_cmd rm -rf "$dest"
 $sudo_cmd mkdir -p "$dest/fmt" "$dest/check" "$dest/plugin"
 $sudo_cmd cp "$srcdir"/fmt/*.h "$dest/fmt/"
-$sudo_cmd cp "$srcdir/fix_neigh_history.h" "$dest/"
+$sudo_cmd cp "$srcdir/fix_neigh_history.h" "$srcdir/pair_hybrid.h" "$srcdir/GRANULAR/fix_wall_gran.h" \
+  "$srcdir/GRANULAR/pair_gran_hooke_history.h" "$srcdir/GRANULAR/pair_granular.h" "$dest/"
 $sudo_cmd cp "$srcdir/version.h" "$dest/check/version.h"  # read by CMake to check the version, not included
 # the plugin interface (LAMMPS' PLUGIN package, not built into Debian's LAMMPS):
 # libfriction_lammps_styles.so has the lammpsplugin_init entry point of a

@@ -8,6 +8,7 @@ tools/friction COMMAND ..., which puts this package on PYTHONPATH).
   columns     generate|check the files generated from src/core/*_columns.def
   profiles    run|plot the profiles across the gap of a sweep point
   tutorials   LIGGGHTS' own tutorials with compute dissipation added
+  lammps-examples  LAMMPS' own granular examples with compute dissipation added
   rolling     DS3 (rolling resistance) against DS1: figures and rolling.md
 
 Library code raises FrictionError; here it becomes one line
@@ -120,7 +121,7 @@ def columns_main(a, out):
 
 
 def parser():
-    from . import profiles, rolling, tutorials
+    from . import lammps_examples, profiles, rolling, tutorials
     from .sweep import cli as sweep_cli
     ap = argparse.ArgumentParser(prog="friction", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -131,6 +132,7 @@ def parser():
     add_columns(sub)
     profiles.add_parser(sub)
     tutorials.add_parser(sub)
+    lammps_examples.add_parser(sub)
     rolling.add_parser(sub)
     return ap
 
@@ -153,6 +155,9 @@ def main(argv=None):
         if a.command == "tutorials":
             from . import tutorials
             return tutorials.main(a, sys.stdout)
+        if a.command == "lammps-examples":
+            from . import lammps_examples
+            return lammps_examples.main(a, sys.stdout)
         if a.command == "rolling":
             from . import rolling
             return rolling.main(a, sys.stdout)

@@ -82,11 +82,11 @@ def diss_vector_keys():
 # (compute dissipation's columns, energy/time), what the grains' energy
 # balance counts: the dissipation plus the work of LIGGGHTS' incremental
 # springs, tangential and rolling. The same for the fix wall/gran walls.
-CONTACT_WORK = ("diss", "stick_power", "roll_spring_power")
-WALL_CONTACT_WORK = ("wg_diss", "wg_stick_power", "wg_roll_spring_power")
+CONTACT_WORK = ("diss", "stick_power", "roll_spring_power", "twist_spring_power")
+WALL_CONTACT_WORK = ("wg_diss", "wg_stick_power", "wg_roll_spring_power", "wg_twist_spring_power")
 # keys appended after rows and segments were written by earlier builds, 0 in
 # all of those (the compute refused the rolling models then)
-ADDED_ZERO = ("roll_spring_power", "wg_roll_spring_power")
+ADDED_ZERO = ("roll_spring_power", "wg_roll_spring_power", "twist_spring_power", "wg_twist_spring_power")
 
 
 def contact_work_rate(row, keys=CONTACT_WORK):

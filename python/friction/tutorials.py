@@ -91,6 +91,36 @@ def gravity(script):
     return (g * x / norm, g * y / norm, g * z / norm)
 
 
+def window_balance(log, row):
+    """The window's energy balance from a log written by WINDOW's thermo lines
+    (the tutorials' and tools/friction lammps-examples'): fills row with nc,
+    wg_nc, work, power_in, dE, result and residual (None when there is no
+    balance); False if the log has no window rows (row["result"] says so)."""
+    tail = log[log.rfind("thermo_style custom step atoms v_tut_dt"):]
+    rows = [dict(zip(THERMO_KEYS, map(float, r))) for r in (line.split() for line in tail.splitlines())
+            if len(r) == len(THERMO_KEYS) and re.fullmatch(r"\d+", r[0])]
+    first = [r for r in rows if r["samples"] == 1]  # the end of `run 1`: the first sample
+    if not first or rows[-1]["samples"] < 2:
+        row["result"] = "no window rows in the log"
+        return False
+    start, end = first[0], rows[-1]
+    n1, n2 = int(start["atoms"]), int(end["atoms"])
+    samples = end["samples"]
+    w = (end["W"] * samples - start["W"]) * end["dt"]  # samples 2 .. N: the window's steps
+    p_in = (end["P"] * samples - start["P"]) * end["dt"]
+    de = end["E"] - start["E"]
+    row.update(nc=f"{end['nc']:.3g}", wg_nc=f"{end['wg_nc']:.3g}", work=f"{w:.3g}", power_in=f"{p_in:.3g}",
+               dE=f"{de:.3g}", atoms_constant=n1 == n2, _dE=de, _W=w, _P=p_in)
+    if n1 != n2:
+        row["result"] = f"grains inserted or lost in the window ({n1} -> {n2}): no balance"
+    elif w <= 0:
+        row["result"] = "no contact work in the window: no balance"
+    else:
+        row["result"] = f"residual {(de + w - p_in) / w:+.2e}"
+    row["residual"] = (de + w - p_in) / w if n1 == n2 and w > 0 else None
+    return True
+
+
 def cap_runs(script, cap):
     """Every `run N` to at most cap steps; `run N upto` (an absolute step) to at
     most cap times its position among the run commands, so the targets still grow."""
@@ -133,37 +163,17 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
         row["result"] = "stops: " + (errors[0][:200] if errors else f"exit {rc}")
         return row
     log = open(os.path.join(work, "log.tutorial"), errors="replace").read()
-    tail = log[log.rfind("thermo_style custom step atoms v_tut_dt"):]
-    rows = [dict(zip(THERMO_KEYS, map(float, r))) for r in (line.split() for line in tail.splitlines())
-            if len(r) == len(THERMO_KEYS) and re.fullmatch(r"\d+", r[0])]
-    first = [r for r in rows if r["samples"] == 1]  # the end of `run 1`: the first sample
-    if not first or rows[-1]["samples"] < 2:
-        row["result"] = "no window rows in the log"
+    if not window_balance(log, row):
         return row
-    start, end = first[0], rows[-1]
-    n1, n2 = int(start["atoms"]), int(end["atoms"])
-    f = dict(samples=end["samples"], dt=end["dt"], E1=start["E"], E2=end["E"], W1=start["W"], W2=end["W"],
-             P1=start["P"], P2=end["P"], nc=end["nc"], wg_nc=end["wg_nc"])
-    samples = f["samples"]
-    w = (f["W2"] * samples - f["W1"]) * f["dt"]  # samples 2 .. N: the window's steps
-    p_in = (f["P2"] * samples - f["P1"]) * f["dt"]
-    de = f["E2"] - f["E1"]
-    row.update(nc=f"{f['nc']:.3g}", wg_nc=f"{f['wg_nc']:.3g}", work=f"{w:.3g}", power_in=f"{p_in:.3g}",
-               dE=f"{de:.3g}")
-    if n1 != n2:
-        row["result"] = f"grains inserted or lost in the window ({n1} -> {n2}): no balance"
-    elif w <= 0:
-        row["result"] = "no contact work in the window: no balance"
-    else:
-        row["result"] = f"residual {(de + w - p_in) / w:+.2e}"
-    if "insert/stream" in script and n1 == n2 and abs(de + w - p_in) > 0.01 * w:
+    n_same = row["atoms_constant"]
+    de, w, p_in = row["_dE"], row["_W"], row["_P"]
+    if "insert/stream" in script and n_same and abs(de + w - p_in) > 0.01 * w:
         row["result"] += (" (fix insert/stream moves the grains of its insertion volume at the insertion velocity, "
                           "not by the forces: the grains' balance does not hold while it inserts)")
         row["kinematic"] = True
     for text in warns:
         row["result"] += "; " + ("WARNING: no layer keyword (V = the box: phi, Z, mu are not the scene's)"
                                  if "fills a solid fraction of only" in text else text)
-    row["residual"] = (de + w - p_in) / w if n1 == n2 and w > 0 else None
     return row
 
 

@@ -12,7 +12,7 @@
 // pass (x(t+dt), v(t+dt/2), tangential history just updated): every contact
 // with at least one grain of the group is visited once, whatever the rank
 // count, and re-evaluated with the engine's contact law (LIGGGHTS: the pair
-// style's, src/core/contact_law.h; LAMMPS: src/core/lammps_hertz_history.h).
+// style's, src/core/contact_law.h; LAMMPS: src/core/lammps_gran_classic.h).
 // At end_of_step it calls finish_sample(): rates from those forces and the
 // full-step velocities, the kinetic stress, reductions, the columns
 // (src/core/dissipation_sample.h), running statistics. Steps that are not

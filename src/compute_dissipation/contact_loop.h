@@ -27,6 +27,7 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
   friction::ContactInput in;
   friction::ContactForces forces;
   const bool shear = layout.shear >= 0, roll = layout.roll >= 0, normal = layout.normal >= 0;
+  const bool twist = layout.twist >= 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
@@ -58,6 +59,7 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
       if (roll)  // (otherwise the input's zeros)
         for (int k = 0; k < 3; ++k) in.roll_history[k] = h ? h[layout.roll + k] : 0.0;
       if (normal) in.normal_history = h ? h[layout.normal] : 0.0;
+      if (twist) in.twist_history = h ? h[layout.twist] : 0.0;
       in.radi = radi;
       in.radj = radius[j];
       in.mi = rmass[i];

@@ -10,7 +10,8 @@
 // style's forces and those of the fixes whose post_force ran before it (the
 // fixes defined before the compute). Of those, fix wall/gran walls and fix
 // gravity are re-evaluated here, fix pressure/wall and other computes'
-// samplers add no force; any other fix with a post_force there is named in a
+// samplers add no force, fix freeze zeroes its grains' (they are not
+// compared); any other fix with a post_force there is named in a
 // WARNING and the check is skipped.
 #include <mpi.h>
 
@@ -51,6 +52,7 @@ void ComputeDissipation::check_forces() {
   };
   std::vector<Gravity> gravity;  // each fix gravity acts on its own group
   std::string unknown;
+  int frozen = 0;  // the groups of fix freeze: their force is zeroed, their grains are not compared
   for (int k = 0; k < sampler; ++k) {
     Fix* f = modify->fix[k];
     if (!(f->setmask() & FixConst::POST_FORCE)) continue;
@@ -58,6 +60,8 @@ void ComputeDissipation::check_forces() {
     Gravity gk{f->groupbit, {0.0, 0.0, 0.0}};
     if (style.compare(0, 9, "wall/gran") == 0) {
       walls.push_back(f);
+    } else if (style == "freeze") {
+      frozen |= f->groupbit;
     } else if (style == "gravity" && seam_->gravity_of(f, gk.g)) {
       gravity.push_back(gk);
     } else if (style != "pressure/wall" && style != "dissipation/sampler") {
@@ -104,7 +108,7 @@ void ComputeDissipation::check_forces() {
       return;
     }
   for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit) || (mask[i] & frozen)) continue;
     const std::size_t t = static_cast<std::size_t>(tag[i]) - 1;
     checked[t] = 1.0;
     for (int d = 0; d < 3; ++d) {

@@ -31,7 +31,8 @@ class ContactRecorder;
 // stored torque (3), the normal model's largest overlap (1, hooke/hysteresis).
 struct HistoryLayout {
   int shear = -1, roll = -1, normal = -1;
-  bool any() const { return shear >= 0 || roll >= 0 || normal >= 0; }
+  int twist = -1;  // LAMMPS pair_style granular's twist angle
+  bool any() const { return shear >= 0 || roll >= 0 || normal >= 0 || twist >= 0; }
 };
 
 class DissipationSeam {

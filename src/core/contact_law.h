@@ -94,6 +94,8 @@ struct ContactInput {
   double roll_history[3] = {0, 0, 0};
   // hooke/hysteresis: the largest overlap so far, as stored ("deltaMax") [length]
   double normal_history = 0.0;
+  // LAMMPS pair_style granular's twisting history (the twist angle) [1]; else 0
+  double twist_history = 0.0;
 };
 
 // One contact of a grain with a `fix wall/gran` wall (primitive or mesh), as
@@ -115,6 +117,7 @@ struct WallContactInput {
   double shear[3] = {0, 0, 0};  // the contact's stored history (tangential history; 0 for no_history) [length]
   double roll_history[3] = {0, 0, 0};  // epsd2's stored rolling torque [force length]; else 0
   double normal_history = 0.0;  // hooke/hysteresis's stored largest overlap ("deltaMax") [length]
+  double twist_history = 0.0;   // LAMMPS pair_style granular's wall twisting history [1]; else 0
 };
 
 // The force pass: the forces, the sliding state and the contact geometry
@@ -142,7 +145,9 @@ struct ContactForcePass {
   // hooke/hysteresis (contact_normal.h, HysteresisForce): fn_elastic is the
   // hysteretic force, its stored energy is hysteresis_energy (not 0.5
   // fn_elastic deltan) and its plastic loss plastic_slope d(deltan)/dt; 0 for
-  // the other laws
+  // the other laws. LAMMPS pair_style granular (lammps_granular.h), whose
+  // type pairs may mix laws, gives each contact's stored elastic energy in
+  // hysteresis_energy too (its elastic factor is 0).
   double hysteresis_energy = 0.0, plastic_slope = 0.0;
   double f_t[3];            // tangential force on i [force]
   bool sliding;
@@ -150,6 +155,12 @@ struct ContactForcePass {
   // j); all 0 without a rolling model (has_roll false)
   RollingTorque roll;
   bool has_roll = false;
+  // a twisting model (LAMMPS pair_style granular: twisting marshall or sds):
+  // the torque t_twist en on i, -t_twist en on j [force length]; t_twist_damp
+  // its dashpot's part (below the limit); at the limit the twisting friction
+  // slips. All 0 without one (has_twist false).
+  double t_twist = 0.0, t_twist_damp = 0.0;
+  bool twist_at_limit = false, has_twist = false;
 };
 
 // The kernel of one combination of models (instantiated for each in

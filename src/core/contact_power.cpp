@@ -25,6 +25,10 @@ ContactForces forces_of(const double shear[3], const ContactForcePass& c, double
     f.roll_at_limit = c.roll.at_limit;
   }
   f.plastic_slope = c.plastic_slope;
+  f.has_twist = c.has_twist;
+  f.t_twist = c.t_twist;
+  f.t_twist_damp = c.t_twist_damp;
+  f.twist_at_limit = c.twist_at_limit;
   return f;
 }
 }  // namespace
@@ -42,8 +46,8 @@ void contact_torques(const ContactForces& f, double torque_i[3], double torque_j
   const double* ft = f.f_t;
   const double tor[3] = {en[1] * ft[2] - en[2] * ft[1], en[2] * ft[0] - en[0] * ft[2], en[0] * ft[1] - en[1] * ft[0]};
   for (int k = 0; k < 3; ++k) {
-    torque_i[k] = -f.cri * tor[k] - f.t_roll[k];
-    torque_j[k] = -f.crj * tor[k] + f.t_roll[k];
+    torque_i[k] = -f.cri * tor[k] - f.t_roll[k] + f.t_twist * en[k];
+    torque_j[k] = -f.crj * tor[k] + f.t_roll[k] - f.t_twist * en[k];
   }
 }
 
@@ -71,6 +75,17 @@ ContactRates contact_rates(const ContactForces& f, const double v_i[3], const do
   } else {
     r.gamma_t_damp = -(f.f_t_damp[0] * vt[0] + f.f_t_damp[1] * vt[1] + f.f_t_damp[2] * vt[2]);
     r.sticking_spring_power = -ft_vt - r.gamma_t_damp;
+  }
+  if (f.has_twist) {
+    // the power of t_twist en on i and -t_twist en on j: t_twist (w_i - w_j) . en
+    const double w_n = (omega_i[0] - omega_j[0]) * en[0] + (omega_i[1] - omega_j[1]) * en[1] +
+                       (omega_i[2] - omega_j[2]) * en[2];
+    if (f.twist_at_limit) {
+      r.gamma_tw = -f.t_twist * w_n;
+    } else {
+      r.gamma_tw_visc = -f.t_twist_damp * w_n;
+      r.twist_spring_power = -(f.t_twist - f.t_twist_damp) * w_n;
+    }
   }
   if (!f.has_roll) return r;  // no rolling model: no rolling power
   const double* t = f.t_roll;

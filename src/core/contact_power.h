@@ -34,6 +34,9 @@ struct ContactForces {
   bool roll_at_limit = false;    // the rolling torque at its limit (contact_rolling.h)
   double plastic_slope = 0.0;    // hooke/hysteresis: Gamma_p = max(0, plastic_slope d(deltan)/dt) [force]
   bool has_roll = false;         // a rolling model: t_roll and the rolling rates are computed
+  // a twisting model: t_twist en on i, -t_twist en on j, its dashpot's part, at its limit [force length]
+  double t_twist = 0.0, t_twist_damp = 0.0;
+  bool twist_at_limit = false, has_twist = false;
 };
 
 ContactForces contact_forces(const ContactInput& in, const ContactForcePass& c);
@@ -65,6 +68,10 @@ struct ContactRates {
   // the epsd models' rolling dashpot below the limit, t_damp . (w_i - w_j) >= 0
   double gamma_r_visc = 0.0;
   double gamma_p = 0.0;
+  // a twisting model's torque, its power -t_twist (w_i - w_j) . en: at the
+  // limit all of it is dissipated (gamma_tw); below it, the dashpot's part
+  // (gamma_tw_visc >= 0) and the spring's work (twist_spring_power) [energy/time]
+  double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring_power = 0.0;
 };
 
 // The contact's torques on i and j [force length]: the tangential force's,

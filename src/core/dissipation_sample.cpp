@@ -9,7 +9,7 @@ namespace friction {
 void GranWallSums::to_array(double* out) const {
   const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual, gamma_t,
                            stick,      power_in,  force[0], force[1], force[2],      gamma_r,        roll_spring,
-                           cohesive,   gamma_p,   gamma_r_visc};
+                           cohesive,   gamma_p,   gamma_r_visc,  gamma_tw,       gamma_tw_visc,  twist_spring};
   for (int k = 0; k < kSize; ++k) out[k] = v[k];
 }
 
@@ -20,6 +20,7 @@ GranWallSums GranWallSums::from_array(const double* in) {
   s.force[0] = in[9], s.force[1] = in[10], s.force[2] = in[11];
   s.gamma_r = in[12], s.roll_spring = in[13], s.cohesive = in[14], s.gamma_p = in[15];
   s.gamma_r_visc = in[16];
+  s.gamma_tw = in[17], s.gamma_tw_visc = in[18], s.twist_spring = in[19];
   return s;
 }
 
@@ -69,6 +70,9 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   fs.sum_roll_spring_power = c.roll_spring;
   fs.sum_gamma_p = c.gamma_p;
   fs.sum_gamma_r_visc = c.gamma_r_visc;
+  fs.sum_gamma_tw = c.gamma_tw;
+  fs.sum_gamma_tw_visc = c.gamma_tw_visc;
+  fs.sum_twist_spring_power = c.twist_spring;
   fs.solid_volume = in.grains.solid_volume;
   fs.volume = g.volume;
   // friction_quantities divides by the layer volume: the slab's sums scaled to it
@@ -91,7 +95,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
 
   SampleValues out;
   out.quantities = fq;
-  out.contact_work = fq.total_dissipation + (c.stick + c.roll_spring);
+  out.contact_work = fq.total_dissipation + (c.stick + c.roll_spring + c.twist_spring);
   out.gdot_v = std::fabs(fs.shear_rate) * g.volume;  // (v_top - v_bottom) A between walls
   double* q = out.column;
   // A ratio whose denominator is not positive is undefined in this sample:
@@ -147,7 +151,8 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   const GranWallSums& w = in.gran_walls;
   q[kWgNc] = w.n_contacts;
   q[kWgSlidingFrac] = defined(w.n_contacts > 0, w.n_sliding / w.n_contacts);
-  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r + w.gamma_p + w.gamma_r_visc;
+  q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r + w.gamma_p + w.gamma_r_visc + w.gamma_tw +
+               w.gamma_tw_visc;
   q[kWgGammaNSum] = w.gamma_n;
   q[kWgGammaSSum] = w.gamma_s_paper;
   q[kWgGammaSActSum] = w.gamma_s_actual;
@@ -175,6 +180,14 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   // the epsd models' rolling dashpot (appended after them)
   q[kGammaRViscSum] = c.gamma_r_visc;
   q[kWgGammaRViscSum] = w.gamma_r_visc;
+  // LAMMPS pair_style granular's twisting (appended after them)
+  q[kMuTwist] = defined(eq6, fq.mu_twist);
+  q[kGammaTwSum] = c.gamma_tw;
+  q[kGammaTwViscSum] = c.gamma_tw_visc;
+  q[kTwistSpringPower] = c.twist_spring;
+  q[kWgGammaTwSum] = w.gamma_tw;
+  q[kWgGammaTwViscSum] = w.gamma_tw_visc;
+  q[kWgTwistSpringPower] = w.twist_spring;
   return out;
 }
 

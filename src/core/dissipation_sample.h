@@ -46,7 +46,8 @@ struct GranWallSums {
   double cohesive = 0.0;  // the cohesion's potential energy (in elastic too) [energy]
   double gamma_p = 0.0;   // hooke/hysteresis's plastic loss (contact_power.h) [energy/time]
   double gamma_r_visc = 0.0;  // the epsd models' rolling dashpot [energy/time]
-  static constexpr int kSize = 17;
+  double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring = 0.0;  // the twisting torques' (contact_power.h)
+  static constexpr int kSize = 20;
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };
@@ -113,6 +114,7 @@ struct ContactSums {
   double gamma_r = 0.0, roll_spring = 0.0;  // rolling: Gamma_r, the springs' work
   double gamma_p = 0.0;  // hooke/hysteresis: Gamma_p
   double gamma_r_visc = 0.0;  // epsd, epsd3: the rolling dashpot's dissipation
+  double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring = 0.0;  // twisting: at the limit, dashpot, spring
   double slab_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};   // sum w_slab l_a f_b
   double layer_lf[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum w_layer l_a f_b
 };

@@ -71,6 +71,8 @@ struct FrictionSample {
   double sum_roll_spring_power = 0.0;
   double sum_gamma_p = 0.0;  // hooke/hysteresis's plastic loss [energy/time]; 0 for the other laws
   double sum_gamma_r_visc = 0.0;  // the epsd models' rolling dashpot [energy/time]; 0 for the others
+  // LAMMPS granular's twisting torques: at the limit, the dashpot, the spring's work [energy/time]; else 0
+  double sum_gamma_tw = 0.0, sum_gamma_tw_visc = 0.0, sum_twist_spring_power = 0.0;
   // Kinetic stress sum m v' v' / V of the volume the stress averages over,
   // compressive-positive (kinetic_stress.h) [force/area]; 0 if not measured.
   double kinetic_stress[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
@@ -91,7 +93,7 @@ struct FrictionQuantities {
          mean_gamma_t_damp = 0.0;
   double mean_gamma_s_paper_sliding = 0.0;  // sum_s_paper / n_sliding (0 if none)
   double sliding_fraction = 0.0;            // n_sliding / N_c
-  double total_dissipation = 0.0;           // sum_n + sum_s_actual + sum_t_damp + sum_gamma_r + sum_gamma_p + sum_gamma_r_visc [energy/time]
+  double total_dissipation = 0.0;           // sum_n + sum_s_actual + sum_t_damp + sum_gamma_r + sum_gamma_p + sum_gamma_r_visc + sum_gamma_tw + sum_gamma_tw_visc [energy/time]
   double total_dissipation_paper = 0.0;     // sum_n + sum_s_paper
   // Eq. 9 terms and Eq. 6 sums
   double mu_n = 0.0, mu_s_paper = 0.0, mu_s_actual = 0.0, mu_t_damp = 0.0;
@@ -111,6 +113,8 @@ struct FrictionQuantities {
   double mu_r = 0.0;
   // Eq. 9's term of the plastic loss (hooke/hysteresis): (Z phi / I) sum_gamma_p / N_c / Gamma~
   double mu_plastic = 0.0;
+  // (Z phi / I) (sum_gamma_tw + sum_gamma_tw_visc + sum_twist_spring_power) / N_c / Gamma~
+  double mu_twist = 0.0;
   // Total stress = contact + kinetic (sigma + kinetic_stress).
   double pressure_kinetic = 0.0, shear_kinetic = 0.0;  // kinetic sigma_yy, -sigma^k_yx sgn(gammadot)
   double pressure_total = 0.0, shear_total = 0.0;

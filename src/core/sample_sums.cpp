@@ -100,6 +100,9 @@ void SecondStageSums::add_contact(const ContactRates& r, double y_i, const doubl
   rates_[6] += r.roll_spring_power;
   rates_[7] += r.gamma_p;
   rates_[8] += r.gamma_r_visc;
+  rates_[9] += r.gamma_tw;
+  rates_[10] += r.gamma_tw_visc;
+  rates_[11] += r.twist_spring_power;
   const double y_j = y_i - delta[1];
   const StressWeights w = stress_weights(g_, fractions_, y_i, y_j);
   for (int a = 0; a < 3; ++a)
@@ -183,6 +186,9 @@ ContactSums SecondStageSums::contacts() const {
   c.roll_spring = rates_[6];
   c.gamma_p = rates_[7];
   c.gamma_r_visc = rates_[8];
+  c.gamma_tw = rates_[9];
+  c.gamma_tw_visc = rates_[10];
+  c.twist_spring = rates_[11];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       c.slab_lf[a][b] = slab_lf_[3 * a + b];

@@ -1,8 +1,16 @@
 // compute dissipation on LAMMPS (Debian's 20210929): its seam
-// (engine_seam.h). The law is `pair_style gran/hertz/history`
-// (src/core/lammps_hertz_history.h), one global set of coefficients read from
-// the pair; newton pair on and off. fix wall/gran walls are not counted yet:
-// a WARNING names each one.
+// (engine_seam.h). The laws are the classic granular pair styles
+// `gran/hooke`, `gran/hooke/history`, `gran/hertz/history`, alone or as the
+// one granular sub-style of `hybrid`/`hybrid/overlay` covering every type
+// pair (src/core/lammps_gran_classic.h), with one global set of
+// coefficients read from the pair; `pair_style granular` (normal hooke, hertz,
+// hertz/material, dmt; every damping and tangential model; rolling sds;
+// twisting marshall, sds; src/core/lammps_granular.h) with its sub-models per
+// type pair; fix freeze's grains (LAMMPS' effective
+// mass rule); newton pair on and off; `fix wall/gran` (planes, zcylinder) and
+// `fix wall/gran/region` walls of the same laws, each with its own
+// coefficients. Shared by dissipation_seam_lammps.cpp (the pair style, the
+// contact pass) and dissipation_wall_pass_lammps.cpp (the walls).
 #pragma once
 
 #include <string>
@@ -11,12 +19,27 @@
 #include "pointers.h"
 
 #include "compute_dissipation/engine_seam.h"
-#include "core/lammps_hertz_history.h"
+#include "core/dissipation_sample.h"
+#include "core/lammps_gran_classic.h"
+#include "core/lammps_granular.h"
 
 namespace LAMMPS_NS {
 
 class FixNeighHistory;
+class FixWallGran;
 class Pair;
+class Region;
+
+// A fix wall/gran or wall/gran/region wall whose contacts are counted, with its own law.
+struct LammpsGranWall {
+  FixWallGran* fix = nullptr;
+  friction::LammpsGranParams params;
+  bool granular = false;               // `fix wall/gran ... granular`: its sub-models
+  friction::GranularParams granular_params;
+  HistoryLayout layout;                // where its per-contact history keeps what
+  int history_size = 0;                // values per contact
+  Region* region = nullptr;  // wall/gran/region: its region; else nullptr (a plane or a zcylinder)
+};
 
 class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
  public:
@@ -25,20 +48,35 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   Law init_contact_law(const friction::DissipationArgs& args, const Messages& m) override;
   void find_gran_walls(const friction::DissipationArgs& args, const Messages& m) override;
   void contact_pass(ContactRecorder& recorder) override;
-  bool has_gran_walls() const override { return false; }
-  void save_half_step() override {}
-  void gather_gran_walls(int, friction::GranWallSums&) const override {}
-  bool gran_wall_forces(const Fix*, int, double*) const override { return false; }
+  bool has_gran_walls() const override { return !walls_.empty(); }
+  void save_half_step() override;
+  void gather_gran_walls(int groupbit, friction::GranWallSums& out) const override;
+  bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
 
  private:
   struct State {
-    Pair* pair = nullptr;
-    FixNeighHistory* history = nullptr;  // the pair's contact history (fix NEIGH_HISTORY)
-    friction::LammpsHertzHistoryParams params;
+    Pair* pair = nullptr;                // the granular pair style (a hybrid's sub-style)
+    FixNeighHistory* history = nullptr;  // its contact history (fix NEIGH_HISTORY); none for gran/hooke
+    friction::LammpsGranParams params;
+    // pair_style granular: its sub-models per type pair, (i-1) ntypes + (j-1), and where its history keeps what
+    bool granular = false;
+    std::vector<friction::GranularParams> granular_params;
+    int ntypes = 0;
+    HistoryLayout layout;
+    int history_size = 0;
+    int freeze_bit = 0;   // fix freeze's group, as the pair style found it (its freeze_group_bit)
     bool newton = false;  // newton pair on: a pair of a local and a ghost atom is listed on one rank only
   };
+  void check_rigid_bodies(const Messages& m);
+  void find_history(const std::string& name, const Messages& m);  // the pair's fix NEIGH_HISTORY into state_
+  Law init_granular(const std::string& name, const friction::DissipationArgs& args, const Messages& m);
+  // This rank's contacts of the group with one wall into out (and per_atom,
+  // 6 per local grain: force, torque), in the state of the wall's force pass.
+  void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom) const;
   State state_;
+  std::vector<LammpsGranWall> walls_;      // the counted walls (find_gran_walls)
+  std::vector<double> half_step_;          // v, omega of the local grains in the force pass, 6 per grain
   std::vector<std::string> warned_walls_;  // walls named in a WARNING already
 };
 

@@ -1,9 +1,12 @@
 """compute dissipation and fix pressure/wall on LAMMPS: bad input gets an
 ERROR line naming the style and the keyword (or the cause), as on LIGGGHTS
 (tests/liggghts/test_dissipation_bad_input.py, test_wall_bad_input.py), and
-what is LAMMPS' own: the law must be pair_style gran/hertz/history, the
-force limit is declared with limit_damping (not LIGGGHTS' limitForce),
-tangential_damping must agree with the pair. Each case is its own LAMMPS
+what is LAMMPS' own: the law must be a classic granular pair style
+(gran/hooke, gran/hooke/history, gran/hertz/history, or the one granular
+sub-style of hybrid or hybrid/overlay), the force limit is named
+limit_damping (not LIGGGHTS' limitForce), tangential_damping and
+limit_damping must agree with the pair, rigid bodies are refused naming the
+fix, and walls that cannot be counted get a WARNING naming them. Each case is its own LAMMPS
 process on a tiny lattice cell (two at a time)."""
 import lmp_harness as h
 
@@ -34,25 +37,42 @@ DISS_CASES = [
     ("bad on/off", C + " limit_damping maybe", "keyword 'limit_damping': expected 'on' or 'off'"),
     ("LIGGGHTS' keyword limitForce", C + " limitForce on", "keyword 'limitForce': is the option's name on LIGGGHTS"),
     ("tangential_damping against the pair", C + " tangential_damping on", "keyword 'tangential_damping': 'on' but"),
+    ("limit_damping against the pair", C + " limit_damping on", "keyword 'limit_damping': 'on' but pair_style "
+     "gran/hertz/history has limit_damping off"),
     ("unknown wall fix", "compute d flow dissipation wall nosuch", "keyword 'wall': fix 'nosuch' does not exist"),
     ("wall fix of another style", "compute d flow dissipation wall integ", "keyword 'wall': fix 'integ' is not a fix pressure/wall"),
     ("group with the walls", "compute d all dissipation wall walls", "grains of the walls"),
-    ("fix freeze", "fix fr bot freeze\n" + C, "fix fr (freeze): frozen grains and rigid bodies"),
+    ("fix rigid", "fix body bot rigid single\n" + C, "fix body (rigid): rigid bodies change the contact law's"),
 ]
 
 LAWS = [
-    ("gran/hooke/history", "pair_style gran/hooke/history 1e6 NULL 1e3 NULL 0.3 0\npair_coeff * *\n",
-     "pair style 'gran/hooke/history' is not supported; needs pair_style gran/hertz/history"),
-    ("granular", "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential mindlin NULL 1.0 0.3\n",
-     "pair style 'granular' is not supported"),
+    ("granular jkr", "pair_style granular\npair_coeff * * jkr 1e8 0.3 0.3 1e-3 tangential mindlin NULL 1.0 0.3\n",
+     "pair_style granular: type pair 1 1 has the normal model jkr, which is not supported yet"),
+    ("a pair style that is not granular", "pair_style soft 1e-3\npair_coeff * * 1.0\n",
+     "pair style 'soft' is not supported; needs gran/hooke"),
+    ("hybrid with another sub-style", "pair_style hybrid/overlay gran/hooke 1e6 NULL 1e3 NULL 0.3 0 soft 1e-3\n"
+     "pair_coeff * * gran/hooke\npair_coeff * * soft 1.0\n",
+     "pair style hybrid/overlay with sub-style(s) 'soft': not supported"),
+    ("hybrid without a granular sub-style", "pair_style hybrid soft 1e-3\npair_coeff * * soft 1.0\n",
+     "pair style hybrid with sub-style(s) 'soft': not supported"),
     ("no pair style", "", "no pair style is defined")]
+# walls the compute cannot count (or counts with a caveat): a WARNING naming the fix, once, and the run goes on
+WALLS = [
+    ("wall/gran granular jkr", "fix floor flow wall/gran granular jkr 1e8 0.3 0.3 1e-3 tangential linear_nohistory "
+     "1.0 0.3 yplane -1.0 NULL", "its normal model jkr is not supported yet"),
+    ("zcylinder shear x", "fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 zcylinder 0.02 shear x 0.1",
+     "a zcylinder with 'shear x' or 'shear y'"),
+    ("region of moving sub-regions", "variable th equal step*1e-3\nregion r1 block -1 1 -1 1 -1 1 units box "
+     "rotate v_th 0 0 0 0 1 0\nregion r2 block -2 2 -2 2 -2 2 units box\nregion both intersect 2 r1 r2\n"
+     "fix floor flow wall/gran/region hertz/history 1e6 NULL 1e3 NULL 0.3 0 region both",
+     "moves through its sub-regions, and LAMMPS 20210929 gives its contacts the wall velocity 0")]
 VALID = (C + " every 10" + USE, C + " tangential_damping off limit_damping off profile 3" + USE)
 # every case is its own process; two at a time (harness.run_many), checked in order
 scripts = ([h.lattice_script(**kw) for _, kw, _ in WALL_CASES] +
            [h.lattice_script(walls_fix=OK, extra=extra + USE) for _, extra, _ in DISS_CASES] +
            [h.lattice_script(walls_fix=OK, law=law, extra=C + USE) for _, law, _ in LAWS] +
-           [h.lattice_script(walls_fix=OK, extra="fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 yplane "
-                             "-1.0 NULL\n" + C + USE + "\nrun 10")] +
+           [h.lattice_script(walls_fix="", boundary="f f f", extra=wall + "\ncompute d flow dissipation" + USE + "\nrun 10")
+            for _, wall, _ in WALLS] +
            [h.lattice_script(walls_fix=OK, extra=extra) for extra in VALID] +
            [h.lattice_script(walls_fix="", integrate_group="all")])
 results = iter(h.run_many([dict(script=sc, timeout=120) for sc in scripts]))
@@ -73,11 +93,12 @@ for name, law, expect in LAWS:
     ok = r.returncode != 0 and any("compute dissipation" in e and expect in e for e in r.errors())
     checks.check(ok, f"compute dissipation, {name}: exit {r.returncode}, {r.errors()[:1] or r.output[-300:]}")
 
-# a fix wall/gran wall (LAMMPS' grain-wall contacts are not counted): a WARNING naming the fix, once, and the run goes on
-r = next(results)
-warned = [line for line in r.output.splitlines() if "WARNING" in line and "compute dissipation" in line and "fix floor" in line]
-checks.check(r.returncode == 0 and len(warned) == 1 and "not counted" in warned[0],
-             f"fix wall/gran on LAMMPS: exit {r.returncode}, {len(warned)} WARNING(s) naming it: {warned[:1] or r.errors()[:1]}")
+for name, _, expect in WALLS:
+    r = next(results)
+    warned = [line for line in r.output.splitlines()
+              if "WARNING" in line and "compute dissipation" in line and "fix floor" in line]
+    checks.check(r.returncode == 0 and len(warned) == 1 and expect in warned[0],
+                 f"{name}: exit {r.returncode}, {len(warned)} WARNING(s) naming the fix: {warned[:1] or r.errors()[:1]}")
 
 # valid arguments run, with the pair's damping named or not, and a stock script runs unchanged
 for extra in VALID:

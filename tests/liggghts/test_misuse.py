@@ -196,7 +196,8 @@ if checks.check(r.returncode == 0, f"keyword layer runs ({r.errors()[:1]})"):
     checks.check(abs(t["phi"][-1] / want - 1) < 1e-12 and abs(t["h"][-1] - (Y1 - Y0)) < 1e-15,
                  f"layer {Y0} {Y1}: phi {t['phi'][-1]:.12g} = N pi d^3 / 6 / (A h) {want:.12g}")
 both = (f"compute a flow dissipation wall walls every 10\ncompute b flow dissipation wall_groups bot top every 10\n"
-        "thermo_style custom step " + " ".join(f"c_a[{k + 1}] c_b[{k + 1}]" for k in range(len(harness.DISS_MEANS)))
+        "thermo_style custom step " + " ".join(f"c_a[{harness.diss(m)}] c_b[{harness.diss(m)}]"
+                                               for m in harness.DISS_MEANS)
         + "\nthermo_modify format float %.17g")
 r = run(both)
 if checks.check(r.returncode == 0, f"wall and wall_groups side by side ({r.errors()[:1]})"):

@@ -26,7 +26,7 @@ for k, m in enumerate(counts):
     drift = 1.0 + 3.0 * np.exp(-k)  # a transient that decays over the segments
     for c in cols:
         base = {"sigma_yy": 1000.0 * drift, "sigma_yx": 450.0, "diss": 0.3, "stick_power": 0.01,
-                "roll_spring_power": 0.002}.get(c, 1.0 + k)
+                "roll_spring_power": 0.002, "twist_spring_power": 0.001}.get(c, 1.0 + k)
         series[c].append(base * (1.0 + 0.2 * rng.standard_normal(m)))
     series["detached_fraction"].append((rng.random(m) < 0.1 * k).astype(float))
     series["gdot_v"].append(0.02 * drift * (1.0 + 0.1 * rng.standard_normal(m)))
@@ -41,7 +41,8 @@ def printed(upto):
         out[c + "_std"] = float(np.std(cat[c], ddof=1))
     out["detached_fraction"] = float(np.mean(cat["detached_fraction"]))
     out["mu7_of_means"] = out["sigma_yx"] / out["sigma_yy"]
-    work = out["diss"] + out["stick_power"] + out.get("roll_spring_power", 0.0)  # the compute's contact work
+    # the compute's contact work
+    work = out["diss"] + out["stick_power"] + out.get("roll_spring_power", 0.0) + out.get("twist_spring_power", 0.0)
     out["mu6_of_means"] = work / (out["sigma_yy"] * float(np.mean(cat["gdot_v"])))
     out["samples"] = float(len(cat["diss"]))
     out.update(corr_lhs=0.0, corr_rhs=0.0, time_share=0.01, steps=1000, strain=0.5, wall_time=1.0)
@@ -56,7 +57,8 @@ for k, b in enumerate(blocks):
     want.update({c + "_std": float(np.std(series[c][k], ddof=1)) for c in cols})
     want["detached_fraction"] = float(np.mean(series["detached_fraction"][k]))
     want["mu7_of_means"] = want["sigma_yx"] / want["sigma_yy"]
-    want["mu6_of_means"] = (want["diss"] + want["stick_power"] + want["roll_spring_power"]) / (
+    want["mu6_of_means"] = (want["diss"] + want["stick_power"] + want["roll_spring_power"] +
+                            want["twist_spring_power"]) / (
         want["sigma_yy"] * float(np.mean(series["gdot_v"][k])))
     want["samples"] = float(counts[k])
     for key, w in want.items():
