@@ -297,6 +297,7 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_shear TIMEOUT 900 LABELS "dissipation;wall;servo;mpi;restart" PROCESSORS 4 PACKINGS)
   friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input" PROCESSORS 2)
   friction_lammps_test(test_lammps_force_check TIMEOUT 900 LABELS "dissipation;mpi" PROCESSORS 2)
+  friction_lammps_test(test_lammps_region_corner TIMEOUT 300 LABELS "dissipation;wall")
   # fix wall/gran and wall/gran/region walls with each classic law: forces as LAMMPS', the energy balance
   foreach(case "pour;hooke" "pour;hooke/history" "pour;hertz/history" "shaker;hooke/history" "drum;hertz/history"
           "drum;hooke" "pour;hooke/history;hybrid" "pour;hooke;hybrid" "pour;hertz/history;freeze"
@@ -305,7 +306,7 @@ if(TARGET lammps-friction)
           "pour;granular/hooke_linear" "pour;granular/hooke_nohistory" "pour;granular/hertz_material_mindlin"
           "pour;granular/hertz_rolling_twisting" "drum;granular/dmt_rescale_force"
           "shaker;granular/hertz_material_mindlin;limit_damping" "pour;granular/hooke_linear;hybrid"
-          "pour;granular/hertz_rolling_twisting;freeze")
+          "pour;granular/hertz_rolling_twisting;freeze" "pour;granular/hooke_linear;hybrid_none")
     string(REPLACE ";" "_" tname "${case}")
     string(REPLACE "/" "_" tname "${tname}")
     friction_lammps_test(test_lammps_walls_${tname} SCRIPT test_lammps_walls ARGS ${case} TIMEOUT 600
@@ -319,6 +320,9 @@ if(TARGET lammps-friction)
     TIMEOUT 600 LABELS "lammps;bench;slow" PROCESSORS 2)  # --ranks 1,2
   # the same packing on both engines (skipped without LIGGGHTS)
   friction_lammps_test(test_cross_engine TIMEOUT 2400 LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
+  # the same with LAMMPS' pair_style granular (hertz, viscoelastic, mindlin: the paper's law)
+  friction_lammps_test(test_cross_engine_granular SCRIPT test_cross_engine ARGS granular TIMEOUT 2400
+                       LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
   # the `plugin load` route: lammpsplugin_init of the styles library, loaded into a LAMMPS without our styles
   if(LAMMPS_PLUGIN_HEADER_DIR)
     add_executable(lammps-plugin-load lammps/plugin_load.cpp)
@@ -336,7 +340,7 @@ endif()
 
 # Scheduling hints for a run without CTest's own record of the times (a fresh build, CI): the longest
 # first, so that the tests that take both cores are not all left for the end (seconds, 2026-12-22).
-foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_hard_long:60 test_momentum_balance:60
+foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_cross_engine_granular:100 test_hard_long:60 test_momentum_balance:60
         test_wall_servo_steady_I0.3:25 test_shear_checks:20 test_sweep:20 test_tutorials:20 test_dissipation_shear_I0.1:18
         test_valgrind:15 benchmark_scaling_smoke:14 test_misuse:12 benchmark_speed_error_smoke:12 test_hard_stiffness:12)
   string(REPLACE ":" ";" t_cost ${t_cost})

@@ -22,8 +22,9 @@ with g the last `fix gravity` of the script (styles vector, spherical, chute,
 evaluated by LAMMPS from the script's own arguments and variables as fix
 gravity does, 2d included) and unwrapped positions (compute property/atom xu
 yu zu: the chute runs in a periodic box). Examples whose law or fixes the compute refuses are listed
-with its ERROR, which must name them. Prints a table (and writes it with
---out)."""
+with its ERROR, which must name them. When grains leave the box in the
+window (granregion.funnel drains), the balance is that of the window's steps
+before the first one leaves. Prints a table (and writes it with --out)."""
 import argparse
 import os
 import re
@@ -65,9 +66,6 @@ REFUSED = {
 CAVEATS = {
     "granregion.mixer": "moves through its sub-regions",  # LAMMPS' own law sees the blades at rest
 }
-# grains leave the box through an open outlet once the plug is removed (lost
-# atoms, thermo_modify lost ignore): a window then has no balance, and says so
-DRAINS = {"granregion.funnel"}
 
 WINDOW = """
 # ---- appended by `tools/friction lammps-examples`: the energy balance of the grains over a window
@@ -85,7 +83,7 @@ variable tut_w equal {work}
 variable tut_dt equal dt
 thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w c_tut_d[{wg_power_in}] c_tut_d[{nc}] c_tut_d[{wg_nc}]
 thermo_modify norm no lost ignore format float %.15g
-thermo {window}
+thermo {thermo_every}
 run 1
 run {window}
 """
@@ -149,8 +147,8 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
     gx, gy, gz = gravity(script)
     unfix = "".join(f"unfix {i}\n" for i in active_pours(script))
     work_rate = "+".join(f"c_tut_d[{cols[k]}]" for k in column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK)
-    text = scale_timestep(cap_runs(script, cap), dt_scale) + WINDOW.format(unfix=unfix, gx=gx, gy=gy, gz=gz, window=window, work=work_rate,
-                                                 **cols)
+    text = scale_timestep(cap_runs(script, cap), dt_scale) + WINDOW.format(
+        unfix=unfix, gx=gx, gy=gy, gz=gz, window=window, thermo_every=max(1, window // 200), work=work_rate, **cols)
     with open(os.path.join(work, "in.example"), "w") as f:
         f.write(text)
     t0 = time.time()
@@ -172,10 +170,10 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
         row["result"] = "stops: " + (errors[0][:200] if errors else f"exit {rc}")
         return row
     log = open(os.path.join(work, "log.example"), errors="replace").read()
-    if not window_balance(log, row):
+    if not window_balance(log, row, before_losses=True):
         return row
-    for w in warns:
-        row["result"] += "; " + short_warning(w)
+    for w in sorted({short_warning(w) for w in warns}):
+        row["result"] += "; " + w
     return row
 
 
@@ -246,8 +244,6 @@ def main(a, out):
         elif caveat:
             if caveat not in r["result"]:
                 bad.append(f"{r['name']}: expected the WARNING '{caveat}' ({r['result'][:120]})")
-        elif r.get("residual") is None and r["name"] in DRAINS and "inserted or lost" in r["result"]:
-            pass
         elif r.get("residual") is None:
             bad.append(f"{r['name']}: no balance ({r['result'][:120]})")
         elif abs(r["residual"]) > a.check:

@@ -91,11 +91,14 @@ def gravity(script):
     return (g * x / norm, g * y / norm, g * z / norm)
 
 
-def window_balance(log, row):
+def window_balance(log, row, before_losses=False):
     """The window's energy balance from a log written by WINDOW's thermo lines
     (the tutorials' and tools/friction lammps-examples'): fills row with nc,
     wg_nc, work, power_in, dE, result and residual (None when there is no
-    balance); False if the log has no window rows (row["result"] says so)."""
+    balance); False if the log has no window rows (row["result"] says so).
+    before_losses: when the grains' number changes in the window, the balance
+    up to the last thermo row before the change (the compute's columns are
+    running means: each row gives the integrals up to its step), said so."""
     tail = log[log.rfind("thermo_style custom step atoms v_tut_dt"):]
     rows = [dict(zip(THERMO_KEYS, map(float, r))) for r in (line.split() for line in tail.splitlines())
             if len(r) == len(THERMO_KEYS) and re.fullmatch(r"\d+", r[0])]
@@ -105,6 +108,14 @@ def window_balance(log, row):
         return False
     start, end = first[0], rows[-1]
     n1, n2 = int(start["atoms"]), int(end["atoms"])
+    prefix = ""
+    if before_losses and n1 != n2:
+        cut = next((k for k, r in enumerate(rows) if r["step"] > start["step"] and int(r["atoms"]) != n1), len(rows))
+        same = [r for r in rows[:cut] if r["step"] >= start["step"]]
+        if len(same) >= 2 and same[-1]["samples"] >= 2:
+            end, n2 = same[-1], n1
+            prefix = (f"over the first {end['samples']:.0f} steps, before grains left or entered "
+                      f"({n1} -> {int(rows[cut]['atoms'])} at step {rows[cut]['step']:.0f}): ")
     samples = end["samples"]
     w = (end["W"] * samples - start["W"]) * end["dt"]  # samples 2 .. N: the window's steps
     p_in = (end["P"] * samples - start["P"]) * end["dt"]
@@ -116,7 +127,7 @@ def window_balance(log, row):
     elif w <= 0:
         row["result"] = "no contact work in the window: no balance"
     else:
-        row["result"] = f"residual {(de + w - p_in) / w:+.2e}"
+        row["result"] = f"{prefix}residual {(de + w - p_in) / w:+.2e}"
     row["residual"] = (de + w - p_in) / w if n1 == n2 and w > 0 else None
     return True
 

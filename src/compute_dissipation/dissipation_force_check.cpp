@@ -123,12 +123,24 @@ void ComputeDissipation::check_forces() {
   }
   for (std::vector<double>* a : {&ours, &engine, &checked, &ours_t, &engine_t})
     MPI_Allreduce(MPI_IN_PLACE, a->data(), static_cast<int>(a->size()), MPI_DOUBLE, MPI_SUM, world);
-  const friction::ForceCheck r = friction::compare_forces(ours, engine, checked);
-  const friction::ForceCheck rt = friction::compare_forces(ours_t, engine_t, checked);
+  // the scale's floor: the largest contact force and torque (grains at rest
+  // have net forces near 0; the round-off is that of the contacts they sum)
+  double floor_local[2] = {0.0, 0.0}, floor[2];
+  for (const StoredContact& c : stored_) {
+    double ti[3], tj[3];
+    friction::contact_torques(c.forces, ti, tj);
+    floor_local[0] = std::fmax(floor_local[0], std::sqrt(c.f[0] * c.f[0] + c.f[1] * c.f[1] + c.f[2] * c.f[2]));
+    floor_local[1] = std::fmax(floor_local[1], std::sqrt(ti[0] * ti[0] + ti[1] * ti[1] + ti[2] * ti[2]));
+    floor_local[1] = std::fmax(floor_local[1], std::sqrt(tj[0] * tj[0] + tj[1] * tj[1] + tj[2] * tj[2]));
+  }
+  MPI_Allreduce(floor_local, floor, 2, MPI_DOUBLE, MPI_MAX, world);
+  const friction::ForceCheck r = friction::compare_forces(ours, engine, checked, floor[0]);
+  const friction::ForceCheck rt = friction::compare_forces(ours_t, engine_t, checked, floor[1]);
   char line[800];
   std::snprintf(line, sizeof line,
                 "compute dissipation %s: check_forces at step %ld: %ld grains, the largest difference from %s's "
-                "force %.3g of the largest force (%.4g), from its torque %.3g of the largest torque (%.4g; tolerance "
+                "force %.3g of the largest force (%.4g, net or of a contact), from its torque %.3g of the largest torque "
+                "(%.4g; tolerance "
                 "%.0e)",
                 id, static_cast<long>(update->ntimestep), r.checked, seam_->engine_name(), r.worst, r.scale,
                 rt.worst, rt.scale, friction::kForceCheckTolerance);

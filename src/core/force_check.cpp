@@ -5,8 +5,9 @@
 namespace friction {
 
 ForceCheck compare_forces(const std::vector<double>& ours, const std::vector<double>& engine,
-                          const std::vector<double>& checked) {
+                          const std::vector<double>& checked, double scale_floor) {
   ForceCheck r;
+  r.scale = scale_floor > 0.0 ? scale_floor : 0.0;
   const std::size_t n = checked.size();
   for (std::size_t t = 0; t < n; ++t) {
     if (!(checked[t] > 0.0)) continue;

@@ -28,7 +28,10 @@ struct ForceCheck {
   bool passed() const { return worst <= kForceCheckTolerance; }
 };
 
+// scale_floor: the scale is at least this (e.g. the largest contact force:
+// grains at rest have net forces near 0, and round-off is that of the
+// contact forces they sum)
 ForceCheck compare_forces(const std::vector<double>& ours, const std::vector<double>& engine,
-                          const std::vector<double>& checked);
+                          const std::vector<double>& checked, double scale_floor = 0.0);
 
 }  // namespace friction

@@ -76,7 +76,7 @@ double SlopeSums::slope() const {
 }
 
 namespace {
-constexpr int kRates = 9, kTensor = 9, kSlopeFields = 5;
+constexpr int kTensor = 9, kSlopeFields = 5;
 constexpr int kMom = MomentumSums::kSize;
 }  // namespace
 
@@ -149,7 +149,7 @@ std::vector<SecondStageSums::Part> SecondStageSums::parts() const {
   static_assert(sizeof(SlopeSums) == kSlopeFields * sizeof(double), "SlopeSums: doubles only");
   static_assert(sizeof(MomentumSums) == kMom * sizeof(double), "MomentumSums: doubles only");
   auto* self = const_cast<SecondStageSums*>(this);
-  return {{self->rates_, kRates},
+  return {{self->rates_, SecondStageSums::kRates},
           {self->slab_lf_, kTensor},
           {self->layer_extra_, kTensor},
           {&self->slope_.n, kSlopeFields},

@@ -77,8 +77,9 @@ class SecondStageSums {
   BinGrid prof_grid_;
   BinIndex kin_index_;
   // gamma_n, gamma_s_paper, gamma_s_actual, gamma_t, stick, gamma_r, roll_spring, gamma_p, gamma_r_visc,
-  // gamma_tw, gamma_tw_visc, twist_spring
-  double rates_[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  // gamma_tw, gamma_tw_visc, twist_spring: all of them in the flat form (parts())
+  static constexpr int kRates = 12;
+  double rates_[kRates] = {};
   // sum w l_a f_b (row a, column b) over the slab, and what the layer adds near
   // the walls (most contacts lie inside the slab, where both weights are 1)
   double slab_lf_[9] = {}, layer_extra_[9] = {};

@@ -22,6 +22,7 @@
 #include "compute_dissipation/compute_dissipation.h"
 #include "compute_dissipation/contact_loop.h"
 #include "lammps/dissipation_seam_lammps.h"
+#include "lammps/private_member.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "core/lammps_gran_classic.h"
 
@@ -56,20 +57,11 @@ struct HybridState : PairHybrid {
   static constexpr int*** PairHybrid::*kMap = &HybridState::map;
 };
 
-// PairGranular's private settings (every sub-model array): pointers to
-// members named in explicit instantiations, where C++ does not check access
-// ([temp.spec]: the usual access checking rules do not apply to names used
-// to specify explicit instantiations); nothing of PairGranular is changed.
-template <class Tag, typename Tag::type M>
-struct Rob {
-  friend typename Tag::type get(Tag) { return M; }
-};
-#define FRICTION_GRANULAR_MEMBER(Tag, Type, Member) \
-  struct Tag {                                      \
-    using type = Type PairGranular::*;              \
-    friend type get(Tag);                           \
-  };                                                \
-  template struct Rob<Tag, &PairGranular::Member>;
+}  // namespace
+
+// PairGranular's private settings (every sub-model array), read through
+// lammps/private_member.h
+#define FRICTION_GRANULAR_MEMBER(Tag, Type, Member) FRICTION_PRIVATE_MEMBER(Tag, PairGranular, Type, Member)
 FRICTION_GRANULAR_MEMBER(GNormalModel, int**, normal_model)
 FRICTION_GRANULAR_MEMBER(GDampingModel, int**, damping_model)
 FRICTION_GRANULAR_MEMBER(GTangentialModel, int**, tangential_model)
@@ -91,27 +83,31 @@ FRICTION_GRANULAR_MEMBER(GFreezeBit, int, freeze_group_bit)
 FRICTION_GRANULAR_MEMBER(GUseHistory, int, use_history)
 #undef FRICTION_GRANULAR_MEMBER
 
+namespace {
+
 // pair_style granular's sub-models per type pair, its history layout and
 // freeze group into e; "" or why not (a sub-model not counted, named).
 template <class State>
-std::string read_granular(PairGranular* g, int ntypes, State& e) {
-  int** normal = g->*get(GNormalModel());
-  int** damping = g->*get(GDampingModel());
-  int** tangential = g->*get(GTangentialModel());
-  int** roll = g->*get(GRollModel());
-  int** twist = g->*get(GTwistModel());
-  int** limit = g->*get(GLimitDamping());
-  double*** nc = g->*get(GNormalCoeffs());
-  double*** tc = g->*get(GTangentialCoeffs());
-  double*** rc = g->*get(GRollCoeffs());
-  double*** wc = g->*get(GTwistCoeffs());
-  const bool tangential_history = (g->*get(GTangentialHistory())) != 0;
+std::string read_granular(PairGranular* g, int ntypes, const std::vector<char>& assigned, State& e,
+                          std::string* warning) {
+  int** normal = g->*get(friction_private::GNormalModel());
+  int** damping = g->*get(friction_private::GDampingModel());
+  int** tangential = g->*get(friction_private::GTangentialModel());
+  int** roll = g->*get(friction_private::GRollModel());
+  int** twist = g->*get(friction_private::GTwistModel());
+  int** limit = g->*get(friction_private::GLimitDamping());
+  double*** nc = g->*get(friction_private::GNormalCoeffs());
+  double*** tc = g->*get(friction_private::GTangentialCoeffs());
+  double*** rc = g->*get(friction_private::GRollCoeffs());
+  double*** wc = g->*get(friction_private::GTwistCoeffs());
+  const bool tangential_history = (g->*get(friction_private::GTangentialHistory())) != 0;
   e.ntypes = ntypes;
   e.granular_params.assign(static_cast<std::size_t>(ntypes) * ntypes, friction::GranularParams());
   for (int i = 1; i <= ntypes; ++i)
     for (int j = 1; j <= ntypes; ++j) {
       friction::GranularParams& p = e.granular_params[(i - 1) * ntypes + (j - 1)];
       const std::string pair = "type pair " + std::to_string(i) + " " + std::to_string(j);
+      if (!assigned[(i - 1) * ntypes + (j - 1)]) continue;  // a hybrid's `none`: not this style's
       if (normal[i][j] < 0 || normal[i][j] > 4 || damping[i][j] < 0 || damping[i][j] > 3 || tangential[i][j] < 0 ||
           tangential[i][j] > 5 || roll[i][j] < 0 || roll[i][j] > 1 || twist[i][j] < 0 || twist[i][j] > 2)
         return "pair_style granular: the sub-models of " + pair +
@@ -132,18 +128,35 @@ std::string read_granular(PairGranular* g, int ntypes, State& e) {
       if (p.normal == friction::GranularNormal::kJkr)
         return "pair_style granular: " + pair + " has the normal model jkr, which is not supported yet (the energy "
                "a JKR contact loses at pull-off is not counted); hooke, hertz, hertz/material and dmt are";
+      // LAMMPS 20210929 mixes a type pair not given by pair_coeff (init_one) but
+      // never sets its sub-models: they keep what allocate() left
+      const bool unset = i != j && !g->setflag[std::min(i, j)][std::max(i, j)];
+      const bool unlike = normal[i][j] != normal[i][i] || damping[i][j] != damping[i][i] ||
+                          tangential[i][j] != tangential[i][i] || roll[i][j] != roll[i][i] ||
+                          twist[i][j] != twist[i][i];
+      const std::string unset_why =
+          unset ? pair + " has no pair_coeff: LAMMPS 20210929 mixes its coefficients but runs it with the sub-models "
+                         "normal " + std::string(friction::granular_normal_name(p.normal)) + ", tangential " +
+                         friction::granular_tangential_name(p.tangential) + " (not those of types " +
+                         std::to_string(i) + " and " + std::to_string(j) + "); give pair_coeff " + std::to_string(i) +
+                         " " + std::to_string(j) + " explicitly"
+                : std::string();
       if (tangential_history && p.tangential == friction::GranularTangential::kLinearNoHistory)
-        return "pair_style granular: " + pair + " has tangential linear_nohistory while another type pair has a "
-               "history model: LAMMPS then runs linear_nohistory through its history branch, which is not modelled";
+        return "pair_style granular: " +
+               (unset ? unset_why
+                      : pair + " has tangential linear_nohistory while another type pair has a history model: LAMMPS "
+                               "then runs linear_nohistory through its history branch, which is not modelled");
+      if (unset && unlike && i < j && warning->empty())
+        *warning = "pair_style granular: " + unset_why + "; the compute counts what LAMMPS runs";
     }
-  const bool roll_history = (g->*get(GRollHistory())) != 0, twist_history = (g->*get(GTwistHistory())) != 0;
+  const bool roll_history = (g->*get(friction_private::GRollHistory())) != 0, twist_history = (g->*get(friction_private::GTwistHistory())) != 0;
   e.layout = HistoryLayout();
-  if (tangential_history) e.layout.shear = g->*get(GTangentialIndex());
-  if (roll_history) e.layout.roll = g->*get(GRollIndex());
-  if (twist_history) e.layout.twist = g->*get(GTwistIndex());
-  e.history_size = g->*get(GSizeHistory());
-  e.freeze_bit = g->*get(GFreezeBit());
-  if ((g->*get(GUseHistory()) != 0) != e.layout.any() || e.history_size < 0 || e.history_size > 16)
+  if (tangential_history) e.layout.shear = g->*get(friction_private::GTangentialIndex());
+  if (roll_history) e.layout.roll = g->*get(friction_private::GRollIndex());
+  if (twist_history) e.layout.twist = g->*get(friction_private::GTwistIndex());
+  e.history_size = g->*get(friction_private::GSizeHistory());
+  e.freeze_bit = g->*get(friction_private::GFreezeBit());
+  if ((g->*get(friction_private::GUseHistory()) != 0) != e.layout.any() || e.history_size < 0 || e.history_size > 16)
     return "pair_style granular: its history layout does not match the LAMMPS 20210929 headers";
   return "";
 }
@@ -152,9 +165,11 @@ std::string read_granular(PairGranular* g, int ntypes, State& e) {
 // sub-style of a hybrid covering every type pair it assigns) and its style
 // (granular: *is_granular); "" or why not.
 std::string find_gran_pair(Force* force, int ntypes, Pair** pair, friction::LammpsGranStyle* style,
-                           std::string* name, bool* is_granular) {
+                           std::string* name, bool* is_granular, std::vector<char>* assigned, std::string* note) {
   const std::string top = force->pair_style;
   *is_granular = top == "granular";
+  // the type pairs (i-1) ntypes + (j-1) the granular style computes: all, or a hybrid's map
+  assigned->assign(static_cast<std::size_t>(ntypes) * ntypes, 1);
   if (*is_granular || friction::lammps_gran_style_from_pair_style(top.c_str(), style)) {
     *pair = force->pair;
     *name = "pair_style " + top;
@@ -185,11 +200,24 @@ std::string find_gran_pair(Force* force, int ntypes, Pair** pair, friction::Lamm
   // every type pair: the granular sub-style or none
   int** nmap = hybrid->*HybridState::kNMap;
   int*** map = hybrid->*HybridState::kMap;
+  const auto own = [&](int i, int j) { return nmap[i][j] == 1 && map[i][j][0] == index; };
   for (int i = 1; i <= ntypes; ++i)
-    for (int j = i; j <= ntypes; ++j)
+    for (int j = i; j <= ntypes; ++j) {
       if (nmap[i][j] > 1 || (nmap[i][j] == 1 && map[i][j][0] != index))
         return "pair style " + top + ": type pair " + std::to_string(i) + " " + std::to_string(j) +
                " has more than the sub-style " + keywords[index] + "; not supported";
+      // what the sub-style's neighbour list holds (PairHybrid::init_style's
+      // skip lists): its own type pairs, and a pair without a sub-style
+      // (unassigned, or `none`) when both its types' own pairs are the
+      // sub-style's: LAMMPS 20210929 then keeps it for mixing, `none` or not
+      const char on = own(i, j) || (nmap[i][j] == 0 && own(i, i) && own(j, j));
+      (*assigned)[(i - 1) * ntypes + (j - 1)] = (*assigned)[(j - 1) * ntypes + (i - 1)] = on;
+      if (on && nmap[i][j] == 0 && hybrid->setflag[i][j] && note->empty())
+        *note = "pair style " + top + ": type pair " + std::to_string(i) + " " + std::to_string(j) + " is `none`, but "
+                "LAMMPS 20210929 keeps it in the neighbour list of the sub-style " + keywords[index] + " (both its "
+                "types' own pairs are that sub-style's: PairHybrid::init_style) and computes it; the compute counts "
+                "what LAMMPS computes";
+    }
   *pair = styles[index];
   *name = "pair_style " + top + " " + keywords[index];
   return "";
@@ -205,8 +233,10 @@ DissipationSeam::Law LammpsDissipationSeam::init_contact_law(const friction::Dis
   friction::LammpsGranStyle style = friction::LammpsGranStyle::kHertzHistory;
   std::string name;
   bool is_granular = false;
-  const std::string why = find_gran_pair(force, atom->ntypes, &e.pair, &style, &name, &is_granular);
+  std::string note;
+  const std::string why = find_gran_pair(force, atom->ntypes, &e.pair, &style, &name, &is_granular, &assigned_, &note);
   if (!why.empty()) fail(why);
+  if (!note.empty()) warn_once(m, "hybrid none", note);
   check_rigid_bodies(m);
   if (is_granular) return init_granular(name, args, m);
   auto* gran = dynamic_cast<PairGranHookeHistory*>(e.pair);
@@ -249,6 +279,12 @@ DissipationSeam::Law LammpsDissipationSeam::init_contact_law(const friction::Dis
   return out;
 }
 
+void LammpsDissipationSeam::warn_once(const Messages& m, const std::string& key, const std::string& text) {
+  if (std::find(warned_walls_.begin(), warned_walls_.end(), "/" + key) != warned_walls_.end()) return;
+  warned_walls_.push_back("/" + key);
+  m.warn(text);
+}
+
 void LammpsDissipationSeam::check_rigid_bodies(const Messages& m) {
   // rigid bodies: the pair uses the body's mass; not modelled
   for (int k = 0; k < modify->nfix; ++k)
@@ -273,10 +309,24 @@ DissipationSeam::Law LammpsDissipationSeam::init_granular(const std::string& nam
   auto* g = dynamic_cast<PairGranular*>(e.pair);
   if (!g) m.fail(name + ": not the pair_style granular of LAMMPS 20210929 (PairGranular)");
   e.granular = true;
-  const std::string why = read_granular(g, atom->ntypes, e);
+  std::string warning;
+  const std::string why = read_granular(g, atom->ntypes, assigned_, e, &warning);
   if (!why.empty()) m.fail(why);
+  if (!warning.empty()) warn_once(m, "mixed type pair", warning);
+  bool spin_history = false;
+  for (std::size_t k = 0; k < e.granular_params.size(); ++k)
+    spin_history |= assigned_[k] && (e.granular_params[k].roll ||
+                                     e.granular_params[k].twist != friction::GranularTwist::kNone);
+  if (spin_history && force->newton_pair == 0)
+    warn_once(m, "newton", name + " with rolling or twisting and newton off: LAMMPS 20210929 stores a pair's history twice (once "
+           "per atom of a pair on two ranks or across a periodic boundary) and negates the rolling and twisting "
+           "history of the second copy (FixNeighHistory, PairGranular::transfer_history), so the two grains of such "
+           "a pair get torques that are not equal and opposite; the compute evaluates each pair once, as its first "
+           "copy: use newton on");
   // the keywords, if given, must agree with every type pair
-  for (const friction::GranularParams& p : e.granular_params) {
+  for (std::size_t k = 0; k < e.granular_params.size(); ++k) {
+    const friction::GranularParams& p = e.granular_params[k];
+    if (!assigned_[k]) continue;
     if (args.limit_force_given && args.limit_force != p.limit_damping)
       m.fail(std::string("keyword 'limit_damping': '") + (args.limit_force ? "on" : "off") + "' but " + name +
              " has limit_damping " + (p.limit_damping ? "on" : "off") + " for a type pair; on LAMMPS the compute "
@@ -292,13 +342,15 @@ DissipationSeam::Law LammpsDissipationSeam::init_granular(const std::string& nam
   // for the time-step advice: the stiffest type pair's law (its E as LIGGGHTS' stiffness kn)
   Law out;
   double kmax = -1.0;
-  for (const friction::GranularParams& p : e.granular_params)
-    if (p.normal_coeffs[0] > kmax) {
+  for (std::size_t k = 0; k < e.granular_params.size(); ++k) {
+    const friction::GranularParams& p = e.granular_params[k];
+    if (assigned_[k] && p.normal_coeffs[0] > kmax) {
       kmax = p.normal_coeffs[0];
       out.stiffest_pair.law = p.normal == friction::GranularNormal::kHooke ? friction::NormalLaw::kHookeStiffness
                                                                             : friction::NormalLaw::kHertzStiffness;
       out.stiffest_pair.k_n = kmax;
     }
+  }
   out.name = name;
   out.elastic_factor = 0.0;  // each contact's stored energy is its force pass's (lammps_granular.h)
   return out;

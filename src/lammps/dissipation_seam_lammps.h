@@ -69,15 +69,18 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
     bool newton = false;  // newton pair on: a pair of a local and a ghost atom is listed on one rank only
   };
   void check_rigid_bodies(const Messages& m);
+  // a WARNING once per compute (its key among warned_walls_, after a '/')
+  void warn_once(const Messages& m, const std::string& key, const std::string& text);
   void find_history(const std::string& name, const Messages& m);  // the pair's fix NEIGH_HISTORY into state_
   Law init_granular(const std::string& name, const friction::DissipationArgs& args, const Messages& m);
   // This rank's contacts of the group with one wall into out (and per_atom,
   // 6 per local grain: force, torque), in the state of the wall's force pass.
   void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom) const;
   State state_;
+  std::vector<char> assigned_;             // the type pairs the granular pair style computes (a hybrid's map)
   std::vector<LammpsGranWall> walls_;      // the counted walls (find_gran_walls)
   std::vector<double> half_step_;          // v, omega of the local grains in the force pass, 6 per grain
-  std::vector<std::string> warned_walls_;  // walls named in a WARNING already
+  std::vector<std::string> warned_walls_;  // walls (and "/" keys of warn_once) named in a WARNING already
 };
 
 }  // namespace LAMMPS_NS

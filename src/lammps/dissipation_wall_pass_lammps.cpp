@@ -42,8 +42,12 @@
 #include "update.h"
 
 #include "lammps/dissipation_seam_lammps.h"
+#include "lammps/private_member.h"
 
 using namespace LAMMPS_NS;
+
+// Region's private rotation axis (as given to `rotate`, not normalised)
+FRICTION_PRIVATE_MEMBER(RegionAxis, Region, double[3], axis)
 
 namespace {
 
@@ -130,6 +134,7 @@ std::string read_granular_wall(FixWallGran* wall, LammpsGranWall& w) {
     return "its history layout does not match the LAMMPS 20210929 headers";
   return "";
 }
+
 
 // One wall contact into the sums: the wall's law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity and spin.
@@ -242,6 +247,19 @@ void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, co
       // a union or intersect of moving regions: LAMMPS' wall law sees the
       // compound region, which does not move itself (velocity_contact gives 0)
       Region* r = w.region;
+      if (why.empty() && r && r->rotateflag) {
+        const double* axis = r->*get(friction_private::RegionAxis());
+        const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+        if (std::fabs(norm - 1.0) > 1e-12 &&
+            std::find(warned_walls_.begin(), warned_walls_.end(), std::string(f->id) + "/axis") == warned_walls_.end()) {
+          warned_walls_.push_back(std::string(f->id) + "/axis");
+          m.warn(std::string("fix ") + f->id + " (" + f->style + "): region " + r->id + " rotates about an axis of "
+                 "length " + std::to_string(norm) + ", and LAMMPS 20210929 takes its spin as the angular rate times "
+                 "that axis (Region::set_velocity): the wall velocity at its contacts, in LAMMPS' law and in "
+                 "wg_power_in, is that many times the surface's, and the energy balance does not close; give the "
+                 "rotate keyword a unit axis");
+        }
+      }
       if (why.empty() && r && r->dynamic && !r->moveflag && !r->rotateflag &&
           std::find(warned_walls_.begin(), warned_walls_.end(), f->id) == warned_walls_.end()) {
         warned_walls_.push_back(f->id);
@@ -337,12 +355,19 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
         in.overlap = radius[i] - rc.r;
         for (int d = 0; d < 3; ++d) in.v_wall[d] = 0.0;
         if (dynamic) region->velocity_contact(in.v_wall, x[i], ic);
-        const double* h = nullptr;  // this contact's slot: (iwall, history[size]) after the count
+        // the history slot LAMMPS used for contact ic: FixWallGranRegion's
+        // update_contacts sets c2r[slot m] = the contact on slot m's wall, and
+        // post_force reads slot c2r[ic]: the contact on slot ic's wall gives
+        // the slot number (the inverse of the intended map: the same for up
+        // to two contacts, another face's history for a 3-cycle at a corner)
+        const double* h = nullptr;  // (iwall, history[size]) slots after the count
         if (history) {
           const int count = static_cast<int>(ubuf(packed[0]).i);
-          for (int s = 0; s < count && !h; ++s) {
-            const double* slot = packed.data() + 1 + (1 + w.history_size) * s;
-            if (static_cast<int>(ubuf(slot[0]).i) == rc.iwall) h = slot + 1;
+          const auto slot = [&](int s) { return packed.data() + 1 + (1 + w.history_size) * s; };
+          if (ic < count) {
+            const int wall_of_slot = static_cast<int>(ubuf(slot(ic)[0]).i);
+            for (int k = 0; k < nc && k < count && !h; ++k)
+              if (region->contact[k].iwall == wall_of_slot) h = slot(k) + 1;
           }
         }
         fill_history(h);

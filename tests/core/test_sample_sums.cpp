@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/force_check.h"
@@ -49,6 +50,10 @@ std::vector<Contact> contacts(double y0) {
   for (int k = 0; k < 30; ++k) {
     Contact c;
     c.rates = {1.0 + k, 0.5 * k, 0.4 * k, 0.01 * k, -0.02 * k};
+    // every rate a value of its own (each must survive the flat form's reduction)
+    c.rates.gamma_r = 0.03 * k, c.rates.roll_spring_power = -0.004 * k, c.rates.gamma_p = 0.05 * k;
+    c.rates.gamma_r_visc = 0.006 * k, c.rates.gamma_tw = 0.07 * k, c.rates.gamma_tw_visc = 0.008 * k;
+    c.rates.twist_spring_power = -0.009 * k;
     c.y_i = y0 + 0.0007 * k;  // some near the walls, some wholly inside the slab
     c.delta[0] = 2e-4, c.delta[1] = (k % 2 ? 1 : -1) * 9e-4, c.delta[2] = 1e-4;
     c.f[0] = -0.3, c.f[1] = 1.0 + 0.1 * k, c.f[2] = 0.05;
@@ -82,8 +87,18 @@ TEST(SampleSums, TwoRanksReduceToOne) {
   for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = x[k] + y[k];
   reduced.from_array(sum.data());
   const ContactSums c1 = one.contacts(), c2 = reduced.contacts();
-  EXPECT_NEAR(c2.gamma_n, c1.gamma_n, 1e-12);
-  EXPECT_NEAR(c2.stick, c1.stick, 1e-12);
+  // every rate summed over the two "ranks" (the twisting ones were left out of the flat form once)
+  const std::pair<const char*, double ContactSums::*> rates[] = {
+      {"gamma_n", &ContactSums::gamma_n},   {"gamma_s_paper", &ContactSums::gamma_s_paper},
+      {"gamma_s_actual", &ContactSums::gamma_s_actual}, {"gamma_t", &ContactSums::gamma_t},
+      {"stick", &ContactSums::stick},       {"gamma_r", &ContactSums::gamma_r},
+      {"roll_spring", &ContactSums::roll_spring}, {"gamma_p", &ContactSums::gamma_p},
+      {"gamma_r_visc", &ContactSums::gamma_r_visc}, {"gamma_tw", &ContactSums::gamma_tw},
+      {"gamma_tw_visc", &ContactSums::gamma_tw_visc}, {"twist_spring", &ContactSums::twist_spring}};
+  for (const auto& r : rates) {
+    EXPECT_NE(c1.*r.second, 0.0) << r.first;
+    EXPECT_NEAR(c2.*r.second, c1.*r.second, 1e-12 * (1 + std::fabs(c1.*r.second))) << r.first;
+  }
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 3; ++q) {
       EXPECT_NEAR(c2.slab_lf[p][q], c1.slab_lf[p][q], 1e-15);

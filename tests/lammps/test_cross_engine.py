@@ -11,6 +11,18 @@ of "the same" (TOL: 2 % of mu, 1 % of phi, 3 % of Z), so that a noisy
 window cannot pass on its error bar.
 The contact history starts from zero on both (data files do not hold it).
 Skipped (exit 77) without liggghts-friction.
+
+    test_cross_engine.py [granular]
+
+granular: LAMMPS runs the same law as `pair_style granular`
+(inputs/lammps/contact_law_granular.lmp: hertz with E = kn, damping
+viscoelastic with eta_n = gn, tangential mindlin with kt and no damping),
+whose torque's lever arm is R - delta/2 as LIGGGHTS', but whose contact-point
+velocity takes the full radii: the laws are not the same, so the check is of
+equivalence, not identity: the difference with two standard errors on
+either side lies within the tolerance of "the same" (|d| + 2 se <= TOL), with
+the same bound on se. (Seen 2026-12-22: phi 0.5047 and 0.5056, 2.4 standard
+errors apart, 0.18 %; gran/hertz/history's full radius in both gave 0.5044.)
 """
 import os
 import re
@@ -22,10 +34,17 @@ if not os.path.exists(h.LIGGGHTS):
     print(f"test_cross_engine: skipped: no LIGGGHTS build ({h.LIGGGHTS})")
     sys.exit(77)
 
+GRANULAR = len(sys.argv) > 1 and sys.argv[1] == "granular"
+if len(sys.argv) > 1 and not GRANULAR:
+    sys.exit(f"test_cross_engine: unknown argument {sys.argv[1]} (granular or none)")
 CELL = dict(h.CELL)
 BLOCKS, WINDOW, SETTLE = 20, 80.0, 3.0  # 10 blocks of 0.8 strain: standard error 1.5 x TOL/2 in mu (2.4: 1.15 x)
-KEYS = ["mu7", "phi", "Z", "I", "samples"]
-TOL = {"mu7": 0.02, "phi": 0.01, "Z": 0.03}  # relative: the engines agree within this
+KEYS = ["mu7", "phi", "Z", "gn_norm", "gs_norm", "I", "samples"]
+# relative: the engines agree within this; the rates <Gamma_n>/Gamma~ and
+# <Gamma_s>/Gamma~ are printed, not checked (seen 2026-12-22: gs_norm 0.0351,
+# 0.0356 classic, 0.0354 granular, standard errors 0.5 %: the laws' lever arms
+# and LAMMPS' full-radius slip velocity move it by 1-1.5 %)
+TOL = {"mu7": 0.02, "phi": 0.01, "Z": 0.03}
 PACK = """
 include ${inputs}/shear_params.lmp
 include ${inputs}/lammps/shear_pack.lmp
@@ -37,7 +56,8 @@ write_data cross.data nocoeff
 """
 HEAD = {  # what differs between the engines' scripts
     "LIGGGHTS": "communicate single vel yes\nread_data {data}\ninclude ${{inputs}}/contact_law.lmp\n",
-    "LAMMPS": "comm_modify vel yes\nread_data {data}\ninclude ${{inputs}}/lammps/contact_law.lmp\n",
+    "LAMMPS": "comm_modify vel yes\nread_data {data}\ninclude ${{inputs}}/lammps/contact_law" +
+              ("_granular" if GRANULAR else "") + ".lmp\n",
 }
 BODY = """
 include ${{inputs}}/shear_params.lmp
@@ -104,7 +124,7 @@ def one_type(src, dst):
     open(dst, "w").write("\n".join(out) + "\n")
 
 
-checks = h.Checks("test_cross_engine")
+checks = h.Checks("test_cross_engine" + (" granular" if GRANULAR else ""))
 pack = h.run(PACK, np=2, variables=dict(CELL, strain=SETTLE), timeout=900)
 if not checks.check(pack.returncode == 0, f"packing on LAMMPS ({pack.errors()[:1]})"):
     checks.done()
@@ -127,7 +147,7 @@ for engine, exe in (("LIGGGHTS", h.LIGGGHTS), ("LAMMPS", h.LAMMPS)):
     if not checks.check(len(b["mu7"]) == BLOCKS, f"{engine}: {len(b['mu7'])} blocks of {BLOCKS}"):
         continue
     stats[engine] = {k: h.block_mean_error(v, nblocks=BLOCKS) for k, v in b.items()}
-    print(engine + ": " + ", ".join(f"{k} {m:.4f} +- {e:.4f}" for k, (m, e) in stats[engine].items()))
+    print(engine + ": " + ", ".join(f"{k} {m:.5g} +- {e:.2g}" for k, (m, e) in stats[engine].items()))
 if len(stats) == 2:
     for k in ("mu7", "phi", "Z"):
         (ma, ea), (mb, eb) = stats["LIGGGHTS"][k], stats["LAMMPS"][k]
@@ -135,7 +155,13 @@ if len(stats) == 2:
         tol = TOL[k] * 0.5 * (ma + mb)
         checks.check(se <= tol / 2, f"{k}: standard error of the difference {se:.4f} <= half the tolerance "
                                     f"{TOL[k]:.0%} ({tol / 2:.4f})")
-        checks.check(abs(ma - mb) <= 2 * se,
-                     f"{k}: LIGGGHTS {ma:.4f} and LAMMPS {mb:.4f} differ by {abs(ma - mb):.4f} <= 2 standard errors "
-                     f"({2 * se:.4f})")
+        if GRANULAR:  # different laws: equivalence within the tolerance
+            checks.check(abs(ma - mb) + 2 * se <= tol,
+                         f"{k}: LIGGGHTS {ma:.4f} and LAMMPS granular {mb:.4f} differ by {abs(ma - mb):.4f} "
+                         f"({abs(ma - mb) / se:.1f} standard errors); with 2 standard errors {abs(ma - mb) + 2 * se:.4f} "
+                         f"<= the tolerance {TOL[k]:.0%} ({tol:.4f})")
+        else:
+            checks.check(abs(ma - mb) <= 2 * se,
+                         f"{k}: LIGGGHTS {ma:.4f} and LAMMPS {mb:.4f} differ by {abs(ma - mb):.4f} <= 2 standard "
+                         f"errors ({2 * se:.4f})")
 checks.done()

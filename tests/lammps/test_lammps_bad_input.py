@@ -62,6 +62,10 @@ WALLS = [
      "1.0 0.3 yplane -1.0 NULL", "its normal model jkr is not supported yet"),
     ("zcylinder shear x", "fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 zcylinder 0.02 shear x 0.1",
      "a zcylinder with 'shear x' or 'shear y'"),
+    ("newton off with rolling (pair_style granular)",
+     "pair_style granular\npair_coeff * * hertz/material 1e8 0.3 0.3 tangential mindlin NULL 1.0 0.3 rolling sds "
+     "1e3 10 0.1\nfix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 yplane -1.0 NULL",
+     "with rolling or twisting and newton off: LAMMPS 20210929 stores a pair's history twice"),
     ("region of moving sub-regions", "variable th equal step*1e-3\nregion r1 block -1 1 -1 1 -1 1 units box "
      "rotate v_th 0 0 0 0 1 0\nregion r2 block -2 2 -2 2 -2 2 units box\nregion both intersect 2 r1 r2\n"
      "fix floor flow wall/gran/region hertz/history 1e6 NULL 1e3 NULL 0.3 0 region both",
@@ -96,9 +100,9 @@ for name, law, expect in LAWS:
 for name, _, expect in WALLS:
     r = next(results)
     warned = [line for line in r.output.splitlines()
-              if "WARNING" in line and "compute dissipation" in line and "fix floor" in line]
-    checks.check(r.returncode == 0 and len(warned) == 1 and expect in warned[0],
-                 f"{name}: exit {r.returncode}, {len(warned)} WARNING(s) naming the fix: {warned[:1] or r.errors()[:1]}")
+              if "WARNING" in line and "compute dissipation" in line and expect in line]
+    checks.check(r.returncode == 0 and len(warned) == 1 and ("fix floor" in warned[0] or "newton" in name),
+                 f"{name}: exit {r.returncode}, {len(warned)} WARNING(s) naming the cause: {warned[:1] or r.errors()[:1]}")
 
 # valid arguments run, with the pair's damping named or not, and a stock script runs unchanged
 for extra in VALID:

@@ -25,7 +25,9 @@ grains on a lattice with random velocities, fix gravity 1):
   contact is the region's rotation (Region::velocity_contact), and the turning
   drum puts energy in through friction (checked).
 OPTION: hybrid (the pair style as `pair_style hybrid gran/LAW ...`,
-`pair_coeff * * gran/LAW`), freeze (the lowest layer of grains held by `fix
+`pair_coeff * * gran/LAW`), hybrid_none (granular only: two atom types and
+`pair_coeff 1 2 none`, which LAMMPS 20210929 computes all the same: both
+types' own pairs are the sub-style's), freeze (the lowest layer of grains held by `fix
 freeze`: LAMMPS' effective mass of a contact with a frozen grain is the other
 grain's), limit_damping (on the pair style and the walls).
 
@@ -60,13 +62,15 @@ OPTION = sys.argv[3] if len(sys.argv) > 3 else ""
 GRAN = LAW.split("/", 1)[1] if LAW.startswith("granular/") else None
 if SCENE not in ("pour", "shaker", "drum") or (LAW not in ("hooke", "hooke/history", "hertz/history") and
                                                GRAN not in GRANULAR) or \
-        OPTION not in ("", "hybrid", "freeze", "limit_damping"):
+        OPTION not in ("", "hybrid", "hybrid_none", "freeze", "limit_damping"):
     sys.exit(f"test_lammps_walls: unknown scene, law or option: {sys.argv[1:]}")
 LIMIT = " limit_damping" if OPTION == "limit_damping" else ""
 if GRAN:
     COEFFS = GRANULAR[GRAN] + LIMIT
     PAIR = (f"pair_style hybrid granular\npair_coeff * * granular {COEFFS}\n" if OPTION == "hybrid" else
-            f"pair_style granular\npair_coeff * * {COEFFS}\n")
+            # two types whose grains pass through each other (`none`): the granular style computes 1 1 and 2 2 only
+            f"pair_style hybrid granular\npair_coeff * * granular {COEFFS}\npair_coeff 1 2 none\n"
+            if OPTION == "hybrid_none" else f"pair_style granular\npair_coeff * * {COEFFS}\n")
     WALL_LAW = "granular"
 else:
     COEFFS = f"2000.0 NULL 50.0 NULL 0.5 1{LIMIT}"  # kn kt gamman gammat xmu dampflag, after examples/pour
@@ -75,15 +79,18 @@ else:
     WALL_LAW = LAW
 WALL = f"wall/gran {WALL_LAW} {COEFFS}"
 
+# newton on with rolling or twisting: with newton off LAMMPS 20210929 negates
+# the rolling and twisting history of a pair's second copy (the compute warns)
+NEWTON = "on" if GRAN and ("rolling" in GRANULAR[GRAN] or "twisting" in GRANULAR[GRAN]) else "off"
 HEAD = f"""
 units lj
 atom_style sphere
 atom_modify map array
 boundary f f f
-newton off
+newton {NEWTON}
 comm_modify vel yes
 region reg block -6 6 -6 6 -6 14 units box
-create_box 1 reg
+create_box {2 if OPTION == "hybrid_none" else 1} reg
 neighbor 0.2 bin
 neigh_modify delay 0
 {PAIR}timestep 0.001
@@ -91,7 +98,7 @@ lattice sc 0.5787
 """
 POUR = """region fill cylinder z 0 0 3.9 0.6 7 units box
 create_atoms 1 region fill
-{groups}velocity mobile create 0.5 4928459 dist gaussian
+{types}{groups}velocity mobile create 0.5 4928459 dist gaussian
 fix 1 all nve/sphere
 fix 2 all gravity 1.0 vector 0 0 -1
 {freeze}fix zlower all {wall} zplane 0.0 NULL{wiggle}
@@ -103,7 +110,7 @@ region incyl cylinder y 0 0 4.6 -2.4 2.4 units box
 region inlow block INF INF INF INF INF 1.0 units box
 region fill intersect 2 incyl inlow
 create_atoms 1 region fill
-{groups}velocity mobile create 0.5 4928459 dist gaussian
+{types}{groups}velocity mobile create 0.5 4928459 dist gaussian
 fix 1 all nve/sphere
 fix 2 all gravity 1.0 vector 0 0 -1
 {freeze}fix drumwall all wall/gran/region {law} {coeffs} region drum
@@ -153,6 +160,7 @@ body = DRUM if SCENE == "drum" else POUR
 script = HEAD + body.replace("{wall}", WALL).replace("{law}", WALL_LAW).replace("{coeffs}", COEFFS).replace("{wiggle}", " wiggle z 0.05 0.25" if SCENE == "shaker" else "")
 script = script.replace("{groups}", GROUPS if OPTION == "freeze" else "group mobile union all\n")
 script = script.replace("{freeze}", FREEZE if OPTION == "freeze" else "")
+script = script.replace("{types}", "set group all type/fraction 2 0.5 20261222\n" if OPTION == "hybrid_none" else "")
 script += SETTLE + WINDOW
 NAME = f"{SCENE}, {LAW}" + (f", {OPTION}" if OPTION else "")
 checks = h.Checks(f"test_lammps_walls {SCENE} {LAW} {OPTION}".strip())
@@ -162,6 +170,9 @@ for np in (1, 2):
                                              f"({res.errors()[:2] or res.output[-500:]})"):
         continue
     checks.check("not counted" not in res.output, f"{NAME}, {np} ranks: every wall's contacts are counted")
+    if OPTION == "hybrid_none":
+        checks.check("is `none`, but LAMMPS 20210929 keeps it" in res.output,
+                     f"{NAME}, {np} ranks: a WARNING says LAMMPS computes the `none` type pair 1 2")
     first = res.runs(["step", "atoms", "ekin", "last_elastic", "last_wg_elastic"])[-3]  # run 1
     end = {k: v[-1] for k, v in res.runs(LAST)[-1].items()}
     samples = end["samples"]
