@@ -22,7 +22,10 @@ with g the last `fix gravity` of the script (styles vector, spherical, chute,
 evaluated by LAMMPS from the script's own arguments and variables as fix
 gravity does, 2d included) and unwrapped positions (compute property/atom xu
 yu zu: the chute runs in a periodic box). Examples whose law or fixes the compute refuses are listed
-with its ERROR, which must name them. When grains leave the box in the
+with its ERROR, which must name them. A script with a variable of `elapsed`
+(granular/in.pour.drum turns its drum by it) is measured in its own last run
+instead, the measurement set up just before it: an appended run would restart
+`elapsed` and jump the drum. When grains leave the box in the
 window (granregion.funnel drains), the balance is that of the window's steps
 before the first one leaves. Prints a table (and writes it with --out)."""
 import argparse
@@ -56,8 +59,6 @@ CASES = {
 REFUSED = {
     "pour.2d.molecule": "(rigid/small): rigid bodies",
     "rigid.gravity": "(rigid/small): rigid bodies",
-    "pour.flatwall": "has the normal model jkr, which is not supported yet",
-    "pour.drum": "has the normal model jkr, which is not supported yet",
     # a triclinic box sheared by fix deform under fix nph/sphere (the barostat's work is not a contact's)
     "multi.granular": "does not support triclinic boxes",
     "multi.powerlaw": "does not support triclinic boxes",
@@ -77,16 +78,14 @@ variable tut_pe atom -mass*(v_tut_gx*c_tut_xu[1]+v_tut_gy*c_tut_xu[2]+v_tut_gz*c
 compute tut_pe all reduce sum v_tut_pe
 compute tut_ke all ke
 compute tut_rot all erotate/sphere
-compute tut_d all dissipation start $(step+1) every 1 check_forces yes
+compute tut_d all dissipation start {start} every 1 check_forces yes
 variable tut_e equal c_tut_ke+c_tut_rot+c_tut_pe+c_tut_d[{last_elastic}]+c_tut_d[{last_wg_elastic}]
 variable tut_w equal {work}
 variable tut_dt equal dt
 thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w c_tut_d[{wg_power_in}] c_tut_d[{nc}] c_tut_d[{wg_nc}]
 thermo_modify norm no lost ignore format float %.15g
 thermo {thermo_every}
-run 1
-run {window}
-"""
+{runs}"""
 assert len(THERMO_KEYS) == 9  # the thermo_style above
 
 
@@ -147,8 +146,20 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
     gx, gy, gz = gravity(script)
     unfix = "".join(f"unfix {i}\n" for i in active_pours(script))
     work_rate = "+".join(f"c_tut_d[{cols[k]}]" for k in column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK)
-    text = scale_timestep(cap_runs(script, cap), dt_scale) + WINDOW.format(
-        unfix=unfix, gx=gx, gy=gy, gz=gz, window=window, thermo_every=max(1, window // 200), work=work_rate, **cols)
+    capped = scale_timestep(cap_runs(script, cap), dt_scale)
+    every = max(1, window // 200)
+    fields = dict(gx=gx, gy=gy, gz=gz, thermo_every=every, work=work_rate, **cols)
+    if re.search(r"\belapsed\b", script):
+        # a variable of `elapsed` (steps since the run began) restarts with every
+        # run: runs appended here would jump it (a rotating region's angle: a
+        # spike of its wall velocity). The window is then the script's last run:
+        # the measurement is set up before it, starting at a thermo step.
+        lines = capped.splitlines(keepends=True)
+        last = max(k for k, line in enumerate(lines) if re.match(r"^\s*run\s", line))
+        setup = WINDOW.format(unfix="", start=f"$((floor(step/{every})+1)*{every})", runs="", **fields)
+        text = "".join(lines[:last]) + setup + "".join(lines[last:])
+    else:
+        text = capped + WINDOW.format(unfix=unfix, start="$(step+1)", runs=f"run 1\nrun {window}\n", **fields)
     with open(os.path.join(work, "in.example"), "w") as f:
         f.write(text)
     t0 = time.time()

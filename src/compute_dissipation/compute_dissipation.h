@@ -128,6 +128,11 @@ class ComputeDissipation : public Compute {
   // timestep_check error). False (nothing done) while the wall fix has not set up yet.
   bool check_timestep();
   void sample_forces();
+  // Events between samples (DissipationSeam::tracks_events): called by the
+  // sampler at every step, in pre_force and post_force (before sample_forces).
+  bool tracks_events() const { return seam_->tracks_events(); }
+  void events_before_force() { seam_->before_force(); }
+  void events_after_force();
   void finish_sample();
 
   void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
@@ -156,6 +161,8 @@ class ComputeDissipation : public Compute {
   }
 
   std::unique_ptr<DissipationSeam> seam_;
+  double event_loss_ = 0.0;  // this rank's energy lost in events since the last sample [energy]
+  long event_steps_ = 0;     // the steps they were gathered over
   DissipationSeam::Messages messages() const;  // fail() and warn() for the seam
 
   void construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine);  // the style's arguments

@@ -15,10 +15,13 @@ namespace LAMMPS_NS {
 // `layout` puts them. A pair of a local
 // and a ghost atom that is listed on both ranks (newton off) is kept where
 // tag i < tag j. law(in, i, j, &forces) returns the force pass of a contact
-// and sets its ContactForces.
+// and sets its ContactForces. first_touch (LAMMPS' fix NEIGH_HISTORY flags,
+// or nullptr): a pair whose flag is set is visited beyond contact too (jkr
+// holds a contact to pull-off), with ContactInput::touch set.
 template <class Law>
 void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** first_history, int stride,
-                    const HistoryLayout& layout, bool ghost_pairs_on_two_ranks, const Law& law) {
+                    const HistoryLayout& layout, bool ghost_pairs_on_two_ranks, const Law& law,
+                    int** first_touch = nullptr) {
   const int groupbit = t.groupbit;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
   int* mask = atom->mask;
@@ -33,6 +36,7 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
     const int* jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     const double* allhist = first_history ? first_history[i] : nullptr;
+    const int* touch = first_touch ? first_touch[i] : nullptr;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
     const bool in_i = mask[i] & groupbit;
     const auto tag_i = tag[i];
@@ -41,7 +45,8 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
       // most neighbours do not touch: the overlap test comes first
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsum = radi + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
+      in.touch = touch && touch[jj];
+      if (!in.touch && dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
       const bool in_j = mask[j] & groupbit;
       if (!in_i && !in_j) continue;
       if (ghost_pairs_on_two_ranks && j >= nlocal && tag[j] < tag_i) continue;

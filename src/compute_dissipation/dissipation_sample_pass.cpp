@@ -37,6 +37,15 @@ bool ComputeDissipation::is_sample_step(bigint step) const {
   return step >= args_.start && (step - args_.start) % args_.every == 0;
 }
 
+void ComputeDissipation::events_after_force() {
+  const double lost = seam_->after_force(groupbit);
+  // the steps a sample's interval covers: (its step - every, its step]
+  if (update->ntimestep > args_.start - args_.every) {
+    event_loss_ += lost;
+    ++event_steps_;
+  }
+}
+
 void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
@@ -52,6 +61,10 @@ void ComputeDissipation::sample_forces() {
   force_pass_.cohesive = t.cohesive;
   force_pass_.n_roll_limit = t.n_roll_limit;
   force_pass_.roll_elastic = t.roll_elastic;
+  // events since the last sample (jkr pull-offs) as a rate over the steps they were gathered in
+  force_pass_.pulloff = event_steps_ > 0 ? event_loss_ / (static_cast<double>(event_steps_) * update->dt) : 0.0;
+  event_loss_ = 0.0;
+  event_steps_ = 0;
   force_pass_.top_contacts = {t.wall_n[0], t.wall_y[0], t.wall_vx[0]};
   force_pass_.bottom_contacts = {t.wall_n[1], t.wall_y[1], t.wall_vx[1]};
   if (seam_->has_gran_walls()) seam_->save_half_step();  // the engine's wall contacts are taken at the end of the step

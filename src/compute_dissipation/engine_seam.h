@@ -79,6 +79,14 @@ class DissipationSeam {
 
   // The acceleration of a fix gravity [length/time^2]; false if it cannot tell.
   virtual bool gravity_of(Fix* gravity, double g[3]) const = 0;
+
+  // Events between samples (LAMMPS granular's jkr pull-offs): when
+  // tracks_events(), the sampler calls before_force() in pre_force and
+  // after_force() in post_force at every step; after_force returns the
+  // energy this rank's contacts of the group lost in the step [energy].
+  virtual bool tracks_events() const { return false; }
+  virtual void before_force() {}
+  virtual double after_force(int /*groupbit*/) { return 0.0; }
 };
 
 }  // namespace LAMMPS_NS

@@ -21,7 +21,11 @@ FixDissipationSampler::FixDissipationSampler(LAMMPS* lmp, int narg, char** arg) 
   restart_global = 1;
 }
 
-int FixDissipationSampler::setmask() { return FixConst::POST_FORCE | FixConst::END_OF_STEP; }
+int FixDissipationSampler::setmask() { return FixConst::PRE_FORCE | FixConst::POST_FORCE | FixConst::END_OF_STEP; }
+
+void FixDissipationSampler::pre_force(int) {
+  if (compute_->tracks_events()) compute_->events_before_force();
+}
 
 void FixDissipationSampler::post_run() {
   if (!compute_) return;
@@ -101,6 +105,7 @@ void FixDissipationSampler::restart(char* buf) {
 }
 
 void FixDissipationSampler::post_force(int) {
+  if (compute_->tracks_events()) compute_->events_after_force();
   if (compute_->is_sample_step(update->ntimestep)) compute_->sample_forces();
 }
 

@@ -20,6 +20,7 @@ class FixDissipationSampler : public Fix {
   int setmask() override;
   void init() override;
   void setup(int vflag) override;  // the time-step guard, once per run
+  void pre_force(int vflag) override;  // events between samples (jkr pull-offs): the state before the pass
   void post_force(int vflag) override;
   void end_of_step() override;
   void post_run() override;  // WARNINGs about the run (no sample, an untouched wall)

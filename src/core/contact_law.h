@@ -96,6 +96,9 @@ struct ContactInput {
   double normal_history = 0.0;
   // LAMMPS pair_style granular's twisting history (the twist angle) [1]; else 0
   double twist_history = 0.0;
+  // LAMMPS pair_style granular's touch flag of the pair after the force pass
+  // (jkr: in contact from touching until pull-off, at a negative overlap)
+  bool touch = false;
 };
 
 // One contact of a grain with a `fix wall/gran` wall (primitive or mesh), as

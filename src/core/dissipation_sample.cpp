@@ -73,6 +73,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   fs.sum_gamma_tw = c.gamma_tw;
   fs.sum_gamma_tw_visc = c.gamma_tw_visc;
   fs.sum_twist_spring_power = c.twist_spring;
+  fs.sum_gamma_jkr = in.pulloff;
   fs.solid_volume = in.grains.solid_volume;
   fs.volume = g.volume;
   // friction_quantities divides by the layer volume: the slab's sums scaled to it
@@ -188,6 +189,8 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kWgGammaTwSum] = w.gamma_tw;
   q[kWgGammaTwViscSum] = w.gamma_tw_visc;
   q[kWgTwistSpringPower] = w.twist_spring;
+  // jkr's pull-off losses (appended after them)
+  q[kGammaJkrSum] = in.pulloff;
   return out;
 }
 

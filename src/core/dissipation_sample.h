@@ -63,6 +63,9 @@ struct SampleInput {
   double n_roll_limit = 0.0;  // contacts whose rolling torque is at its limit
   double roll_elastic = 0.0;  // stored energy of their rolling springs (rolling_spring_energy) [energy]
   GranWallSums gran_walls;  // contacts with fix wall/gran walls
+  // LAMMPS pair_style granular's jkr: the stored energy of the contacts that
+  // broke at pull-off since the last sample, per unit time [energy/time]
+  double pulloff = 0.0;
 };
 
 // Persists between samples (and through restart files): the offset of the

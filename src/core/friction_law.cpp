@@ -58,7 +58,7 @@ FrictionQuantities friction_quantities(const FrictionSample& s) {
   }
   if (s.n_sliding > 0.0) q.mean_gamma_s_paper_sliding = s.sum_gamma_s_paper / s.n_sliding;
   q.total_dissipation = s.sum_gamma_n + s.sum_gamma_s_actual + s.sum_gamma_t_damp + s.sum_gamma_r + s.sum_gamma_p +
-                        s.sum_gamma_r_visc + s.sum_gamma_tw + s.sum_gamma_tw_visc;
+                        s.sum_gamma_r_visc + s.sum_gamma_tw + s.sum_gamma_tw_visc + s.sum_gamma_jkr;
   // the incremental springs'
   const double spring_work = s.sum_stick_power + s.sum_roll_spring_power + s.sum_twist_spring_power;
   q.total_dissipation_paper = s.sum_gamma_n + s.sum_gamma_s_paper;

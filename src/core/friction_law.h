@@ -73,6 +73,7 @@ struct FrictionSample {
   double sum_gamma_r_visc = 0.0;  // the epsd models' rolling dashpot [energy/time]; 0 for the others
   // LAMMPS granular's twisting torques: at the limit, the dashpot, the spring's work [energy/time]; else 0
   double sum_gamma_tw = 0.0, sum_gamma_tw_visc = 0.0, sum_twist_spring_power = 0.0;
+  double sum_gamma_jkr = 0.0;  // jkr's pull-off losses [energy/time]; else 0
   // Kinetic stress sum m v' v' / V of the volume the stress averages over,
   // compressive-positive (kinetic_stress.h) [force/area]; 0 if not measured.
   double kinetic_stress[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};

@@ -29,7 +29,33 @@ const char* granular_tangential_name(GranularTangential m) {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// JKR's stored energy along its loading curve as a function of the contact
+// radius a, from delta(a) = a^2/R - C a^1/2 and F(a) = A a^3 - B a^3/2
+// (A = 4 E*/(3 R), B = 4 sqrt(pi coh E*), C = 2 sqrt(pi coh / E*)):
+// U(a) = int F d(delta) = 2A/(5R) a^5 - (2/7)(A C/2 + 2B/R) a^7/2 + (B C/4) a^2,
+// up to a constant (jkr_energy subtracts U at the contact's formation).
+double jkr_u(double a, double estar, double coh, double reff) {
+  const double A = 4.0 * estar / (3.0 * reff), B = 4.0 * std::sqrt(kPi * coh * estar);
+  const double C = 2.0 * std::sqrt(kPi * coh / estar);
+  return 2.0 * A / (5.0 * reff) * std::pow(a, 5) - (2.0 / 7.0) * (A * C / 2.0 + 2.0 * B / reff) * std::pow(a, 3.5) +
+         B * C / 4.0 * a * a;
+}
 }  // namespace
+
+double jkr_formation_radius(double estar, double coh, double reff) {
+  return std::cbrt(std::pow(2.0 * std::sqrt(kPi * coh / estar) * reff, 2));  // a0^(3/2) = C R
+}
+double jkr_pulloff_radius(double estar, double coh, double reff) {
+  return std::cbrt(9.0 * kPi * coh * reff * reff / (4.0 * estar));
+}
+double jkr_energy(double a, double estar, double coh, double reff) {
+  return jkr_u(a, estar, coh, reff) - jkr_u(jkr_formation_radius(estar, coh, reff), estar, coh, reff);
+}
+double jkr_pulloff_energy(const GranularParams& p, double reff) {
+  const double estar = 0.75 * p.normal_coeffs[0], coh = p.normal_coeffs[3];
+  return jkr_energy(jkr_pulloff_radius(estar, coh, reff), estar, coh, reff);
+}
 
 namespace {
 
@@ -48,16 +74,39 @@ ContactForcePass granular_kernel(const double n[3], double delta, double reff, d
 
   // normal force: the elastic law, then the damping
   const double E = p.normal_coeffs[0];
+  const double coh = p.normal_coeffs[3];
   double knfac = E;
   double fne = knfac * delta;
-  const double a = std::sqrt(dR);
-  if (p.normal != GranularNormal::kHooke) {
-    fne *= a;
-    knfac *= a;
+  double a;
+  double stored;  // the contact's stored elastic energy
+  if (p.normal == GranularNormal::kJkr) {
+    // the contact radius on JKR's loading curve (LAMMPS' closed form, in its order)
+    const double estar = 0.75 * E, R2 = reff * reff, dR2 = dR * dR;
+    const double t0 = coh * coh * R2 * R2 * estar;
+    const double t1 = 27.0 * kPi * kPi * t0;
+    const double t2 = 8.0 * dR * dR2 * estar * estar * estar;
+    const double t3 = 4.0 * dR2 * estar;
+    const double sqrt1 = std::fmax(0.0, t0 * (t1 + 2.0 * t2));
+    const double t4 = std::cbrt(t1 + t2 + 3.0 * std::sqrt(3.0) * kPi * std::sqrt(sqrt1));
+    const double t5 = t3 / t4 + t4 / estar;
+    const double sqrt2 = std::fmax(0.0, 2.0 * dR + t5);
+    const double t6 = std::sqrt(sqrt2);
+    const double sqrt3 = std::fmax(0.0, 4.0 * dR - t5 + 6.0 * std::sqrt(6.0) * coh * kPi * R2 / (estar * t6));
+    a = (t6 + std::sqrt(sqrt3)) / std::sqrt(6.0);
+    const double a2 = a * a;
+    knfac = E * a;
+    fne = knfac * a2 / reff - 2.0 * kPi * a2 * std::sqrt(4.0 * coh * estar / (kPi * a));
+    stored = jkr_energy(a, estar, coh, reff);
+  } else {
+    a = std::sqrt(dR);
+    if (p.normal != GranularNormal::kHooke) {
+      fne *= a;
+      knfac *= a;
+    }
+    stored = (p.normal == GranularNormal::kHooke ? 0.5 : 0.4) * fne * delta;
   }
-  const double fn_elastic = fne;  // the Hooke or Hertz part
+  const double fn_elastic = fne;  // the Hooke, Hertz or JKR law's (JKR: with its adhesion)
   double fn_cohesion = 0.0;
-  const double coh = p.normal_coeffs[3];
   if (p.normal == GranularNormal::kDmt) {
     fn_cohesion = -4.0 * kPi * coh * reff;
     fne += fn_cohesion;
@@ -82,8 +131,9 @@ ContactForcePass granular_kernel(const double n[3], double delta, double reff, d
                          vt[2] - (n[1] * wr[0] - n[0] * wr[1])};
   const double vrel = std::sqrt(vtr[0] * vtr[0] + vtr[1] * vtr[1] + vtr[2] * vtr[2]);
 
-  const double fncrit = p.normal == GranularNormal::kDmt ? std::fabs(fne + 2.0 * 4.0 * kPi * coh * reff)
-                                                         : std::fabs(fntot);
+  const double fncrit = p.normal == GranularNormal::kDmt   ? std::fabs(fne + 2.0 * 4.0 * kPi * coh * reff)
+                        : p.normal == GranularNormal::kJkr ? std::fabs(fne + 2.0 * 3.0 * kPi * coh * reff)
+                                                           : std::fabs(fntot);
   const double fscrit = p.tangential_coeffs[2] * fncrit;
   double k_tangential = p.tangential_coeffs[0];
   const double damp_tangential = p.tangential_coeffs[1] * damp_normal_prefactor;
@@ -171,7 +221,7 @@ ContactForcePass granular_kernel(const double n[3], double delta, double reff, d
   out.fn_cohesion = fn_cohesion;
   out.cohesion_energy = fn_cohesion * delta;
   out.fn_elastic = fn_elastic;
-  out.hysteresis_energy = (p.normal == GranularNormal::kHooke ? 0.5 : 0.4) * fn_elastic * delta;
+  out.hysteresis_energy = stored;
   // the normal force along en without the adhesion: elastic + the non-elastic rest
   out.fn = fntot - fn_cohesion;
   out.fn_viscous = out.force_limited ? -(fn_elastic + fn_cohesion) : fdamp;
@@ -185,7 +235,8 @@ ContactForcePass lammps_granular_force_pass(const ContactInput& in, const Granul
   const double* d = in.delta;
   const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   const double radsum = in.radi + in.radj;
-  if (rsq >= radsum * radsum) return ContactForcePass();  // (jkr's pull-off distance: not here)
+  // jkr: the pair's touch flag after the force pass (it holds beyond contact, to pull-off)
+  if (p.normal == GranularNormal::kJkr ? !in.touch : rsq >= radsum * radsum) return ContactForcePass();
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
   const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};

@@ -7,7 +7,8 @@
 //
 // Reproduces PairGranular::compute() (src/GRANULAR/pair_granular.cpp) in its
 // order, for the sub-models
-//   normal:     hooke, hertz, hertz/material, dmt (jkr: not here; the seam refuses it)
+//   normal:     hooke, hertz, hertz/material, dmt, jkr (a contact while the
+//               pair's touch flag is set: ContactInput::touch)
 //   damping:    velocity, mass_velocity, viscoelastic, tsuji
 //   tangential: linear_nohistory, linear_history, mindlin, mindlin_rescale,
 //               mindlin/force, mindlin_rescale/force
@@ -93,6 +94,16 @@ ContactForcePass lammps_granular_force_pass(const ContactInput& in, const Granul
 // sticking contact's damping part -eta_t damp vtr as the force pass applied
 // it (the /force models store the spring's force, not a displacement).
 ContactForces lammps_granular_forces(const ContactInput& in, const ContactForcePass& c);
+
+// JKR (E* = 3/4 normal_coeffs[0], coh = normal_coeffs[3]): the contact radius
+// at formation (delta = 0, on the loading curve) and at pull-off (where the
+// contact breaks, delta = -(a^2/R - 2 sqrt(pi coh a / E*))); the stored
+// energy int F d(delta) from formation to a contact radius a, and at pull-off:
+// the energy a JKR contact loses when it breaks [energy].
+double jkr_formation_radius(double estar, double coh, double reff);
+double jkr_pulloff_radius(double estar, double coh, double reff);
+double jkr_energy(double a, double estar, double coh, double reff);
+double jkr_pulloff_energy(const GranularParams& p, double reff);
 
 // A `fix wall/gran ... granular` wall contact (FixWallGran::granular):
 // in.delta from the wall's contact point, Reff = R (flat, rwall 0) or R rwall

@@ -22,7 +22,7 @@ void add_group_grain(SampleInput& in, double mass, double radius, const double v
 }
 
 namespace {
-constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 6;
+constexpr int kGrainFields = 4, kWallFields = 3, kTallyFields = 7;
 }
 
 int stage1_size() { return kGrainFields + 4 * kWallFields + kTallyFields + GranWallSums::kSize; }
@@ -44,6 +44,7 @@ void stage1_to_array(const SampleInput& in, double* out) {
   w[3] = in.n_roll_limit;
   w[4] = in.roll_elastic;
   w[5] = in.cohesive;
+  w[6] = in.pulloff;
   in.gran_walls.to_array(w + kTallyFields);
 }
 
@@ -62,6 +63,7 @@ SampleInput stage1_from_array(const double* in) {
   s.n_roll_limit = w[3];
   s.roll_elastic = w[4];
   s.cohesive = w[5];
+  s.pulloff = w[6];
   s.gran_walls = GranWallSums::from_array(w + kTallyFields);
   return s;
 }

@@ -125,9 +125,6 @@ std::string read_granular(PairGranular* g, int ntypes, const std::vector<char>& 
         p.twist_coeffs[k] = wc[i][j][k];
       }
       p.tangential_history = tangential_history;
-      if (p.normal == friction::GranularNormal::kJkr)
-        return "pair_style granular: " + pair + " has the normal model jkr, which is not supported yet (the energy "
-               "a JKR contact loses at pull-off is not counted); hooke, hertz, hertz/material and dmt are";
       // LAMMPS 20210929 mixes a type pair not given by pair_coeff (init_one) but
       // never sets its sub-models: they keep what allocate() left
       const bool unset = i != j && !g->setflag[std::min(i, j)][std::max(i, j)];
@@ -155,8 +152,12 @@ std::string read_granular(PairGranular* g, int ntypes, const std::vector<char>& 
   if (roll_history) e.layout.roll = g->*get(friction_private::GRollIndex());
   if (twist_history) e.layout.twist = g->*get(friction_private::GTwistIndex());
   e.history_size = g->*get(friction_private::GSizeHistory());
+  e.jkr = false;
+  for (std::size_t k = 0; k < e.granular_params.size(); ++k)
+    e.jkr |= assigned[k] && e.granular_params[k].normal == friction::GranularNormal::kJkr;
   e.freeze_bit = g->*get(friction_private::GFreezeBit());
-  if ((g->*get(friction_private::GUseHistory()) != 0) != e.layout.any() || e.history_size < 0 || e.history_size > 16)
+  if ((g->*get(friction_private::GUseHistory()) != 0) != (e.layout.any() || e.jkr) || e.history_size < 0 ||
+      e.history_size > 16)
     return "pair_style granular: its history layout does not match the LAMMPS 20210929 headers";
   return "";
 }
@@ -337,7 +338,7 @@ DissipationSeam::Law LammpsDissipationSeam::init_granular(const std::string& nam
              name + (damped ? " damps" : " does not damp") + " the tangential motion of a type pair; on LAMMPS the "
              "compute reads it from the pair style: drop the keyword or make them agree");
   }
-  if (e.layout.any()) find_history(name, m);
+  if (e.layout.any() || e.jkr) find_history(name, m);
   e.newton = force->newton_pair != 0;
   // for the time-step advice: the stiffest type pair's law (its E as LIGGGHTS' stiffness kn)
   Law out;
@@ -370,7 +371,8 @@ void LammpsDissipationSeam::contact_pass(ContactRecorder& recorder) {
                      const friction::ContactForcePass c = friction::lammps_granular_force_pass(in, p, frozen);
                      if (c.in_contact) *f = friction::lammps_granular_forces(in, c);
                      return c;
-                   });
+                   },
+                   e.jkr && e.history ? e.history->firstflag : nullptr);
     return;
   }
   const friction::LammpsGranParams p = e.params;
@@ -386,6 +388,46 @@ void LammpsDissipationSeam::contact_pass(ContactRecorder& recorder) {
                    if (c.in_contact) *f = friction::lammps_contact_forces(in, c);
                    return c;
                  });
+}
+
+void LammpsDissipationSeam::before_force() {
+  const State& e = state_;
+  NeighList* list = e.pair->list;
+  touch_before_.clear();
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* touch = e.history->firstflag[i];
+    touch_before_.insert(touch_before_.end(), touch, touch + list->numneigh[i]);
+  }
+}
+
+double LammpsDissipationSeam::after_force(int groupbit) {
+  // a pair that touched before this step's force pass and does not after it
+  // broke: a jkr contact loses its stored energy at LAMMPS' pull-off point
+  const State& e = state_;
+  NeighList* list = e.pair->list;
+  const int *mask = atom->mask, *type = atom->type;
+  const auto* tag = atom->tag;
+  const double* radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  double lost = 0.0;
+  std::size_t k = 0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* touch = e.history->firstflag[i];
+    const int* jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj, ++k) {
+      if (k >= touch_before_.size()) return lost;  // (the list changed: no pass between the two calls should)
+      if (!touch_before_[k] || touch[jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      if (!e.newton && j >= nlocal && tag[j] < tag[i]) continue;  // listed on both ranks: counted once
+      const friction::GranularParams& p = e.granular_params[(type[i] - 1) * e.ntypes + (type[j] - 1)];
+      if (p.normal != friction::GranularNormal::kJkr) continue;
+      lost += friction::jkr_pulloff_energy(p, radius[i] * radius[j] / (radius[i] + radius[j]));
+    }
+  }
+  return lost;
 }
 
 bool LammpsDissipationSeam::gravity_of(Fix* gravity, double g[3]) const {

@@ -53,6 +53,10 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   void gather_gran_walls(int groupbit, friction::GranWallSums& out) const override;
   bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
+  // jkr pull-offs: a pair touching before the force pass and not after it broke
+  bool tracks_events() const override { return state_.granular && state_.jkr; }
+  void before_force() override;
+  double after_force(int groupbit) override;
 
  private:
   struct State {
@@ -65,6 +69,7 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
     int ntypes = 0;
     HistoryLayout layout;
     int history_size = 0;
+    bool jkr = false;  // a type pair with normal jkr: contacts to pull-off (touch flags), pull-off losses
     int freeze_bit = 0;   // fix freeze's group, as the pair style found it (its freeze_group_bit)
     bool newton = false;  // newton pair on: a pair of a local and a ghost atom is listed on one rank only
   };
@@ -77,6 +82,7 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   // 6 per local grain: force, torque), in the state of the wall's force pass.
   void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom) const;
   State state_;
+  std::vector<char> touch_before_;         // jkr: the pair list's touch flags before the force pass
   std::vector<char> assigned_;             // the type pairs the granular pair style computes (a hybrid's map)
   std::vector<LammpsGranWall> walls_;      // the counted walls (find_gran_walls)
   std::vector<double> half_step_;          // v, omega of the local grains in the force pass, 6 per grain

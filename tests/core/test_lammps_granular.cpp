@@ -205,3 +205,69 @@ TEST(LammpsGranular, TwistingMarshallAndSds) {
   near_rel(s.t_twist, -mtcrit, "-Mtcrit sign(w)");
   near_rel(rates(in, s).gamma_tw, mtcrit * 3.0, "all of it dissipated");
 }
+
+// ---- jkr: the force on its loading curve, its stored energy, pull-off
+
+namespace {
+// E (normal_coeffs[0]) = 4/3 E*, as LAMMPS stores the material laws'
+GranularParams jkr() {
+  GranularParams p = params(GranularNormal::kJkr, GranularDamping::kViscoelastic, GranularTangential::kMindlin);
+  p.normal_coeffs[0] = 4.0 / 3.0 * 1e4;  // E* = 1e4
+  p.normal_coeffs[1] = 0.0;              // no damping: the energy is the law's alone
+  p.normal_coeffs[3] = 5.0;              // coh (work of adhesion)
+  return p;
+}
+// two spheres of radius 1 (Reff 0.5) at overlap delta, touching (the flag)
+ContactInput at(double delta) {
+  ContactInput in = stacked();
+  in.delta[1] = 2.0 - delta;
+  in.touch = true;
+  return in;
+}
+}  // namespace
+
+TEST(LammpsGranularJkr, ForceOnTheLoadingCurve) {
+  // closed form: for contact radius a, delta = a^2/R - 2 sqrt(pi coh a / E*)
+  // and F = 4 E* a^3 / (3 R) - 4 sqrt(pi coh E*) a^3/2
+  const GranularParams p = jkr();
+  const double estar = 1e4, coh = 5.0, R = kReff;
+  for (double a : {0.06, 0.1, 0.15}) {
+    const double delta = a * a / R - 2.0 * std::sqrt(kPi * coh * a / estar);
+    const ContactForcePass c = friction::lammps_granular_force_pass(at(delta), p);
+    ASSERT_TRUE(c.in_contact);
+    const double f = 4.0 * estar * a * a * a / (3.0 * R) - 4.0 * std::sqrt(kPi * coh * estar) * std::pow(a, 1.5);
+    near_rel(c.fn_elastic, f, "F(a)", 1e-9);
+    near_rel(c.fn, f, "no damping: Fn = F(a)", 1e-9);
+  }
+  // beyond contact (negative overlap) only while the pair's touch flag holds
+  ContactInput apart = at(-1e-4);
+  EXPECT_TRUE(friction::lammps_granular_force_pass(apart, p).in_contact);
+  apart.touch = false;
+  EXPECT_FALSE(friction::lammps_granular_force_pass(apart, p).in_contact);
+}
+
+TEST(LammpsGranularJkr, StoredEnergyIsTheIntegralOfTheForce) {
+  const GranularParams p = jkr();
+  const double estar = 1e4, coh = 5.0, R = kReff;
+  // 0 at formation: delta = 0 on the loading curve
+  near_rel(friction::lammps_granular_force_pass(at(0.0), p).hysteresis_energy + 1.0, 1.0, "U(0) = 0", 1e-12);
+  // dU/d(delta) = F at overlaps and separations (central differences)
+  for (double delta : {-0.004, -0.001, 0.002, 0.01, 0.03}) {
+    const double h = 1e-7;
+    const double up = friction::lammps_granular_force_pass(at(delta + h), p).hysteresis_energy;
+    const double um = friction::lammps_granular_force_pass(at(delta - h), p).hysteresis_energy;
+    const double f = friction::lammps_granular_force_pass(at(delta), p).fn_elastic;
+    near_rel((up - um) / (2 * h), f, "dU/d(delta) = F", 1e-5);
+  }
+  // pull-off as LAMMPS places it: a_p^3 = 9 pi coh R^2 / (4 E*), on the
+  // stable branch (above the least delta, at a^3 = pi coh R^2 / (4 E*));
+  // the stored energy there is what breaking loses
+  const double ap = std::cbrt(9.0 * kPi * coh * R * R / (4.0 * estar));
+  const auto delta_of = [&](double a) { return a * a / R - 2.0 * std::sqrt(kPi * coh * a / estar); };
+  EXPECT_GT(ap, std::cbrt(kPi * coh * R * R / (4.0 * estar)));
+  EXPECT_LT(delta_of(ap * 0.999), delta_of(ap));  // separating further, a still falls
+  const double lost = friction::jkr_pulloff_energy(p, R);
+  near_rel(friction::lammps_granular_force_pass(at(delta_of(ap) + 1e-12), p).hysteresis_energy, lost,
+           "U at pull-off", 1e-6);
+  EXPECT_GT(lost, 0.0);
+}

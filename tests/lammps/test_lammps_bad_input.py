@@ -46,8 +46,6 @@ DISS_CASES = [
 ]
 
 LAWS = [
-    ("granular jkr", "pair_style granular\npair_coeff * * jkr 1e8 0.3 0.3 1e-3 tangential mindlin NULL 1.0 0.3\n",
-     "pair_style granular: type pair 1 1 has the normal model jkr, which is not supported yet"),
     ("a pair style that is not granular", "pair_style soft 1e-3\npair_coeff * * 1.0\n",
      "pair style 'soft' is not supported; needs gran/hooke"),
     ("hybrid with another sub-style", "pair_style hybrid/overlay gran/hooke 1e6 NULL 1e3 NULL 0.3 0 soft 1e-3\n"
