@@ -38,7 +38,7 @@ import time
 from . import columns as column_list
 from .engine import LAMMPS_EXE, ROOT, environment, run
 from .errors import FrictionError
-from .tutorials import THERMO_KEYS, cap_runs, columns, window_balance
+from .tutorials import THERMO_KEYS, cap_runs, columns, run_cases, window_balance, write_table
 
 EXAMPLES = "/usr/share/doc/lammps-examples/examples"
 # name: (directory, input file): the granular inputs of lammps-examples 20220106
@@ -220,30 +220,15 @@ def add_parser(sub):
 def main(a, out):
     if not os.path.isdir(EXAMPLES):
         raise FrictionError(f"{EXAMPLES} is missing (Debian's package lammps-examples installs it)")
-    names = a.only.split(",") if a.only else list(CASES)
-    for n in names:
-        if n not in CASES:
-            raise FrictionError(f"--only: no example '{n}' (known: {', '.join(CASES)})")
     env, exe = environment(), LAMMPS_EXE
-    rows = []
-    for k, n in enumerate(names):
-        print(f"[{k + 1}/{len(names)}] {n} ...", flush=True)
-        r = run_case(n, a.cap, a.window, exe, env, a.timeout, a.work, a.dt_scale)
-        print("   ", {k: v for k, v in r.items() if not k.startswith("_")}, flush=True)
-        rows.append(r)
-    keys = ["name", "law", "walls", "nc", "wg_nc", "work", "power_in", "dE", "result", "time"]
-    lines = [f"LAMMPS' granular examples on lammps-friction with compute dissipation (`tools/friction lammps-examples "
-             f"--cap {a.cap} --window {a.window}{f' --dt-scale {a.dt_scale}' if a.dt_scale != 1 else ''}`): mean contacts nc (pair) and wg_nc (fix wall/gran) over the window, "
-             "the window's contact work W, wall power input, Delta E (the example's energy unit), residual "
-             "(Delta E + W - W_in) / W.", "",
-             "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-    for r in rows:
-        lines.append("| " + " | ".join(str(r.get(k, "")).replace("|", "/") for k in keys) + " |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
+    names = a.only.split(",") if a.only else list(CASES)
+    rows = run_cases(names, CASES, "example",
+                     lambda n: run_case(n, a.cap, a.window, exe, env, a.timeout, a.work, a.dt_scale))
+    scale = f" --dt-scale {a.dt_scale}" if a.dt_scale != 1 else ""
+    write_table(rows, f"LAMMPS' granular examples on lammps-friction with compute dissipation (`tools/friction "
+                f"lammps-examples --cap {a.cap} --window {a.window}{scale}`): mean contacts nc (pair) and wg_nc (fix "
+                "wall/gran) over the window, the window's contact work W, wall power input, Delta E (the example's "
+                "energy unit), residual (Delta E + W - W_in) / W.", a.out)
     if a.check is None:
         return 0
     bad = []

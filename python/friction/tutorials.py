@@ -188,6 +188,36 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     return row
 
 
+TABLE_KEYS = ["name", "law", "walls", "nc", "wg_nc", "work", "power_in", "dE", "result", "time"]
+
+
+def run_cases(names, known, what, run_one):
+    """run_one(name) -> its table row, for each of `names` (each among
+    `known`, else a FrictionError naming the `what`), with progress lines."""
+    for n in names:
+        if n not in known:
+            raise FrictionError(f"--only: no {what} '{n}' (known: {', '.join(known)})")
+    rows = []
+    for k, n in enumerate(names):
+        print(f"[{k + 1}/{len(names)}] {n} ...", flush=True)
+        r = run_one(n)
+        print("   ", {key: v for key, v in r.items() if not key.startswith("_")}, flush=True)
+        rows.append(r)
+    return rows
+
+
+def write_table(rows, title, path):
+    """The rows as a markdown table under `title`, printed and written to `path` (if any)."""
+    lines = [title, "", "| " + " | ".join(TABLE_KEYS) + " |", "|" + "---|" * len(TABLE_KEYS)]
+    for r in rows:
+        lines.append("| " + " | ".join(str(r.get(k, "")).replace("|", "/") for k in TABLE_KEYS) + " |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if path:
+        with open(path, "w") as f:
+            f.write(text)
+
+
 def add_parser(sub):
     ap = sub.add_parser("tutorials", help="LIGGGHTS' own tutorials with compute dissipation added",
                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -205,29 +235,14 @@ def add_parser(sub):
 def main(a, out):
     if not os.path.isdir(TUTORIALS):
         raise FrictionError(f"{TUTORIALS} is missing (Debian's package liggghts installs it)")
-    names = a.only.split(",") if a.only else list(CASES)
-    for n in names:
-        if n not in CASES:
-            raise FrictionError(f"--only: no tutorial '{n}' (known: {', '.join(CASES)})")
     env, exe = environment(), EXE
-    rows = []
-    for k, n in enumerate(names):
-        print(f"[{k + 1}/{len(names)}] {n} ...", flush=True)
-        r = run_case(n, a.cap, a.window, exe, env, a.timeout, a.work)
-        print("   ", r, flush=True)
-        rows.append(r)
-    keys = ["name", "law", "walls", "nc", "wg_nc", "work", "power_in", "dE", "result", "time"]
-    lines = [f"Tutorials on liggghts-friction with compute dissipation (`tools/friction tutorials --cap {a.cap} "
-             f"--window {a.window}`): mean contacts nc (pair) and wg_nc (fix wall/gran) over the window, the "
-             "window's contact work W [J], wall power input [J], Delta E [J], residual (Delta E + W - W_in) / W.", "",
-             "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-    for r in rows:
-        lines.append("| " + " | ".join(str(r.get(k, "")) for k in keys) + " |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
+    names = a.only.split(",") if a.only else list(CASES)
+    rows = run_cases(names, CASES, "tutorial",
+                     lambda n: run_case(n, a.cap, a.window, exe, env, a.timeout, a.work))
+    write_table(rows, f"Tutorials on liggghts-friction with compute dissipation (`tools/friction tutorials --cap "
+                f"{a.cap} --window {a.window}`): mean contacts nc (pair) and wg_nc (fix wall/gran) over the window, "
+                "the window's contact work W [J], wall power input [J], Delta E [J], residual (Delta E + W - W_in) / W.",
+                a.out)
     if a.check is None:
         return 0
     bad = []

@@ -13,6 +13,38 @@ void GranWallSums::to_array(double* out) const {
   for (int k = 0; k < kSize; ++k) out[k] = v[k];
 }
 
+void GranWallSums::add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
+                               double elastic_factor, const double v_wall[3], double* grain_force_torque) {
+  n_contacts += 1.0;
+  n_sliding += c.sliding ? 1.0 : 0.0;
+  elastic += elastic_factor * c.fn_elastic * c.deltan + c.cohesion_energy + c.hysteresis_energy;
+  cohesive += c.cohesion_energy;
+  gamma_n += r.gamma_n;
+  gamma_s_paper += r.gamma_s_paper;
+  gamma_s_actual += r.gamma_s_actual;
+  gamma_t += r.gamma_t_damp;
+  stick += r.sticking_spring_power;
+  gamma_r += r.gamma_r;
+  gamma_p += r.gamma_p;
+  gamma_r_visc += r.gamma_r_visc;
+  roll_spring += r.roll_spring_power;
+  gamma_tw += r.gamma_tw;
+  gamma_tw_visc += r.gamma_tw_visc;
+  twist_spring += r.twist_spring_power;
+  power_in += wall_power_input(c, v_wall);
+  double f[3];
+  total_force(c, f);
+  for (int k = 0; k < 3; ++k) force[k] += f[k];
+  if (grain_force_torque) {
+    double torque[3], none[3];
+    contact_torques(forces, torque, none);
+    for (int k = 0; k < 3; ++k) {
+      grain_force_torque[k] += f[k];
+      grain_force_torque[3 + k] += torque[k];
+    }
+  }
+}
+
 GranWallSums GranWallSums::from_array(const double* in) {
   GranWallSums s;
   s.n_contacts = in[0], s.n_sliding = in[1], s.elastic = in[2], s.gamma_n = in[3], s.gamma_s_paper = in[4];

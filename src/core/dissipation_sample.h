@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "columns.h"
+#include "contact_power.h"
 #include "friction_law.h"
 #include "kinetic_stress.h"
 #include "layer_geometry.h"
@@ -48,6 +49,12 @@ struct GranWallSums {
   double gamma_r_visc = 0.0;  // the epsd models' rolling dashpot [energy/time]
   double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring = 0.0;  // the twisting torques' (contact_power.h)
   static constexpr int kSize = 20;
+  // One wall contact (in_contact) into the sums: its force pass c, forces
+  // and full-step rates r, the law's elastic factor (0 when the force pass
+  // gives the stored energy), the wall's velocity at the contact; its force
+  // and torque on the grain added to grain_force_torque[0..5] if not null.
+  void add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
+                   double elastic_factor, const double v_wall[3], double* grain_force_torque);
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };

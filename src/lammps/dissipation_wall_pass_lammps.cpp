@@ -136,10 +136,20 @@ std::string read_granular_wall(FixWallGran* wall, LammpsGranWall& w) {
 }
 
 
+// The stored energy's factor (U = factor F_el overlap): the classic laws'
+// by their exponent; 0 for granular, whose force pass gives the energy.
+double wall_elastic_factor(const LammpsGranWall& w) {
+  if (w.granular) return 0.0;
+  return friction::elastic_energy_factor(w.params.hertz() ? friction::NormalLaw::kHertzStiffness
+                                                          : friction::NormalLaw::kHookeStiffness);
+}
+
 // One wall contact into the sums: the wall's law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity and spin.
-void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double rwall, const double* v_full,
-                 const double* omega_full, friction::GranWallSums& out, double* grain_force_torque) {
+// elastic_factor: wall_elastic_factor(w), once per wall.
+void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
+                 const double* v_full, const double* omega_full, friction::GranWallSums& out,
+                 double* grain_force_torque) {
   const friction::ContactForcePass c = w.granular
                                            ? friction::lammps_granular_wall_force_pass(in, w.granular_params, rwall)
                                            : friction::lammps_wall_force_pass(in, w.params, rwall);
@@ -148,38 +158,7 @@ void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, 
   const friction::ContactForces forces =
       w.granular ? friction::lammps_granular_wall_forces(in, c) : friction::lammps_wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
-  // the stored energy: the classic laws' by their exponent; granular's as its force pass gives it
-  const double elastic_factor =
-      w.granular ? 0.0
-                 : friction::elastic_energy_factor(w.params.hertz() ? friction::NormalLaw::kHertzStiffness
-                                                                    : friction::NormalLaw::kHookeStiffness);
-  out.n_contacts += 1.0;
-  out.n_sliding += c.sliding ? 1.0 : 0.0;
-  out.elastic += elastic_factor * c.fn_elastic * c.deltan + c.hysteresis_energy + c.cohesion_energy;
-  out.gamma_n += r.gamma_n;
-  out.gamma_s_paper += r.gamma_s_paper;
-  out.gamma_s_actual += r.gamma_s_actual;
-  out.gamma_t += r.gamma_t_damp;
-  out.stick += r.sticking_spring_power;
-  out.gamma_r += r.gamma_r;
-  out.gamma_r_visc += r.gamma_r_visc;
-  out.roll_spring += r.roll_spring_power;
-  out.gamma_tw += r.gamma_tw;
-  out.gamma_tw_visc += r.gamma_tw_visc;
-  out.twist_spring += r.twist_spring_power;
-  out.cohesive += c.cohesion_energy;
-  out.power_in += friction::wall_power_input(c, in.v_wall);
-  double f[3];
-  friction::total_force(c, f);
-  for (int k = 0; k < 3; ++k) out.force[k] += f[k];
-  if (grain_force_torque) {
-    double torque[3], none[3];
-    friction::contact_torques(forces, torque, none);
-    for (int k = 0; k < 3; ++k) {
-      grain_force_torque[k] += f[k];
-      grain_force_torque[3 + k] += torque[k];
-    }
-  }
+  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
 }
 
 const char* wall_style_name(int pairstyle) {
@@ -304,6 +283,7 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
   // coefficient in place (again at every run), so they are read here
   LammpsGranWall w = w_at_init;
   if (w.granular) read_granular_wall(w.fix, w);
+  const double elastic_factor = wall_elastic_factor(w);
 
   FixWallGran* wall = w.fix;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius, *rmass = atom->rmass;
@@ -371,7 +351,7 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
           }
         }
         fill_history(h);
-        add_contact(in, w, rc.radius, v[i], omega[i], out, grain_out(i));
+        add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i));
       }
     }
     return;
@@ -418,6 +398,6 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
     }
     fill_history(history_one ? history_one[i] : nullptr);
     in.overlap = radius[i] - std::sqrt(rsq);
-    add_contact(in, w, rwall, v[i], omega[i], out, grain_out(i));
+    add_contact(in, w, elastic_factor, rwall, v[i], omega[i], out, grain_out(i));
   }
 }

@@ -69,31 +69,7 @@ void add_contact(const friction::WallContactInput& in, friction::WallContactKern
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
   const friction::ContactForces forces = friction::wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
-  out.n_contacts += 1.0;
-  out.n_sliding += c.sliding ? 1.0 : 0.0;
-  out.elastic += elastic_factor * c.fn_elastic * c.deltan + c.cohesion_energy + c.hysteresis_energy;
-  out.cohesive += c.cohesion_energy;
-  out.gamma_n += r.gamma_n;
-  out.gamma_s_paper += r.gamma_s_paper;
-  out.gamma_s_actual += r.gamma_s_actual;
-  out.gamma_t += r.gamma_t_damp;
-  out.stick += r.sticking_spring_power;
-  out.gamma_r += r.gamma_r;
-  out.gamma_p += r.gamma_p;
-  out.gamma_r_visc += r.gamma_r_visc;
-  out.roll_spring += r.roll_spring_power;
-  out.power_in += friction::wall_power_input(c, in.v_wall);
-  double f[3];
-  friction::total_force(c, f);
-  for (int k = 0; k < 3; ++k) out.force[k] += f[k];
-  if (grain_force_torque) {
-    double torque[3], none[3];
-    friction::contact_torques(forces, torque, none);
-    for (int k = 0; k < 3; ++k) {
-      grain_force_torque[k] += f[k];
-      grain_force_torque[3 + k] += torque[k];
-    }
-  }
+  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
 }
 
 void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
