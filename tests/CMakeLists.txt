@@ -244,17 +244,25 @@ endif()
 # hybrid gran/hooke and a rotating wall/gran/region block, and pour.flatwall, pair_style granular with jkr,
 # each at half its time step: at their own the residuals are -1.2e-2 and -1.2e-2, at dt/2 -3.9e-3 and -7.6e-4);
 # the others stop with an ERROR naming the rigid body fix or the triclinic box, or (granregion.mixer) carry
-# the WARNING of a region moving through its sub-regions. (granregion.pour.drum: an open discrepancy, docs/lammps.md.)
+# the WARNING of a region moving through its sub-regions; pour.drum, whose grains left above the drum fall in
+# through its region walls, carries the WARNING of those entries and closes within 0.1 with their energy
+# (wg_entry_power; the residual first order in dt, +8.1e-2 at its own, +88 % without the channel).
 if(TARGET lammps-friction AND EXISTS /usr/share/doc/lammps-examples/examples/granregion)
   set(_lex_env "FRICTION_LAMMPS_EXE=$<TARGET_FILE:lammps-friction>;FRICTION_INPUTS=${CMAKE_SOURCE_DIR}/inputs;${FRICTION_PY_ENV}")
   add_test(NAME test_lammps_examples COMMAND ${FRICTION_PYTHON} -m friction lammps-examples
-           --only pour,pour.2d,granregion.funnel,granregion.mixer,rigid.gravity,pour.2d.molecule,multi.granular
+           --only pour,pour.2d,granregion.funnel,granregion.mixer,pour.drum,rigid.gravity,pour.2d.molecule,multi.granular
            --cap 8000 --window 500 --check 0.01 --work ${CMAKE_CURRENT_BINARY_DIR}/lammps-examples)
   add_test(NAME test_lammps_examples_half_dt COMMAND ${FRICTION_PYTHON} -m friction lammps-examples
            --only granregion.box,pour.flatwall --dt-scale 0.5 --cap 5000 --window 1000 --check 0.01
            --work ${CMAKE_CURRENT_BINARY_DIR}/lammps-examples-half-dt)
+  # on 2 ranks (the pour, a region union, the drum's rotating regions, fix balance)
+  add_test(NAME test_lammps_examples_np2 COMMAND ${FRICTION_PYTHON} -m friction lammps-examples
+           --only pour,granregion.funnel,pour.drum --np 2 --cap 8000 --window 500 --check 0.01
+           --work ${CMAKE_CURRENT_BINARY_DIR}/lammps-examples-np2)
   set_tests_properties(test_lammps_examples test_lammps_examples_half_dt PROPERTIES ENVIRONMENT "${_lex_env}"
                        TIMEOUT 900 LABELS "lammps;dissipation;walls;tools")
+  set_tests_properties(test_lammps_examples_np2 PROPERTIES ENVIRONMENT "${_lex_env}"
+                       TIMEOUT 900 LABELS "lammps;dissipation;walls;tools;mpi" PROCESSORS 2)
 endif()
 friction_tools_test(test_engine_output TIMEOUT 60 LABELS "tools")
 friction_tools_test(test_columns TIMEOUT 120 LABELS "tools;docs")
@@ -299,6 +307,8 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_bad_input TIMEOUT 600 LABELS "dissipation;wall;input" PROCESSORS 2)
   friction_lammps_test(test_lammps_force_check TIMEOUT 900 LABELS "dissipation;mpi" PROCESSORS 2)
   friction_lammps_test(test_lammps_region_corner TIMEOUT 300 LABELS "dissipation;wall")
+  friction_lammps_test(test_lammps_region_entry TIMEOUT 300 LABELS "dissipation;wall")
+  friction_lammps_test(test_lammps_jkr_wall TIMEOUT 300 LABELS "dissipation;wall")
   friction_lammps_test(test_lammps_jkr TIMEOUT 300 LABELS "dissipation;mpi" PROCESSORS 2)
   # fix wall/gran and wall/gran/region walls with each classic law: forces as LAMMPS', the energy balance
   foreach(case "pour;hooke" "pour;hooke/history" "pour;hertz/history" "shaker;hooke/history" "drum;hertz/history"
@@ -325,6 +335,9 @@ if(TARGET lammps-friction)
   # the same with LAMMPS' pair_style granular (hertz, viscoelastic, mindlin: the paper's law)
   friction_lammps_test(test_cross_engine_granular SCRIPT test_cross_engine ARGS granular TIMEOUT 2400
                        LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
+  # the same with a law from material parameters on both (LIGGGHTS model hertz, LAMMPS hertz/material + tsuji + mindlin)
+  friction_lammps_test(test_cross_engine_material SCRIPT test_cross_engine ARGS material TIMEOUT 2400
+                       LABELS "dissipation;statistical;slow" PROCESSORS 2 PACKINGS)
   # the `plugin load` route: lammpsplugin_init of the styles library, loaded into a LAMMPS without our styles
   if(LAMMPS_PLUGIN_HEADER_DIR)
     add_executable(lammps-plugin-load lammps/plugin_load.cpp)
@@ -342,7 +355,7 @@ endif()
 
 # Scheduling hints for a run without CTest's own record of the times (a fresh build, CI): the longest
 # first, so that the tests that take both cores are not all left for the end (seconds, 2026-12-22).
-foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_cross_engine_granular:100 test_hard_long:60 test_momentum_balance:60
+foreach(t_cost test_wall_servo_steady_I0.01:120 test_cross_engine:100 test_cross_engine_granular:100 test_cross_engine_material:100 test_hard_long:60 test_momentum_balance:60
         test_wall_servo_steady_I0.3:25 test_shear_checks:20 test_sweep:20 test_tutorials:20 test_dissipation_shear_I0.1:18
         test_valgrind:15 benchmark_scaling_smoke:14 test_misuse:12 benchmark_speed_error_smoke:12 test_hard_stiffness:12)
   string(REPLACE ":" ";" t_cost ${t_cost})

@@ -84,6 +84,9 @@ def diss_vector_keys():
 # springs, tangential and rolling. The same for the fix wall/gran walls.
 CONTACT_WORK = ("diss", "stick_power", "roll_spring_power", "twist_spring_power")
 WALL_CONTACT_WORK = ("wg_diss", "wg_stick_power", "wg_roll_spring_power", "wg_twist_spring_power")
+# What the walls put into the grains (energy/time): the moving walls' work
+# and the stored energy of the contacts that form inside a LAMMPS region wall.
+WALL_INPUT = ("wg_power_in", "wg_entry_power")
 # keys appended after rows and segments were written by earlier builds, 0 in
 # all of those (the compute refused the rolling models then)
 ADDED_ZERO = ("roll_spring_power", "wg_roll_spring_power", "twist_spring_power", "wg_twist_spring_power")

@@ -36,7 +36,7 @@ import subprocess
 import time
 
 from . import columns as column_list
-from .engine import LAMMPS_EXE, ROOT, environment, run
+from .engine import DEFAULT_LAUNCHER, LAMMPS_EXE, ROOT, environment, run
 from .errors import FrictionError
 from .tutorials import THERMO_KEYS, cap_runs, columns, run_cases, window_balance, write_table
 
@@ -63,9 +63,15 @@ REFUSED = {
     "multi.granular": "does not support triclinic boxes",
     "multi.powerlaw": "does not support triclinic boxes",
 }
-# counted, with a WARNING that says why the balance cannot close
+# counted, with a WARNING that says why the balance cannot close to --check:
+# (the WARNING's words, the bound its residual is checked against instead, or None)
 CAVEATS = {
-    "granregion.mixer": "moves through its sub-regions",  # LAMMPS' own law sees the blades at rest
+    "granregion.mixer": ("moves through its sub-regions", None),  # LAMMPS' own law sees the blades at rest
+    # its delete_atoms group is dynamic, `every 10000`, never evaluated: 960 grains stay above the drum and fall in
+    # through its lid and cap, each wall contact starting at up to a radius of overlap (wg_entry_power counts
+    # their energy); these violent contacts leave a residual first order in dt, at dt, dt/2, dt/4: +8.1e-2,
+    # +3.4e-2, +1.8e-2 (+88 % without the channel; -7.9e-3 at dt with those grains deleted)
+    "pour.drum": ("formed inside a region wall", 0.1),
 }
 
 WINDOW = """
@@ -81,8 +87,9 @@ compute tut_rot all erotate/sphere
 compute tut_d all dissipation start {start} every 1 check_forces yes
 variable tut_e equal c_tut_ke+c_tut_rot+c_tut_pe+c_tut_d[{last_elastic}]+c_tut_d[{last_wg_elastic}]
 variable tut_w equal {work}
+variable tut_in equal {wall_input}
 variable tut_dt equal dt
-thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w c_tut_d[{wg_power_in}] c_tut_d[{nc}] c_tut_d[{wg_nc}]
+thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w v_tut_in c_tut_d[{nc}] c_tut_d[{wg_nc}]
 thermo_modify norm no lost ignore format float %.15g
 thermo {thermo_every}
 {runs}"""
@@ -135,7 +142,7 @@ def scale_timestep(script, factor):
     return re.sub(r"^(\s*timestep\s+.*)$", lambda m: f"{m.group(1)}\ntimestep $(dt*{factor!r})", script, flags=re.M)
 
 
-def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
+def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0, np=1):
     d, inp = CASES[name]
     src = os.path.join(EXAMPLES, d)
     work = os.path.join(work_root, name)
@@ -145,10 +152,9 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
     cols = columns()
     gx, gy, gz = gravity(script)
     unfix = "".join(f"unfix {i}\n" for i in active_pours(script))
-    work_rate = "+".join(f"c_tut_d[{cols[k]}]" for k in column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK)
     capped = scale_timestep(cap_runs(script, cap), dt_scale)
     every = max(1, window // 200)
-    fields = dict(gx=gx, gy=gy, gz=gz, thermo_every=every, work=work_rate, **cols)
+    fields = dict(gx=gx, gy=gy, gz=gz, thermo_every=every, **cols)
     if re.search(r"\belapsed\b", script):
         # a variable of `elapsed` (steps since the run began) restarts with every
         # run: runs appended here would jump it (a rotating region's angle: a
@@ -164,8 +170,8 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
         f.write(text)
     t0 = time.time()
     try:
-        rc, out = run(exe, ["-in", "in.example", "-log", "log.example"], launcher="", cwd=work, env=env,
-                      timeout=timeout)
+        rc, out = run(exe, ["-in", "in.example", "-log", "log.example"], np=np, launcher="" if np == 1 else DEFAULT_LAUNCHER,
+                      cwd=work, env=env, timeout=timeout)
     except subprocess.TimeoutExpired:
         return dict(name=name, result=f"timeout after {timeout} s")
     elapsed = time.time() - t0
@@ -176,7 +182,7 @@ def run_case(name, cap, window, exe, env, timeout, work_root, dt_scale=1.0):
     row = dict(name=name, law=" ".join(words[:2]) if words[0].startswith("hybrid") else words[0],
                walls=", ".join(f"{w} {s}" for w, s in walls) or "-", time=f"{elapsed:.0f} s")
     errors = [line for line in out.splitlines() if line.startswith("ERROR")]
-    warns = sorted({line[:220] for line in out.splitlines() if "WARNING: compute dissipation" in line})
+    warns = sorted({line[:400] for line in out.splitlines() if "WARNING: compute dissipation" in line})
     if rc != 0 or errors:
         row["result"] = "stops: " + (errors[0][:200] if errors else f"exit {rc}")
         return row
@@ -196,6 +202,10 @@ def short_warning(line):
     m = re.match(r"check_forces: not checked: (fix \S+ \(\S+\))", text)
     if m:
         return f"WARNING: check_forces not checked ({m.group(1)} adds forces before the sample)"
+    m = re.match(r"in this run (\d+) grain-wall contacts .*formed with the grain's centre outside", text)
+    if m:
+        return (f"WARNING: {m.group(1)} wall contacts formed inside a region wall (grains entered it from outside; "
+                "their energy in wg_entry_power)")
     if text.startswith("the timestep"):
         return "WARNING: " + text.split(":")[0]
     return "WARNING: " + text
@@ -211,6 +221,7 @@ def add_parser(sub):
     ap.add_argument("--out", default=None, help="write the table (markdown) here")
     ap.add_argument("--dt-scale", type=float, default=1.0,
                     help="multiply every timestep of the examples by this (the residual's order in dt)")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per example (the launcher of engine.py)")
     ap.add_argument("--work", default=os.path.join(ROOT, "runs", "lammps-examples"), help="where the copies run")
     ap.add_argument("--check", type=float, default=None, metavar="TOL",
                     help="exit 1 unless every counted example's balance closes within TOL (relative) or carries its "
@@ -223,11 +234,11 @@ def main(a, out):
     env, exe = environment(), LAMMPS_EXE
     names = a.only.split(",") if a.only else list(CASES)
     rows = run_cases(names, CASES, "example",
-                     lambda n: run_case(n, a.cap, a.window, exe, env, a.timeout, a.work, a.dt_scale))
-    scale = f" --dt-scale {a.dt_scale}" if a.dt_scale != 1 else ""
+                     lambda n: run_case(n, a.cap, a.window, exe, env, a.timeout, a.work, a.dt_scale, a.np))
+    scale = (f" --dt-scale {a.dt_scale}" if a.dt_scale != 1 else "") + (f" --np {a.np}" if a.np != 1 else "")
     write_table(rows, f"LAMMPS' granular examples on lammps-friction with compute dissipation (`tools/friction "
                 f"lammps-examples --cap {a.cap} --window {a.window}{scale}`): mean contacts nc (pair) and wg_nc (fix "
-                "wall/gran) over the window, the window's contact work W, wall power input, Delta E (the example's "
+                "wall/gran) over the window, the window's contact work W, the walls' input W_in (wg_power_in + wg_entry_power), Delta E (the example's "
                 "energy unit), residual (Delta E + W - W_in) / W.", a.out)
     if a.check is None:
         return 0
@@ -238,8 +249,11 @@ def main(a, out):
             if not (r["result"].startswith("stops: ERROR: compute dissipation") and refused in r["result"]):
                 bad.append(f"{r['name']}: expected the ERROR naming {refused}")
         elif caveat:
-            if caveat not in r["result"]:
-                bad.append(f"{r['name']}: expected the WARNING '{caveat}' ({r['result'][:120]})")
+            words, bound = caveat
+            if words not in r["result"]:
+                bad.append(f"{r['name']}: expected the WARNING '{words}' ({r['result'][:120]})")
+            elif bound is not None and (r.get("residual") is None or abs(r["residual"]) > bound):
+                bad.append(f"{r['name']}: residual {r.get('residual')} beyond its bound {bound}")
         elif r.get("residual") is None:
             bad.append(f"{r['name']}: no balance ({r['result'][:120]})")
         elif abs(r["residual"]) > a.check:

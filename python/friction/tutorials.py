@@ -21,7 +21,9 @@ the grains over the window:
     W_contacts = integral of the contact work (columns.CONTACT_WORK and
                  WALL_CONTACT_WORK: diss + stick_power + roll_spring_power,
                  the same of the walls) dt,
-    W_walls_in = integral of wg_power_in dt (moving meshes, shearing walls).
+    W_walls_in = integral of columns.WALL_INPUT dt: wg_power_in (moving
+                 meshes, shearing walls) + wg_entry_power (LAMMPS region walls
+                 entered from outside; 0 on LIGGGHTS).
 
 The integrals are the compute's running means times the samples (every step:
 right-endpoint sums). A window in which grains are inserted or deleted has no
@@ -65,8 +67,9 @@ compute tut_rot all erotate/sphere
 compute tut_d all dissipation start $(step+1) every 1 check_forces yes
 variable tut_e equal c_tut_ke+c_tut_rot+c_tut_pe+c_tut_d[{last_elastic}]+c_tut_d[{last_wg_elastic}]
 variable tut_w equal {work}
+variable tut_in equal {wall_input}
 variable tut_dt equal dt
-thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w c_tut_d[{wg_power_in}] c_tut_d[{nc}] c_tut_d[{wg_nc}]
+thermo_style custom step atoms v_tut_dt c_tut_d[{samples}] v_tut_e v_tut_w v_tut_in c_tut_d[{nc}] c_tut_d[{wg_nc}]
 thermo_modify norm no lost ignore format float %.15g
 thermo {window}
 run 1
@@ -76,9 +79,14 @@ THERMO_KEYS = ["step", "atoms", "dt", "samples", "E", "W", "P", "nc", "wg_nc"]
 
 
 def columns():
-    keys = ("nc", "wg_nc", "wg_power_in", "samples", "last_elastic", "last_wg_elastic") + \
-        column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK
-    return {k: column_list.diss_index(k) for k in keys}
+    """WINDOW's fields: the c_tut_d[n] of the columns it prints, and its
+    rates work (the contacts' work) and wall_input (what the walls put in)."""
+    keys = ("nc", "wg_nc", "samples", "last_elastic", "last_wg_elastic") + \
+        column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK + column_list.WALL_INPUT
+    cols = {k: column_list.diss_index(k) for k in keys}
+    rate = lambda keys: "+".join(f"c_tut_d[{cols[k]}]" for k in keys)  # noqa: E731
+    return dict(cols, work=rate(column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK),
+                wall_input=rate(column_list.WALL_INPUT))
 
 
 def gravity(script):
@@ -154,8 +162,7 @@ def run_case(name, cap, window, exe, env, timeout, work_root):
     script = open(os.path.join(src, inp)).read()
     cols = columns()
     gx, gy, gz = gravity(script)
-    work_rate = "+".join(f"c_tut_d[{cols[k]}]" for k in column_list.CONTACT_WORK + column_list.WALL_CONTACT_WORK)
-    text = cap_runs(script, cap) + WINDOW.format(gx=gx, gy=gy, gz=gz, window=window, work=work_rate, **cols)
+    text = cap_runs(script, cap) + WINDOW.format(gx=gx, gy=gy, gz=gz, window=window, **cols)
     with open(os.path.join(work, "in.tutorial"), "w") as f:
         f.write(text)
     t0 = time.time()

@@ -140,6 +140,8 @@ void ComputeDissipation::init() {
   seam_->find_gran_walls(args_, messages());
   print_output_map();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = run_empty_samples_ = 0;
+  run_entries_ = run_entry_energy_ = 0;
+  run_first_entry_ = -1;
   run_checked_ = check_pending_ = false;
   // LIGGGHTS 3.8 neither sets up nor calls a compute (its sampler fix) defined
   // before a `run ... pre no`: no sample was taken in those steps
@@ -191,6 +193,14 @@ void ComputeDissipation::check_group_without_walls() const {
 }
 
 void ComputeDissipation::end_of_run() {
+  if (run_entries_ > 0)
+    warn("in this run " + std::to_string(static_cast<long>(run_entries_)) + " grain-wall contacts (the first at step " +
+         std::to_string(static_cast<long>(run_first_entry_)) + ") formed with the grain's centre outside a fix "
+         "wall/gran/region's region a step before: grains crossed the wall's surface from the region's outside, "
+         "where LAMMPS' region walls do not act, and the wall's force started at an overlap of up to a radius. The "
+         "stored energy those contacts started with, " + std::to_string(run_entry_energy_) + " at the samples, is "
+         "work of no force: it is in wg_entry_power, an input of the energy balance like wg_power_in (are grains "
+         "left outside the walls, e.g. inserted or not deleted there?)");
   if (run_samples_ > 0 && run_empty_samples_ == run_samples_) {
     warn("group '" + std::string(group->names[igroup]) + "' had no grains in any of the " +
          std::to_string(static_cast<long>(run_samples_)) + " samples of this run: its columns hold no measurement "

@@ -133,6 +133,7 @@ class ComputeDissipation : public Compute {
   bool tracks_events() const { return seam_->tracks_events(); }
   void events_before_force() { seam_->before_force(); }
   void events_after_force();
+  void wall_events_after_step();  // the sampler's end_of_step, before finish_sample
   void finish_sample();
 
   void end_of_run();  // the sampler's post_run: WARNINGs about a run with no sample or an untouched wall
@@ -163,6 +164,8 @@ class ComputeDissipation : public Compute {
   std::unique_ptr<DissipationSeam> seam_;
   double event_loss_ = 0.0;  // this rank's energy lost in events since the last sample [energy]
   long event_steps_ = 0;     // the steps they were gathered over
+  double wall_event_loss_ = 0.0;  // the same for the walls' events (walls_after_step) [energy]
+  long wall_event_steps_ = 0;
   DissipationSeam::Messages messages() const;  // fail() and warn() for the seam
 
   void construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine);  // the style's arguments
@@ -215,6 +218,10 @@ class ComputeDissipation : public Compute {
   double run_samples_ = 0, run_top_touched_ = 0, run_bottom_touched_ = 0;  // this run's samples
   double run_phi_sum_ = 0;
   double run_empty_samples_ = 0;  // samples of this run with no grain in the group
+  // this run's wall contacts formed inside the wall (GranWallSums::n_entries), their stored energy at
+  // formation [energy], the step of the first
+  double run_entries_ = 0, run_entry_energy_ = 0;
+  bigint run_first_entry_ = -1;
   friction::LayerSpec layer_;  // where the layer comes from (init)
   std::string walls_name_;     // "fix X" or "groups 'a', 'b'", for messages
   double sample_time_ = 0.0;          // wall time spent in the sample [s]

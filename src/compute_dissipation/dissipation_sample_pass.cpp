@@ -46,6 +46,14 @@ void ComputeDissipation::events_after_force() {
   }
 }
 
+void ComputeDissipation::wall_events_after_step() {
+  const double lost = seam_->walls_after_step(groupbit);
+  if (update->ntimestep > args_.start - args_.every) {
+    wall_event_loss_ += lost;
+    ++wall_event_steps_;
+  }
+}
+
 void ComputeDissipation::sample_forces() {
   const double t0 = MPI_Wtime();
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
@@ -107,6 +115,10 @@ void ComputeDissipation::finish_sample() {
   friction::SampleInput local = force_pass_;
   gather_grains(local);
   if (seam_->has_gran_walls()) seam_->gather_gran_walls(groupbit, local.gran_walls);
+  local.gran_walls.gamma_jkr =
+      wall_event_steps_ > 0 ? wall_event_loss_ / (static_cast<double>(wall_event_steps_) * update->dt) : 0.0;
+  wall_event_loss_ = 0.0;
+  wall_event_steps_ = 0;
   std::vector<double>& l1 = stage1_local_;
   std::vector<double>& g1 = stage1_global_;
   l1.resize(friction::stage1_size());
@@ -147,6 +159,11 @@ void ComputeDissipation::finish_sample() {
       friction::sample_values(in, geo, sums.contacts(), sums.kinetic_all(), sums.kinetic_slab(), gammadot_wall);
   stats_.add(values, geo.detached);
   run_samples_ += 1;
+  if (in.gran_walls.n_entries > 0) {
+    if (run_entries_ == 0) run_first_entry_ = update->ntimestep;
+    run_entries_ += in.gran_walls.n_entries;
+    run_entry_energy_ += in.gran_walls.entry * update->dt;
+  }
   run_phi_sum_ += values.column[friction::diss::kPhi];
   run_top_touched_ += geo.top_touched ? 1 : 0;
   run_bottom_touched_ += geo.bottom_touched ? 1 : 0;

@@ -87,6 +87,9 @@ class DissipationSeam {
   virtual bool tracks_events() const { return false; }
   virtual void before_force() {}
   virtual double after_force(int /*groupbit*/) { return 0.0; }
+  // ... and the walls' (LAMMPS fix wall/gran jkr breaks), after every wall's
+  // post_force: in end_of_step, before the sample is finished [energy]
+  virtual double walls_after_step(int /*groupbit*/) { return 0.0; }
 };
 
 }  // namespace LAMMPS_NS

@@ -119,6 +119,7 @@ void FixDissipationSampler::end_of_step() {
     compute_->check_timestep();
     timestep_check_pending_ = false;
   }
+  if (compute_->tracks_events()) compute_->wall_events_after_step();
   if (!compute_->is_sample_step(update->ntimestep)) return;
   comm->forward_comm_fix(this);
   compute_->finish_sample();

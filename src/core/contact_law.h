@@ -121,6 +121,9 @@ struct WallContactInput {
   double roll_history[3] = {0, 0, 0};  // epsd2's stored rolling torque [force length]; else 0
   double normal_history = 0.0;  // hooke/hysteresis's stored largest overlap ("deltaMax") [length]
   double twist_history = 0.0;   // LAMMPS pair_style granular's wall twisting history [1]; else 0
+  // LAMMPS fix wall/gran granular jkr: the wall's touch flag (its history
+  // slot 0) after the force pass (in contact from touching until the break)
+  bool touch = false;
 };
 
 // The force pass: the forces, the sliding state and the contact geometry

@@ -9,7 +9,8 @@ namespace friction {
 void GranWallSums::to_array(double* out) const {
   const double v[kSize] = {n_contacts, n_sliding, elastic,  gamma_n,  gamma_s_paper, gamma_s_actual, gamma_t,
                            stick,      power_in,  force[0], force[1], force[2],      gamma_r,        roll_spring,
-                           cohesive,   gamma_p,   gamma_r_visc,  gamma_tw,       gamma_tw_visc,  twist_spring};
+                           cohesive,   gamma_p,   gamma_r_visc,  gamma_tw,       gamma_tw_visc,  twist_spring,
+                           n_entries,  entry,     gamma_jkr};
   for (int k = 0; k < kSize; ++k) out[k] = v[k];
 }
 
@@ -45,6 +46,11 @@ void GranWallSums::add_contact(const ContactForcePass& c, const ContactForces& f
   }
 }
 
+void GranWallSums::add_entry(double stored_energy, double dt) {
+  n_entries += 1.0;
+  entry += stored_energy / dt;
+}
+
 GranWallSums GranWallSums::from_array(const double* in) {
   GranWallSums s;
   s.n_contacts = in[0], s.n_sliding = in[1], s.elastic = in[2], s.gamma_n = in[3], s.gamma_s_paper = in[4];
@@ -53,6 +59,7 @@ GranWallSums GranWallSums::from_array(const double* in) {
   s.gamma_r = in[12], s.roll_spring = in[13], s.cohesive = in[14], s.gamma_p = in[15];
   s.gamma_r_visc = in[16];
   s.gamma_tw = in[17], s.gamma_tw_visc = in[18], s.twist_spring = in[19];
+  s.n_entries = in[20], s.entry = in[21], s.gamma_jkr = in[22];
   return s;
 }
 
@@ -185,7 +192,7 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kWgNc] = w.n_contacts;
   q[kWgSlidingFrac] = defined(w.n_contacts > 0, w.n_sliding / w.n_contacts);
   q[kWgDiss] = w.gamma_n + w.gamma_s_actual + w.gamma_t + w.gamma_r + w.gamma_p + w.gamma_r_visc + w.gamma_tw +
-               w.gamma_tw_visc;
+               w.gamma_tw_visc + w.gamma_jkr;
   q[kWgGammaNSum] = w.gamma_n;
   q[kWgGammaSSum] = w.gamma_s_paper;
   q[kWgGammaSActSum] = w.gamma_s_actual;
@@ -223,6 +230,9 @@ SampleValues sample_values(const SampleInput& in, const SampleGeometry& g, const
   q[kWgTwistSpringPower] = w.twist_spring;
   // jkr's pull-off losses (appended after them)
   q[kGammaJkrSum] = in.pulloff;
+  // wall contacts formed inside the wall (appended after it)
+  q[kWgEntryPower] = w.entry;
+  q[kWgGammaJkrSum] = w.gamma_jkr;
   return out;
 }
 

@@ -48,13 +48,25 @@ struct GranWallSums {
   double gamma_p = 0.0;   // hooke/hysteresis's plastic loss (contact_power.h) [energy/time]
   double gamma_r_visc = 0.0;  // the epsd models' rolling dashpot [energy/time]
   double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring = 0.0;  // the twisting torques' (contact_power.h)
-  static constexpr int kSize = 20;
+  // contacts that formed with the grain already inside the wall (its centre
+  // on the wall's outside a step before: LAMMPS fix wall/gran/region, whose
+  // wall acts on the inside only): their count, and their stored energy at
+  // formation over the step, the energy they put in without any work
+  // (add_entry) [-], [energy/time]
+  double n_entries = 0.0, entry = 0.0;
+  // LAMMPS fix wall/gran granular jkr: the stored energy of the wall contacts
+  // that broke since the last sample, over the time since it [energy/time]
+  double gamma_jkr = 0.0;
+  static constexpr int kSize = 23;
   // One wall contact (in_contact) into the sums: its force pass c, forces
   // and full-step rates r, the law's elastic factor (0 when the force pass
   // gives the stored energy), the wall's velocity at the contact; its force
   // and torque on the grain added to grain_force_torque[0..5] if not null.
   void add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
                    double elastic_factor, const double v_wall[3], double* grain_force_torque);
+  // The contact added last (add_contact) formed inside the wall: its stored
+  // energy U [energy] over the step dt [time] into entry.
+  void add_entry(double stored_energy, double dt);
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };

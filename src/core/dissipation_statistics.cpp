@@ -51,7 +51,11 @@ const char* zero_before_added(const std::string& key) {
       {"gr_visc_sum", "gn_sum"},      {"wg_gr_visc_sum", "wg_gn_sum"},
       {"mu_twist", "mu_n"},           {"gtw_sum", "gn_sum"},      {"gtw_visc_sum", "gn_sum"},
       {"twist_spring_power", "gn_sum"}, {"wg_gtw_sum", "wg_gn_sum"}, {"wg_gtw_visc_sum", "wg_gn_sum"},
-      {"wg_twist_spring_power", "wg_gn_sum"}, {"gjkr_sum", "gn_sum"}};
+      {"wg_twist_spring_power", "wg_gn_sum"}, {"gjkr_sum", "gn_sum"},
+      // jkr walls were not counted before (a WARNING); region-wall entries
+      // were not booked (the files of LIGGGHTS, which has no region walls,
+      // and of LAMMPS scenes without them hold 0 exactly)
+      {"wg_entry_power", "wg_gn_sum"}, {"wg_gjkr_sum", "wg_gn_sum"}};
   for (const auto& a : added)
     if (key == a.first) return a.second;
   return nullptr;

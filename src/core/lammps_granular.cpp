@@ -52,6 +52,39 @@ double jkr_pulloff_radius(double estar, double coh, double reff) {
 double jkr_energy(double a, double estar, double coh, double reff) {
   return jkr_u(a, estar, coh, reff) - jkr_u(jkr_formation_radius(estar, coh, reff), estar, coh, reff);
 }
+double jkr_contact_radius(double dR, double estar, double coh, double reff) {
+  // LAMMPS' closed form, in its order
+  const double R2 = reff * reff, dR2 = dR * dR;
+  const double t0 = coh * coh * R2 * R2 * estar;
+  const double t1 = 27.0 * kPi * kPi * t0;
+  const double t2 = 8.0 * dR * dR2 * estar * estar * estar;
+  const double t3 = 4.0 * dR2 * estar;
+  const double sqrt1 = std::fmax(0.0, t0 * (t1 + 2.0 * t2));
+  const double t4 = std::cbrt(t1 + t2 + 3.0 * std::sqrt(3.0) * kPi * std::sqrt(sqrt1));
+  const double t5 = t3 / t4 + t4 / estar;
+  const double sqrt2 = std::fmax(0.0, 2.0 * dR + t5);
+  const double t6 = std::sqrt(sqrt2);
+  const double sqrt3 = std::fmax(0.0, 4.0 * dR - t5 + 6.0 * std::sqrt(6.0) * coh * kPi * R2 / (estar * t6));
+  return (t6 + std::sqrt(sqrt3)) / std::sqrt(6.0);
+}
+double lammps_wall_jkr_pulloff_distance(const GranularParams& p, double radius) {
+  const double coh = p.normal_coeffs[3], estar = 0.75 * p.normal_coeffs[0];
+  const double a = std::cbrt(9.0 * kPi * coh * radius / (4.0 * estar));  // FixWallGran::pulloff_distance's
+  return a * a / radius - 2.0 * std::sqrt(kPi * coh * a / estar);
+}
+double lammps_wall_jkr_overlap_energy(const GranularParams& p, double radius, double rwall, double overlap) {
+  const double estar = 0.75 * p.normal_coeffs[0], coh = p.normal_coeffs[3];
+  const double reff = rwall == 0.0 ? radius : radius * rwall / (radius + rwall);
+  return jkr_energy(jkr_contact_radius(overlap * reff, estar, coh, reff), estar, coh, reff);
+}
+double lammps_wall_jkr_formation_energy(const GranularParams& p, double radius, double rwall) {
+  const double d = lammps_wall_jkr_pulloff_distance(p, radius);
+  return d < 0.0 ? lammps_wall_jkr_overlap_energy(p, radius, rwall, -d) : 0.0;
+}
+double lammps_wall_jkr_break_energy(const GranularParams& p, double radius, double rwall) {
+  const double d = lammps_wall_jkr_pulloff_distance(p, radius);
+  return d > 0.0 ? lammps_wall_jkr_overlap_energy(p, radius, rwall, -d) : 0.0;
+}
 double jkr_pulloff_energy(const GranularParams& p, double reff) {
   const double estar = 0.75 * p.normal_coeffs[0], coh = p.normal_coeffs[3];
   return jkr_energy(jkr_pulloff_radius(estar, coh, reff), estar, coh, reff);
@@ -80,19 +113,8 @@ ContactForcePass granular_kernel(const double n[3], double delta, double reff, d
   double a;
   double stored;  // the contact's stored elastic energy
   if (p.normal == GranularNormal::kJkr) {
-    // the contact radius on JKR's loading curve (LAMMPS' closed form, in its order)
-    const double estar = 0.75 * E, R2 = reff * reff, dR2 = dR * dR;
-    const double t0 = coh * coh * R2 * R2 * estar;
-    const double t1 = 27.0 * kPi * kPi * t0;
-    const double t2 = 8.0 * dR * dR2 * estar * estar * estar;
-    const double t3 = 4.0 * dR2 * estar;
-    const double sqrt1 = std::fmax(0.0, t0 * (t1 + 2.0 * t2));
-    const double t4 = std::cbrt(t1 + t2 + 3.0 * std::sqrt(3.0) * kPi * std::sqrt(sqrt1));
-    const double t5 = t3 / t4 + t4 / estar;
-    const double sqrt2 = std::fmax(0.0, 2.0 * dR + t5);
-    const double t6 = std::sqrt(sqrt2);
-    const double sqrt3 = std::fmax(0.0, 4.0 * dR - t5 + 6.0 * std::sqrt(6.0) * coh * kPi * R2 / (estar * t6));
-    a = (t6 + std::sqrt(sqrt3)) / std::sqrt(6.0);
+    const double estar = 0.75 * E;
+    a = jkr_contact_radius(dR, estar, coh, reff);
     const double a2 = a * a;
     knfac = E * a;
     fne = knfac * a2 / reff - 2.0 * kPi * a2 * std::sqrt(4.0 * coh * estar / (kPi * a));
@@ -256,15 +278,19 @@ ContactForcePass lammps_granular_wall_force_pass(const WallContactInput& in, con
                                                  double sliding_eps) {
   const double* d = in.delta;
   const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  if (rsq > in.radi * in.radi) return ContactForcePass();
+  // jkr: the wall's touch flag (its history slot 0) after the force pass
+  if (p.normal == GranularNormal::kJkr ? !in.touch : rsq > in.radi * in.radi) return ContactForcePass();
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
   const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
   const double vr[3] = {in.v_i[0] - in.v_wall[0], in.v_i[1] - in.v_wall[1], in.v_i[2] - in.v_wall[2]};
   const double reff = rwall == 0.0 ? in.radi : in.radi * rwall / (in.radi + rwall);
   const double wr[3] = {in.radi * in.omega_i[0], in.radi * in.omega_i[1], in.radi * in.omega_i[2]};
-  return granular_kernel(n, in.radi - r, reff, in.mi, vr, wr, in.omega_i, in.shear, in.roll_history, in.twist_history,
-                         p, sliding_eps);
+  ContactForcePass c = granular_kernel(n, in.radi - r, reff, in.mi, vr, wr, in.omega_i, in.shear, in.roll_history,
+                                       in.twist_history, p, sliding_eps);
+  // jkr: the stored energy from where the wall's contact formed
+  if (p.normal == GranularNormal::kJkr) c.hysteresis_energy -= lammps_wall_jkr_formation_energy(p, in.radi, rwall);
+  return c;
 }
 
 ContactForces lammps_granular_forces(const ContactInput& in, const ContactForcePass& c) {

@@ -104,11 +104,29 @@ double jkr_formation_radius(double estar, double coh, double reff);
 double jkr_pulloff_radius(double estar, double coh, double reff);
 double jkr_energy(double a, double estar, double coh, double reff);
 double jkr_pulloff_energy(const GranularParams& p, double reff);
+// The contact radius at dR = overlap Reff on JKR's loading curve (LAMMPS'
+// closed form; the larger root) [length].
+double jkr_contact_radius(double dR, double estar, double coh, double reff);
+
+// A jkr wall (`fix wall/gran ... granular jkr`, LAMMPS 20210929). Its rule
+// (FixWallGran::post_force): with d = pulloff_distance(R), a^3 = 9 pi coh R /
+// (4 E*) and d = a^2/R - 2 sqrt(pi coh a / E*) (R the grain's radius, not
+// Reff, and R^1 where the pair has Reff^2: not the pull-off point), a grain
+// is in contact while r <= R + d and, until its touch flag (history slot 0)
+// is set, r <= R. So for d > 0 (R < 9/16 in the script's units) a contact
+// forms at overlap 0 and breaks at overlap -d; for d < 0 it forms and breaks
+// at overlap -d > 0. The stored energy of a wall contact counts from where
+// it formed; the energy lost at a break is its stored energy at overlap -d
+// (0 for d < 0: it breaks where it formed) [length, energy].
+double lammps_wall_jkr_pulloff_distance(const GranularParams& p, double radius);
+double lammps_wall_jkr_overlap_energy(const GranularParams& p, double radius, double rwall, double overlap);
+double lammps_wall_jkr_formation_energy(const GranularParams& p, double radius, double rwall);
+double lammps_wall_jkr_break_energy(const GranularParams& p, double radius, double rwall);
 
 // A `fix wall/gran ... granular` wall contact (FixWallGran::granular):
 // in.delta from the wall's contact point, Reff = R (flat, rwall 0) or R rwall
 // / (R + rwall), meff the grain's mass, the wall without spin; a contact when
-// |delta| <= R. Its forces: the lever arm of the tangential torque is the
+// |delta| <= R (jkr: while WallContactInput::touch, above). Its forces: the lever arm of the tangential torque is the
 // full radius there.
 ContactForcePass lammps_granular_wall_force_pass(const WallContactInput& in, const GranularParams& p, double rwall,
                                                  double sliding_eps = kSlidingEps);

@@ -391,7 +391,9 @@ void LammpsDissipationSeam::contact_pass(ContactRecorder& recorder) {
 }
 
 void LammpsDissipationSeam::before_force() {
+  if (jkr_walls_) save_wall_touch();
   const State& e = state_;
+  if (!(e.granular && e.jkr)) return;
   NeighList* list = e.pair->list;
   touch_before_.clear();
   for (int ii = 0; ii < list->inum; ++ii) {
@@ -405,6 +407,7 @@ double LammpsDissipationSeam::after_force(int groupbit) {
   // a pair that touched before this step's force pass and does not after it
   // broke: a jkr contact loses its stored energy at LAMMPS' pull-off point
   const State& e = state_;
+  if (!(e.granular && e.jkr)) return 0.0;
   NeighList* list = e.pair->list;
   const int *mask = atom->mask, *type = atom->type;
   const auto* tag = atom->tag;

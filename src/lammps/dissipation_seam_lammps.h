@@ -39,6 +39,7 @@ struct LammpsGranWall {
   HistoryLayout layout;                // where its per-contact history keeps what
   int history_size = 0;                // values per contact
   Region* region = nullptr;  // wall/gran/region: its region; else nullptr (a plane or a zcylinder)
+  bool jkr = false;          // granular jkr (a plane or a zcylinder): its touch flag is history slot 0
 };
 
 class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
@@ -54,9 +55,12 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
   // jkr pull-offs: a pair touching before the force pass and not after it broke
-  bool tracks_events() const override { return state_.granular && state_.jkr; }
+  // (and the jkr walls': a grain whose wall touch flag is set before the
+  // force pass and clear after every wall's post_force)
+  bool tracks_events() const override { return (state_.granular && state_.jkr) || jkr_walls_; }
   void before_force() override;
   double after_force(int groupbit) override;
+  double walls_after_step(int groupbit) override;
 
  private:
   struct State {
@@ -81,8 +85,11 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   // This rank's contacts of the group with one wall into out (and per_atom,
   // 6 per local grain: force, torque), in the state of the wall's force pass.
   void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom) const;
+  void save_wall_touch();  // the jkr walls' touch flags into wall_touch_before_
   State state_;
   std::vector<char> touch_before_;         // jkr: the pair list's touch flags before the force pass
+  bool jkr_walls_ = false;                 // a counted wall is jkr
+  std::vector<std::vector<char>> wall_touch_before_;  // per wall (walls_), its local grains' touch flags
   std::vector<char> assigned_;             // the type pairs the granular pair style computes (a hybrid's map)
   std::vector<LammpsGranWall> walls_;      // the counted walls (find_gran_walls)
   std::vector<double> half_step_;          // v, omega of the local grains in the force pass, 6 per grain

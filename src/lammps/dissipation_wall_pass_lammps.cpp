@@ -122,8 +122,8 @@ std::string read_granular_wall(FixWallGran* wall, LammpsGranWall& w) {
     p.roll_coeffs[k] = (wall->*WallGranState::kRollCoeffs)[k];
     p.twist_coeffs[k] = (wall->*WallGranState::kTwistCoeffs)[k];
   }
-  if (p.normal == friction::GranularNormal::kJkr)
-    return "its normal model jkr is not supported yet (the energy a JKR contact loses at pull-off is not counted)";
+  w.jkr = p.normal == friction::GranularNormal::kJkr;
+  if (w.jkr && !(wall->*WallGranState::kUseHistory)) return "jkr without its history (touch flag)";
   w.granular = true;
   w.layout = HistoryLayout();
   if (p.tangential_history) w.layout.shear = wall->*WallGranState::kTangentialIndex;
@@ -147,18 +147,20 @@ double wall_elastic_factor(const LammpsGranWall& w) {
 // One wall contact into the sums: the wall's law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity and spin.
 // elastic_factor: wall_elastic_factor(w), once per wall.
-void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
+// Returns whether it is a contact (added).
+bool add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
                  const double* v_full, const double* omega_full, friction::GranWallSums& out,
                  double* grain_force_torque) {
   const friction::ContactForcePass c = w.granular
                                            ? friction::lammps_granular_wall_force_pass(in, w.granular_params, rwall)
                                            : friction::lammps_wall_force_pass(in, w.params, rwall);
-  if (!c.in_contact) return;
+  if (!c.in_contact) return false;
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
   const friction::ContactForces forces =
       w.granular ? friction::lammps_granular_wall_forces(in, c) : friction::lammps_wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
   out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
+  return true;
 }
 
 const char* wall_style_name(int pairstyle) {
@@ -176,6 +178,8 @@ const char* wall_style_name(int pairstyle) {
 // ---- which walls count (init)
 void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, const Messages& m) {
   walls_.clear();
+  jkr_walls_ = false;
+  wall_touch_before_.clear();
   for (int k = 0; k < modify->nfix; ++k) {
     Fix* f = modify->fix[k];
     if (std::strncmp(f->style, "wall/gran", 9) != 0) continue;
@@ -215,6 +219,9 @@ void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, co
       if (why.empty() && wallstyle == kZCylinder && wall->*WallGranState::kShear && wall->*WallGranState::kAxis != 2)
         why = "a zcylinder with 'shear x' or 'shear y': LAMMPS 20210929 adds each grain's rotation velocity to the "
               "wall velocity of the grains before it (a running sum over the grains), which is not modelled";
+      if (why.empty() && wallstyle == kRegion && w.jkr)
+        why = "jkr on a region wall: LAMMPS 20210929's FixWallGranRegion clears history slot 0 of the grain, not "
+              "that of the contact it skips, so a grain's touch flags mix its region contacts; not modelled";
       if (why.empty() && wallstyle == kRegion) {
         const char* id = wall->*WallGranState::kIdRegion;
         const int iregion = id ? domain->find_region(id) : -1;
@@ -251,6 +258,7 @@ void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, co
     }
     if (why.empty()) {
       walls_.push_back(w);
+      jkr_walls_ = jkr_walls_ || w.jkr;
       continue;
     }
     if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
@@ -259,6 +267,41 @@ void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, co
            "; their dissipation, forces and contacts are missing from every column, and the energy balance of the "
            "group does not close while grains touch them");
   }
+}
+
+// ---- jkr walls: a grain touching before the force pass and not after it broke
+void LammpsDissipationSeam::save_wall_touch() {
+  wall_touch_before_.resize(walls_.size());
+  const int nlocal = atom->nlocal;
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    std::vector<char>& before = wall_touch_before_[k];
+    before.clear();
+    if (!walls_[k].jkr) continue;
+    double** h = walls_[k].fix->*WallGranState::kHistoryOne;
+    before.resize(nlocal);
+    for (int i = 0; i < nlocal; ++i) before[i] = h[i][0] != 0.0;
+  }
+}
+
+double LammpsDissipationSeam::walls_after_step(int groupbit) {
+  double lost = 0.0;
+  const int nlocal = atom->nlocal;
+  const int* mask = atom->mask;
+  for (std::size_t k = 0; k < walls_.size() && k < wall_touch_before_.size(); ++k) {
+    const LammpsGranWall& w = walls_[k];
+    const std::vector<char>& before = wall_touch_before_[k];
+    if (!w.jkr || before.size() != static_cast<std::size_t>(nlocal)) continue;
+    double** h = w.fix->*WallGranState::kHistoryOne;
+    // where LAMMPS breaks a contact: a plane's at overlap -pulloff_distance;
+    // the zcylinder's, beyond overlap 0 (delr > R skips the grain) where it
+    // formed, or at -pulloff_distance < 0 where it formed too: nothing lost
+    const bool plane = (w.fix->*WallGranState::kWallStyle) <= kZPlane;
+    for (int i = 0; i < nlocal; ++i) {
+      if (!before[i] || h[i][0] != 0.0 || !(mask[i] & groupbit) || !(mask[i] & w.fix->groupbit)) continue;
+      if (plane) lost += friction::lammps_wall_jkr_break_energy(w.granular_params, atom->radius[i], 0.0);
+    }
+  }
+  return lost;
 }
 
 bool LammpsDissipationSeam::gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const {
@@ -327,6 +370,15 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
         wall->pack_exchange(i, packed.data());
       }
       fill_grain(i);
+      // did the grain cross the surface from the region's outside in this
+      // step? Its centre a step before, x - dt v (v: the velocity of the
+      // drift, saved at the force pass; across a periodic boundary remapped),
+      // outside the region, where LAMMPS' wall computed no contact: each of
+      // its contacts formed now, with the overlap it has (GranWallSums::add_entry)
+      double before[3];
+      for (int d = 0; d < 3; ++d) before[d] = x[i][d] - update->dt * in.v_i[d];
+      domain->remap(before);
+      const bool entered = !region->match(before[0], before[1], before[2]);
       for (int ic = 0; ic < nc; ++ic) {
         const Region::Contact& rc = region->contact[ic];
         in.delta[0] = rc.delx;
@@ -351,7 +403,9 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
           }
         }
         fill_history(h);
-        add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i));
+        const double stored_before = out.elastic;
+        if (add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i)) && entered)
+          out.add_entry(out.elastic - stored_before, update->dt);
       }
     }
     return;
@@ -390,7 +444,9 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
       rwall = delxy < cylradius ? -2.0 * cylradius : 2.0 * cylradius;
     }
     const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-    if (rsq > radius[i] * radius[i]) continue;
+    // jkr: in contact while the touch flag is set (LAMMPS clears it beyond R + pulloff_distance(R))
+    if (w.jkr ? history_one[i][0] == 0.0 : rsq > radius[i] * radius[i]) continue;
+    in.touch = w.jkr;
     fill_grain(i);
     for (int d = 0; d < 3; ++d) {
       in.delta[d] = del[d];

@@ -271,3 +271,42 @@ TEST(LammpsGranularJkr, StoredEnergyIsTheIntegralOfTheForce) {
            "U at pull-off", 1e-6);
   EXPECT_GT(lost, 0.0);
 }
+
+TEST(LammpsGranularJkr, WallRule) {
+  // fix wall/gran granular jkr (LAMMPS 20210929): d = a_w^2/R - 2 sqrt(pi coh a_w / E*),
+  // a_w^3 = 9 pi coh R / (4 E*), the grain's R; a contact while the wall's touch flag holds
+  const GranularParams p = jkr();
+  const double estar = 1e4, coh = 5.0;
+  for (double R : {0.3, 1.0}) {
+    const double aw = std::cbrt(9.0 * kPi * coh * R / (4.0 * estar));
+    const double d = aw * aw / R - 2.0 * std::sqrt(kPi * coh * aw / estar);
+    near_rel(friction::lammps_wall_jkr_pulloff_distance(p, R), d, "the wall's pulloff_distance", 1e-12);
+    EXPECT_EQ(d > 0.0, R < 9.0 / 16.0);  // its sign: R < 9/16
+    // a flat wall (Reff = R) at overlap delta, touching
+    const auto wall_at = [&](double delta, bool touch) {
+      friction::WallContactInput in;
+      in.radi = R;
+      in.mi = 1.0;
+      in.delta[2] = R - delta;
+      in.overlap = delta;
+      in.touch = touch;
+      return friction::lammps_granular_wall_force_pass(in, p, 0.0);
+    };
+    EXPECT_TRUE(wall_at(-0.5 * std::fabs(d), true).in_contact);
+    EXPECT_FALSE(wall_at(0.5 * std::fabs(d), false).in_contact);
+    // the stored energy counts from where the contact formed: overlap 0 (d > 0) or -d (d < 0)
+    const double formed = d > 0.0 ? 0.0 : -d;
+    near_rel(wall_at(formed, true).hysteresis_energy + 1.0, 1.0, "U = 0 where the wall's contact forms", 1e-12);
+    // what a break loses: U at overlap -d from formation (d > 0), nothing for d < 0
+    const double lost = friction::lammps_wall_jkr_break_energy(p, R, 0.0);
+    if (d > 0.0)
+      near_rel(lost, wall_at(-d, true).hysteresis_energy, "U at the break", 1e-12);
+    else
+      EXPECT_EQ(lost, 0.0);
+    // the contact radius of the loading curve: delta(a(delta)) = delta
+    for (double delta : {-0.5 * std::fabs(d), 0.01}) {
+      const double a = friction::jkr_contact_radius(delta * R, estar, coh, R);
+      near_rel(a * a / R - 2.0 * std::sqrt(kPi * coh * a / estar) + 1.0, delta + 1.0, "delta(a(delta))", 1e-12);
+    }
+  }
+}

@@ -12,7 +12,7 @@ window cannot pass on its error bar.
 The contact history starts from zero on both (data files do not hold it).
 Skipped (exit 77) without liggghts-friction.
 
-    test_cross_engine.py [granular]
+    test_cross_engine.py [granular | material]
 
 granular: LAMMPS runs the same law as `pair_style granular`
 (inputs/lammps/contact_law_granular.lmp: hertz with E = kn, damping
@@ -23,7 +23,21 @@ equivalence, not identity: the difference with two standard errors on
 either side lies within the tolerance of "the same" (|d| + 2 se <= TOL), with
 the same bound on se. (Seen 2026-12-22: phi 0.5047 and 0.5056, 2.4 standard
 errors apart, 0.18 %; gran/hertz/history's full radius in both gave 0.5044.)
+
+material: both engines run a law from material parameters:
+LIGGGHTS `model hertz` with Young's modulus, Poisson's ratio 0.25,
+restitution 0.5 and tangential damping (inputs/contact_law_material.lmp),
+LAMMPS `hertz/material` with the same E and nu, `damping tsuji` and `mindlin
+NULL` (inputs/lammps/contact_law_material.lmp). The normal and tangential
+stiffness are the same; the damping is made the same by giving tsuji the
+restitution whose polynomial (Tsuji's, as LAMMPS' PairGranular::coeff
+converts it) equals sqrt(5) |beta(0.5)| (solved here), and its tangential
+ratio sqrt(2 (1 - nu) / (2 - nu)). What remains different: the lever arm
+(LAMMPS' tangential velocity takes the full radii), and the sliding rule
+(LIGGGHTS drops the tangential damping at the cap, LAMMPS caps the damped
+force): an equivalence check as for granular, and the two rates printed.
 """
+import math
 import os
 import re
 import sys
@@ -34,10 +48,23 @@ if not os.path.exists(h.LIGGGHTS):
     print(f"test_cross_engine: skipped: no LIGGGHTS build ({h.LIGGGHTS})")
     sys.exit(77)
 
-GRANULAR = len(sys.argv) > 1 and sys.argv[1] == "granular"
-if len(sys.argv) > 1 and not GRANULAR:
-    sys.exit(f"test_cross_engine: unknown argument {sys.argv[1]} (granular or none)")
+MODE = sys.argv[1] if len(sys.argv) > 1 else ""
+if MODE not in ("", "granular", "material"):
+    sys.exit(f"test_cross_engine: unknown argument {MODE} (granular, material or none)")
+GRANULAR = MODE != ""  # a law LAMMPS computes otherwise than LIGGGHTS: an equivalence check
 CELL = dict(h.CELL)
+if MODE == "material":
+    NU_MAT, E_MAT = 0.25, 0.5
+    beta = math.log(E_MAT) / math.sqrt(math.log(E_MAT) ** 2 + math.pi ** 2)
+
+    def tsuji(c):  # PairGranular::coeff's conversion of a restitution for damping tsuji
+        return (1.2728 - 4.2783 * c + 11.087 * c ** 2 - 22.348 * c ** 3 + 27.467 * c ** 4 - 18.022 * c ** 5
+                + 4.8218 * c ** 6)
+    lo, hi = 0.0, 1.0  # tsuji falls from 1.27 at 0 to 0 at 1
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if tsuji(mid) > math.sqrt(5) * abs(beta) else (lo, mid)
+    CELL.update(nu_mat=NU_MAT, e_mat=E_MAT, tsuji_cor=repr(0.5 * (lo + hi)))
 BLOCKS, WINDOW, SETTLE = 20, 80.0, 3.0  # 10 blocks of 0.8 strain: standard error 1.5 x TOL/2 in mu (2.4: 1.15 x)
 KEYS = ["mu7", "phi", "Z", "gn_norm", "gs_norm", "I", "samples"]
 # relative: the engines agree within this; the rates <Gamma_n>/Gamma~ and
@@ -55,9 +82,10 @@ write_dump top custom top.ids id modify sort id
 write_data cross.data nocoeff
 """
 HEAD = {  # what differs between the engines' scripts
-    "LIGGGHTS": "communicate single vel yes\nread_data {data}\ninclude ${{inputs}}/contact_law.lmp\n",
+    "LIGGGHTS": "communicate single vel yes\nread_data {data}\ninclude ${{inputs}}/contact_law" +
+                ("_material" if MODE == "material" else "") + ".lmp\n",
     "LAMMPS": "comm_modify vel yes\nread_data {data}\ninclude ${{inputs}}/lammps/contact_law" +
-              ("_granular" if GRANULAR else "") + ".lmp\n",
+              (f"_{MODE}" if MODE else "") + ".lmp\n",
 }
 BODY = """
 include ${{inputs}}/shear_params.lmp
@@ -124,7 +152,7 @@ def one_type(src, dst):
     open(dst, "w").write("\n".join(out) + "\n")
 
 
-checks = h.Checks("test_cross_engine" + (" granular" if GRANULAR else ""))
+checks = h.Checks("test_cross_engine" + (f" {MODE}" if MODE else ""))
 pack = h.run(PACK, np=2, variables=dict(CELL, strain=SETTLE), timeout=900)
 if not checks.check(pack.returncode == 0, f"packing on LAMMPS ({pack.errors()[:1]})"):
     checks.done()
@@ -157,7 +185,7 @@ if len(stats) == 2:
                                     f"{TOL[k]:.0%} ({tol / 2:.4f})")
         if GRANULAR:  # different laws: equivalence within the tolerance
             checks.check(abs(ma - mb) + 2 * se <= tol,
-                         f"{k}: LIGGGHTS {ma:.4f} and LAMMPS granular {mb:.4f} differ by {abs(ma - mb):.4f} "
+                         f"{k}: LIGGGHTS {ma:.4f} and LAMMPS {MODE} {mb:.4f} differ by {abs(ma - mb):.4f} "
                          f"({abs(ma - mb) / se:.1f} standard errors); with 2 standard errors {abs(ma - mb) + 2 * se:.4f} "
                          f"<= the tolerance {TOL[k]:.0%} ({tol:.4f})")
         else:

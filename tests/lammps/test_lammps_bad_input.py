@@ -56,8 +56,9 @@ LAWS = [
     ("no pair style", "", "no pair style is defined")]
 # walls the compute cannot count (or counts with a caveat): a WARNING naming the fix, once, and the run goes on
 WALLS = [
-    ("wall/gran granular jkr", "fix floor flow wall/gran granular jkr 1e8 0.3 0.3 1e-3 tangential linear_nohistory "
-     "1.0 0.3 yplane -1.0 NULL", "its normal model jkr is not supported yet"),
+    ("wall/gran/region granular jkr", "region fl plane 0 -1 0 0 1 0 units box\nfix floor flow wall/gran/region "
+     "granular jkr 1e8 0.3 0.3 1e-3 tangential linear_nohistory 1.0 0.3 region fl",
+     "jkr on a region wall: LAMMPS 20210929's FixWallGranRegion clears history slot 0"),
     ("zcylinder shear x", "fix floor flow wall/gran hertz/history 1e6 NULL 1e3 NULL 0.3 0 zcylinder 0.02 shear x 0.1",
      "a zcylinder with 'shear x' or 'shear y'"),
     ("newton off with rolling (pair_style granular)",

@@ -19,8 +19,9 @@ ROLL_DASHPOT_MEANS = ["gr_visc_sum", "wg_gr_visc_sum"]  # 2026-12-22, rolling_fr
 TWIST_MEANS = ["mu_twist", "gtw_sum", "gtw_visc_sum", "twist_spring_power", "wg_gtw_sum", "wg_gtw_visc_sum",
                "wg_twist_spring_power"]  # 2026-12-22, LAMMPS pair_style granular's twisting (issue 27)
 JKR_MEANS = ["gjkr_sum"]  # 2026-12-22, LAMMPS pair_style granular's jkr pull-off losses (issue 27)
+ENTRY_MEANS = ["wg_entry_power", "wg_gjkr_sum"]  # 2026-12-22, LAMMPS region walls entered from outside, jkr walls (issue 27)
 assert COMPUTE_MEANS == (_MEANS_1 + ROLLING_MEANS + COHESION_MEANS + PLASTIC_MEANS + ROLL_DASHPOT_MEANS + TWIST_MEANS +
-                         JKR_MEANS) and COMPUTE_EXTRAS == _EXTRAS_1, \
+                         JKR_MEANS + ENTRY_MEANS) and COMPUTE_EXTRAS == _EXTRAS_1, \
     "a key was appended to src/core/dissipation_columns.def: give it a group at the end of TABLE_COLUMNS"
 WALL = ["mu_wall", "sigma_top_over_P", "sigma_bottom_over_P", "gap", "wall_power", "gammadot_wall_fix",
         "mu_wall_top", "mu_wall_bottom", "wall_power_shear", "wall_power_piston", "piston_vy_rms", "gap_std"]
@@ -42,4 +43,5 @@ TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  + [c for m in PLASTIC_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in ROLL_DASHPOT_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in TWIST_MEANS for c in (m, m + "_err", m + "_std")]
-                 + [c for m in JKR_MEANS for c in (m, m + "_err", m + "_std")])
+                 + [c for m in JKR_MEANS for c in (m, m + "_err", m + "_std")]
+                 + [c for m in ENTRY_MEANS for c in (m, m + "_err", m + "_std")])
