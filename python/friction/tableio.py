@@ -21,7 +21,7 @@ import numpy as np
 from .errors import FrictionError
 from .files import tmp_name
 
-TEXT_COLUMNS = ("dataset", "preset", "status", "rolling")
+TEXT_COLUMNS = ("dataset", "preset", "status", "rolling", "engine")
 
 
 class TableError(FrictionError):

@@ -198,7 +198,7 @@ void ComputeDissipation::end_of_run() {
          std::to_string(static_cast<long>(run_first_entry_)) + ") formed with the grain's centre outside a fix "
          "wall/gran/region's region a step before: grains crossed the wall's surface from the region's outside, "
          "where LAMMPS' region walls do not act, and the wall's force started at an overlap of up to a radius. The "
-         "stored energy those contacts started with, " + std::to_string(run_entry_energy_) + " at the samples, is "
+         "stored energy those contacts started with, " + std::to_string(run_entry_energy_) + ", is "
          "work of no force: it is in wg_entry_power, an input of the energy balance like wg_power_in (are grains "
          "left outside the walls, e.g. inserted or not deleted there?)");
   if (run_samples_ > 0 && run_empty_samples_ == run_samples_) {

@@ -165,6 +165,8 @@ class ComputeDissipation : public Compute {
   double event_loss_ = 0.0;  // this rank's energy lost in events since the last sample [energy]
   long event_steps_ = 0;     // the steps they were gathered over
   double wall_event_loss_ = 0.0;  // the same for the walls' events (walls_after_step) [energy]
+  double wall_entries_ = 0.0, wall_entry_energy_ = 0.0;  // [-], [energy]
+  double sample_event_time_ = 0.0;  // the time the walls' events of this sample were gathered over [time]
   long wall_event_steps_ = 0;
   DissipationSeam::Messages messages() const;  // fail() and warn() for the seam
 

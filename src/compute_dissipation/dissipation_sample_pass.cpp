@@ -47,9 +47,11 @@ void ComputeDissipation::events_after_force() {
 }
 
 void ComputeDissipation::wall_events_after_step() {
-  const double lost = seam_->walls_after_step(groupbit);
+  const DissipationSeam::WallEvents e = seam_->walls_after_step(groupbit);
   if (update->ntimestep > args_.start - args_.every) {
-    wall_event_loss_ += lost;
+    wall_event_loss_ += e.lost;
+    wall_entries_ += e.entries;
+    wall_entry_energy_ += e.entry_energy;
     ++wall_event_steps_;
   }
 }
@@ -115,9 +117,13 @@ void ComputeDissipation::finish_sample() {
   friction::SampleInput local = force_pass_;
   gather_grains(local);
   if (seam_->has_gran_walls()) seam_->gather_gran_walls(groupbit, local.gran_walls);
-  local.gran_walls.gamma_jkr =
-      wall_event_steps_ > 0 ? wall_event_loss_ / (static_cast<double>(wall_event_steps_) * update->dt) : 0.0;
-  wall_event_loss_ = 0.0;
+  // the walls' events since the last sample, as rates over the steps they were gathered in
+  const double event_time = static_cast<double>(wall_event_steps_) * update->dt;
+  sample_event_time_ = event_time;
+  local.gran_walls.gamma_jkr = wall_event_steps_ > 0 ? wall_event_loss_ / event_time : 0.0;
+  local.gran_walls.entry = wall_event_steps_ > 0 ? wall_entry_energy_ / event_time : 0.0;
+  local.gran_walls.n_entries = wall_entries_;
+  wall_event_loss_ = wall_entries_ = wall_entry_energy_ = 0.0;
   wall_event_steps_ = 0;
   std::vector<double>& l1 = stage1_local_;
   std::vector<double>& g1 = stage1_global_;
@@ -162,7 +168,7 @@ void ComputeDissipation::finish_sample() {
   if (in.gran_walls.n_entries > 0) {
     if (run_entries_ == 0) run_first_entry_ = update->ntimestep;
     run_entries_ += in.gran_walls.n_entries;
-    run_entry_energy_ += in.gran_walls.entry * update->dt;
+    run_entry_energy_ += in.gran_walls.entry * sample_event_time_;
   }
   run_phi_sum_ += values.column[friction::diss::kPhi];
   run_top_touched_ += geo.top_touched ? 1 : 0;

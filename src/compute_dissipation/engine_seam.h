@@ -87,9 +87,14 @@ class DissipationSeam {
   virtual bool tracks_events() const { return false; }
   virtual void before_force() {}
   virtual double after_force(int /*groupbit*/) { return 0.0; }
-  // ... and the walls' (LAMMPS fix wall/gran jkr breaks), after every wall's
-  // post_force: in end_of_step, before the sample is finished [energy]
-  virtual double walls_after_step(int /*groupbit*/) { return 0.0; }
+  // ... and the walls', after every wall's post_force: in end_of_step, before
+  // the sample is finished: the energy lost by LAMMPS fix wall/gran jkr
+  // breaks, and the contacts that formed inside a region wall (count, their
+  // stored energy) [energy]
+  struct WallEvents {
+    double lost = 0.0, entries = 0.0, entry_energy = 0.0;
+  };
+  virtual WallEvents walls_after_step(int /*groupbit*/) { return {}; }
 };
 
 }  // namespace LAMMPS_NS

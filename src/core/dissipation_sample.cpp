@@ -46,11 +46,6 @@ void GranWallSums::add_contact(const ContactForcePass& c, const ContactForces& f
   }
 }
 
-void GranWallSums::add_entry(double stored_energy, double dt) {
-  n_entries += 1.0;
-  entry += stored_energy / dt;
-}
-
 GranWallSums GranWallSums::from_array(const double* in) {
   GranWallSums s;
   s.n_contacts = in[0], s.n_sliding = in[1], s.elastic = in[2], s.gamma_n = in[3], s.gamma_s_paper = in[4];

@@ -50,9 +50,9 @@ struct GranWallSums {
   double gamma_tw = 0.0, gamma_tw_visc = 0.0, twist_spring = 0.0;  // the twisting torques' (contact_power.h)
   // contacts that formed with the grain already inside the wall (its centre
   // on the wall's outside a step before: LAMMPS fix wall/gran/region, whose
-  // wall acts on the inside only): their count, and their stored energy at
-  // formation over the step, the energy they put in without any work
-  // (add_entry) [-], [energy/time]
+  // wall acts on the inside only), found every step since the last sample:
+  // their count, and their stored energy at formation over the time since
+  // it, the energy they put in without any work [-], [energy/time]
   double n_entries = 0.0, entry = 0.0;
   // LAMMPS fix wall/gran granular jkr: the stored energy of the wall contacts
   // that broke since the last sample, over the time since it [energy/time]
@@ -64,9 +64,6 @@ struct GranWallSums {
   // and torque on the grain added to grain_force_torque[0..5] if not null.
   void add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
                    double elastic_factor, const double v_wall[3], double* grain_force_torque);
-  // The contact added last (add_contact) formed inside the wall: its stored
-  // energy U [energy] over the step dt [time] into entry.
-  void add_entry(double stored_energy, double dt);
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };

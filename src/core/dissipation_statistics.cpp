@@ -52,9 +52,10 @@ const char* zero_before_added(const std::string& key) {
       {"mu_twist", "mu_n"},           {"gtw_sum", "gn_sum"},      {"gtw_visc_sum", "gn_sum"},
       {"twist_spring_power", "gn_sum"}, {"wg_gtw_sum", "wg_gn_sum"}, {"wg_gtw_visc_sum", "wg_gn_sum"},
       {"wg_twist_spring_power", "wg_gn_sum"}, {"gjkr_sum", "gn_sum"},
-      // jkr walls were not counted before (a WARNING); region-wall entries
-      // were not booked (the files of LIGGGHTS, which has no region walls,
-      // and of LAMMPS scenes without them hold 0 exactly)
+      // jkr walls were not counted before (a WARNING: their contacts were in
+      // no column); region-wall entries were not booked, so a LAMMPS file of
+      // a scene where grains entered a region wall restores 0 for what it
+      // missed (LIGGGHTS has no region walls: its files hold 0 exactly)
       {"wg_entry_power", "wg_gn_sum"}, {"wg_gjkr_sum", "wg_gn_sum"}};
   for (const auto& a : added)
     if (key == a.first) return a.second;

@@ -57,10 +57,10 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   // jkr pull-offs: a pair touching before the force pass and not after it broke
   // (and the jkr walls': a grain whose wall touch flag is set before the
   // force pass and clear after every wall's post_force)
-  bool tracks_events() const override { return (state_.granular && state_.jkr) || jkr_walls_; }
+  bool tracks_events() const override { return (state_.granular && state_.jkr) || jkr_walls_ || region_walls_; }
   void before_force() override;
   double after_force(int groupbit) override;
-  double walls_after_step(int groupbit) override;
+  WallEvents walls_after_step(int groupbit) override;
 
  private:
   struct State {
@@ -84,11 +84,17 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   Law init_granular(const std::string& name, const friction::DissipationArgs& args, const Messages& m);
   // This rank's contacts of the group with one wall into out (and per_atom,
   // 6 per local grain: force, torque), in the state of the wall's force pass.
-  void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom) const;
+  // only: these local grains (else all); half_velocities: their v, omega of
+  // the force pass, 6 per local grain (else half_step_)
+  void gather_wall(const LammpsGranWall& w, int groupbit, friction::GranWallSums& out, double* per_atom,
+                   const std::vector<int>* only = nullptr,
+                   const std::vector<double>* half_velocities = nullptr) const;
+  void add_region_entries(const LammpsGranWall& w, int groupbit, WallEvents& e) const;
   void save_wall_touch();  // the jkr walls' touch flags into wall_touch_before_
   State state_;
   std::vector<char> touch_before_;         // jkr: the pair list's touch flags before the force pass
   bool jkr_walls_ = false;                 // a counted wall is jkr
+  bool region_walls_ = false;              // a counted wall is a region's (entries are tracked every step)
   std::vector<std::vector<char>> wall_touch_before_;  // per wall (walls_), its local grains' touch flags
   std::vector<char> assigned_;             // the type pairs the granular pair style computes (a hybrid's map)
   std::vector<LammpsGranWall> walls_;      // the counted walls (find_gran_walls)

@@ -37,6 +37,7 @@
 #include "domain.h"
 #include "fix.h"
 #include "fix_wall_gran.h"
+#include "force.h"
 #include "modify.h"
 #include "region.h"
 #include "update.h"
@@ -178,7 +179,7 @@ const char* wall_style_name(int pairstyle) {
 // ---- which walls count (init)
 void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, const Messages& m) {
   walls_.clear();
-  jkr_walls_ = false;
+  jkr_walls_ = region_walls_ = false;
   wall_touch_before_.clear();
   for (int k = 0; k < modify->nfix; ++k) {
     Fix* f = modify->fix[k];
@@ -259,6 +260,7 @@ void LammpsDissipationSeam::find_gran_walls(const friction::DissipationArgs&, co
     if (why.empty()) {
       walls_.push_back(w);
       jkr_walls_ = jkr_walls_ || w.jkr;
+      region_walls_ = region_walls_ || w.region != nullptr;
       continue;
     }
     if (std::find(warned_walls_.begin(), warned_walls_.end(), f->id) != warned_walls_.end()) continue;
@@ -283,25 +285,73 @@ void LammpsDissipationSeam::save_wall_touch() {
   }
 }
 
-double LammpsDissipationSeam::walls_after_step(int groupbit) {
-  double lost = 0.0;
+DissipationSeam::WallEvents LammpsDissipationSeam::walls_after_step(int groupbit) {
+  WallEvents e;
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
-  for (std::size_t k = 0; k < walls_.size() && k < wall_touch_before_.size(); ++k) {
+  double** x = atom->x;
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
     const LammpsGranWall& w = walls_[k];
+    if (w.region) {
+      add_region_entries(w, groupbit, e);
+      continue;
+    }
+    if (!w.jkr || k >= wall_touch_before_.size()) continue;
     const std::vector<char>& before = wall_touch_before_[k];
-    if (!w.jkr || before.size() != static_cast<std::size_t>(nlocal)) continue;
+    if (before.size() != static_cast<std::size_t>(nlocal)) continue;
     double** h = w.fix->*WallGranState::kHistoryOne;
     // where LAMMPS breaks a contact: a plane's at overlap -pulloff_distance;
-    // the zcylinder's, beyond overlap 0 (delr > R skips the grain) where it
-    // formed, or at -pulloff_distance < 0 where it formed too: nothing lost
-    const bool plane = (w.fix->*WallGranState::kWallStyle) <= kZPlane;
+    // the zcylinder's from inside beyond overlap 0 (delr > R skips the grain),
+    // where it formed (nothing lost), from outside (delr < 0: rwall = +2
+    // cylinder radii) at -pulloff_distance, as a plane's
+    const int style = w.fix->*WallGranState::kWallStyle;
+    const double cyl = w.fix->*WallGranState::kCylRadius;
     for (int i = 0; i < nlocal; ++i) {
       if (!before[i] || h[i][0] != 0.0 || !(mask[i] & groupbit) || !(mask[i] & w.fix->groupbit)) continue;
-      if (plane) lost += friction::lammps_wall_jkr_break_energy(w.granular_params, atom->radius[i], 0.0);
+      if (style <= kZPlane)
+        e.lost += friction::lammps_wall_jkr_break_energy(w.granular_params, atom->radius[i], 0.0);
+      else if (std::sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]) > cyl)
+        e.lost += friction::lammps_wall_jkr_break_energy(w.granular_params, atom->radius[i], 2.0 * cyl);
     }
   }
-  return lost;
+  return e;
+}
+
+// A region wall's contacts that formed in this step with the grain already
+// inside the wall: its centre a step before, x - dt v_half, outside the
+// region (LAMMPS' wall computed no contact for it), inside now. v_half, the
+// velocity of the drift, is v - dt/2 F/m at the end of the step (velocity
+// Verlet's second half-kick undone; across a periodic boundary remapped).
+// Their stored energy now is what they start with (GranWallSums::add_entry).
+void LammpsDissipationSeam::add_region_entries(const LammpsGranWall& w, int groupbit, WallEvents& e) const {
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v;
+  Region* region = w.region;
+  std::vector<int> entered;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & w.fix->groupbit) || !(mask[i] & groupbit)) continue;
+    if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
+    double before[3];
+    for (int d = 0; d < 3; ++d) before[d] = x[i][d] - dt * (v[i][d] - dtf * f[i][d] / rmass[i]);
+    domain->remap(before);
+    if (!region->match(before[0], before[1], before[2])) entered.push_back(i);
+  }
+  if (entered.empty()) return;
+  std::vector<double> half(6 * static_cast<std::size_t>(nlocal), 0.0);
+  for (int i : entered) {
+    const double dtirot = dtf / (0.4 * rmass[i] * radius[i] * radius[i]);  // nve/sphere's inertia 2/5 m r^2
+    for (int d = 0; d < 3; ++d) {
+      half[6 * i + d] = v[i][d] - dtf * f[i][d] / rmass[i];
+      half[6 * i + 3 + d] = omega[i][d] - dtirot * torque[i][d];
+    }
+  }
+  friction::GranWallSums sums;
+  gather_wall(w, groupbit, sums, nullptr, &entered, &half);
+  e.entries += sums.n_contacts;
+  e.entry_energy += sums.elastic;
 }
 
 bool LammpsDissipationSeam::gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const {
@@ -320,7 +370,8 @@ void LammpsDissipationSeam::gather_gran_walls(int groupbit, friction::GranWallSu
 
 // ---- one wall's contacts in a sample
 void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int groupbit, friction::GranWallSums& out,
-                                        double* per_atom) const {
+                                        double* per_atom, const std::vector<int>* only,
+                                        const std::vector<double>* half_velocities) const {
   // the wall's settings as they are now: LAMMPS' FixWallGran::init() runs
   // after the computes' init() and changes a granular wall's tsuji damping
   // coefficient in place (again at every run), so they are read here
@@ -344,8 +395,9 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
     }
     in.twist_history = h && layout.twist >= 0 ? h[layout.twist] : 0.0;
   };
+  const std::vector<double>& half_step = half_velocities ? *half_velocities : half_step_;
   const auto fill_grain = [&](int i) {
-    const double* half = half_step_.data() + 6 * static_cast<std::size_t>(i);
+    const double* half = half_step.data() + 6 * static_cast<std::size_t>(i);
     for (int d = 0; d < 3; ++d) {
       in.v_i[d] = half[d];
       in.omega_i[d] = half[3 + d];
@@ -359,7 +411,9 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
     Region* region = w.region;
     const bool dynamic = region->dynamic_check() != 0;
     std::vector<double> packed;
-    for (int i = 0; i < nlocal; ++i) {
+    const int count = only ? static_cast<int>(only->size()) : nlocal;
+    for (int k = 0; k < count; ++k) {
+      const int i = only ? (*only)[k] : k;
       if (!(mask[i] & wall->groupbit) || !(mask[i] & groupbit)) continue;
       if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
       const int nc = region->surface(x[i][0], x[i][1], x[i][2], radius[i]);
@@ -370,15 +424,6 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
         wall->pack_exchange(i, packed.data());
       }
       fill_grain(i);
-      // did the grain cross the surface from the region's outside in this
-      // step? Its centre a step before, x - dt v (v: the velocity of the
-      // drift, saved at the force pass; across a periodic boundary remapped),
-      // outside the region, where LAMMPS' wall computed no contact: each of
-      // its contacts formed now, with the overlap it has (GranWallSums::add_entry)
-      double before[3];
-      for (int d = 0; d < 3; ++d) before[d] = x[i][d] - update->dt * in.v_i[d];
-      domain->remap(before);
-      const bool entered = !region->match(before[0], before[1], before[2]);
       for (int ic = 0; ic < nc; ++ic) {
         const Region::Contact& rc = region->contact[ic];
         in.delta[0] = rc.delx;
@@ -403,9 +448,7 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
           }
         }
         fill_history(h);
-        const double stored_before = out.elastic;
-        if (add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i)) && entered)
-          out.add_entry(out.elastic - stored_before, update->dt);
+        add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i));
       }
     }
     return;
@@ -427,7 +470,8 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
     vwall[axis] = wall->*WallGranState::kVShear;
   }
   const double cylradius = wall->*WallGranState::kCylRadius;
-  double** history_one = history ? wall->*WallGranState::kHistoryOne : nullptr;
+  // (a jkr wall keeps its touch flag there even without other history)
+  double** history_one = history || w.jkr ? wall->*WallGranState::kHistoryOne : nullptr;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & wall->groupbit) || !(mask[i] & groupbit)) continue;
     double del[3] = {0.0, 0.0, 0.0};

@@ -1,5 +1,6 @@
 """A jkr wall on LAMMPS (`fix wall/gran granular jkr`, zplane): one grain
-thrown at it without damping, no gravity. LAMMPS 20210929's wall rule
+thrown at it without damping, no gravity (and at a zcylinder from outside,
+and with linear_nohistory, whose history is the touch flag alone). LAMMPS 20210929's wall rule
 (FixWallGran::post_force), written here from its source, not from the
 compute: with the grain's radius R, E* = 3/4 of the wall's normal_coeffs[0]
 (= 4/3 E / (2 (1 - nu)): the wall's own mixing), a_w^3 = 9 pi w R / (4 E*)
@@ -19,7 +20,10 @@ a^(3/2), from formation (delta = 0).
   lost (the channel 0, no break booked), and the balance, with the stored
   energy counted from where the contact formed, closes within one step's
   work at the jump of the force where it forms and breaks, 2 |F(-d)| v dt.
-1 and 2 ranks.
+- The zcylinder from outside (LAMMPS: delr < 0, rwall = +2 cylinder radii,
+  Reff = R 2c / (R + 2c)) breaks at -d as the plane, with that Reff.
+1 and 2 ranks. (Before the review: linear_nohistory crashed, the
+zcylinder's loss from outside was not booked.)
 """
 import math
 import re
@@ -30,7 +34,7 @@ E_MOD, NU, W = 1e4, 0.3, 2.0
 ESTAR = (4.0 / 3.0 * E_MOD / (2 * (1 - NU))) * 0.75
 
 
-def delta_of(a, r):
+def delta_of(a, r):  # r: Reff here and below
     return a * a / r - 2 * math.sqrt(math.pi * W * a / ESTAR)
 
 
@@ -54,7 +58,7 @@ def radius_at(delta, r):
     return 0.5 * (lo + hi)
 
 
-def wall_d(r):
+def wall_d(r):  # the grain's radius (LAMMPS' pulloff_distance takes it, not Reff)
     a_w = (9 * math.pi * W * r / (4 * ESTAR)) ** (1 / 3)
     return delta_of(a_w, r)
 
@@ -68,20 +72,20 @@ newton on
 comm_modify vel yes
 region box block -3 3 -3 3 -1 5 units box
 create_box 1 box
-create_atoms 1 single 0 0 {z0} units box
+create_atoms 1 single {x0} 0 {z0} units box
 set group all diameter {diam}
 set group all density 1.0
 pair_style granular
 pair_coeff * * hertz 1e4 0.0 tangential linear_history 0.0 0.0 0.0 damping velocity
 neighbor 0.3 bin
 timestep {dt}
-velocity all set 0 0 {vz}
+velocity all set {vx} 0 {vz}
 fix 1 all nve/sphere
-fix w all wall/gran granular jkr {E} 0.0 {nu} {w} tangential linear_history 0.0 0.0 0.0 damping velocity zplane 0.0 NULL
+fix w all wall/gran granular jkr {E} 0.0 {nu} {w} tangential {tangential} damping velocity {wall}
 compute diss all dissipation every 1 start 1 check_forces yes
 compute ke all ke
 variable ekin equal c_ke
-variable pz equal z[1]
+variable pz equal {gap}
 thermo_style custom step v_pz v_ekin c_diss[{wg_diss}] c_diss[{gjkr}] c_diss[{elastic}] c_diss[{samples}] c_diss[{wg_nc}]
 thermo_modify format float %.17g norm no
 thermo 1
@@ -92,25 +96,38 @@ run {n2}
 KEYS = ["step", "z", "ke", "wg_diss", "gjkr", "elastic", "samples", "wg_nc"]
 DT = 1e-4
 checks = h.Checks("test_lammps_jkr_wall")
+CYL = 1.0  # the zcylinder's radius
+# (name, grain radius, the wall, tangential model): a zplane from above, the zcylinder from outside
+CASES = [("zplane", 0.5, "zplane 0.0 NULL", "linear_history 0.0 0.0 0.0"),
+         ("zplane", 1.0, "zplane 0.0 NULL", "linear_history 0.0 0.0 0.0"),
+         ("zplane, linear_nohistory (touch flag alone in the history)", 0.5, "zplane 0.0 NULL",
+          "linear_nohistory 0.0 0.0"),
+         ("zcylinder from outside", 0.5, f"zcylinder {CYL}", "linear_history 0.0 0.0 0.0")]
 for np in (1, 2):
-    for r in (0.5, 1.0):
+    for label, r, wall, tangential in CASES:
+        cyl = wall.startswith("zcylinder")
+        reff = r * (2 * CYL) / (r + 2 * CYL) if cyl else r  # LAMMPS' rwall = +2 cylinder radii outside
         d = wall_d(r)
         m = math.pi / 6 * (2 * r) ** 3
         if d > 0:
-            a_b = radius_at(-d, r)
-            u_b = u_of(a_b, r) - u_of(radius_at(0.0, r), r)
+            a_b = radius_at(-d, reff)
+            u_b = u_of(a_b, reff) - u_of(radius_at(0.0, reff), reff)
             ke0 = 3 * u_b
         else:
-            a_b, u_b = radius_at(-d, r), 0.0
-            ke0 = 3 * abs(u_of(a_b, r) - u_of(radius_at(0.0, r), r)) + 1e-3
+            a_b, u_b = radius_at(-d, reff), 0.0
+            ke0 = 3 * abs(u_of(a_b, reff) - u_of(radius_at(0.0, reff), reff)) + 1e-3
         v = math.sqrt(2 * ke0 / m)
         n1 = int(0.02 / v / DT) + 5  # the second run starts in contact: check_forces there
         n2 = int(2 * (r + 0.02) / v / DT) + 400
-        script = SCRIPT.format(z0=r + 0.02, diam=2 * r, dt=DT, vz=-v, E=E_MOD, nu=NU, w=W, n1=n1, n2=n2,
+        # the gap between the grain's surface and the wall, from its centre
+        gap = f"sqrt(x[1]^2+y[1]^2)-{CYL}" if cyl else "z[1]"
+        start = dict(x0=CYL + r + 0.02, z0=0.0, vx=-v, vz=0.0) if cyl else dict(x0=0.0, z0=r + 0.02, vx=0.0, vz=-v)
+        script = SCRIPT.format(diam=2 * r, dt=DT, E=E_MOD, nu=NU, w=W, n1=n1, n2=n2, wall=wall, tangential=tangential,
+                               gap=gap, **start,
                                wg_diss=h.diss("wg_diss"), gjkr=h.diss("wg_gjkr_sum"),
                                elastic=h.diss("last_wg_elastic"), samples=h.diss("samples"), wg_nc=h.diss("wg_nc"))
         res = h.run(script, np=np, timeout=300)
-        name = f"R {r} (d {d:+.3g}), {np} rank(s)"
+        name = f"{label}, R {r} (d {d:+.3g}), {np} rank(s)"
         if not checks.check(res.returncode == 0, f"{name}: runs ({res.errors()[:1]})"):
             continue
         tables = res.runs(KEYS)
@@ -122,7 +139,7 @@ for np in (1, 2):
         bal = (k1 - k0) + t["elastic"][-1] + work
         touched = sum(1 for z in t["z"] if z < r)
         left = t["z"][-1] > r - min(d, 0.0) + 1e-3
-        bound = abs(force_of(a_b, r)) * math.sqrt(2 * max(k1, ke0) / m) * DT * (1 if d > 0 else 2)
+        bound = abs(force_of(a_b, reff)) * math.sqrt(2 * max(k1, ke0) / m) * DT * (1 if d > 0 else 2)
         cfs = re.findall(r"check_forces at step (\d+): \d+ grains, the largest difference from LAMMPS's force (\S+)",
                          res.output)
         print(f"{name}: KE {k0:.9g} -> {k1:.9g}, lost {k0 - k1:.6g}; U(a_b) {u_b:.6g}; channel {lost:.9g}; "

@@ -22,7 +22,9 @@ gravity; the wall throws it back into the region. Truths not from the compute:
   (wg_power_in + wg_entry_power), closes within that bound; without the
   channel it would miss by U0 (~480 times the initial kinetic energy);
 - the compute's WARNING names the one entry.
-The same grain approaching the wall from inside (z = 0.7, vz = -1) bounces:
+The same entry sampled every 10 steps (start 5): found all the same (the
+entries are tracked every step, like jkr's breaks), its integral = U0 and
+the WARNING. The same grain approaching the wall from inside (z = 0.7, vz = -1) bounces:
 no entry (the channel 0, no WARNING), and the kinetic energy is kept within
 the same bound. 1 and 2 ranks.
 """
@@ -52,7 +54,7 @@ timestep {dt}
 velocity all set 0 0 {vz}
 fix 1 all nve/sphere
 fix w all wall/gran/region hooke/history {kn} NULL 0 NULL 0.5 0 region floor
-compute diss all dissipation every 1 start 1
+compute diss all dissipation every {every} start {start}
 compute ke all ke
 variable pz equal z[1]
 variable ekin equal c_ke
@@ -64,8 +66,10 @@ run {steps}
 KEYS = ["step", "z", "ke", "entry", "power_in", "work", "samples", "wg_nc"]
 checks = h.Checks("test_lammps_region_entry")
 for np in (1, 2):
-    for case, z0, vz, steps in (("from outside", -0.3, 1.0, 380), ("from inside", 0.7, -1.0, 480)):
-        script = SCRIPT.format(z0=z0, vz=vz, dt=DT, kn=KN, steps=steps, entry=h.diss("wg_entry_power"),
+    for case, z0, vz, steps, every in (("from outside", -0.3, 1.0, 380, 1), ("from inside", 0.7, -1.0, 480, 1),
+                                       ("from outside, every 10", -0.3, 1.0, 385, 10)):
+        script = SCRIPT.format(z0=z0, vz=vz, dt=DT, kn=KN, steps=steps, every=every, start=every // 2 or 1,
+                               entry=h.diss("wg_entry_power"),
                                power_in=h.diss("wg_power_in"), work=h.diss("wg_diss"), samples=h.diss("samples"),
                                wg_nc=h.diss("wg_nc"))
         r = h.run(script, np=np, timeout=120)
@@ -75,15 +79,16 @@ for np in (1, 2):
         t = r.runs(KEYS)[-1]
         n = t["samples"][-1]
         ke0, ke1 = t["ke"][0], t["ke"][-1]
-        entry = t["entry"][-1] * n * DT
-        walls_in = (t["power_in"][-1] + t["entry"][-1]) * n * DT
-        work = t["work"][-1] * n * DT
+        # the running means times the samples times the time each covers
+        entry = t["entry"][-1] * n * every * DT
+        walls_in = (t["power_in"][-1] + t["entry"][-1]) * n * every * DT
+        work = t["work"][-1] * n * every * DT
         touched = [z for z in t["z"] if 0.0 <= z < R]  # steps with a wall contact
         entries = [e for e in t["entry"] if not math.isnan(e)]  # NaN before the first sample
         warned = [line for line in r.output.splitlines() if "formed with the grain's centre outside" in line]
         v_out = math.sqrt(2 * ke1 / MASS)
         omega = math.sqrt(KN / MASS)
-        if case == "from outside":
+        if case.startswith("from outside"):
             z1 = next(z for z in t["z"] if z > 0.0)
             u0 = 0.5 * KN * (R - z1) ** 2
             bound = (omega * DT) ** 2 * u0 + KN * (v_out * DT) ** 2
@@ -95,9 +100,10 @@ for np in (1, 2):
             checks.check(abs(ke1 - ke0 - u0) <= bound,
                          f"{name}: the kinetic energy gained {ke1 - ke0:.6g} = U0 {u0:.6g} within {bound:.2g}")
             bal = (ke1 - ke0) + work - walls_in
-            checks.check(abs(bal) <= bound and u0 > 100 * ke0,
-                         f"{name}: the energy balance closes ({bal:+.2e}, bound {bound:.2g}; without the channel "
-                         f"{bal + entry:+.3g})")
+            if every == 1:  # (sampled every 10 steps, the contact work is a sample of it)
+                checks.check(abs(bal) <= bound and u0 > 100 * ke0,
+                             f"{name}: the energy balance closes ({bal:+.2e}, bound {bound:.2g}; without the channel "
+                             f"{bal + entry:+.3g})")
             checks.check(len(warned) == 1 and " 1 grain-wall contacts" in warned[0],
                          f"{name}: the WARNING names the one entry ({warned[:1]})")
         else:

@@ -60,6 +60,10 @@ def main():
         diss.update({m + "_std": 0.01 for m in sweep.COMPUTE_MEANS})
         diss.update({m: 0.001 for m in columns.DISS_EXTRAS})  # every column the real script prints
         diss.update(samples=50.0 * (seg + 1), mu7_of_means=1.0, mu6_of_means=1.0, detached_fraction=0.0)
+        # FAKE_LIGGGHTS_MU7_AMP=a: mu7's segment means alternate 1 + a, 1 - a, ... (the compute prints
+        # running means over the equal segments: their mean so far), so its window has a standard error
+        amp = float(os.environ.get("FAKE_LIGGGHTS_MU7_AMP", "0"))
+        diss["mu7"] = sum(1.0 + amp * (-1) ** k for k in range(seg + 1)) / (seg + 1)
         lines = [f"sweep walls: sigma_top 1000 sigma_bottom 1000 shear 400 gap 0.01 gammadot_wall 10 power 1 "
                  f"vx 0.05 shear_top 400 shear_bottom 400 power_shear 1 power_piston 0 vy2 0 gap2 1e-4 "
                  f"steps {nseg} dt 3e-06",

@@ -21,15 +21,22 @@ from . import config as cfg
 from . import slurm
 from .errors import SweepError
 from .lock import DEFAULT_TIMEOUT
-from .runner import Sweep, probe_writable
+from .rule import parse_targets
+from .runner import Sweep, check_engine, default_name, probe_writable
+from .schema import TABLE_COLUMNS
 
 
 def add_common(p):
     p.add_argument("dataset")
     p.add_argument("--preset", default="reduced")
     p.add_argument("--np", type=int, default=1, help="MPI ranks per LIGGGHTS run")
-    p.add_argument("--work", default=None, help="work directory (default runs/<dataset>-<preset>)")
-    p.add_argument("--csv", default=None, help="table (default results/<dataset>-<preset>.csv)")
+    p.add_argument("--engine", default="liggghts", choices=("liggghts", "lammps"),
+                   help="the engine that runs the points: LIGGGHTS (inputs/*.lmp) or LAMMPS (inputs/lammps/*.lmp, "
+                        "gran/hertz/history); default %(default)s")
+    p.add_argument("--work", default=None, help="work directory (default runs/<dataset>-<preset>, with -lammps "
+                                                "on LAMMPS)")
+    p.add_argument("--csv", default=None, help="table (default results/<dataset>-<preset>.csv, with -lammps on "
+                                               "LAMMPS)")
     p.add_argument("--launcher", default=DEFAULT_LAUNCHER, help="MPI launcher; {np} is replaced")
     p.add_argument("--lock-timeout", type=float, default=DEFAULT_TIMEOUT, metavar="SECONDS",
                    help="how long to wait for the work directory's pack.lock while another sweep holds it "
@@ -57,10 +64,19 @@ def add_parsers(sub):
                    help="no point finishes before it has run T pressure times t_P in all; finished shorter "
                         "ones are reopened and continued from their last segment (a longer average, e.g. at "
                         "high I where the grain gas sloshes); their rows then come from the longer window")
+    r.add_argument("--target", default=None, metavar="KEY=REL[,KEY=REL...]",
+                   help="finish a point when each named quantity's relative standard error over the steady "
+                        "window is at most REL (e.g. mu7=0.005,phi=0.002), instead of the preset's rel_err of "
+                        "mu7; with --recheck, finished points are judged by them and extended")
+    r.add_argument("--max-segments", type=int, default=None, metavar="N",
+                   help="segments a point may run before it stops short of its targets (default: the preset's)")
     s = what.add_parser("slurm", help="print a Slurm array job, one task per point")
     add_common(s)
     s.add_argument("--time", default="24:00:00", help="Slurm time limit per array task")
     add_table(what.add_parser("table", help="write the table again (= tools/friction table)"))
+    c = what.add_parser("cost", help="the data sets' cost in grain-steps from their tables (transient, window, "
+                                     "total; each against the first)")
+    c.add_argument("tables", nargs="+", help="sweep tables (CSV)")
     what.add_parser("presets", help="the presets as a markdown table")
     what.add_parser("datasets", help="the data sets as a markdown table")
     add_table(sub.add_parser("table", help="write a sweep's table again from its points (--rebuild: from their "
@@ -82,7 +98,7 @@ def parse_points(text, n):
 
 def paths(args):
     """(work, csv) of the arguments, absolute."""
-    name = f"{args.dataset}-{args.preset}"
+    name = default_name(args.dataset, args.preset, args.engine)
     return (os.path.abspath(args.work or os.path.join(ROOT, "runs", name)),
             os.path.abspath(args.csv or os.path.join(ROOT, "results", name + ".csv")))
 
@@ -91,6 +107,10 @@ def main(args, out):
     """Runs the parsed command; returns the exit status (0, or 1 with the
     reason raised as SweepError)."""
     command = getattr(args, "sweep_command", None) or "table"
+    if command == "cost":
+        from .cost import markdown
+        out.write(markdown(args.tables) + "\n")
+        return 0
     if command in ("presets", "datasets"):
         out.write((cfg.presets_markdown() if command == "presets" else cfg.datasets_markdown()) + "\n")
         return 0
@@ -107,11 +127,12 @@ def main(args, out):
         Sweep.check_names(args.dataset, args.preset)
         work, csv_path = paths(args)
         probe_writable(work, "the work directory", "choose another with --work")  # Slurm writes its logs there
+        check_engine(args.engine, cfg.DATASETS[args.dataset], args.dataset)
         out.write(slurm.script(args.dataset, args.preset, len(cfg.DATASETS[args.dataset]["I"]), args.np, work,
-                               csv_path, args.time, args.lock_timeout))
+                               csv_path, args.time, args.lock_timeout, args.engine))
         return 0
     sw = Sweep(args.dataset, args.preset, args.np, args.work, args.csv, args.launcher,
-               lock_timeout=args.lock_timeout)
+               lock_timeout=args.lock_timeout, engine=args.engine)
     if command == "table":
         sw.check_table()
         skipped = (sw.rebuild_rows() or []) if args.rebuild else []
@@ -121,6 +142,16 @@ def main(args, out):
                              + "; ".join(f"point {k}: {why}" for k, why in skipped))
         return 0
     sw.check_run()
+    if args.target is not None:
+        try:
+            sw.pr = dict(sw.pr, targets=parse_targets(args.target, TABLE_COLUMNS))
+        except ValueError as e:
+            raise SweepError(f"--target: {e}") from None
+    if args.max_segments is not None:
+        if args.max_segments < sw.pr["min_segments"]:
+            raise SweepError(f"--max-segments {args.max_segments}: at least the preset's min_segments "
+                             f"({sw.pr['min_segments']})")
+        sw.pr = dict(sw.pr, max_segments=args.max_segments)
     sw.recheck = args.recheck or args.min_tP > 0
     sw.min_tP = args.min_tP
     unfinished = sw.run(points)

@@ -1,16 +1,25 @@
-"""Checks of LIGGGHTS 3.8's restart files before a sweep relies on them."""
+"""Checks of LIGGGHTS 3.8's and LAMMPS 20210929's restart files before a sweep relies on them."""
 import os
 
 import numpy as np
 
 
-def restart_problem(path, natoms=None):
-    """None when path is a complete LIGGGHTS restart file (with natoms atoms,
-    when given), else what is wrong with it. LIGGGHTS 3.8 writes the atoms
-    last, one chunk per rank (an int n, then n doubles tiling into per-atom
-    records whose first value is the record's length), and exits 0 even when
-    the disk filled up under write_restart: such a file ends inside its atom
-    data. The chunks are found backwards from the end of the file."""
+# LAMMPS 20210929 (write_restart.cpp): each rank's atoms as the int flag
+# PERPROC (lmprestart.h's enum: 47), an int n, n doubles; then MAGIC_STRING
+# with its terminating 0
+LAMMPS_PERPROC = 47
+LAMMPS_MAGIC = b"LammpS RestartT\0"
+
+
+def restart_problem(path, natoms=None, engine="liggghts"):
+    """None when path is a complete restart file of the engine (with natoms
+    atoms, when given), else what is wrong with it. LIGGGHTS 3.8 writes the
+    atoms last, one chunk per rank (an int n, then n doubles tiling into
+    per-atom records whose first value is the record's length), and exits 0
+    even when the disk filled up under write_restart: such a file ends inside
+    its atom data. LAMMPS writes each chunk after the int PERPROC and ends
+    the file with its magic string. The chunks are found backwards from the
+    end of the file (LAMMPS: from before the magic string)."""
     if not os.path.exists(path):
         return "does not exist"
     try:
@@ -20,6 +29,11 @@ def restart_problem(path, natoms=None):
     size = raw.size
     if size == 0:
         return "is empty"
+    lammps = engine == "lammps"
+    if lammps:
+        if raw[size - len(LAMMPS_MAGIC):].tobytes() != LAMMPS_MAGIC:
+            return "does not end with LAMMPS' magic string (truncated, e.g. written on a full disk)"
+        size -= len(LAMMPS_MAGIC)
     cands = []  # (byte offset, int there, end of a chunk starting there) at the 4 alignments
     for a in range(4):
         k = (size - a) // 4
@@ -52,6 +66,11 @@ def restart_problem(path, natoms=None):
                 break
         if not found:
             break
+        if lammps:  # the chunk's flag before its count
+            flag = int(np.frombuffer(raw[found[0] - 4:found[0]].tobytes(), "<i4")[0]) if found[0] >= 4 else -1
+            if flag != LAMMPS_PERPROC:
+                break
+            found = (found[0] - 4, found[1])
         end, atoms, chunks = found[0], atoms + found[1], chunks + 1
     if chunks == 0:
         return "does not end with complete atom data (truncated, e.g. written on a full disk)"

@@ -27,10 +27,12 @@ import tempfile
 import time
 
 from .. import tableio
-from ..engine import DEFAULT_LAUNCHER, EXE, INPUTS, RESTITUTION, ROOT, environment, launcher_words, run
+from ..engine import DEFAULT_LAUNCHER, EXE, INPUTS, LAMMPS_EXE, RESTITUTION, ROOT, environment, launcher_words, run
 from ..files import BadFile, read_json, write_json
 from ..scene import D_VOL, SCENE
+from ..tableio import TableError
 from . import config as cfg
+from .cost import table_cost
 from .errors import PointSkipped, SweepError
 from .lock import DEFAULT_TIMEOUT, WorkLock
 from .restart import pack_atoms, restart_problem
@@ -71,11 +73,32 @@ def fmt_time(s):
     return f"{s // 3600}h{(s % 3600) // 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
 
 
+ENGINES = ("liggghts", "lammps")
+# each engine's program and its library (copied into the snapshot), and where its sweep scripts are
+ENGINE_FILES = {"liggghts": (EXE, "libfriction_styles.so", ""),
+                "lammps": (LAMMPS_EXE, "libfriction_lammps_styles.so", "lammps")}
+
+
+def check_engine(engine, ds, dataset):
+    """The engine's name; SweepError for another, or for a data set whose law the engine's scripts lack."""
+    if engine not in ENGINES:
+        raise SweepError(f"--engine {engine}: not one of {', '.join(ENGINES)}")
+    if engine == "lammps" and ds.get("rolling", "off") != "off":
+        raise SweepError(f"--engine lammps: data set {dataset} has rolling resistance ({ds['rolling']}), which "
+                         "inputs/lammps/contact_law.lmp (gran/hertz/history) does not have: run it on LIGGGHTS")
+    return engine
+
+
+def default_name(dataset, preset, engine):
+    """The work directory's and the table's name: <dataset>-<preset>, -lammps on LAMMPS."""
+    return f"{dataset}-{preset}" + ("-lammps" if engine == "lammps" else "")
+
+
 class Sweep:
-    """One data set at one preset: its work directory, table and runs."""
+    """One data set at one preset on one engine: its work directory, table and runs."""
 
     def __init__(self, dataset, preset, np_, work=None, csv_path=None, launcher=DEFAULT_LAUNCHER, quiet=False,
-                 lock_timeout=DEFAULT_TIMEOUT, read_only=False):
+                 lock_timeout=DEFAULT_TIMEOUT, read_only=False, engine="liggghts"):
         """read_only: the work directory is only read (a tool that continues a
         point elsewhere): no snapshot is made (its own is used where it has
         one, else the current build), no cache written; running points or
@@ -83,9 +106,11 @@ class Sweep:
         self.check_names(dataset, preset)
         self.dataset, self.preset, self.np = dataset, preset, np_
         self.ds, self.pr = cfg.DATASETS[dataset], cfg.PRESETS[preset]
+        self.engine = check_engine(engine, self.ds, dataset)
         self.num = cfg.scene_numbers(preset)
-        self.work = os.path.abspath(work or os.path.join(ROOT, "runs", f"{dataset}-{preset}"))
-        self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", f"{dataset}-{preset}.csv"))
+        name = default_name(dataset, preset, engine)
+        self.work = os.path.abspath(work or os.path.join(ROOT, "runs", name))
+        self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", name + ".csv"))
         self.launcher = launcher
         self.quiet = quiet
         self.lock_timeout = lock_timeout  # seconds to wait for pack.lock (WorkLock)
@@ -128,7 +153,8 @@ class Sweep:
                 shutil.rmtree(snap, ignore_errors=True)
                 shutil.copytree(INPUTS, os.path.join(snap, "inputs"))
                 os.makedirs(os.path.join(snap, "bin"))
-                for f in (EXE, RESTITUTION, os.path.join(os.path.dirname(EXE), "libfriction_styles.so")):
+                exe, lib, _ = ENGINE_FILES[self.engine]
+                for f in (exe, RESTITUTION, os.path.join(os.path.dirname(exe), lib)):
                     if os.path.exists(f):
                         shutil.copy2(f, os.path.join(snap, "bin"))
                 open(os.path.join(snap, "done"), "w").close()
@@ -138,10 +164,11 @@ class Sweep:
         """Runs from the snapshot snap, or (None) from the current inputs and build."""
         self.snapshot_dir = snap
         if snap is None:
-            self.inputs, self.exe, self.restitution, self.env = INPUTS, EXE, RESTITUTION, environment()
+            self.inputs, self.exe, self.restitution, self.env = INPUTS, ENGINE_FILES[self.engine][0], RESTITUTION, \
+                environment()
             return
         self.inputs = os.path.join(snap, "inputs")
-        self.exe = os.path.join(snap, "bin", os.path.basename(EXE))
+        self.exe = os.path.join(snap, "bin", os.path.basename(ENGINE_FILES[self.engine][0]))
         self.restitution = os.path.join(snap, "bin", os.path.basename(RESTITUTION))
         # the executable's RUNPATH points at its build directory; LD_LIBRARY_PATH comes first
         self.env = environment(LD_LIBRARY_PATH=os.path.join(snap, "bin") + os.pathsep
@@ -167,10 +194,25 @@ class Sweep:
                              f"directory's snapshot was made; build it (tools/build.sh), then delete "
                              f"{os.path.dirname(os.path.dirname(path))} to take the current files")
 
+    def check_packed_by(self):
+        """SweepError when the work directory's packing was made on another engine."""
+        path = os.path.join(self.work, "pack.json")
+        if not os.path.exists(path):
+            return
+        try:
+            packed_by = read_json(path).get("engine", "liggghts")  # (pack.json files before --engine: LIGGGHTS)
+        except BadFile:
+            return  # pack() says what is wrong with it
+        if packed_by != self.engine:
+            raise SweepError(f"{path}: this work directory was packed and run on {packed_by}, not "
+                             f"{self.engine}: give its --engine, or another --work")
+
     def check_run(self):
         """Before computing: the launcher and LIGGGHTS can be started and the table can be written."""
         launcher_words(self.launcher, self.np)
-        self.check_executable(self.exe, "FRICTION_EXE", EXE)
+        self.check_packed_by()
+        exe = ENGINE_FILES[self.engine][0]
+        self.check_executable(self.exe, "FRICTION_EXE" if self.engine == "liggghts" else "FRICTION_LAMMPS_EXE", exe)
         self.check_table()
 
     def check_table(self):
@@ -237,7 +279,8 @@ class Sweep:
         writing `log` and its screen `log`.screen there -> (exit status, the
         text of both, seconds)."""
         # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
-        args = ["-in", os.path.join(self.inputs, script), "-log", log, "-var", "inputs", self.inputs]
+        where = os.path.join(self.inputs, ENGINE_FILES[self.engine][2])  # the engine's twin of the script
+        args = ["-in", os.path.join(where, script), "-log", log, "-var", "inputs", self.inputs]
         for k, v in {**self.variables(), **extra_vars}.items():
             args += ["-var", k, str(v)]
         t = time.time()
@@ -263,7 +306,8 @@ class Sweep:
                 except BadFile as e:
                     raise SweepError(f"{e}: delete it and pack.restart to pack again (and the "
                                      "point_KK/ directories made from that packing)") from None
-                problem = restart_problem(restart, pack_atoms(info))
+                self.check_packed_by()
+                problem = restart_problem(restart, pack_atoms(info), self.engine)
                 if problem:
                     raise SweepError(f"{restart} {problem}: delete it and pack.json to pack again "
                                      "(and the point_KK/ directories made from that packing)")
@@ -278,13 +322,13 @@ class Sweep:
             if "gap" not in info:
                 raise SweepError(f"the packing exited 0 but printed no 'sweep pack:' line (see "
                                  f"{os.path.join(self.work, 'log.pack')})")
-            problem = restart_problem(restart, pack_atoms(info))
+            problem = restart_problem(restart, pack_atoms(info), self.engine)
             if problem:  # pack.json is not written: the next run packs again
                 if os.path.exists(restart):
                     os.remove(restart)
                 raise SweepError(f"the packing exited 0 but {restart} {problem}; it was removed: "
                                  "free disk space and rerun")
-            info.update(wall_time=elapsed, restart="pack.restart")
+            info.update(wall_time=elapsed, restart="pack.restart", engine=self.engine)
             write_json(path, info)
             self.say(f"packed in {elapsed:.0f} s: gap {info['gap']:.4g} m, {info['flowing']:.0f} flowing grains")
             return info
@@ -349,7 +393,7 @@ class Sweep:
 
         if segs:
             last = os.path.join(pdir, f"seg_{len(segs) - 1:02d}.restart")
-            problem = restart_problem(last, natoms)
+            problem = restart_problem(last, natoms, self.engine)
             try:
                 finished, row = self.point_done(segs)
             except (KeyError, TypeError, ValueError, ZeroDivisionError) as e:
@@ -381,7 +425,7 @@ class Sweep:
             except (KeyError, ValueError, ZeroDivisionError) as e:
                 return failed(n, f"LIGGGHTS exited 0 but log.seg_{n:02d} lacks the sweep's printed values "
                                  f"({type(e).__name__} {e})")
-            problem = restart_problem(os.path.join(pdir, out), natoms)
+            problem = restart_problem(os.path.join(pdir, out), natoms, self.engine)
             if problem:  # e.g. a full disk: LIGGGHTS still exits 0
                 if os.path.exists(os.path.join(pdir, out)):
                     os.remove(os.path.join(pdir, out))
@@ -471,6 +515,12 @@ class Sweep:
                 unfinished.append((k, row.get("status", "failed")))
         self.write_table()
         self.say(f"table: {self.csv}")
+        try:
+            c = table_cost(self.csv)
+            self.say(f"cost: {c['total']:.4g} grain-steps over {c['points']} finished points ({c['transient']:.4g} "
+                     f"in transients, {c['window']:.4g} in windows; `tools/friction sweep cost` compares tables)")
+        except TableError as e:
+            self.say(f"cost: not computed ({e})")
         return unfinished
 
     def rebuild_rows(self):
@@ -544,7 +594,8 @@ class Sweep:
                         stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
                         gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
                         rolling=self.ds.get("rolling", "off"), mu_roll=self.ds.get("mu_roll", 0.0),
-                        seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")))
+                        seg_strain=self.pr["seg_strain"], pack_wall_time=pack.get("wall_time", float("nan")),
+                        engine=self.engine)
         try:
             tableio.write(self.csv, TABLE_COLUMNS, [{**settings, **row} for row in rows])
         except OSError as e:

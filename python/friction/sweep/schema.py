@@ -2,6 +2,7 @@
 checks it; docs/sweeps.md, "Table", describes it). Never reorder or rename."""
 from .. import columns
 from ..stats import BALANCES
+from .rule import COST_KEYS
 
 COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipation_columns.def)
 # (the values at the last sample are a state, not a sweep point's measurement)
@@ -44,4 +45,11 @@ TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  + [c for m in ROLL_DASHPOT_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in TWIST_MEANS for c in (m, m + "_err", m + "_std")]
                  + [c for m in JKR_MEANS for c in (m, m + "_err", m + "_std")]
-                 + [c for m in ENTRY_MEANS for c in (m, m + "_err", m + "_std")])
+                 + [c for m in ENTRY_MEANS for c in (m, m + "_err", m + "_std")]
+                 # appended 2026-12-22: the point's cost in grain-steps (rule.point_cost; issue 28)
+                 + list(COST_KEYS)
+                 # whether the point's window met the target errors (rule.judge: the preset's rel_err of mu7,
+                 # or run --target's)
+                 + ["targets_met"]
+                 # the engine that ran the points (tools/friction sweep --engine)
+                 + ["engine"])

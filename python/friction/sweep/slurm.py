@@ -7,7 +7,8 @@ from ..engine import ROOT
 from .lock import DEFAULT_TIMEOUT
 
 
-def script(dataset, preset, npoints, np_, work, csv_path, time_limit, lock_timeout=DEFAULT_TIMEOUT):
+def script(dataset, preset, npoints, np_, work, csv_path, time_limit, lock_timeout=DEFAULT_TIMEOUT,
+           engine="liggghts"):
     """The sbatch script's text (work and csv_path absolute)."""
     return f"""#!/bin/bash
 # Slurm array job: {dataset} at preset {preset}, one array task per point
@@ -20,5 +21,6 @@ def script(dataset, preset, npoints, np_, work, csv_path, time_limit, lock_timeo
 set -euo pipefail
 cd {ROOT}
 {os.path.join(ROOT, "tools", "friction")} sweep run {dataset} --preset {preset} --np {np_} --work {work} \\
-    --csv {csv_path} --points $SLURM_ARRAY_TASK_ID --launcher "srun -n {{np}}" --lock-timeout {lock_timeout:g}
+    --csv {csv_path} --points $SLURM_ARRAY_TASK_ID --launcher "srun -n {{np}}" --lock-timeout {lock_timeout:g}{
+        "" if engine == "liggghts" else f" --engine {engine}"}
 """
