@@ -59,20 +59,21 @@ def drift_ok(y, rel_tol):
     return change <= bound
 
 
-def steady_window(blocks, keys, min_left=4, rel_tol=0.02):
+def steady_window(blocks, keys, min_left=4, rel_tol=0.02, first=1):
     """(start, accepted): the steady window is blocks[start:].
 
-    Rule (stated in docs/sweeps.md): segment 0 starts from rest and is always
-    dropped. The window starts at the earliest block s >= 1 such that the
+    Rule (stated in docs/sweeps.md): segment 0 starts from rest and is
+    dropped (first = 1; a warm start, from a neighbouring point's steady
+    state: first = 0). The window starts at the earliest block s >= first such that the
     blocks s..n-1 (at least min_left of them) show no drift (drift_ok) in any
     of `keys`; if there is none, the point is not steady yet (the window is the
     last half, reported with steady = 0).
     """
     n = len(blocks)
-    for s in range(1, n - min_left + 1):
+    for s in range(first, n - min_left + 1):
         if all(drift_ok([b[k] for b in blocks[s:]], rel_tol) for k in keys):
             return s, True
-    return max(1, n // 2) if n > 1 else 0, False
+    return max(first, n // 2) if n > 1 else 0, False
 
 
 

@@ -38,7 +38,7 @@ env = dict(os.environ, FRICTION_TEST="1")
 
 def sweep(*args, timeout=900):
     p = subprocess.run([sys.executable, "-m", "friction", "sweep", *args], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, text=True, env=env, timeout=timeout)
+                       stderr=subprocess.STDOUT, text=True, errors="replace", env=env, timeout=timeout)
     return p.returncode, p.stdout
 
 

@@ -68,6 +68,11 @@ def add_parsers(sub):
                    help="finish a point when each named quantity's relative standard error over the steady "
                         "window is at most REL (e.g. mu7=0.005,phi=0.002), instead of the preset's rel_err of "
                         "mu7; with --recheck, finished points are judged by them and extended")
+    r.add_argument("--warm-start", nargs="?", const="", default=None, metavar="DIR",
+                   help="start each point not yet begun from the last state of point K+1 (the next higher I) of "
+                        "this work directory (or of DIR, a work directory or saved state of the same packing) "
+                        "when that point is finished, else from the packing; segment 0 may then be in the "
+                        "steady window. Give --points from high I to low (e.g. 25,24,...) to chain them")
     r.add_argument("--max-segments", type=int, default=None, metavar="N",
                    help="segments a point may run before it stops short of its targets (default: the preset's)")
     s = what.add_parser("slurm", help="print a Slurm array job, one task per point")
@@ -152,6 +157,13 @@ def main(args, out):
             raise SweepError(f"--max-segments {args.max_segments}: at least the preset's min_segments "
                              f"({sw.pr['min_segments']})")
         sw.pr = dict(sw.pr, max_segments=args.max_segments)
+    if args.warm_start:
+        if not os.path.isdir(args.warm_start):
+            raise SweepError(f"--warm-start {args.warm_start}: not a directory (a work directory or saved state "
+                             "with point_KK/ directories)")
+        sw.warm = os.path.abspath(args.warm_start)
+    elif args.warm_start == "":
+        sw.warm = ""
     sw.recheck = args.recheck or args.min_tP > 0
     sw.min_tP = args.min_tP
     unfinished = sw.run(points)

@@ -118,6 +118,7 @@ class Sweep:
         self.recheck = False   # run --recheck: finished points judged again by today's rule
         self.min_tP = 0.0      # run --min-tP: no point finishes before this many pressure times in all
         self.judged = set()    # with --recheck / --min-tP: the points this run has judged (or continued) already
+        self.warm = None       # run --warm-start: None (off), "" (this work directory) or a directory of points
         self.read_only = read_only
         if read_only:
             done = os.path.exists(os.path.join(self.work, "snapshot", "done"))
@@ -401,7 +402,7 @@ class Sweep:
                                    f"{e}): delete {pdir} to compute the point again") from None
             if finished:  # killed after its last segment, before point.json
                 row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
-                           steps_per_segment=plan["nseg"])
+                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1))
                 write_json(done_path, row)
                 return row
             if problem and kept is not None:
@@ -411,9 +412,15 @@ class Sweep:
                 raise PointSkipped(f"{last} {problem}; no earlier restart file is kept: delete {pdir} to compute "
                                    "the point again")
             self.say(f"point {k} (I = {plan['I']:.4g}): resuming after segment {len(segs) - 1}")
+        start = None  # segment 0's start: the packing, or (--warm-start) a neighbour's last state
+        if not segs:
+            start = self.point_start(k, pdir, plan, natoms)
+            if isinstance(start, dict) and start.get("failed"):
+                return failed(0, start["failed"])
         while True:
             n = len(segs)
-            restart_in = os.path.join(pdir, f"seg_{n - 1:02d}.restart") if n else os.path.join(self.work, "pack.restart")
+            restart_in = os.path.join(pdir, f"seg_{n - 1:02d}.restart") if n else \
+                (start["restart"] if start else os.path.join(self.work, "pack.restart"))
             out = f"seg_{n:02d}.restart"
             rc, text, elapsed = self.liggghts("sweep_segment.lmp", pdir, dict(
                 restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
@@ -433,6 +440,8 @@ class Sweep:
                 return failed(n, f"LIGGGHTS exited 0 but {out} {problem}: free disk space and rerun (the point "
                                  f"resumes before segment {n})")
             seg.update(wall_time=elapsed, steps=plan["nseg"])
+            if n == 0 and start:  # a warm start: rule.judge may keep segment 0 in the window
+                seg.update(start="warm", start_point=start["point"])
             write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
             if n >= 1:  # the previous restart is no longer needed
                 old = os.path.join(pdir, f"seg_{n - 1:02d}.restart")
@@ -445,9 +454,46 @@ class Sweep:
             progress(k, len(segs), row)
             if finished:
                 row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
-                           steps_per_segment=plan["nseg"])
+                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1))
                 write_json(done_path, row)
                 return row
+
+    def point_start(self, k, pdir, plan, natoms):
+        """--warm-start: segment 0 of point k from the last state of point k+1
+        (the next higher I) of the warm-start directory, when that point is
+        finished and its last restart file is complete: that state written
+        again without its statistics (sweep_warm.lmp) as pdir/start.restart,
+        recorded in pdir/start.json. None (the packing) without --warm-start or
+        without such a neighbour (said); {"failed": why} if the rewrite failed."""
+        if self.warm is None:
+            return None
+        src = os.path.join(self.warm or self.work, f"point_{k + 1:02d}")
+        why = None
+        try:
+            row = read_json(os.path.join(src, "point.json"))
+            n = int(row.get("n_segments", 0) or 0)
+            if row.get("status") != "ok" or n < 1:
+                why = f"point {k + 1} is not finished"
+        except (BadFile, OSError, TypeError, ValueError) as e:
+            why = f"point {k + 1} has no finished row ({e})" if os.path.isdir(src) else f"no {src}"
+        if why is None:
+            last = os.path.join(src, f"seg_{n - 1:02d}.restart")
+            problem = restart_problem(last, natoms, self.engine)
+            if problem:
+                why = f"{last} {problem}"
+        if why:
+            self.say(f"point {k}: starts from the packing ({why}; --warm-start takes point {k + 1}'s last state)")
+            write_json(os.path.join(pdir, "start.json"), dict(point=-1, reason=why))
+            return None
+        rc, text, elapsed = self.liggghts("sweep_warm.lmp", pdir, dict(
+            restart_file=last, vwall=repr(plan["vwall"]), restart_out="start.restart"), "log.start")
+        problem = restart_problem(os.path.join(pdir, "start.restart"), natoms, self.engine) if rc == 0 else None
+        if rc != 0 or problem:
+            return {"failed": f"the warm start from {last} failed: " + (failure(text, rc) if rc else problem)}
+        self.cost_seconds += elapsed
+        write_json(os.path.join(pdir, "start.json"), dict(point=k + 1, restart=last))
+        self.say(f"point {k}: starts from point {k + 1}'s last state ({last})")
+        return dict(point=k + 1, restart=os.path.join(pdir, "start.restart"))
 
     def point_done(self, segs):
         """(finished, row) after len(segs) segments: the steady rule (rule.judge)."""
@@ -550,6 +596,7 @@ class Sweep:
                 continue
             row.update({key: old[key] for key in ("point", "I_target", "status", "vwall", "every",
                                                   "steps_per_segment") if key in old})
+            row["start_point"] = segs[0].get("start_point", -1)
             write_json(path, row)
             self.say(f"point {k}: row rebuilt from {len(segs)} segments (steady {row['steady']}, "
                      f"window from {row['window_start']}): mu7 {old['mu7']:.4f} -> {row['mu7']:.4f}, "

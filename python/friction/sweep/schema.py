@@ -52,4 +52,6 @@ TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  # or run --target's)
                  + ["targets_met"]
                  # the engine that ran the points (tools/friction sweep --engine)
-                 + ["engine"])
+                 + ["engine"]
+                 # the point whose last state segment 0 started from (--warm-start), -1: the packing
+                 + ["start_point"])
