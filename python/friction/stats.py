@@ -62,9 +62,10 @@ def drift_ok(y, rel_tol):
 def steady_window(blocks, keys, min_left=4, rel_tol=0.02, first=1):
     """(start, accepted): the steady window is blocks[start:].
 
-    Rule (stated in docs/sweeps.md): segment 0 starts from rest and is
-    dropped (first = 1; a warm start, from a neighbouring point's steady
-    state: first = 0). The window starts at the earliest block s >= first such that the
+    Rule (stated in docs/sweeps.md): segment 0 starts from rest (or, warm,
+    from a neighbour's state the walls still adjust from) and is dropped:
+    first = 1, the earliest block the window may start at. The window starts
+    at the earliest block s >= first such that the
     blocks s..n-1 (at least min_left of them) show no drift (drift_ok) in any
     of `keys`; if there is none, the point is not steady yet (the window is the
     last half, reported with steady = 0).

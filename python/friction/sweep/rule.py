@@ -68,10 +68,11 @@ def judge(segs, pr, num, min_tP=0.0):
     keys = STEADY_KEYS
     if pr.get("momentum_tol") is not None and blocks and all(BALANCE_STEADY_KEY in b for b in blocks[1:]):
         keys = STEADY_KEYS + (BALANCE_STEADY_KEY,)
-    # segment 0 starts from rest and is dropped, unless it started from a
-    # neighbouring point's steady state (sweep run --warm-start)
-    first = 0 if segs and segs[0].get("start") == "warm" else 1
-    start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"], first)
+    # segment 0 is dropped: from rest, or (sweep run --warm-start) from a
+    # neighbouring point's state, where the walls adjust to the new speed
+    # (measured: kept in the window, it biased mu_wall by -11 % at high I,
+    # docs/notes/2026-12-time-to-a-curve.md)
+    start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"])
     row = average(blocks[start:])
     tP = num["tP"]
     block_tP = segs[-1]["steps"] * num["dt"] / tP if segs else 1.0
@@ -94,8 +95,6 @@ def judge(segs, pr, num, min_tP=0.0):
                strain_window=sum(s["strain"] for s in segs[start:]),
                strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
     row.update(targets_met=int(errors_met))
-    # min_segments counts a cold start's dropped segment 0; a warm start's may be in the window
-    min_segments = pr["min_segments"] - (1 if first == 0 else 0)
-    finished = ((n >= min_segments and steady and errors_met)
+    finished = ((n >= pr["min_segments"] and steady and errors_met)
                 or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])) and total_tP >= min_tP
     return finished, row
