@@ -56,7 +56,10 @@ from friction import cli as _cli  # noqa: E402
 cli = set(next(a for a in _cli.parser()._actions if a.__class__.__name__ == "_SubParsersAction").choices)
 check({"sweep", "table", "state", "figures", "columns", "profiles", "tutorials", "rolling"} <= cli,
       f"the parser's commands ({sorted(cli)})")
-sweep_what = {"run", "slurm", "table", "presets", "datasets"}
+_sub = next(a for a in _cli.parser()._actions if a.__class__.__name__ == "_SubParsersAction")
+sweep_what = set(next(a for a in _sub.choices["sweep"]._actions
+                      if a.__class__.__name__ == "_SubParsersAction").choices)  # the parser's too
+check({"run", "slurm", "table", "presets", "datasets", "cost"} <= sweep_what, f"sweep's commands ({sorted(sweep_what)})")
 for d, dirs, files in os.walk(ROOT):
     dirs[:] = [x for x in dirs if x not in SKIP and not x.startswith("build")]
     for f in files:
