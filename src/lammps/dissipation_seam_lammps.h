@@ -54,9 +54,10 @@ class LammpsDissipationSeam : public DissipationSeam, protected Pointers {
   void gather_gran_walls(int groupbit, friction::GranWallSums& out) const override;
   bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
-  // jkr pull-offs: a pair touching before the force pass and not after it broke
-  // (and the jkr walls': a grain whose wall touch flag is set before the
-  // force pass and clear after every wall's post_force)
+  // Events at every step: jkr pull-offs (a pair touching before the force
+  // pass and not after it broke), the jkr walls' breaks (a grain whose wall
+  // touch flag is set before the force pass and clear after every wall's
+  // post_force) and the contacts formed inside a region wall (walls_after_step)
   bool tracks_events() const override { return (state_.granular && state_.jkr) || jkr_walls_ || region_walls_; }
   void before_force() override;
   double after_force(int groupbit) override;

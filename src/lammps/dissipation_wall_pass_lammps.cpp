@@ -148,20 +148,18 @@ double wall_elastic_factor(const LammpsGranWall& w) {
 // One wall contact into the sums: the wall's law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity and spin.
 // elastic_factor: wall_elastic_factor(w), once per wall.
-// Returns whether it is a contact (added).
-bool add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
+void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
                  const double* v_full, const double* omega_full, friction::GranWallSums& out,
                  double* grain_force_torque) {
   const friction::ContactForcePass c = w.granular
                                            ? friction::lammps_granular_wall_force_pass(in, w.granular_params, rwall)
                                            : friction::lammps_wall_force_pass(in, w.params, rwall);
-  if (!c.in_contact) return false;
+  if (!c.in_contact) return;
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
   const friction::ContactForces forces =
       w.granular ? friction::lammps_granular_wall_forces(in, c) : friction::lammps_wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
   out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
-  return true;
 }
 
 const char* wall_style_name(int pairstyle) {
@@ -322,7 +320,7 @@ DissipationSeam::WallEvents LammpsDissipationSeam::walls_after_step(int groupbit
 // region (LAMMPS' wall computed no contact for it), inside now. v_half, the
 // velocity of the drift, is v - dt/2 F/m at the end of the step (velocity
 // Verlet's second half-kick undone; across a periodic boundary remapped).
-// Their stored energy now is what they start with (GranWallSums::add_entry).
+// Their stored energy now is what they start with (WallEvents::entry_energy).
 void LammpsDissipationSeam::add_region_entries(const LammpsGranWall& w, int groupbit, WallEvents& e) const {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *rmass = atom->rmass, *radius = atom->radius;
@@ -331,23 +329,26 @@ void LammpsDissipationSeam::add_region_entries(const LammpsGranWall& w, int grou
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v;
   Region* region = w.region;
   std::vector<int> entered;
+  std::vector<double> half;  // the entered grains' v_half and omega_half, 6 per local grain (gather_wall's)
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & w.fix->groupbit) || !(mask[i] & groupbit)) continue;
     if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
-    double before[3];
-    for (int d = 0; d < 3; ++d) before[d] = x[i][d] - dt * (v[i][d] - dtf * f[i][d] / rmass[i]);
+    double v_half[3], before[3];
+    for (int d = 0; d < 3; ++d) {
+      v_half[d] = v[i][d] - dtf * f[i][d] / rmass[i];
+      before[d] = x[i][d] - dt * v_half[d];
+    }
     domain->remap(before);
-    if (!region->match(before[0], before[1], before[2])) entered.push_back(i);
-  }
-  if (entered.empty()) return;
-  std::vector<double> half(6 * static_cast<std::size_t>(nlocal), 0.0);
-  for (int i : entered) {
+    if (region->match(before[0], before[1], before[2])) continue;
+    entered.push_back(i);
+    half.resize(6 * static_cast<std::size_t>(nlocal), 0.0);
     const double dtirot = dtf / (0.4 * rmass[i] * radius[i] * radius[i]);  // nve/sphere's inertia 2/5 m r^2
     for (int d = 0; d < 3; ++d) {
-      half[6 * i + d] = v[i][d] - dtf * f[i][d] / rmass[i];
+      half[6 * i + d] = v_half[d];
       half[6 * i + 3 + d] = omega[i][d] - dtirot * torque[i][d];
     }
   }
+  if (entered.empty()) return;
   friction::GranWallSums sums;
   gather_wall(w, groupbit, sums, nullptr, &entered, &half);
   e.entries += sums.n_contacts;

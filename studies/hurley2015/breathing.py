@@ -102,7 +102,7 @@ def continue_point(a):
     while len(new) < a.segments:
         k = len(own) + len(new)
         restart_in = last if not new else os.path.join(a.out, f"seg_{k - 1:02d}.restart")
-        rc, text, elapsed = sw.liggghts("sweep_segment.lmp", a.out, dict(
+        rc, text, elapsed = sw.run_engine("sweep_segment.lmp", a.out, dict(
             restart_file=restart_in, vwall=repr(row["vwall"]), nseg=row["steps_per_segment"], every=row["every"],
             restart_out=f"seg_{k:02d}.restart", nthermo=max(1, row["steps_per_segment"] // 5)), f"log.seg_{k:02d}")
         if rc != 0:

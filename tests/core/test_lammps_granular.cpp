@@ -294,13 +294,23 @@ TEST(LammpsGranularJkr, WallRule) {
     };
     EXPECT_TRUE(wall_at(-0.5 * std::fabs(d), true).in_contact);
     EXPECT_FALSE(wall_at(0.5 * std::fabs(d), false).in_contact);
-    // the stored energy counts from where the contact formed: overlap 0 (d > 0) or -d (d < 0)
+    // the stored energy counts from where the contact formed, overlap 0 (d > 0)
+    // or -d (d < 0): U(delta) = int F d(delta) from there, the force pass's own
+    // force integrated numerically (Simpson, 2000 intervals)
     const double formed = d > 0.0 ? 0.0 : -d;
-    near_rel(wall_at(formed, true).hysteresis_energy + 1.0, 1.0, "U = 0 where the wall's contact forms", 1e-12);
-    // what a break loses: U at overlap -d from formation (d > 0), nothing for d < 0
+    const auto work_from_formation = [&](double delta) {
+      const int n = 2000;
+      const double h = (delta - formed) / n;
+      double sum = wall_at(formed, true).fn_elastic + wall_at(delta, true).fn_elastic;
+      for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * wall_at(formed + k * h, true).fn_elastic;
+      return sum * h / 3.0;
+    };
+    for (double delta : {formed + 0.02, formed + 0.002})
+      near_rel(wall_at(delta, true).hysteresis_energy, work_from_formation(delta), "U = int F d(delta)", 1e-8);
+    // what a break loses: U at overlap -d (d > 0), the same integral; nothing for d < 0
     const double lost = friction::lammps_wall_jkr_break_energy(p, R, 0.0);
     if (d > 0.0)
-      near_rel(lost, wall_at(-d, true).hysteresis_energy, "U at the break", 1e-12);
+      near_rel(lost, work_from_formation(-d), "U at the break = int F d(delta) to -d", 1e-8);
     else
       EXPECT_EQ(lost, 0.0);
     // the contact radius of the loading curve: delta(a(delta)) = delta

@@ -1,6 +1,7 @@
 """The LAMMPS tests' side of tests/liggghts/harness.py: the same runner and
 parsers, with lammps-friction (FRICTION_LAMMPS_EXE) as the program, and the
 tiny LAMMPS cells the tests share."""
+import math
 import os
 import sys
 
@@ -91,3 +92,11 @@ def prepare(variables, np=1, timeout=900):
     res = run(PREPARE, np=np, variables=variables, timeout=timeout)
     values = res.printed("prepared") if res.returncode == 0 else {}
     return res, values, os.path.join(res.workdir, "base.restart")
+
+
+def jkr_loading_energy(a, reff, estar, w):
+    """JKR's energy along its loading curve, int F d(delta) up to a constant,
+    at contact radius a (the closed form the jkr tests take as truth):
+    delta(a) = a^2/R - 2 sqrt(pi w a / E*), F(a) = 4 E* a^3/(3R) - 4 sqrt(pi w E*) a^3/2."""
+    A, B, C = 4 * estar / (3 * reff), 4 * math.sqrt(math.pi * w * estar), 2 * math.sqrt(math.pi * w / estar)
+    return 2 * A / (5 * reff) * a ** 5 - (2 / 7) * (A * C / 2 + 2 * B / reff) * a ** 3.5 + B * C / 4 * a * a

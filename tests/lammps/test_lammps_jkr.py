@@ -26,8 +26,7 @@ REFF = R * R / (2 * R)
 
 
 def u_jkr(a):
-    A, B, C = 4 * ESTAR / (3 * REFF), 4 * math.sqrt(math.pi * W * ESTAR), 2 * math.sqrt(math.pi * W / ESTAR)
-    return 2 * A / (5 * REFF) * a ** 5 - (2 / 7) * (A * C / 2 + 2 * B / REFF) * a ** 3.5 + B * C / 4 * a * a
+    return h.jkr_loading_energy(a, REFF, ESTAR, W)
 
 
 A0 = (2 * math.sqrt(math.pi * W / ESTAR) * REFF) ** (2 / 3)

@@ -44,8 +44,7 @@ def force_of(a, r):
 
 def u_of(a, r):
     """int F d(delta) along the loading curve, up to a constant."""
-    A, B, C = 4 * ESTAR / (3 * r), 4 * math.sqrt(math.pi * W * ESTAR), 2 * math.sqrt(math.pi * W / ESTAR)
-    return 2 * A / (5 * r) * a ** 5 - (2 / 7) * (A * C / 2 + 2 * B / r) * a ** 3.5 + B * C / 4 * a * a
+    return h.jkr_loading_energy(a, r, ESTAR, W)
 
 
 def radius_at(delta, r):

@@ -274,9 +274,9 @@ class Sweep:
                                            v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
         return self._gstar
 
-    def liggghts(self, script, cwd, extra_vars, log):
-        """One LIGGGHTS run of `script` (of the snapshot's inputs, or an
-        absolute path) in cwd, with the preset's variables and extra_vars,
+    def run_engine(self, script, cwd, extra_vars, log):
+        """One run of the engine's `script` (its twin in the snapshot's
+        inputs, inputs/lammps/ on LAMMPS, or an absolute path) in cwd, with the preset's variables and extra_vars,
         writing `log` and its screen `log`.screen there -> (exit status, the
         text of both, seconds)."""
         # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
@@ -314,7 +314,7 @@ class Sweep:
                                      "(and the point_KK/ directories made from that packing)")
                 return info
             self.say(f"packing {self.pr['N']} grains (stiffness {self.pr['stiff']:g}, gamma* {self.gstar():.4g})")
-            rc, text, elapsed = self.liggghts("sweep_pack.lmp", self.work, dict(restart_out="pack.restart"),
+            rc, text, elapsed = self.run_engine("sweep_pack.lmp", self.work, dict(restart_out="pack.restart"),
                                               "log.pack")
             if rc != 0:
                 raise SweepError(f"the packing failed (log {os.path.join(self.work, 'log.pack')}): "
@@ -422,7 +422,7 @@ class Sweep:
             restart_in = os.path.join(pdir, f"seg_{n - 1:02d}.restart") if n else \
                 (start["restart"] if start else os.path.join(self.work, "pack.restart"))
             out = f"seg_{n:02d}.restart"
-            rc, text, elapsed = self.liggghts("sweep_segment.lmp", pdir, dict(
+            rc, text, elapsed = self.run_engine("sweep_segment.lmp", pdir, dict(
                 restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
                 restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}")
             if rc != 0:
@@ -485,7 +485,7 @@ class Sweep:
             self.say(f"point {k}: starts from the packing ({why}; --warm-start takes point {k + 1}'s last state)")
             write_json(os.path.join(pdir, "start.json"), dict(point=-1, reason=why))
             return None
-        rc, text, elapsed = self.liggghts("sweep_warm.lmp", pdir, dict(
+        rc, text, elapsed = self.run_engine("sweep_warm.lmp", pdir, dict(
             restart_file=last, vwall=repr(plan["vwall"]), restart_out="start.restart"), "log.start")
         problem = restart_problem(os.path.join(pdir, "start.restart"), natoms, self.engine) if rc == 0 else None
         if rc != 0 or problem:
