@@ -225,7 +225,7 @@ def run_sampling(study, k):
             continue
         restart_in = last if b == 0 else os.path.join(pdir, f"block_{b - 1:02d}.restart")
         # the script is not in the sweep's snapshot: pass its absolute path
-        rc, text, elapsed = ref.liggghts(script, pdir, dict(
+        rc, text, elapsed = ref.run_engine(script, pdir, dict(
             restart_file=restart_in, vwall=repr(row["vwall"]), nseg=row["steps_per_segment"],
             restart_out=f"block_{b:02d}.restart"), f"log.block_{b:02d}")
         if rc != 0:
