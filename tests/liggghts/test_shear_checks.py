@@ -55,6 +55,8 @@ GOOD = [dict(), dict(seed=15485863), dict(seed=2147483629)]
 for name, p in cfg.PRESETS.items():
     for I in (1e-3, 1.0):
         GOOD.append(dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], I=I))
+    if p.get("dtfrac_slow"):  # (quick: its coarser step, at the low-I end where it applies)
+        GOOD.append(dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac_slow"], I=1e-3))
 HARD = {k: v for k, v in cells.HARD.items() if k != "nthermo"}
 GOOD += [dict(HARD, I=3.0), dict(HARD, I=1e-4, stiff=1e2), dict(HARD, zwidth=3), dict(HARD, wthick=0.6),
          dict(HARD, spread=0.5), dict(HARD, stiff=1e5, I=0.3, tcomp=8), dict(HARD, N=200, stiff=1e2),

@@ -63,14 +63,38 @@ PRESETS = {
 # 11 x 11 d cell), for the cell-size term of docs/friction-measures.md
 PRESETS["mid"] = dict(PRESETS["fast"], N=3000)
 
-def scene_numbers(preset):
-    """kn, dt and v_ref of a preset, with the formulas of inputs/shear_params.lmp."""
+# `fast` at a coarser time step where the walls are slow: at a point whose
+# walls' relative speed 2 v_wall is at most sqrt(P/rho), the time-step
+# guard's fastest expected impact is sqrt(P/rho) itself and its accuracy
+# bound (t_c/10 of the smallest grains, d 0.8 d~) is 0.080 t_c of the nominal
+# grains; dtfrac_slow = 0.075 stays 6 % inside it, so the guard is silent,
+# and costs 2/3 of t_c/20 there (I <~ 0.05: 86 % of DS1's cost at `fast`).
+# gamma* is calibrated at each time step (e(v_ref) = e_ref), and
+# benchmarks/speed_error.py found t_c/10 within the noise of t_c/20 at
+# I = 0.03-0.33 (docs/notes/2026-12-time-to-a-curve.md).
+PRESETS["quick"] = dict(PRESETS["fast"], dtfrac_slow=0.075)
+# CI: `tiny` with `quick`'s time-step rule (tests/liggghts/test_sweep_quick.py)
+PRESETS["tiny-quick"] = dict(PRESETS["tiny"], dtfrac_slow=0.075)
+
+def point_dtfrac(preset, vwall):
+    """dt / t_c of a point of `preset` whose walls move at +-vwall [m/s]: the
+    preset's dtfrac_slow where 2 vwall <= sqrt(P/rho) (see `quick`), else dtfrac."""
+    p = PRESETS[preset]
+    slow = p.get("dtfrac_slow")
+    if slow is not None and 2.0 * vwall <= math.sqrt(SCENE["P"] / SCENE["rho"]):
+        return slow
+    return p["dtfrac"]
+
+
+def scene_numbers(preset, dtfrac=None):
+    """kn, dt and v_ref of a preset (at dt / t_c = dtfrac: its own by default), with the formulas of
+    inputs/shear_params.lmp."""
     p = PRESETS[preset]
     d, rho, P = SCENE["d"], SCENE["rho"], SCENE["P"]
     kn = P * p["stiff"] ** 1.5
     vref = math.sqrt(P / rho)
     tc = 2.48 * d * math.sqrt(rho / kn) * (vref * math.sqrt(rho / kn)) ** (-0.2)
-    return dict(kn=kn, dt=p["dtfrac"] * tc, vref=vref, tP=d * math.sqrt(rho / P))
+    return dict(kn=kn, dt=(dtfrac or p["dtfrac"]) * tc, vref=vref, tP=d * math.sqrt(rho / P))
 
 
 # What each preset is for (the docs' preset table, `tools/friction sweep presets`).
@@ -78,8 +102,10 @@ PRESET_USE = {
     "paper": "the paper's cell; the reference",
     "reduced": "the first committed sweeps (`results/*-reduced.csv`); softer grains",
     "fast": "the paper's grains in a 1,000-grain cell: the sweeps of `results/*-fast.csv`",
+    "quick": "`fast` at t_c/13.3 where the walls are slower than sqrt(P/rho): 2/3 of its cost there",
     "mid": "the cell-size study (docs/friction-measures.md)",
     "tiny": "CI only",
+    "tiny-quick": "CI only (`tiny` with `quick`'s time steps)",
 }
 
 
@@ -97,9 +123,10 @@ def presets_markdown():
     for name, p in PRESETS.items():
         window = (f">= {p['min_segments']} segments, >= {p['min_blocks']} drift-free blocks, "
                   f">= {_num(p['min_window_tP'])} t_P, rel. error of mu <= {_num(100 * p['rel_err'])} %")
+        slow = f" (t_c/{1 / p['dtfrac_slow']:.3g} where 2 v_wall <= sqrt(P/rho))" if p.get("dtfrac_slow") else ""
         if p.get("momentum_tol") is not None:
             window += f", walls' shear = bulk's within {_num(100 * p['momentum_tol'])} % or 2 se"
-        lines.append(f"| `{name}` | {_num(p['N'])} | {_num(p['hd'])} | {_num(p['stiff'])} | t_c/{_num(1 / p['dtfrac'])} "
+        lines.append(f"| `{name}` | {_num(p['N'])} | {_num(p['hd'])} | {_num(p['stiff'])} | t_c/{_num(1 / p['dtfrac'])}{slow} "
                      f"| {_num(p['seg_strain'])} strain, >= {_num(p['min_seg_time'])} t_P | {window} "
                      f"| {PRESET_USE.get(name, '')} |")
     return "\n".join(lines)

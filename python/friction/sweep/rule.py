@@ -75,10 +75,13 @@ def judge(segs, pr, num, min_tP=0.0):
     start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"])
     row = average(blocks[start:])
     tP = num["tP"]
-    block_tP = segs[-1]["steps"] * num["dt"] / tP if segs else 1.0
+
+    def seg_tP(s):  # a segment's duration [t_P]: its own dt (preset quick: per point), else the preset's
+        return s["steps"] * s.get("dt", num["dt"]) / tP
+    block_tP = seg_tP(segs[-1]) if segs else 1.0
     row.update(window_balances(blocks[start:], math.ceil(pr.get("balance_block_tP", 0) / block_tP)))
-    window_tP = sum(s["steps"] for s in segs[start:]) * num["dt"] / tP
-    total_tP = sum(s["steps"] for s in segs) * num["dt"] / tP
+    window_tP = sum(seg_tP(s) for s in segs[start:])
+    total_tP = sum(seg_tP(s) for s in segs)
     walls_ok = all(abs(row[k] - 1.0) <= max(3 * row[k + "_err"], pr["wall_tol"])
                    for k in ("sigma_top_over_P", "sigma_bottom_over_P"))
     # the target errors: the preset's rel_err of mu7, or the user's per quantity (--target)

@@ -108,6 +108,7 @@ class Sweep:
         self.ds, self.pr = cfg.DATASETS[dataset], cfg.PRESETS[preset]
         self.engine = check_engine(engine, self.ds, dataset)
         self.num = cfg.scene_numbers(preset)
+        self._gstars = {}  # dt / t_c -> gamma* (gstar)
         name = default_name(dataset, preset, engine)
         self.work = os.path.abspath(work or os.path.join(ROOT, "runs", name))
         self.csv = os.path.abspath(csv_path or os.path.join(ROOT, "results", name + ".csv"))
@@ -230,51 +231,60 @@ class Sweep:
         if not self.quiet:
             print(f"[{self.dataset}-{self.preset} {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
-    def variables(self):
+    def variables(self, plan=None):
+        """The engine's -var values: the preset's, at point `plan`'s time step when given."""
         p = self.pr
-        v = dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=p["dtfrac"], mu_p=self.ds["mu_p"],
-                 gstar=self.gstar())
+        dtfrac = plan["dtfrac"] if plan else p["dtfrac"]
+        v = dict(N=p["N"], hd=p["hd"], stiff=p["stiff"], dtfrac=dtfrac, mu_p=self.ds["mu_p"],
+                 gstar=self.gstar(dtfrac))
         if "rolling" in self.ds:  # (the data sets without rolling resistance run the scripts' defaults: off)
             v.update(rolling=self.ds["rolling"], mu_roll=self.ds["mu_roll"])
         return v
 
-    def gstar(self):
-        """gamma* of the data set at this preset: e(v_ref) = e_ref (friction-restitution)."""
-        if not hasattr(self, "_gstar"):
-            cache = os.path.join(self.work, "restitution.json")
-            n = self.num
-            want = dict(e_ref=self.ds["e_ref"], v_ref=n["vref"], kn=n["kn"], dt=n["dt"])
-            if os.path.exists(cache):
-                try:
-                    got = read_json(cache)
-                    self._gstar = float(got["gstar"])
-                except (BadFile, KeyError, TypeError, ValueError) as e:
-                    self.say(f"{cache} is unusable ({e}): computing gamma* again")
-                else:
-                    bad = [f"{k} {got.get(k)} (this sweep: {v:.10g})" for k, v in want.items()
-                           if not (isinstance(got.get(k), (int, float)) and abs(got[k] - v) <= 1e-9 * abs(v))]
-                    if bad:
-                        raise SweepError(f"{cache} was made for another data set or preset ("
-                                         f"{', '.join(bad)}): this work directory is not {self.dataset} at "
-                                         f"{self.preset}; use its own --work")
-            if not hasattr(self, "_gstar"):
-                d, rho = SCENE["d"], SCENE["rho"]
-                self.check_executable(self.restitution, "FRICTION_RESTITUTION", RESTITUTION)
-                out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
-                                      repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
-                if out.returncode != 0:
-                    raise SweepError(f"{self.restitution} failed: {out.stderr.strip() or out.stdout}")
-                for line in out.stderr.splitlines():  # warnings (time-step guard): shown, not parsed
-                    self.say(line)
-                first = out.stdout.split()
-                self._gstar = float(first[3])
-                if not self.read_only:
-                    write_json(cache, dict(gstar=self._gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
-                                           v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
-        return self._gstar
+    def gstar(self, dtfrac=None):
+        """gamma* of the data set at this preset and dt / t_c = dtfrac (the preset's by default):
+        e(v_ref) = e_ref (friction-restitution), cached in the work directory per time step."""
+        dtfrac = dtfrac or self.pr["dtfrac"]
+        if dtfrac not in self._gstars:
+            self._gstars[dtfrac] = self._gstar_at(dtfrac)
+        return self._gstars[dtfrac]
 
-    def run_engine(self, script, cwd, extra_vars, log):
+    def _gstar_at(self, dtfrac):
+        own = dtfrac == self.pr["dtfrac"]
+        cache = os.path.join(self.work, "restitution.json" if own else f"restitution_dtfrac{dtfrac:g}.json")
+        n = self.num if own else cfg.scene_numbers(self.preset, dtfrac)
+        want = dict(e_ref=self.ds["e_ref"], v_ref=n["vref"], kn=n["kn"], dt=n["dt"])
+        if os.path.exists(cache):
+            try:
+                got = read_json(cache)
+                gstar = float(got["gstar"])
+            except (BadFile, KeyError, TypeError, ValueError) as e:
+                self.say(f"{cache} is unusable ({e}): computing gamma* again")
+            else:
+                bad = [f"{k} {got.get(k)} (this sweep: {v:.10g})" for k, v in want.items()
+                       if not (isinstance(got.get(k), (int, float)) and abs(got[k] - v) <= 1e-9 * abs(v))]
+                if bad:
+                    raise SweepError(f"{cache} was made for another data set or preset ("
+                                     f"{', '.join(bad)}): this work directory is not {self.dataset} at "
+                                     f"{self.preset}; use its own --work")
+                return gstar
+        d, rho = SCENE["d"], SCENE["rho"]
+        self.check_executable(self.restitution, "FRICTION_RESTITUTION", RESTITUTION)
+        out = subprocess.run([self.restitution, "--kn", repr(n["kn"]), "--rho", repr(rho), "--d", repr(d), "--dt",
+                              repr(n["dt"]), "--e", repr(self.ds["e_ref"]), "--v-ref", repr(n["vref"])],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
+        if out.returncode != 0:
+            raise SweepError(f"{self.restitution} failed: {out.stderr.strip() or out.stdout}")
+        for line in out.stderr.splitlines():  # warnings (time-step guard): shown, not parsed
+            self.say(line)
+        first = out.stdout.split()
+        gstar = float(first[3])
+        if not self.read_only:
+            write_json(cache, dict(gstar=gstar, gamman=float(first[1]), e_ref=self.ds["e_ref"],
+                                   v_ref=n["vref"], kn=n["kn"], dt=n["dt"]))
+        return gstar
+
+    def run_engine(self, script, cwd, extra_vars, log, plan=None):
         """One run of the engine's `script` (its twin in the snapshot's
         inputs, inputs/lammps/ on LAMMPS, or an absolute path) in cwd, with the preset's variables and extra_vars,
         writing `log` and its screen `log`.screen there -> (exit status, the
@@ -282,7 +292,7 @@ class Sweep:
         # (not `-screen none`: LIGGGHTS 3.8's fix insert/pack then dereferences a null screen)
         where = os.path.join(self.inputs, ENGINE_FILES[self.engine][2])  # the engine's twin of the script
         args = ["-in", os.path.join(where, script), "-log", log, "-var", "inputs", self.inputs]
-        for k, v in {**self.variables(), **extra_vars}.items():
+        for k, v in {**self.variables(plan), **extra_vars}.items():
             args += ["-var", k, str(v)]
         t = time.time()
         rc, _ = run(self.exe, args, self.np, self.launcher, cwd=cwd, env=self.env,
@@ -343,9 +353,11 @@ class Sweep:
         # a segment is seg_strain of strain, and at least min_seg_time t_P long (at
         # high I the dilation takes a few t_P, more than a few strain units)
         t_seg = max(self.pr["seg_strain"] * pack["gap"] / (2 * vw), self.pr["min_seg_time"] * self.num["tP"])
-        nseg = int(math.ceil(t_seg / self.num["dt"]))
+        dtfrac = cfg.point_dtfrac(self.preset, vw)  # the preset's, or (quick) coarser where the walls are slow
+        dt = cfg.scene_numbers(self.preset, dtfrac)["dt"]
+        nseg = int(math.ceil(t_seg / dt))
         every = max(1, min(100, nseg // self.pr["samples_per_segment"]))
-        return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d)
+        return dict(I=I, vwall=vw, nseg=nseg, every=every, d=d, dtfrac=dtfrac, dt=dt)
 
     def run_point(self, k, pack, progress):
         """Runs point k to its end (or resumes it) and returns its row. A point
@@ -367,6 +379,8 @@ class Sweep:
                 os.remove(done_path)
             else:
                 status = str(row.get("status", ""))
+                if status == "ok":
+                    self.check_dt(pdir, plan, [("its row", row.get("dt", self.num["dt"]))])
                 if status == "ok" and not self.recheck:
                     return row
                 if status == "ok":  # --recheck: judged again by today's rule from its segments, extended if needed
@@ -380,6 +394,7 @@ class Sweep:
         except BadFile as e:
             raise PointSkipped(f"{e}: delete {pdir} to compute the point again") from None
         natoms = pack_atoms(pack)
+        self.check_dt(pdir, plan, [(f"its segment {j}", sg.get("dt", self.num["dt"])) for j, sg in enumerate(segs)])
         if kept is not None and len(segs) < int(kept.get("n_segments", 0) or 0):
             raise PointSkipped(f"its row counts {kept['n_segments']} segments but {pdir} holds {len(segs)}: the "
                                "others are lost, so it cannot be judged again or continued; its row is kept")
@@ -402,7 +417,8 @@ class Sweep:
                                    f"{e}): delete {pdir} to compute the point again") from None
             if finished:  # killed after its last segment, before point.json
                 row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
-                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1))
+                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1),
+                           dtfrac=plan["dtfrac"], dt=plan["dt"], gstar=self.gstar(plan["dtfrac"]))
                 write_json(done_path, row)
                 return row
             if problem and kept is not None:
@@ -424,7 +440,7 @@ class Sweep:
             out = f"seg_{n:02d}.restart"
             rc, text, elapsed = self.run_engine("sweep_segment.lmp", pdir, dict(
                 restart_file=restart_in, vwall=repr(plan["vwall"]), nseg=plan["nseg"], every=plan["every"],
-                restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}")
+                restart_out=out, nthermo=max(1, plan["nseg"] // 5)), f"log.seg_{n:02d}", plan)
             if rc != 0:
                 return failed(n, failure(text, rc))
             try:
@@ -439,7 +455,7 @@ class Sweep:
                     problem += "; it was removed"
                 return failed(n, f"LIGGGHTS exited 0 but {out} {problem}: free disk space and rerun (the point "
                                  f"resumes before segment {n})")
-            seg.update(wall_time=elapsed, steps=plan["nseg"])
+            seg.update(wall_time=elapsed, steps=plan["nseg"], dt=plan["dt"])
             if n == 0 and start:  # a warm start: rule.judge may keep segment 0 in the window
                 seg.update(start="warm", start_point=start["point"])
             write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
@@ -454,9 +470,21 @@ class Sweep:
             progress(k, len(segs), row)
             if finished:
                 row.update(point=k, I_target=plan["I"], status="ok", vwall=plan["vwall"], every=plan["every"],
-                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1))
+                           steps_per_segment=plan["nseg"], start_point=segs[0].get("start_point", -1),
+                           dtfrac=plan["dtfrac"], dt=plan["dt"], gstar=self.gstar(plan["dtfrac"]))
                 write_json(done_path, row)
                 return row
+
+    def check_dt(self, pdir, plan, dts):
+        """PointSkipped when one of dts [(what, dt)] is not the point's time step
+        (plan["dt"]): the point ran at another preset (e.g. `fast` and `quick`
+        share a packing and a preset time step). Rows and segments written before
+        they held dt ran at the preset's time step."""
+        for what, dt in dts:
+            if abs(dt - plan["dt"]) > 1e-9 * plan["dt"]:
+                raise PointSkipped(f"{what} ran at dt {dt:.6g}, not at this preset's {plan['dt']:.6g} for the point "
+                                   f"(dt / t_c {plan['dtfrac']:g}): {pdir} belongs to another preset; use that "
+                                   "preset or another --work")
 
     def point_start(self, k, pdir, plan, natoms):
         """--warm-start: segment 0 of point k from the last state of point k+1
@@ -486,7 +514,7 @@ class Sweep:
             write_json(os.path.join(pdir, "start.json"), dict(point=-1, reason=why))
             return None
         rc, text, elapsed = self.run_engine("sweep_warm.lmp", pdir, dict(
-            restart_file=last, vwall=repr(plan["vwall"]), restart_out="start.restart"), "log.start")
+            restart_file=last, vwall=repr(plan["vwall"]), restart_out="start.restart"), "log.start", plan)
         problem = restart_problem(os.path.join(pdir, "start.restart"), natoms, self.engine) if rc == 0 else None
         if rc != 0 or problem:
             return {"failed": f"the warm start from {last} failed: " + (failure(text, rc) if rc else problem)}
@@ -529,7 +557,7 @@ class Sweep:
                     done = nseg if j == k else len(read_segments(os.path.join(self.work, f"point_{j:02d}")))
                 except BadFile:
                     done = 0
-                seg_tP = plans[j]["nseg"] * self.num["dt"] / self.num["tP"]
+                seg_tP = plans[j]["nseg"] * plans[j]["dt"] / self.num["tP"]
                 lo = max(self.pr["min_segments"], 1 + math.ceil(self.pr["min_window_tP"] / seg_tP))
                 hi = max(self.pr["max_segments"], math.ceil(self.pr["max_tP"] / seg_tP))
                 left_min += max(0, lo - done) * plans[j]["nseg"]
@@ -595,7 +623,7 @@ class Sweep:
                 skipped.append((k, why))
                 continue
             row.update({key: old[key] for key in ("point", "I_target", "status", "vwall", "every",
-                                                  "steps_per_segment") if key in old})
+                                                  "steps_per_segment", "dtfrac", "dt", "gstar") if key in old})
             row["start_point"] = segs[0].get("start_point", -1)
             write_json(path, row)
             self.say(f"point {k}: row rebuilt from {len(segs)} segments (steady {row['steady']}, "
