@@ -18,11 +18,16 @@ Knobs, one at a time, everything else as the reference:
   sampling    compute dissipation every 1, 4, 16, 64, 256, 1024 steps on the
               same trajectory (one LIGGGHTS run with six computes, continued
               from the reference's last restart), against every step
+  rules       whole DS1 sweeps in the 1,000-grain cell (the committed tables
+              results/ds1-fast.csv, -fast-lammps.csv, -quick.csv) at the
+              reference's points: the sweep rules' cost (transient and window,
+              with warm starts and the time step of preset quick) and error
 Each variant point runs with the reference's averaging rule (friction.sweep.rule
 judge), so its cost is what a sweep at that setting pays.
 
     /usr/bin/python3 benchmarks/speed_error.py run      [--jobs 2]   # the runs (resumable)
     /usr/bin/python3 benchmarks/speed_error.py report [--rebuild]    # table + plot (--rebuild: rows from segments)
+    /usr/bin/python3 benchmarks/speed_error.py rules                 # + knob "rules" from the sweeps' tables
     /usr/bin/python3 benchmarks/speed_error.py smoke    [--work DIR] # the whole chain on a tiny case
 
 Output: results/speed-error/table.csv, results/speed-error/speed_error.png,
@@ -49,7 +54,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "python"))  # run directly, too, as benchmarks/RESULTS.md says
-from friction import FrictionError, sweep  # noqa: E402
+from friction import FrictionError, sweep, tableio  # noqa: E402
 from friction.sweep import config as cfg  # noqa: E402
 
 # quantities compared, with the sweep table's column names
@@ -69,6 +74,11 @@ STUDIES = {
                             # two cheap knobs together: do their errors add?
                             ("combined", "N1000dt10", dict(N=1000, dtfrac=0.1), [12, 17, 21])],
                   sampling_points=[17, 21], sampling_blocks={17: 2, 21: 4},
+                  # knob "rules": whole DS1 sweeps in the 1,000-grain cell, at the
+                  # reference's points (`speed_error.py rules`, from the committed tables)
+                  rules=[("fast, cold", os.path.join(ROOT, "results", "ds1-fast.csv")),
+                         ("fast, cold, LAMMPS", os.path.join(ROOT, "results", "ds1-fast-lammps.csv")),
+                         ("quick, warm", os.path.join(ROOT, "results", "ds1-quick.csv"))],
                   work=os.path.join(ROOT, "runs", "speed-error"),
                   ref_work=os.path.join(ROOT, "runs", "ds1-paper"),
                   ref_csv=os.path.join(ROOT, "results", "ds1-paper.csv"),
@@ -82,7 +92,10 @@ def smoke_study(work):
                 variants=[("dt", "dt10", dict(dtfrac=0.1), [2]), ("grains", "N200", dict(N=200), [2])],
                 sampling_points=[2], sampling_blocks={2: 2}, work=os.path.join(work, "runs"),
                 ref_work=os.path.join(work, "runs", "reference"), ref_csv=os.path.join(work, "reference.csv"),
-                out=os.path.join(work, "out"))
+                out=os.path.join(work, "out"),
+                # the reference's own table as a "rules" sweep: cost 1 and no error, by construction of the
+                # comparison (what the smoke checks), the variant rows kept
+                rules=[("the reference", os.path.join(work, "reference.csv"))])
 
 
 TABLE_LOCK = threading.Lock()
@@ -253,15 +266,19 @@ def rebuild(study):
             variant_sweep(study, name, quiet=True).rebuild_rows()
 
 
-def report(study):
-    ref_rows = {k: point_row(study["ref_work"], k) for k in study["points"]}
-    rows = []  # knob, setting, I, cost ratio, quantity errors (rel) and error bars
+class Comparison:
+    """Rows comparing variants with the reference rows `ref_rows` {point: row}:
+    relative errors at the reference's I with their statistical errors."""
 
-    by_I = sorted(ref_rows, key=lambda k: ref_rows[k]["I"])
+    def __init__(self, ref_rows):
+        self.ref_rows = ref_rows
+        self.by_I = sorted(ref_rows, key=lambda k: ref_rows[k]["I"])
+        self.rows = []  # knob, setting, I, cost ratio, quantity errors (rel) and error bars
 
-    def log_slope(q, k):
+    def log_slope(self, q, k):
         """dq/dln I of the reference at point k: finite difference over its
         neighbouring reference points (one-sided at the ends)."""
+        by_I, ref_rows = self.by_I, self.ref_rows
         if len(by_I) < 2:
             return 0.0
         j = by_I.index(k)
@@ -271,8 +288,8 @@ def report(study):
         ra, rb = ref_rows[a], ref_rows[b]
         return (rb[q] - ra[q]) / math.log(rb["I"] / ra["I"])
 
-    def add(knob, setting, k, var, cost, rate=math.nan):
-        r = ref_rows[k]
+    def add(self, knob, setting, k, var, cost, rate=math.nan):
+        r = self.ref_rows[k]
         out = dict(knob=knob, setting=setting, point=k, I_ref=r["I"], I=var.get("I", r["I"]), cost=cost,
                    rate=rate, steady=var.get("steady", 1))
         out["I_relerr"] = rel(out["I"], r["I"])
@@ -284,20 +301,32 @@ def report(study):
             # grains, same wall speed) moves q along q(I) too; that part is
             # taken out with the reference's local slope, leaving the error of
             # the rheology q(I) itself
-            shift = log_slope(q, k) * math.log(out["I"] / r["I"])
+            shift = self.log_slope(q, k) * math.log(out["I"] / r["I"])
             out[q + "_relerr"] = rel(var[q] - shift, r[q])
             # statistical error of the difference (independent runs)
             e = math.hypot(var.get(q + "_err", 0.0), r.get(q + "_err", 0.0))
             out[q + "_relerr_sigma"] = e / abs(r[q]) if r[q] else math.nan
-        rows.append(out)
+        self.rows.append(out)
+
+
+def grain_steps(N, row, nseg=None):
+    """A point's grain-steps (transient included): its table's column, or grains x steps for older rows."""
+    if nseg is None and math.isfinite(float(row.get("grain_steps", math.nan))):
+        return float(row["grain_steps"])
+    return N * row["steps_per_segment"] * (row["n_segments"] if nseg is None else nseg)
+
+
+def rate(N, row):
+    """Measured core-seconds per million grain-steps of a point (its wall time x ranks)."""
+    return row["wall_time"] * float(row.get("np", 1) or 1) / grain_steps(N, row) * 1e6
+
+
+def report(study):
+    ref_rows = {k: point_row(study["ref_work"], k) for k in study["points"]}
+    cmp = Comparison(ref_rows)
+    add, rows = cmp.add, cmp.rows
 
     ref_N = cfg.PRESETS[study["reference"]]["N"]
-
-    def grain_steps(N, row, nseg=None):
-        return N * row["steps_per_segment"] * (row["n_segments"] if nseg is None else nseg)
-
-    def rate(N, row):  # measured core-seconds per million grain-steps
-        return row["wall_time"] / grain_steps(N, row) * 1e6
 
     for k, r in ref_rows.items():
         add("reference", "paper", k, r, 1.0, rate(ref_N, r))
@@ -364,6 +393,45 @@ def report(study):
     return rows
 
 
+def table_rows(path):
+    """{point: row} of a sweep table's finished rows (friction.tableio)."""
+    return {int(r["point"]): r for r in tableio.load(path).rows()}
+
+
+def read_rows(path):
+    """The rows of a table.csv this script wrote (knob and setting text, the rest numbers)."""
+    with open(path, newline="") as f:
+        return [{k: (v if k in ("knob", "setting") else float(v) if v.strip() else math.nan) for k, v in r.items()}
+                for r in csv.DictReader(f)]
+
+
+def rules(study):
+    """Knob "rules": the reference's points as whole sweeps with the sweep rules
+    of study["rules"] ran them, against the reference table, added to the
+    committed table.csv (its other rows are kept as they are). Needs only
+    committed files: the reference's table and the sweeps' tables."""
+    ref_rows = table_rows(study["ref_csv"])
+    missing = [k for k in study["points"] if k not in ref_rows]
+    if missing:
+        raise SystemExit(f"speed_error.py rules: {study['ref_csv']} lacks the reference points {missing}")
+    cmp = Comparison({k: ref_rows[k] for k in study["points"]})
+    table = os.path.join(study["out"], "table.csv")
+    kept = [r for r in read_rows(table) if r["knob"] != "rules"] if os.path.exists(table) else []
+    ref_N = cfg.PRESETS[study["reference"]]["N"]
+    for setting, path in study["rules"]:
+        if not os.path.exists(path):
+            print(f"speed_error.py rules: {path} is not there: {setting} left out", file=sys.stderr)
+            continue
+        rows = table_rows(path)
+        for k in study["points"]:
+            if k in rows:
+                v = rows[k]
+                cmp.add("rules", setting, k, v, grain_steps(v["grains"], v) / grain_steps(ref_N, ref_rows[k]),
+                        rate(v["grains"], v))
+    write_outputs(study, kept + cmp.rows)
+    return kept + cmp.rows
+
+
 def write_outputs(study, rows):
     os.makedirs(study["out"], exist_ok=True)
     cols = ["knob", "setting", "point", "I_ref", "I", "I_relerr", "cost", "rate", "steady"] + [
@@ -397,8 +465,9 @@ def plot(study, rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    knobs = [k for k in ("dt", "stiffness", "grains", "combined", "strain", "sampling") if any(r["knob"] == k for r in rows)]
-    colors = dict(dt="C0", stiffness="C1", grains="C2", combined="C5", strain="C3", sampling="C4")
+    knobs = [k for k in ("dt", "stiffness", "grains", "combined", "strain", "sampling", "rules")
+             if any(r["knob"] == k for r in rows)]
+    colors = dict(dt="C0", stiffness="C1", grains="C2", combined="C5", strain="C3", sampling="C4", rules="C6")
     points = sorted({r["point"] for r in rows})
     markers = dict(zip(points, "osD^v"))
     fig, axes = plt.subplots(2, 3, figsize=(13, 8), sharex=True)
@@ -440,7 +509,7 @@ def plot(study, rows):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("command", choices=["run", "report", "smoke"])
+    ap.add_argument("command", choices=["run", "report", "rules", "smoke"])
     ap.add_argument("--jobs", type=int, default=2, help="LIGGGHTS runs side by side (1 rank each)")
     ap.add_argument("--work", default=None, help="smoke: work directory (default: a temporary one)")
     ap.add_argument("--rebuild", action="store_true", help="report: recompute every row from its segments first")
@@ -458,12 +527,22 @@ def main(argv=None):
             want = {"reference", "dt", "grains", "strain", "sampling"}
             if not want <= knobs or not os.path.exists(os.path.join(study["out"], "speed_error.png")):
                 raise SystemExit(f"speed_error.py smoke: missing knobs {want - knobs} or plot")
+            after = rules(study)
+            own = [r for r in after if r["knob"] == "rules"]
+            if len(after) != len(rows) + 1 or len(own) != 1 or abs(own[0]["cost"] - 1) > 1e-9 or any(
+                    abs(own[0][q + "_relerr"]) > 1e-12 for q, _ in QUANTITIES):
+                raise SystemExit(f"speed_error.py smoke: rules: the reference against itself is not cost 1, error 0 "
+                                 f"with the other {len(rows)} rows kept: {own} ({len(after)} rows)")
             print(open(os.path.join(study["out"], "speed_error.md")).read())
         finally:
             if not args.work:  # a temporary one
                 shutil.rmtree(work, ignore_errors=True)
         return
     study = STUDIES["paper"]
+    if args.command == "rules":
+        rules(study)
+        print(open(os.path.join(study["out"], "speed_error.md")).read())
+        return
     if args.command == "run":
         run(study, args.jobs)
     if args.rebuild:

@@ -25,45 +25,49 @@ import sys
 
 import harness
 
+from friction.engine import LAMMPS_EXE
+
 SWEEP = [sys.executable, "-m", "friction", "sweep"]
 c = harness.Checks("test_sweep_quick")
 tmp = harness.tmpdir(prefix="sweep-quick-")
-work = os.path.join(tmp, "w")
-p = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny-quick", "--work", work, "--csv", work + ".csv"],
-                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
-if not c.check(p.returncode == 0, f"the tiny-quick sweep runs (exit {p.returncode})"):
-    print(p.stdout[-3000:])
-    c.done()
-with open(work + ".csv") as f:
-    rows = {int(r["point"]): r for r in csv.DictReader(f)}
-c.check(sorted(rows) == [0, 1, 2] and all(r["status"] == "ok" for r in rows.values()), "3 rows ok")
-DT = re.compile(r"^compute dissipation: dt (\S+) = t_c/", re.M)
-engine_dt = {}
-for k in range(3):
-    pdir = os.path.join(work, f"point_{k:02d}")
-    logs = sorted(n for n in os.listdir(pdir) if n.startswith("log.seg_") and not n.endswith(".screen"))
-    texts = [open(os.path.join(pdir, n), errors="replace").read() for n in logs]
-    dts = {float(m) for t in texts for m in DT.findall(t)}
-    c.check(len(dts) == 1 and len(logs) == int(rows[k]["n_segments"]),
-            f"point {k}: one time step in its {len(logs)} segment logs ({sorted(dts)})")
-    engine_dt[k] = dts.pop() if dts else float("nan")
-    c.check(not any("coarser than t_c/10" in t for t in texts), f"point {k}: the engine's time-step guard is silent")
-    row_dt = float(rows[k]["dt"])
-    c.check(abs(row_dt - engine_dt[k]) <= 5e-4 * engine_dt[k],  # the engine prints 4 significant digits
-            f"point {k}: the table's dt {row_dt:.6g} is the engine's {engine_dt[k]:.4g}")
-    for n in range(int(rows[k]["n_segments"]) if k < 2 else 0):  # (point 2 dilates: its gap grows 10 %)
-        seg = json.load(open(os.path.join(pdir, f"seg_{n:02d}.json")))
-        c.check(abs(seg["strain"] - 0.25) <= 0.02, f"point {k} segment {n}: {seg['strain']:.4f} strain (0.25)")
-ratio = engine_dt[0] / engine_dt[1]
-c.check(abs(ratio - 0.075 / 0.05) <= 1e-3, f"point 0 runs at 1.5 x point 1's dt (engine: {ratio:.5f})")
-c.check(abs(engine_dt[2] - engine_dt[1]) <= 5e-4 * engine_dt[1], "points 1 and 2 run at the preset's dt")
-c.check(rows[0]["dtfrac"] == "0.075" and rows[1]["dtfrac"] == rows[2]["dtfrac"] == "0.05",
-        f"dtfrac column: {[rows[k]['dtfrac'] for k in range(3)]}")
-c.check(rows[0]["gstar"] != rows[1]["gstar"] and os.path.exists(os.path.join(work, "restitution_dtfrac0.075.json")),
-        f"gamma* calibrated per time step ({rows[0]['gstar']} at 0.075, {rows[1]['gstar']} at 0.05)")
-# the same work directory at preset tiny: point 0 is refused, the others kept
-p = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny", "--work", work, "--csv", os.path.join(tmp, "x.csv")],
-                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
-c.check("Traceback" not in p.stdout and "point 0: skipped" in p.stdout and "another preset" in p.stdout
-        and "dt / t_c 0.05" in p.stdout, "continued at preset tiny: point 0 refused by name (another preset's dt)")
+engines = ["liggghts"] + (["lammps"] if os.path.exists(LAMMPS_EXE) else [])
+for engine in engines:
+    work = os.path.join(tmp, engine)
+    p = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny-quick", "--engine", engine, "--work", work, "--csv", work + ".csv"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
+    if not c.check(p.returncode == 0, f"{engine}: the tiny-quick sweep runs (exit {p.returncode})"):
+        print(p.stdout[-3000:])
+        continue
+    with open(work + ".csv") as f:
+        rows = {int(r["point"]): r for r in csv.DictReader(f)}
+    c.check(sorted(rows) == [0, 1, 2] and all(r["status"] == "ok" for r in rows.values()), f"{engine}: 3 rows ok")
+    DT = re.compile(r"^compute dissipation: dt (\S+) = t_c/", re.M)
+    engine_dt = {}
+    for k in range(3):
+        pdir = os.path.join(work, f"point_{k:02d}")
+        logs = sorted(n for n in os.listdir(pdir) if n.startswith("log.seg_") and not n.endswith(".screen"))
+        texts = [open(os.path.join(pdir, n), errors="replace").read() for n in logs]
+        dts = {float(m) for t in texts for m in DT.findall(t)}
+        c.check(len(dts) == 1 and len(logs) == int(rows[k]["n_segments"]),
+                f"{engine}: point {k}: one time step in its {len(logs)} segment logs ({sorted(dts)})")
+        engine_dt[k] = dts.pop() if dts else float("nan")
+        c.check(not any("coarser than t_c/10" in t for t in texts), f"{engine}: point {k}: the engine's time-step guard is silent")
+        row_dt = float(rows[k]["dt"])
+        c.check(abs(row_dt - engine_dt[k]) <= 5e-4 * engine_dt[k],  # the engine prints 4 significant digits
+                f"{engine}: point {k}: the table's dt {row_dt:.6g} is the engine's {engine_dt[k]:.4g}")
+        for n in range(int(rows[k]["n_segments"]) if k < 2 else 0):  # (point 2 dilates: its gap grows 10 %)
+            seg = json.load(open(os.path.join(pdir, f"seg_{n:02d}.json")))
+            c.check(abs(seg["strain"] - 0.25) <= 0.02, f"{engine}: point {k} segment {n}: {seg['strain']:.4f} strain (0.25)")
+    ratio = engine_dt[0] / engine_dt[1]
+    c.check(abs(ratio - 0.075 / 0.05) <= 1e-3, f"{engine}: point 0 runs at 1.5 x point 1's dt (engine: {ratio:.5f})")
+    c.check(abs(engine_dt[2] - engine_dt[1]) <= 5e-4 * engine_dt[1], f"{engine}: points 1 and 2 run at the preset's dt")
+    c.check(rows[0]["dtfrac"] == "0.075" and rows[1]["dtfrac"] == rows[2]["dtfrac"] == "0.05",
+            f"{engine}: dtfrac column: {[rows[k]['dtfrac'] for k in range(3)]}")
+    c.check(rows[0]["gstar"] != rows[1]["gstar"] and os.path.exists(os.path.join(work, "restitution_dtfrac0.075.json")),
+            f"{engine}: gamma* calibrated per time step ({rows[0]['gstar']} at 0.075, {rows[1]['gstar']} at 0.05)")
+    # the same work directory at preset tiny: point 0 is refused, the others kept
+    p = subprocess.run(SWEEP + ["run", "tiny", "--preset", "tiny", "--engine", engine, "--work", work, "--csv", os.path.join(tmp, engine + "-x.csv")],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace")
+    c.check("Traceback" not in p.stdout and "point 0: skipped" in p.stdout and "another preset" in p.stdout
+            and "dt / t_c 0.05" in p.stdout, f"{engine}: continued at preset tiny: point 0 refused by name (another preset's dt)")
 c.done()
