@@ -35,12 +35,14 @@ def tool(*args):
 
 tmp = tempfile.mkdtemp(prefix="friction-state-")
 work, state, fresh = (os.path.join(tmp, n) for n in ("work", "state", "fresh"))
-for f in ("pack.json", "restitution.json", "pack.restart", "log.pack", "snapshot/bin/liggghts-friction"):
+for f in ("pack.json", "restitution.json", "restitution_dtfrac0.075.json", "pack.restart", "log.pack",
+          "snapshot/bin/liggghts-friction"):
     put(os.path.join(work, f))
 for k in range(3):  # point 0 finished, point 1 in progress
     put(os.path.join(work, "point_00", f"seg_{k:02d}.json"))
 put(os.path.join(work, "point_00", "seg_02.restart"))
 put(os.path.join(work, "point_00", "point.json"))
+put(os.path.join(work, "point_00", "start.json"))
 for k in range(2):
     put(os.path.join(work, "point_01", f"seg_{k:02d}.json"))
 put(os.path.join(work, "point_01", "seg_01.restart"))
@@ -51,8 +53,8 @@ put(os.path.join(work, "point_02", "seg_100.restart"))
 put(os.path.join(work, "point_02", "point.json"))
 r = tool("save", "ds1", "--work", work, "--state", state)
 expect = ["pack.json", "pack.restart", "point_00/point.json", "point_00/seg_00.json", "point_00/seg_01.json",
-          "point_00/seg_02.json", "point_00/seg_02.restart", "point_01/seg_00.json", "point_01/seg_01.json",
-          "point_01/seg_01.restart", "restitution.json"]
+          "point_00/seg_02.json", "point_00/seg_02.restart", "point_00/start.json", "point_01/seg_00.json",
+          "point_01/seg_01.json", "point_01/seg_01.restart", "restitution.json", "restitution_dtfrac0.075.json"]
 saved = files(state)
 p2 = [f for f in saved if f.startswith("point_02/")]
 check(r.returncode == 0 and [f for f in saved if not f.startswith("point_02/")] == expect,

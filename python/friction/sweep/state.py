@@ -4,8 +4,10 @@ directory (runs/<dataset>-<preset>/) to a state directory
 (results/sweep-state/<dataset>-<preset>/), restore() copies it back into an
 empty or missing work directory without overwriting anything.
 
-Saved: pack.json, restitution.json, pack.restart (the shared packing), every
-point's seg_KK.json (any number of them) and point.json, and its last
+Saved: pack.json, restitution.json (and restitution_dtfracF.json, gamma* at
+a preset's other time steps), pack.restart (the shared packing), every
+point's seg_KK.json (any number of them), point.json and start.json (a warm
+start's source), and its last
 segment's restart file where the work directory has it (what the next segment
 starts from: an unfinished point resumes from it, a finished one is continued
 from it by `sweep run --min-tP` or `--recheck`). Not saved: logs and the
@@ -25,6 +27,8 @@ from .errors import SweepError
 def wanted(work):
     """Relative paths under `work` that resume needs."""
     out = [f for f in ("pack.json", "restitution.json", "pack.restart") if os.path.exists(os.path.join(work, f))]
+    # gamma* at the other time steps of a preset (quick: restitution_dtfrac0.075.json)
+    out += sorted(f for f in os.listdir(work) if re.fullmatch(r"restitution_dtfrac[0-9.e+-]+\.json", f))
     for d in sorted(os.listdir(work)):
         pdir = os.path.join(work, d)
         if not (d.startswith("point_") and os.path.isdir(pdir)):
@@ -35,6 +39,8 @@ def wanted(work):
         out += [os.path.join(d, f) for f in segs]
         if "point.json" in files:
             out.append(os.path.join(d, "point.json"))
+        if "start.json" in files:  # where a warm-started point began (--warm-start)
+            out.append(os.path.join(d, "start.json"))
         if segs:  # what the next segment starts from (a finished point: what --min-tP continues)
             last = segs[-1].replace(".json", ".restart")
             if last in files:
