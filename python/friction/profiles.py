@@ -65,7 +65,7 @@ print "profile vector: {vec}"
         with open(os.path.join(tmp, "in.profile"), "w") as f:
             f.write(script)
         cmd = ["-in", "in.profile", "-log", "log.profile", "-var", "inputs", sw.inputs]
-        for k, v in sw.variables().items():
+        for k, v in sw.variables(plan).items():  # (the point's own time step: preset quick)
             cmd += ["-var", k, str(v)]
         print(f"friction profiles: point {args.point} (I = {plan['I']:.4g}): {nseg} steps, {nb} bins", flush=True)
         rc, text = run_engine(sw.exe, cmd, args.np, sw.launcher, cwd=tmp, env=sw.env)

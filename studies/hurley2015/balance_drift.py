@@ -70,7 +70,7 @@ def main(argv=None):
     sweep.balances(blocks)
     if "wall_shear" not in blocks[-1]:
         raise SystemExit(f"balance_drift.py: {pdir}: its segments predate the balance columns")
-    block_tP = segs[-1]["steps"] * num["dt"] / num["tP"]
+    block_tP = segs[-1]["steps"] * segs[-1].get("dt", num["dt"]) / num["tP"]  # (its own dt: preset quick)
     min_block = math.ceil(cfg.PRESETS[preset].get("balance_block_tP", 0) / block_tP)
     start, note = None, ""
     if row is not None:
