@@ -157,11 +157,14 @@ def fig3b(F):
     for name, t in F.data.items():
         kn = SCENE["P"] * t["stiffness"][0] ** 1.5
         root = math.sqrt(rho / kn)
-        gamman = t["gstar"][0] / (d * d * root)
-        vstar, e = restitution_curve(kn, t["dt"][0], gamman, root)
         st = STYLE[name]
-        ax.semilogx(vstar, e, ls=st["ls"], color=st["color"],
-                    label=f"{st['label']}: e = {t['e_ref'][0]:g} at v = sqrt(P/rho), gamma* = {t['gstar'][0]:.3g}")
+        # one curve per time step of the table (preset quick: two), each with its own gamma*
+        steps = sorted({(float(dt), float(g)) for dt, g in zip(t["dt"], t["gstar"])})
+        for j, (dt, gstar) in enumerate(steps):
+            vstar, e = restitution_curve(kn, dt, gstar / (d * d * root), root)
+            at = f", dt {dt:.3g}" if len(steps) > 1 else ""
+            ax.semilogx(vstar, e, ls=st["ls"], color=st["color"], alpha=1.0 if j == 0 else 0.55,
+                        label=f"{st['label']}: e = {t['e_ref'][0]:g} at v = sqrt(P/rho), gamma* = {gstar:.3g}{at}")
         ax.axvline(math.sqrt(SCENE["P"] / kn), color="0.7", lw=0.8)
     ax.set_xlabel(r"$v_c\sqrt{\rho/k_n}$")
     ax.set_ylabel("e")

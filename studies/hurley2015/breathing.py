@@ -104,7 +104,8 @@ def continue_point(a):
         restart_in = last if not new else os.path.join(a.out, f"seg_{k - 1:02d}.restart")
         rc, text, elapsed = sw.run_engine("sweep_segment.lmp", a.out, dict(
             restart_file=restart_in, vwall=repr(row["vwall"]), nseg=row["steps_per_segment"], every=row["every"],
-            restart_out=f"seg_{k:02d}.restart", nthermo=max(1, row["steps_per_segment"] // 5)), f"log.seg_{k:02d}")
+            restart_out=f"seg_{k:02d}.restart", nthermo=max(1, row["steps_per_segment"] // 5)), f"log.seg_{k:02d}",
+            dict(dtfrac=row.get("dtfrac") or sw.pr["dtfrac"]))  # the point's own time step (preset quick)
         if rc != 0:
             raise FrictionError(f"segment {k} failed (log {a.out}/log.seg_{k:02d}): {failure(text, rc)}")
         try:

@@ -15,6 +15,7 @@ import struct
 import sys
 
 from friction import columns, sweep
+from friction.sweep.config import time_step
 
 NATOMS, RECORD = 10, 20
 
@@ -56,6 +57,7 @@ def main():
         here = os.path.basename(os.getcwd())  # a sweep's point_KK (breathing.py: any directory)
         kind, point, seg = "segment", int(here[6:]) if here.startswith("point_") else None, int(out[4:6])
         nseg = int(var["nseg"])
+        dt = time_step(float(var["stiff"]), float(var["dtfrac"]))  # what shear_params.lmp would set
         diss = {m: 1.0 for m in sweep.COMPUTE_MEANS}
         diss.update({m + "_std": 0.01 for m in sweep.COMPUTE_MEANS})
         diss.update({m: 0.001 for m in columns.DISS_EXTRAS})  # every column the real script prints
@@ -66,7 +68,7 @@ def main():
         diss["mu7"] = sum(1.0 + amp * (-1) ** k for k in range(seg + 1)) / (seg + 1)
         lines = [f"sweep walls: sigma_top 1000 sigma_bottom 1000 shear 400 gap 0.01 gammadot_wall 10 power 1 "
                  f"vx 0.05 shear_top 400 shear_bottom 400 power_shear 1 power_piston 0 vy2 0 gap2 1e-4 "
-                 f"steps {nseg} dt 3e-06",
+                 f"steps {nseg} dt {dt!r}",
                  "sweep diss: " + " ".join(f"{k} {v!r}" for k, v in diss.items())]
     mode = rule(kind, point, seg)
     if mode == "error":

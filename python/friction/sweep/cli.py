@@ -171,6 +171,7 @@ def main(args, out):
         raise SweepError(f"{len(unfinished)} of {len(points) if points else len(sw.ds['I'])} points "
                          "did not finish (" + "; ".join(f"point {k}: {why}" for k, why in unfinished)
                          + "). Rerun the same command to retry the failed ones: each resumes from its last finished "
-                         "segment" + ("; a skipped one needs the file named above repaired or deleted first"
+                         "segment" + ("; a skipped one needs what its message says first (a file repaired or deleted, or its "
+                                      "own preset or --work)"
                                       if any(why.startswith("skipped") for _, why in unfinished) else ""))
     return 0

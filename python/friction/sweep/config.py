@@ -86,15 +86,22 @@ def point_dtfrac(preset, vwall):
     return p["dtfrac"]
 
 
+def time_step(stiff, dtfrac):
+    """dt [s] of the scene at rigidity stiff = (k_n/P)^(2/3) and dt / t_c = dtfrac, with the formulas of
+    inputs/shear_params.lmp (t_c: the Hertz collision time of the nominal grains at sqrt(P/rho))."""
+    d, rho, P = SCENE["d"], SCENE["rho"], SCENE["P"]
+    kn = P * stiff ** 1.5
+    vref = math.sqrt(P / rho)
+    return dtfrac * 2.48 * d * math.sqrt(rho / kn) * (vref * math.sqrt(rho / kn)) ** (-0.2)
+
+
 def scene_numbers(preset, dtfrac=None):
     """kn, dt and v_ref of a preset (at dt / t_c = dtfrac: its own by default), with the formulas of
     inputs/shear_params.lmp."""
     p = PRESETS[preset]
     d, rho, P = SCENE["d"], SCENE["rho"], SCENE["P"]
-    kn = P * p["stiff"] ** 1.5
-    vref = math.sqrt(P / rho)
-    tc = 2.48 * d * math.sqrt(rho / kn) * (vref * math.sqrt(rho / kn)) ** (-0.2)
-    return dict(kn=kn, dt=(dtfrac or p["dtfrac"]) * tc, vref=vref, tP=d * math.sqrt(rho / P))
+    return dict(kn=P * p["stiff"] ** 1.5, dt=time_step(p["stiff"], dtfrac or p["dtfrac"]), vref=math.sqrt(P / rho),
+                tP=d * math.sqrt(rho / P))
 
 
 # What each preset is for (the docs' preset table, `tools/friction sweep presets`).

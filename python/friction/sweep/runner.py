@@ -400,7 +400,8 @@ class Sweep:
                                "others are lost, so it cannot be judged again or continued; its row is kept")
 
         def failed(n, msg):
-            row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n)
+            row = dict(point=k, I_target=plan["I"], status="failed: " + msg, n_segments=n, dtfrac=plan["dtfrac"],
+                       dt=plan["dt"])
             # a finished point that failed while being continued keeps its row (its segments stay: the
             # same command continues it)
             write_json(done_path, kept if kept is not None else row)
@@ -455,7 +456,7 @@ class Sweep:
                     problem += "; it was removed"
                 return failed(n, f"LIGGGHTS exited 0 but {out} {problem}: free disk space and rerun (the point "
                                  f"resumes before segment {n})")
-            seg.update(wall_time=elapsed, steps=plan["nseg"], dt=plan["dt"])
+            seg.update(wall_time=elapsed, steps=plan["nseg"])  # (its dt is the engine's, printed by sweep_print.lmp)
             if n == 0 and start:  # a warm start: rule.judge may keep segment 0 in the window
                 seg.update(start="warm", start_point=start["point"])
             write_json(os.path.join(pdir, f"seg_{n:02d}.json"), seg)
@@ -478,8 +479,8 @@ class Sweep:
     def check_dt(self, pdir, plan, dts):
         """PointSkipped when one of dts [(what, dt)] is not the point's time step
         (plan["dt"]): the point ran at another preset (e.g. `fast` and `quick`
-        share a packing and a preset time step). Rows and segments written before
-        they held dt ran at the preset's time step."""
+        share a packing and a preset time step). A segment's dt is the one the
+        engine printed; rows written before they held dt ran at the preset's."""
         for what, dt in dts:
             if abs(dt - plan["dt"]) > 1e-9 * plan["dt"]:
                 raise PointSkipped(f"{what} ran at dt {dt:.6g}, not at this preset's {plan['dt']:.6g} for the point "
@@ -604,6 +605,7 @@ class Sweep:
         recomputed too; points are not extended. Returns [(point, why)] of
         the points skipped for corrupt files (each is said)."""
         skipped = []
+        pack = self.table_pack()
         for k in range(len(self.ds["I"])):
             pdir = os.path.join(self.work, f"point_{k:02d}")
             path = os.path.join(pdir, "point.json")
@@ -615,6 +617,9 @@ class Sweep:
                 if not segs:
                     continue
                 segs = self.row_segments(k, old, segs)
+                if pack.get("gap"):
+                    self.check_dt(pdir, self.point_plan(k, pack), [(f"its segment {j}", sg.get("dt", self.num["dt"]))
+                                                                   for j, sg in enumerate(segs)])
                 _, row = self.point_done(segs)
             except (BadFile, PointSkipped, KeyError, TypeError, ValueError, ZeroDivisionError) as e:
                 why = f"{e}" if isinstance(e, (BadFile, PointSkipped)) else f"{pdir}: {type(e).__name__} {e}"
@@ -645,26 +650,36 @@ class Sweep:
                      "rebuilt row")
         return segs[:n]
 
-    def write_table(self):
-        """Writes the CSV from every point.json; a corrupt one is skipped (said
-        once) and the others are written. Returns [(point, why)] of the skipped."""
+    def table_pack(self):
+        """pack.json of the work directory ({} when missing or corrupt: then rows are not checked for their dt)."""
         try:
-            pack = read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
+            return read_json(os.path.join(self.work, "pack.json")) if os.path.exists(
                 os.path.join(self.work, "pack.json")) else {}
         except BadFile:
-            pack = {}
+            return {}
+
+    def write_table(self):
+        """Writes the CSV from every point.json; a corrupt one, or one that ran
+        at another preset's time step, is skipped (said once) and the others
+        are written. Returns [(point, why)] of the skipped."""
+        pack = self.table_pack()
         rows, skipped = [], []
         for k in range(len(self.ds["I"])):
             p = os.path.join(self.work, f"point_{k:02d}", "point.json")
             if os.path.exists(p):
                 try:
-                    rows.append(read_json(p))
-                except BadFile as e:
+                    row = read_json(p)
+                    if pack.get("gap") and row.get("status") == "ok":  # a row of another preset's time step stays out
+                        self.check_dt(os.path.dirname(p), self.point_plan(k, pack),
+                                      [("its row", row.get("dt", self.num["dt"]))])
+                    rows.append(row)
+                except (BadFile, PointSkipped) as e:
                     skipped.append((k, str(e)))
                     if k not in self.bad_rows:
                         self.bad_rows.add(k)
-                        print(f"friction sweep: table: point {k} left out: {e}; `tools/friction sweep run` with the "
-                              "same arguments makes it again from its segments", file=sys.stderr, flush=True)
+                        fix = "" if isinstance(e, PointSkipped) else (
+                            "; `tools/friction sweep run` with the same arguments makes it again from its segments")
+                        print(f"friction sweep: table: point {k} left out: {e}{fix}", file=sys.stderr, flush=True)
         settings = dict(dataset=self.dataset, preset=self.preset, grains=self.pr["N"], hd=self.pr["hd"],
                         stiffness=self.pr["stiff"], dtfrac=self.pr["dtfrac"], dt=self.num["dt"],
                         gstar=self.gstar(), e_ref=self.ds["e_ref"], mu_p=self.ds["mu_p"], np=self.np,
