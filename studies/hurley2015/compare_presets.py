@@ -20,6 +20,7 @@ import os
 import sys
 
 from friction import FrictionError, tableio
+from friction.sweep.cost import row_cost
 from friction_measures import num
 from markdown import emit
 
@@ -89,6 +90,10 @@ def main(argv=None):
     ap.add_argument("--quantities", nargs="+", default=QUANTITIES, metavar="COLUMN",
                     help="the columns to compare (default: %(default)s)")
     ap.add_argument("--no-cost", action="store_true", help="leave out the cost column (wall times)")
+    ap.add_argument("--grain-steps", action="store_true",
+                    help="add a column: the points' cost ratio in grain-steps (transient included; load-free)")
+    ap.add_argument("--summary", action="store_true",
+                    help="end with the count of differences beyond 2 combined standard errors, per quantity")
     ap.add_argument("--at-equal-I", action="store_true",
                     help="compare at the reference point's measured I: the cheap table interpolated in log I "
                          "between its neighbouring steady points (the same target I can give a few per cent "
@@ -113,7 +118,10 @@ def compare(args):
     qs = args.quantities
     cost_head = "" if args.no_cost else " cost ratio (wall time, at each run's own machine load) |"
     head = "| point | I (ref) | " + " | ".join(qs) + " |" + cost_head
-    lines = [head, "|" + "---|" * (len(qs) + 2 + (not args.no_cost))]
+    if args.grain_steps:
+        head += " cost ratio (grain-steps) |"
+    lines = [head, "|" + "---|" * (len(qs) + 2 + (not args.no_cost) + args.grain_steps)]
+    beyond = {q: [] for q in qs}
     for k in common:
         ra, rb = a[k], b[k]
         cells = []
@@ -123,9 +131,18 @@ def compare(args):
             rel = va / vb - 1
             err = math.hypot(ea / vb, va * eb / vb ** 2)
             cells.append(f"{rel:+.3f} ± {err:.3f}" if math.isfinite(rel) else "-")
+            if math.isfinite(rel) and err > 0 and abs(rel) > 2 * err:
+                beyond[q].append(f"{k} ({rel / err:+.1f})")
         cost = "" if args.no_cost else f" {num(ra, 'wall_time') / num(rb, 'wall_time'):.3f} |"
+        if args.grain_steps:
+            cost += f" {row_cost(ra, args.cheap)[2] / row_cost(rb, args.reference)[2]:.3f} |"
         flag = "" if ra["steady"] == rb["steady"] == 1 else " (not steady)"
         lines.append(f"| {k}{flag} | {rb['I']:.3g} | " + " | ".join(cells) + " |" + cost)
+    if args.summary:
+        n = sum(len(v) for v in beyond.values())
+        lines.append(f"\n{n} of {len(common) * len(qs)} differences beyond 2 combined standard errors "
+                     f"(by chance ~{0.0455 * len(common) * len(qs):.1f}): "
+                     + "; ".join(f"{q} at {', '.join(v)}" for q, v in beyond.items() if v) + ".")
     if args.at_equal_I:
         left = sorted(k for k in b if a[k] is None)
         if left:  # said, not dropped silently: the table would look complete

@@ -47,6 +47,24 @@ with tempfile.TemporaryDirectory() as tmp:
           f"--at-equal-I: no difference on the same law; point 9 (I = 0.001, below the cheap range) left out ({body})")
     check("Not compared" in out and "point 9 (I = 0.001)" in out,
           f"--at-equal-I: the point left out is named after the table ({out.splitlines()[-1]})")
+    # --grain-steps and --summary: two tables with segment counts, one difference made 3 se, one 1 se
+    def counted(path, rows):
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["point", "status", "steady", "I", "I_err", "mu7", "mu7_err", "wall_time", "grains",
+                        "steps_per_segment", "n_segments", "window_start"])
+            for k, mu, err, n in rows:
+                w.writerow([k, "ok", 1, 0.01 * (k + 1), 0.0, mu, err, 100.0, 1000, 200, n, 1])
+    counted(cheap, [(0, 0.4 * (1 + 3 * 0.01 * math.sqrt(2)), 0.004, 4), (1, 0.4 * (1 + 0.01 * math.sqrt(2)), 0.004, 6)])
+    counted(ref, [(0, 0.4, 0.004, 8), (1, 0.4, 0.004, 8)])
+    rc, out, err = run(cheap, ref, "--quantities", "mu7", "--no-cost", "--grain-steps", "--summary")
+    body = [ln for ln in out.splitlines() if ln.startswith("| 0 ") or ln.startswith("| 1 ")]
+    check(rc == 0 and len(body) == 2 and body[0].rstrip().endswith("| 0.500 |") and body[1].rstrip().endswith("| 0.750 |"),
+          f"--grain-steps: 4/8 and 6/8 segments of the same size ({body})")
+    # the difference's error combines both: hypot(0.004, 1.0424 x 0.004) / 0.4 -> 2.9 of them
+    z = 3 * 0.01 * math.sqrt(2) / math.hypot(0.01, (1 + 3 * 0.01 * math.sqrt(2)) * 0.01)
+    check("1 of 2 differences beyond 2 combined standard errors" in out and f"mu7 at 0 (+{z:.1f})" in out,
+          f"--summary: the 3-se difference counted and named, the 1-se one not ({out.splitlines()[-1]})")
     for args, needle in (([cheap, os.path.join(tmp, "nosuch.csv")], "cannot read the table"),
                          ([cheap, os.path.join(commands.ROOT, "tools", "doc_blocks.py")], "not a sweep table")):
         rc, out, err = run(*args)
