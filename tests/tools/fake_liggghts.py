@@ -8,7 +8,8 @@ restart file in LIGGGHTS 3.8's layout (header, then one chunk of 10 atom
 records). $FAKE_LIGGGHTS_CTRL (a JSON file) can make a run misbehave:
 {"rules": [{"script": "segment", "point": 1, "seg": 1, "mode": M, "times": 1}]}
 with M = error (exit 1 with an ERROR line), truncate (exit 0, restart cut at
-60 %), silent (exit 0, nothing printed), norestart (exit 0, no restart)."""
+60 %), silent (exit 0, nothing printed), norestart (exit 0, no restart),
+wrongdt (a segment that prints 1.5 x the dt it was given)."""
 import json
 import os
 import struct
@@ -71,6 +72,8 @@ def main():
                  f"steps {nseg} dt {dt!r}",
                  "sweep diss: " + " ".join(f"{k} {v!r}" for k, v in diss.items())]
     mode = rule(kind, point, seg)
+    if mode == "wrongdt":  # an engine that ignored the sweep's dtfrac (a stale input)
+        lines[0] = lines[0].replace(f"dt {dt!r}", f"dt {1.5 * dt!r}")
     if mode == "error":
         print("ERROR: fake LIGGGHTS: told to fail")
         sys.exit(1)

@@ -297,6 +297,12 @@ def main():
     rc, out = e.sweep("run", w)
     r = rows(w + ".csv")
     check(rc == 0 and all(x["status"] == "ok" for x in r.values()), f"the next run completes the point (rc {rc})")
+    # an engine that ran at another dt than the point's (its inputs ignore dtfrac): the segment fails, named
+    w = e.work("wrongdt")
+    rc, out = e.sweep("run", w, rules=[dict(script="segment", point=1, seg=1, mode="wrongdt")])
+    check(clean_error(rc, out, "point 1: failed", "ran segment 1 at dt", "do not set the sweep's dtfrac")
+          and not os.path.exists(os.path.join(w, "point_01", "seg_01.json")),
+          f"an engine at another dt: segment failed, not kept: {last_line(out)[:200]}")
     for mode, needle in (("silent", "lacks the sweep's printed values"), ("norestart", "seg_00.restart does not exist")):
         w = e.work(mode)
         rc, out = e.sweep("run", w, rules=[dict(script="segment", point=2, seg=0, mode=mode)])

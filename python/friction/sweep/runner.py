@@ -449,6 +449,9 @@ class Sweep:
             except (KeyError, ValueError, ZeroDivisionError) as e:
                 return failed(n, f"LIGGGHTS exited 0 but log.seg_{n:02d} lacks the sweep's printed values "
                                  f"({type(e).__name__} {e})")
+            if abs(seg.get("dt", plan["dt"]) - plan["dt"]) > 1e-9 * plan["dt"]:  # the engine's own printed dt
+                return failed(n, f"the engine ran segment {n} at dt {seg['dt']:.6g}, not the point's {plan['dt']:.6g} "
+                                 f"(dt / t_c {plan['dtfrac']:g}): its inputs do not set the sweep's dtfrac")
             problem = restart_problem(os.path.join(pdir, out), natoms, self.engine)
             if problem:  # e.g. a full disk: LIGGGHTS still exits 0
                 if os.path.exists(os.path.join(pdir, out)):
