@@ -53,6 +53,23 @@ if check(rc == 0 and len(line) == 2, f"sweep cost runs ({err.strip()[-200:]})"):
         check(abs(g / t - 1) < 1e-3, f"{name} {g:.4g} = grains x the segments' steps {t:.4g} (printed to 4 digits)")
     check(cells[5] == "1.000", f"total against the first table 1.000 ({cells[5]})")
 
+# --points: the cost of points 21-25 only, against the same truth from their segments
+sub = [21, 22, 23, 24, 25]
+want = 0.0
+for r in ok:
+    k = int(float(r["point"]))
+    if k in sub:
+        segs = sorted(glob.glob(os.path.join(STATE, f"point_{k:02d}", "seg_*.json")))[:int(float(r["n_segments"]))]
+        want += float(r["grains"]) * sum(json.load(open(s))["steps"] for s in segs)
+rc, out, err = commands.run(commands.friction("sweep", "cost", TABLE, "--points", ",".join(map(str, sub))))
+line = [x for x in out.splitlines() if x.startswith(f"| {TABLE} ")]
+cells = [c.strip() for c in line[0].strip("|").split("|")] if line else []
+check(rc == 0 and cells and int(cells[1]) == 5 and abs(float(cells[4]) / want - 1) < 1e-3,
+      f"--points 21..25: 5 points, total {cells[4] if cells else '?'} = their segments' {want:.4g}")
+rc, out, err = commands.run(commands.friction("sweep", "cost", TABLE, "--points", "21,99"))
+check(rc != 0 and "Traceback" not in err and "99" in err and "not finished" in err,
+      f"--points with a point the table lacks: {err.strip()[:150]}")
+
 # the columns of a row judged from segments: rule.point_cost inside rule.judge
 from friction.sweep import config as cfg  # noqa: E402
 from friction.sweep.rule import judge  # noqa: E402

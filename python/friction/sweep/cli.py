@@ -82,6 +82,7 @@ def add_parsers(sub):
     c = what.add_parser("cost", help="the data sets' cost in grain-steps from their tables (transient, window, "
                                      "total; each against the first)")
     c.add_argument("tables", nargs="+", help="sweep tables (CSV)")
+    c.add_argument("--points", default=None, help="comma-separated point indices: the cost of those points only")
     what.add_parser("presets", help="the presets as a markdown table")
     what.add_parser("datasets", help="the data sets as a markdown table")
     add_table(sub.add_parser("table", help="write a sweep's table again from its points (--rebuild: from their "
@@ -114,7 +115,8 @@ def main(args, out):
     command = getattr(args, "sweep_command", None) or "table"
     if command == "cost":
         from .cost import markdown
-        out.write(markdown(args.tables) + "\n")
+        points = parse_points(args.points, 10 ** 6) if args.points is not None else None
+        out.write(markdown(args.tables, points) + "\n")
         return 0
     if command in ("presets", "datasets"):
         out.write((cfg.presets_markdown() if command == "presets" else cfg.datasets_markdown()) + "\n")

@@ -40,10 +40,18 @@ def row_cost(row, path):
     return derived
 
 
-def table_cost(path):
-    """{points, transient, window, total} over the finished (status ok) rows."""
-    t = tableio.read(path, ("status",) + NEEDED)
+def table_cost(path, points=None):
+    """{points, transient, window, total} over the finished (status ok) rows
+    (of the point indices `points` only, when given: each must be finished)."""
+    t = tableio.read(path, ("status",) + NEEDED + (("point",) if points is not None else ()))
     rows = [r for r in t.rows() if r["status"] == "ok"]
+    if points is not None:
+        have = {int(r["point"]) for r in rows}
+        missing = [k for k in points if k not in have]
+        if missing:
+            raise TableError(f"{path}: point{'s' if len(missing) > 1 else ''} {', '.join(map(str, missing))} of "
+                             "--points not finished (status ok) in it: no cost to compare")
+        rows = [r for r in rows if int(r["point"]) in points]
     if not rows:
         raise TableError(f"{path}: no finished points (status ok) among its {t.nrows} rows: no cost")
     sums = [0.0, 0.0, 0.0]
@@ -53,9 +61,10 @@ def table_cost(path):
     return dict(points=len(rows), transient=sums[0], window=sums[1], total=sums[2])
 
 
-def markdown(paths):
-    """The cost table of the tables at paths, each total against the first's."""
-    costs = [(p, table_cost(p)) for p in paths]
+def markdown(paths, points=None):
+    """The cost table of the tables at paths (of the point indices `points` only, when given), each total
+    against the first's."""
+    costs = [(p, table_cost(p, points)) for p in paths]
     first = costs[0][1]["total"]
     lines = ["| table | points | transient [grain-steps] | window [grain-steps] | total [grain-steps] | "
              "total / first |", "|---|---|---|---|---|---|"]
