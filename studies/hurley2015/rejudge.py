@@ -13,7 +13,8 @@ each point: the first n of its segments after which rule.judge finishes it
 residual r_shear, against the table's row (its n_segments and mu7), the
 difference in standard errors of the difference, and the grain-steps saved.
 The rule at the table's own n must give the table's row (checked: a
-mismatch is printed as such, the state is then not the table's).
+mismatch is printed as such, the state is then not the table's; with
+--keep-warm-seg0, a rule that is not the table's, it is expected).
 """
 import argparse
 import math
@@ -43,6 +44,10 @@ def main(argv=None):
     ap.add_argument("--preset", default=None, help="the preset (default: the table's)")
     ap.add_argument("--points", default=None, help="comma-separated point indices (default: every one stored)")
     ap.add_argument("--target", default=None, help="judge by these target errors (sweep run --target)")
+    ap.add_argument("--keep-warm-seg0", action="store_true",
+                    help="what if a warm start's segment 0 at the coarse time step of preset quick (the points "
+                         "whose walls are slower than sqrt(P/rho)) may be in the window, and such a point "
+                         "needs one segment less (rule.judge's warm_slow_first = 0)")
     ap.add_argument("--md", default=None, help="also write the table as markdown here")
     a = ap.parse_args(argv)
     try:
@@ -54,6 +59,8 @@ def main(argv=None):
     if preset not in cfg.PRESETS:
         raise SystemExit(f"rejudge.py: --preset {preset!r}: not one of {', '.join(cfg.PRESETS)}")
     pr, num = dict(cfg.PRESETS[preset]), cfg.scene_numbers(preset)
+    if a.keep_warm_seg0:
+        pr["warm_slow_first"] = 0
     if a.target:
         try:
             pr["targets"] = parse_targets(a.target, TABLE_COLUMNS)

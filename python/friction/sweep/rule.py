@@ -72,7 +72,13 @@ def judge(segs, pr, num, min_tP=0.0):
     # neighbouring point's state, where the walls adjust to the new speed
     # (measured: kept in the window, it biased mu_wall by -11 % at high I,
     # docs/notes/2026-12-time-to-a-curve.md)
-    start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"])
+    # pr["warm_slow_first"] = 0 (not in any preset: studies/hurley2015/rejudge.py --keep-warm-seg0) lets
+    # the window begin with segment 0 where it is a warm start at the preset's coarse time step
+    # (dtfrac_slow: the walls slower than sqrt(P/rho)), and such a point needs one segment less
+    first = 1
+    if segs and segs[0].get("start") == "warm" and segs[0].get("dt", num["dt"]) > num["dt"] * (1 + 1e-9):
+        first = int(pr.get("warm_slow_first", 1))
+    start, accepted = steady_window(blocks, keys, pr["min_blocks"], pr["rel_err"], first)
     row = average(blocks[start:])
     tP = num["tP"]
 
@@ -98,6 +104,6 @@ def judge(segs, pr, num, min_tP=0.0):
                strain_window=sum(s["strain"] for s in segs[start:]),
                strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
     row.update(targets_met=int(errors_met))
-    finished = ((n >= pr["min_segments"] and steady and errors_met)
+    finished = ((n >= pr["min_segments"] - (1 - first) and steady and errors_met)
                 or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])) and total_tP >= min_tP
     return finished, row
