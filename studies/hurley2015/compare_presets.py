@@ -9,7 +9,10 @@ reference and, beside it, the combined standard error of that difference, so
 that a bias (|difference| well above the error) is told apart from noise.
 Writes the same table as markdown with --md FILE. --quantities chooses the
 columns (e.g. the friction measures of docs/friction-measures.md); a column a
-table lacks (one older than it) reads '-'. The tables are read by
+table lacks (one older than it) reads '-'. --grain-steps adds each point's
+cost ratio in grain-steps (transient included; the load-free cost), and
+--summary ends with the differences beyond 2 combined standard errors,
+counted and named. The tables are read by
 friction.tableio: one that is not a sweep table stops it with one line
 naming the file; a row without a finite I or steady flag is left out with
 a warning naming it.
