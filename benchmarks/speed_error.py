@@ -56,6 +56,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "python"))  # run directly, too, as benchmarks/RESULTS.md says
 from friction import FrictionError, sweep, tableio  # noqa: E402
 from friction.sweep import config as cfg  # noqa: E402
+from friction.sweep.cost import row_cost  # noqa: E402
 
 # quantities compared, with the sweep table's column names
 QUANTITIES = [("mu7", "mu (Eq. 7)"), ("mu6_of_means", "mu (Eq. 6)"), ("phi", "phi"), ("Z", "Z"),
@@ -310,15 +311,13 @@ class Comparison:
 
 
 def grain_steps(N, row, nseg=None):
-    """A point's grain-steps (transient included): its table's column, or grains x steps for older rows."""
-    if nseg is None and math.isfinite(float(row.get("grain_steps", math.nan))):
-        return float(row["grain_steps"])
+    """A point's grain-steps (transient included) from its row (point.json): N x steps."""
     return N * row["steps_per_segment"] * (row["n_segments"] if nseg is None else nseg)
 
 
-def rate(N, row):
-    """Measured core-seconds per million grain-steps of a point (its wall time x ranks)."""
-    return row["wall_time"] * float(row.get("np", 1) or 1) / grain_steps(N, row) * 1e6
+def rate(row, steps):
+    """Measured core-seconds per million grain-steps of a point (its wall time x ranks) that ran `steps`."""
+    return row["wall_time"] * float(row.get("np", 1) or 1) / steps * 1e6
 
 
 def report(study):
@@ -329,7 +328,7 @@ def report(study):
     ref_N = cfg.PRESETS[study["reference"]]["N"]
 
     for k, r in ref_rows.items():
-        add("reference", "paper", k, r, 1.0, rate(ref_N, r))
+        add("reference", "paper", k, r, 1.0, rate(r, grain_steps(ref_N, r)))
         for q, _ in QUANTITIES:  # the reference's own error bar is its row's
             rows[-1][q + "_relerr_sigma"] = r[q + "_err"] / abs(r[q])
     for knob, name, overrides, points in study["variants"]:
@@ -339,7 +338,7 @@ def report(study):
             if v is None or v.get("status") != "ok":
                 continue
             N = cfg.PRESETS[name]["N"]
-            add(knob, name, k, v, grain_steps(N, v) / grain_steps(ref_N, ref_rows[k]), rate(N, v))
+            add(knob, name, k, v, grain_steps(N, v) / grain_steps(ref_N, ref_rows[k]), rate(v, grain_steps(N, v)))
     # averaging strain: the reference's window cut to its first m blocks
     for k, r in ref_rows.items():
         segs = sweep.decumulate(sweep.read_segments(os.path.join(study["ref_work"], f"point_{k:02d}")))
@@ -417,7 +416,6 @@ def rules(study):
     cmp = Comparison({k: ref_rows[k] for k in study["points"]})
     table = os.path.join(study["out"], "table.csv")
     kept = [r for r in read_rows(table) if r["knob"] != "rules"] if os.path.exists(table) else []
-    ref_N = cfg.PRESETS[study["reference"]]["N"]
     for setting, path in study["rules"]:
         if not os.path.exists(path):
             print(f"speed_error.py rules: {path} is not there: {setting} left out", file=sys.stderr)
@@ -425,9 +423,8 @@ def rules(study):
         rows = table_rows(path)
         for k in study["points"]:
             if k in rows:
-                v = rows[k]
-                cmp.add("rules", setting, k, v, grain_steps(v["grains"], v) / grain_steps(ref_N, ref_rows[k]),
-                        rate(v["grains"], v))
+                v, steps = rows[k], row_cost(rows[k], path)[2]  # (the sweep's own cost: friction.sweep.cost)
+                cmp.add("rules", setting, k, v, steps / row_cost(ref_rows[k], study["ref_csv"])[2], rate(v, steps))
     write_outputs(study, kept + cmp.rows)
     return kept + cmp.rows
 

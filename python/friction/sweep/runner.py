@@ -252,7 +252,7 @@ class Sweep:
     def _gstar_at(self, dtfrac):
         own = dtfrac == self.pr["dtfrac"]
         cache = os.path.join(self.work, "restitution.json" if own else f"restitution_dtfrac{dtfrac:g}.json")
-        n = self.num if own else cfg.scene_numbers(self.preset, dtfrac)
+        n = cfg.scene_numbers(self.preset, dtfrac)
         want = dict(e_ref=self.ds["e_ref"], v_ref=n["vref"], kn=n["kn"], dt=n["dt"])
         if os.path.exists(cache):
             try:
