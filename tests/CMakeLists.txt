@@ -272,7 +272,7 @@ friction_tools_test(test_engine_output TIMEOUT 60 LABELS "tools")
 friction_tools_test(test_columns TIMEOUT 120 LABELS "tools;docs")
 friction_tools_test(test_paper_table TIMEOUT 120 LABELS "tools")
 foreach(t test_friction_measures test_balance_drift test_compare_presets test_breathing test_fit_failures test_package
-        test_rejudge test_error_check)
+        test_rejudge test_error_check test_long_windows)
   friction_tools_test(${t} TIMEOUT 120 LABELS "tools")
 endforeach()
 friction_tools_test(test_doc_blocks TIMEOUT 120 LABELS "tools;docs")
