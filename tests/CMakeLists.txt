@@ -175,6 +175,7 @@ friction_liggghts_test(test_restitution_bad_input SCRIPT test_restitution ARGS b
 friction_liggghts_test(test_sweep TIMEOUT 900 LABELS "sweep" PROCESSORS 2)
 friction_liggghts_test(test_sweep_warm TIMEOUT 900 LABELS "sweep")
 friction_liggghts_test(test_sweep_quick TIMEOUT 600 LABELS "sweep")
+friction_liggghts_test(test_sweep_segregation TIMEOUT 300 LABELS "sweep")
 friction_liggghts_test(test_valgrind TIMEOUT 1800 LABELS "valgrind")
 # Hard cases (label hard): each either completes sane or stops with a named ERROR.
 # (one rank each; the cases on the shared cells cells.HARD and HARD_SOFT read the fixture's packings)

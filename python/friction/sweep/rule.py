@@ -104,6 +104,11 @@ def judge(segs, pr, num, min_tP=0.0):
                strain_window=sum(s["strain"] for s in segs[start:]),
                strain_total=sum(s["strain"] for s in segs), wall_time=sum(s["wall_time"] for s in segs))
     row.update(targets_met=int(errors_met))
+    # the segregation at the window's end, not its mean (segments of an older build: none)
+    row.pop("segregation_end", None)
+    if segs and "segregation_end" in segs[-1]:
+        row["segregation_end"] = segs[-1]["segregation_end"]
+    row.pop("segregation_end_err", None)
     finished = ((n >= pr["min_segments"] - (1 - first) and steady and errors_met)
                 or (n >= pr["max_segments"] and total_tP >= pr["max_tP"])) and total_tP >= min_tP
     return finished, row

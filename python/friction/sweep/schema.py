@@ -54,4 +54,8 @@ TABLE_COLUMNS = (["dataset", "preset", "point", "I_target", "status", "steady"]
                  # the engine that ran the points (tools/friction sweep --engine)
                  + ["engine"]
                  # the point whose last state segment 0 started from (--warm-start), -1: the packing
-                 + ["start_point"])
+                 + ["start_point"]
+                 # appended 2026-12-22: the flowing grains' size segregation across the gap
+                 # (inputs/sweep_structure.lmp): its window mean, and its value at the window's end
+                 # (what a warm start from this point inherits)
+                 + ["segregation", "segregation_err", "segregation_end"])

@@ -71,6 +71,11 @@ def block_from_log(text):
                  wall_power_shear=walls["power_shear"], wall_power_piston=walls["power_piston"],
                  piston_vy_rms=math.sqrt(max(0.0, walls["vy2"])),
                  gap_std=math.sqrt(max(0.0, walls["gap2"] - walls["gap"] ** 2)))
+    # the grains' size segregation (inputs/sweep_structure.lmp): the segment's mean and its last sample;
+    # segments of an older build lack it
+    structure = parse_pairs(text, "sweep structure:")
+    if "segregation" in structure:
+        b.update(segregation=structure["segregation"], segregation_end=structure["segregation_end"])
     # strain of the segment from the walls' speed difference and the mean gap
     vw = abs(walls["vx"])
     b["strain"] = 2 * vw * walls["steps"] * walls["dt"] / walls["gap"] if walls["gap"] > 0 else float("nan")
