@@ -8,6 +8,8 @@ LIGGGHTS and on LAMMPS, on one point of the `tiny` data set:
   relative (the dump written with 15 digits);
 - the row's segregation is the mean of the segments' means over the window,
   and segregation_end is the last segment's (not a mean);
+- studies/hurley2015/segregation.py reads the same value from the file (to
+  its 3 decimals);
 - the sign convention of the truth itself, on hand-made layers: large
   grains in the middle give a negative index, at the walls a positive one."""
 import csv
@@ -25,6 +27,7 @@ from friction.engine import EXE as LIGGGHTS_EXE, LAMMPS_EXE
 SWEEP = [sys.executable, "-m", "friction", "sweep"]
 c = harness.Checks("test_sweep_segregation")
 tmp = harness.tmpdir(prefix="sweep-segregation-")
+REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 D = 1e-3  # the tiny data set's nominal diameter [m] (inputs/shear_params.lmp)
 
 
@@ -86,5 +89,13 @@ for engine, exe in engines.items():
             f"{engine}: the row: window mean {float(row['segregation']):.9g} (segments {ws}..{n - 1}: {mean:.9g}), "
             f"end {float(row['segregation_end']):.9g}")
     c.check(all(-1.0 < s["segregation"] < 1.0 for s in segs), f"{engine}: every segment's mean in (-1, 1)")
+    # studies/hurley2015/segregation.py, for states older than the column: the same value from the file
+    study = os.path.join(REPO, "studies", "hurley2015", "segregation.py")
+    q = subprocess.run([sys.executable, study, "--engine", engine, restart], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=os.pathsep.join(
+                           [os.path.join(REPO, "python"), os.path.dirname(study)])))
+    cells = [ln.split("|")[2].split("±")[0] for ln in q.stdout.splitlines() if restart in ln]
+    c.check(q.returncode == 0 and len(cells) == 1 and abs(float(cells[0]) - truth) <= 5e-4,
+            f"{engine}: segregation.py on the restart: {cells} (its 3 decimals of {truth:.6f})")
 
 c.done()
