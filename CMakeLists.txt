@@ -44,6 +44,7 @@ add_library(friction_core STATIC
   src/core/friction_law.cpp
   src/core/running_stats.cpp
   src/core/contact_power.cpp
+  src/core/contact_rates_split.cpp
   src/core/restitution.cpp
   src/core/timestep_guard.cpp
   src/core/layer_geometry.cpp
@@ -69,6 +70,7 @@ set(FRICTION_ADAPTER_SOURCES
   src/compute_dissipation/dissipation_sample_pass.cpp
   src/compute_dissipation/dissipation_timestep.cpp
   src/compute_dissipation/dissipation_force_check.cpp
+  src/compute_dissipation/dissipation_rates_output.cpp
   src/compute_dissipation/fix_dissipation_sampler.cpp)
 
 # friction_engine(EXE LIB ENGINE_TARGET SOURCES...): the styles of one engine as

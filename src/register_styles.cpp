@@ -69,7 +69,10 @@ void register_styles(LAMMPS* lmp) {
   fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
   fixes["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
   std::map<std::string, ComputeCreator>& computes = *(lmp->modify->*member(ComputeMapTag{}));
+  // one class, three outputs chosen by the style name (compute_dissipation.h)
   computes["dissipation"] = &make_compute_dissipation;
+  computes["dissipation/atom"] = &make_compute_dissipation;
+  computes["dissipation/local"] = &make_compute_dissipation;
 }
 
 }  // namespace friction

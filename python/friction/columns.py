@@ -40,6 +40,38 @@ def read_def(name):
     return cols
 
 
+_RATE_ENTRY = re.compile(r'^RATE_COLUMN\((\w+),\s*(\w+),\s*"([^"]*)",\s*"([^"]*)",\s*"([^"]*)"\)\s*$')
+
+
+def _global_keys(text):
+    """[(sign, key)] of a sum of global keys, e.g. "diss + wg_diss - gjkr_sum"."""
+    words = text.split()
+    out = [(1, words[0])]
+    for k in range(1, len(words), 2):
+        if words[k] not in "+-" or k + 1 >= len(words):
+            raise FrictionError(f"contact_rate_columns.def: cannot read the sum '{text}'")
+        out.append((1 if words[k] == "+" else -1, words[k + 1]))
+    return out
+
+
+def read_rate_def(name="contact_rate_columns.def"):
+    """The per-atom / per-contact columns of compute dissipation/atom and
+    dissipation/local; each Column also has global_keys, [(sign, key)], the
+    global keys whose sum the column summed over all grains equals."""
+    cols = []
+    with open(os.path.join(CORE, name)) as f:
+        for line in f:
+            m = _RATE_ENTRY.match(line.strip())
+            if m:
+                col = Column("RATE_COLUMN", *m.groups()[:4])
+                col.global_text = m.group(5)
+                col.global_keys = _global_keys(m.group(5))
+                cols.append(col)
+            elif line.strip() and not line.lstrip().startswith("//"):
+                raise FrictionError(f"{os.path.join(CORE, name)}: cannot read line: {line.rstrip()}")
+    return cols
+
+
 _DISS = read_def("dissipation_columns.def")
 DISS_SAMPLE = [c for c in _DISS if c.kind == "DISS_SAMPLE"]
 DISS_EXTRA = [c for c in _DISS if c.kind == "DISS_EXTRA"]
@@ -49,6 +81,8 @@ DISS_MEANS = [c.key for c in DISS_SAMPLE]
 DISS_EXTRAS = [c.key for c in DISS_EXTRA]
 WALL_KEYS = [c.key for c in WALL]
 PROFILE_KEYS = [c.key for c in PROFILE]
+RATE = read_rate_def()
+RATE_KEYS = [c.key for c in RATE]
 
 
 def _layout1_counts():

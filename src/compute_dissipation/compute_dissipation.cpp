@@ -28,10 +28,12 @@ using namespace LAMMPS_NS;
 
 void ComputeDissipation::construct(const std::vector<std::string>& tokens, friction::DissipationEngine engine) {
   try {
+    output_ = friction::output_of_style(style);
     args_ = friction::parse_dissipation_args(tokens, engine);
   } catch (const friction::ArgError& e) {
     fail(e.what());
   }
+  construct_rates_output();
   // the published outputs: the full layout, or the keys of keyword values / profile_values
   try {
     vector_at_ = args_.values.empty() ? std::vector<int>() : friction::diss::vector_layout().layout.select(args_.values, "values");
@@ -75,18 +77,19 @@ ComputeDissipation::~ComputeDissipation() {
   if (modify && modify->find_fix(sampler_id_.c_str()) >= 0) modify->delete_fix(sampler_id_.c_str());
   delete[] vector;
   if (array) memory->destroy(array);
+  destroy_rates_output();
 }
 
 std::string ComputeDissipation::group_name_of(int igroup_index) const { return group->names[igroup_index]; }
 
-void ComputeDissipation::fail(const std::string& msg) const { friction::style_error(error, "compute dissipation", msg); }
+void ComputeDissipation::fail(const std::string& msg) const { friction::style_error(error, ("compute " + std::string(style)).c_str(), msg); }
 
 DissipationSeam::Messages ComputeDissipation::messages() const {
   return {[this](const std::string& m) { fail(m); }, [this](const std::string& m) { warn(m); }};
 }
 
 void ComputeDissipation::warn(const std::string& msg) const {
-  if (comm->me == 0) friction::style_warning(error, "compute dissipation", msg);
+  if (comm->me == 0) friction::style_warning(error, ("compute " + std::string(style)).c_str(), msg);
 }
 
 Fix* ComputeDissipation::find_wall_fix() const {
@@ -158,6 +161,7 @@ void ComputeDissipation::check_group() {
 }
 
 void ComputeDissipation::setup() {
+  rates_step_ = -1;  // the set-up may have sorted or moved atoms: the last sample's rows are no one's now
   if (!initialized_)
     fail("was not initialised: `run ... pre no` right after the compute was defined skips the initialisation "
          "it needs (its contact law, walls, layer); run once without `pre no`");

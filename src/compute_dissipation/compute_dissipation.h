@@ -37,6 +37,7 @@
 #include "compute.h"
 #include "core/contact_law.h"
 #include "core/contact_power.h"
+#include "core/contact_rates_split.h"
 #include "core/dissipation_args.h"
 #include "core/dissipation_sample.h"
 #include "core/dissipation_statistics.h"
@@ -61,8 +62,16 @@ struct StoredContact {
 // x, v and force reloads in the loop).
 class ContactRecorder {
  public:
-  ContactRecorder(std::vector<StoredContact>& stored, int groupbit, int top_bit, int bottom_bit)
-      : stored_(stored), groupbit(groupbit), top_bit_(top_bit), bottom_bit_(bottom_bit) {}
+  // mirrors (or nullptr): where the copies of a pair that another rank keeps go
+  // (newton off; dissipation/atom books the local grain's share from them)
+  ContactRecorder(std::vector<StoredContact>& stored, int groupbit, int top_bit, int bottom_bit,
+                  std::vector<StoredContact>* mirrors = nullptr)
+      : stored_(stored), mirrors_(mirrors), groupbit(groupbit), top_bit_(top_bit), bottom_bit_(bottom_bit) {}
+  bool keeps_mirrors() const { return mirrors_ != nullptr; }
+  // i local, j the ghost of a grain whose rank keeps the pair; not in any sum
+  void record_mirror(int i, int j, const friction::ContactForces& forces) {
+    mirrors_->push_back(StoredContact{i, j, forces, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}});
+  }
   double n_contacts = 0.0, n_sliding = 0.0, elastic = 0.0;  // elastic: sum F_n^el deltan
   double n_roll_limit = 0.0, roll_elastic = 0.0;  // rolling torques at their limit; their springs' energy
   double cohesive = 0.0;  // the cohesion's potential energy (<= 0)
@@ -94,6 +103,7 @@ class ContactRecorder {
 
  private:
   std::vector<StoredContact>& stored_;
+  std::vector<StoredContact>* mirrors_;
 
  public:
   const int groupbit;  // the compute's group
@@ -102,7 +112,13 @@ class ContactRecorder {
   const int top_bit_, bottom_bit_;  // the walls' groups (0 without)
 };
 
-class ComputeDissipation : public Compute {
+// Registered as three styles (src/register_styles.cpp,
+// src/lammps/register_styles_lammps.cpp), the output chosen by the style
+// name (friction::output_of_style): `dissipation` the global vector (and
+// profile array); `dissipation/atom` also a per-atom array, each grain's
+// current rates by mechanism at a sample step; `dissipation/local` also a
+// local array, one row per contact (dissipation_rates_output.cpp).
+class ComputeDissipation : public Compute, private friction::WallContactSink {
  public:
   // The engine's Compute constructor arguments (LIGGGHTS 3.8: lmp, iarg, narg,
   // arg; LAMMPS: lmp, narg, arg), passed on to its Compute and to the
@@ -120,6 +136,13 @@ class ComputeDissipation : public Compute {
   void setup() override;
   void compute_vector() override;
   void compute_array() override;
+  // dissipation/atom, dissipation/local: the values of this step's sample;
+  // ERROR at a step that was not sampled (dissipation_rates_output.cpp)
+  void compute_peratom() override;
+  void compute_local() override;
+  // dissipation/atom: the shares booked on ghost atoms go to their owners
+  int pack_reverse_comm(int n, int first, double* buf) override;
+  void unpack_reverse_comm(int n, int* list, double* buf) override;
 
   // Called by the sampler fix: the contact forces in post_force, the rates
   // (with full-step velocities) and the rest of the sample in end_of_step.
@@ -162,6 +185,23 @@ class ComputeDissipation : public Compute {
   }
 
   std::unique_ptr<DissipationSeam> seam_;
+  // ---- dissipation/atom, dissipation/local (dissipation_rates_output.cpp)
+  friction::DissipationOutput output_ = friction::DissipationOutput::kGlobal;
+  bool books_rates() const { return output_ != friction::DissipationOutput::kGlobal; }
+  void construct_rates_output();  // the flags and sizes of the style's output
+  void destroy_rates_output();
+  // at the end of a sample step: begin_rates() zeroes the rows, the walls'
+  // contacts arrive through wall_contact() (the seam's wall pass), then
+  // finish_rates() books the pair contacts, sends the ghosts' shares to their
+  // owners and marks the values as this step's
+  void begin_rates();
+  void wall_contact(int grain, const friction::ContactRates& r) override;
+  void finish_rates();
+  void require_current_rates(const char* what) const;  // ERROR unless this step's sample made them
+  bigint rates_step_ = -1;  // the step of the published rates (-1: none; reset at every run's setup)
+  int nmax_rates_ = 0;       // rows of array_atom
+  std::vector<double> rows_;  // dissipation/local: the rows of the sample, rate::kLocalColumns each
+  int maxrows_ = 0;           // rows of array_local
   double event_loss_ = 0.0;  // this rank's energy lost in events since the last sample [energy]
   long event_steps_ = 0;     // the steps they were gathered over
   double wall_event_loss_ = 0.0;  // the same for the walls' events (walls_after_step) [energy]
@@ -199,6 +239,9 @@ class ComputeDissipation : public Compute {
   int find_wall_group(const std::string& name) const;  // bitmask; ERROR if missing or empty
 
   std::vector<StoredContact> stored_;  // contacts of the pending sample
+  // dissipation/atom with newton off: this rank's copies of the pairs another
+  // rank keeps (their local grain's share is booked here)
+  std::vector<StoredContact> mirrored_;
   friction::SampleInput force_pass_;   // this rank's part of stage 1 from the force pass
   // reduction buffers of the sample, kept between samples
   std::vector<double> stage1_local_, stage1_global_, stage2_local_, stage2_global_;

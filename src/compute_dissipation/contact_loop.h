@@ -49,7 +49,10 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
       if (!in.touch && dx * dx + dy * dy + dz * dz >= rsum * rsum) continue;
       const bool in_j = mask[j] & groupbit;
       if (!in_i && !in_j) continue;
-      if (ghost_pairs_on_two_ranks && j >= nlocal && tag[j] < tag_i) continue;
+      // the other rank's copy of a pair listed on two ranks: only for the
+      // recorder's mirrors (dissipation/atom books its local grain's share)
+      const bool mirror = ghost_pairs_on_two_ranks && j >= nlocal && tag[j] < tag_i;
+      if (mirror && !t.keeps_mirrors()) continue;
       in.delta[0] = dx;
       in.delta[1] = dy;
       in.delta[2] = dz;
@@ -71,7 +74,10 @@ void visit_contacts(Atom* atom, ContactRecorder& t, NeighList* list, double** fi
       in.mj = rmass[j];
       const friction::ContactForcePass c = law(in, i, j, &forces);
       if (!c.in_contact) continue;
-      t.record(i, j, in_i, in_j, c, forces, in.delta, x, v, mask);
+      if (mirror)
+        t.record_mirror(i, j, forces);
+      else
+        t.record(i, j, in_i, in_j, c, forces, in.delta, x, v, mask);
     }
   }
 }

@@ -11,6 +11,7 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
+#include "force.h"
 #include "update.h"
 
 #include "compute_dissipation/compute_dissipation.h"
@@ -61,8 +62,10 @@ void ComputeDissipation::sample_forces() {
   if (first_sample_wall_ < 0) first_sample_wall_ = t0;
   check_wall_current();
   stored_.clear();
+  mirrored_.clear();
   // ---- contacts: each once, from the engine's loop
-  ContactRecorder t(stored_, groupbit, wall_top_bit_, wall_bottom_bit_);
+  const bool mirrors = output_ == friction::DissipationOutput::kAtom && !force->newton_pair;
+  ContactRecorder t(stored_, groupbit, wall_top_bit_, wall_bottom_bit_, mirrors ? &mirrored_ : nullptr);
   seam_->contact_pass(t);
   force_pass_ = friction::SampleInput();
   force_pass_.n_contacts = t.n_contacts;
@@ -116,7 +119,10 @@ void ComputeDissipation::finish_sample() {
   // ---- stage 1: the force pass's sums and the grains, reduced
   friction::SampleInput local = force_pass_;
   gather_grains(local);
+  if (books_rates()) begin_rates();
+  local.gran_walls.sink = books_rates() ? this : nullptr;  // dissipation/atom, /local: each wall contact
   if (seam_->has_gran_walls()) seam_->gather_gran_walls(groupbit, local.gran_walls);
+  if (books_rates()) finish_rates();
   // the walls' events since the last sample, as rates over the steps they were gathered in
   const double event_time = static_cast<double>(wall_event_steps_) * update->dt;
   sample_event_time_ = event_time;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "arg_error.h"
+#include "contact_rates_split.h"
 
 namespace friction {
 
@@ -15,7 +16,9 @@ void GranWallSums::to_array(double* out) const {
 }
 
 void GranWallSums::add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
-                               double elastic_factor, const double v_wall[3], double* grain_force_torque) {
+                               double elastic_factor, const double v_wall[3], double* grain_force_torque,
+                               int grain) {
+  if (sink) sink->wall_contact(grain, r);
   n_contacts += 1.0;
   n_sliding += c.sliding ? 1.0 : 0.0;
   elastic += elastic_factor * c.fn_elastic * c.deltan + c.cohesion_energy + c.hysteresis_energy;

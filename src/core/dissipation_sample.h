@@ -37,6 +37,8 @@ struct GrainSums {
 // mesh), rates with the full-step velocities relative to the wall's velocity
 // at the contact (contact_power.h: wall_contact_forces, wall_power_input).
 // Kept apart from the pair style's contacts: they enter the wg_* columns only.
+class WallContactSink;  // contact_rates_split.h
+
 struct GranWallSums {
   double n_contacts = 0.0, n_sliding = 0.0;
   double elastic = 0.0;  // the wall laws' elastic energy [energy]
@@ -58,12 +60,16 @@ struct GranWallSums {
   // that broke since the last sample, over the time since it [energy/time]
   double gamma_jkr = 0.0;
   static constexpr int kSize = 23;
+  // Not summed (not in the flat form): if set, add_contact hands it each
+  // contact's grain and rates (compute dissipation/atom and /local).
+  WallContactSink* sink = nullptr;
   // One wall contact (in_contact) into the sums: its force pass c, forces
   // and full-step rates r, the law's elastic factor (0 when the force pass
   // gives the stored energy), the wall's velocity at the contact; its force
-  // and torque on the grain added to grain_force_torque[0..5] if not null.
+  // and torque on the grain added to grain_force_torque[0..5] if not null;
+  // `grain`, the grain's local index, for the sink.
   void add_contact(const ContactForcePass& c, const ContactForces& forces, const ContactRates& r,
-                   double elastic_factor, const double v_wall[3], double* grain_force_torque);
+                   double elastic_factor, const double v_wall[3], double* grain_force_torque, int grain = -1);
   void to_array(double* out) const;
   static GranWallSums from_array(const double* in);
 };

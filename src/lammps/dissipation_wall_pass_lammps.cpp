@@ -147,10 +147,10 @@ double wall_elastic_factor(const LammpsGranWall& w) {
 
 // One wall contact into the sums: the wall's law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity and spin.
-// elastic_factor: wall_elastic_factor(w), once per wall.
+// elastic_factor: wall_elastic_factor(w), once per wall; `grain`: its local index (for the sums' sink).
 void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, double elastic_factor, double rwall,
                  const double* v_full, const double* omega_full, friction::GranWallSums& out,
-                 double* grain_force_torque) {
+                 double* grain_force_torque, int grain) {
   const friction::ContactForcePass c = w.granular
                                            ? friction::lammps_granular_wall_force_pass(in, w.granular_params, rwall)
                                            : friction::lammps_wall_force_pass(in, w.params, rwall);
@@ -159,7 +159,7 @@ void add_contact(const friction::WallContactInput& in, const LammpsGranWall& w, 
   const friction::ContactForces forces =
       w.granular ? friction::lammps_granular_wall_forces(in, c) : friction::lammps_wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
-  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
+  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque, grain);
 }
 
 const char* wall_style_name(int pairstyle) {
@@ -449,7 +449,7 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
           }
         }
         fill_history(h);
-        add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i));
+        add_contact(in, w, elastic_factor, rc.radius, v[i], omega[i], out, grain_out(i), i);
       }
     }
     return;
@@ -499,6 +499,6 @@ void LammpsDissipationSeam::gather_wall(const LammpsGranWall& w_at_init, int gro
     }
     fill_history(history_one ? history_one[i] : nullptr);
     in.overlap = radius[i] - std::sqrt(rsq);
-    add_contact(in, w, elastic_factor, rwall, v[i], omega[i], out, grain_out(i));
+    add_contact(in, w, elastic_factor, rwall, v[i], omega[i], out, grain_out(i), i);
   }
 }

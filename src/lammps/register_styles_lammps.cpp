@@ -51,6 +51,9 @@ struct ComputeStyle {
 };
 const ComputeStyle kComputes[] = {
     {"dissipation", &make_compute_dissipation, "dissipation rates and the friction decomposition (Hurley & Andrade 2015)"},
+    // the same class, its output chosen by the style name (compute_dissipation.h)
+    {"dissipation/atom", &make_compute_dissipation, "each grain's dissipation rates by mechanism at a sample step"},
+    {"dissipation/local", &make_compute_dissipation, "each contact's dissipation rates by mechanism at a sample step"},
 };
 
 }  // namespace

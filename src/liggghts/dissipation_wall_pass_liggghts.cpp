@@ -60,16 +60,16 @@ struct WallGranState : FixWallGran {
 
 // One wall contact into the sums: the wall law's force pass on `in` (the
 // force pass's velocities), its rates with the grain's full-step velocity
-// and spin.
+// and spin; `grain`: its local index (for the sums' sink).
 void add_contact(const friction::WallContactInput& in, friction::WallContactKernel kernel,
                  const friction::ContactLaw& law, double elastic_factor, const double* v_full,
-                 const double* omega_full, friction::GranWallSums& out, double* grain_force_torque) {
+                 const double* omega_full, friction::GranWallSums& out, double* grain_force_torque, int grain) {
   const friction::ContactForcePass c = kernel(in, law, friction::kSlidingEps);
   if (!c.in_contact) return;
   static const double kNoSpin[3] = {0.0, 0.0, 0.0};
   const friction::ContactForces forces = friction::wall_contact_forces(in, c);
   const friction::ContactRates r = friction::contact_rates(forces, v_full, in.v_wall, omega_full, kNoSpin);
-  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque);
+  out.add_contact(c, forces, r, elastic_factor, in.v_wall, grain_force_torque, grain);
 }
 
 void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const GranWall& w,
@@ -141,7 +141,7 @@ void gather_primitive_wall(const Atom* atom, int groupbit, int ntypes_, const Gr
     in.radi = radius[i];
     in.mi = rmass[i];
     add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
-                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr);
+                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr, i);
   }
 }
 
@@ -195,7 +195,7 @@ void gather_mesh_wall(const Atom* atom, int groupbit, int ntypes_, const GranWal
         in.radi = radius[i];
         in.mi = rmass[i];
         add_contact(in, w.kernel, params_wall[(type[i] - 1) * ntypes_], w.elastic_factor, v[i], omega[i], out,
-                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr);
+                per_atom ? per_atom + 6 * static_cast<std::size_t>(i) : nullptr, i);
       }
     }
   }
