@@ -162,6 +162,14 @@ foreach(scene packing drum)
   endforeach()
 endforeach()
 friction_liggghts_test(test_misuse TIMEOUT 900 LABELS "dissipation;wall;input" PROCESSORS 2 PACKINGS)
+# compute dissipation/atom and dissipation/local: sums against the global columns on 1 and 2 ranks,
+# a fix wall/gran contact, misuse (tests/lammps/test_lammps_dissipation_atom.py: the same on LAMMPS)
+friction_liggghts_test(test_dissipation_atom_sums SCRIPT test_dissipation_atom ARGS sums TIMEOUT 300
+                       LABELS "dissipation;peratom;mpi" PROCESSORS 2)
+friction_liggghts_test(test_dissipation_atom_wall SCRIPT test_dissipation_atom ARGS wall TIMEOUT 300
+                       LABELS "dissipation;peratom;walls")
+friction_liggghts_test(test_dissipation_atom_misuse SCRIPT test_dissipation_atom ARGS misuse TIMEOUT 300
+                       LABELS "dissipation;peratom;input")
 friction_liggghts_test(test_restart_records TIMEOUT 600 LABELS "dissipation;restart;mpi" PROCESSORS 2)
 friction_liggghts_test(test_named_outputs TIMEOUT 600 LABELS "dissipation;wall;input;mpi" PROCESSORS 2)
 friction_liggghts_test(test_quickstart TIMEOUT 600 LABELS "dissipation;docs")
@@ -316,6 +324,15 @@ if(TARGET lammps-friction)
   friction_lammps_test(test_lammps_jkr_wall TIMEOUT 300 LABELS "dissipation;wall")
   friction_lammps_test(test_lammps_sweep TIMEOUT 900 LABELS "sweep;tools")
   friction_lammps_test(test_lammps_jkr TIMEOUT 300 LABELS "dissipation;mpi" PROCESSORS 2)
+  # compute dissipation/atom and dissipation/local (tests/liggghts/test_dissipation_atom.py's cases)
+  friction_lammps_test(test_lammps_dissipation_atom_sums SCRIPT test_lammps_dissipation_atom ARGS sums TIMEOUT 300
+                       LABELS "dissipation;peratom;mpi" PROCESSORS 2)
+  friction_lammps_test(test_lammps_dissipation_atom_sums_newton SCRIPT test_lammps_dissipation_atom
+                       ARGS --newton on sums TIMEOUT 300 LABELS "dissipation;peratom;mpi" PROCESSORS 2)
+  friction_lammps_test(test_lammps_dissipation_atom_wall SCRIPT test_lammps_dissipation_atom ARGS wall TIMEOUT 300
+                       LABELS "dissipation;peratom;walls")
+  friction_lammps_test(test_lammps_dissipation_atom_misuse SCRIPT test_lammps_dissipation_atom ARGS misuse
+                       TIMEOUT 300 LABELS "dissipation;peratom;input")
   # fix wall/gran and wall/gran/region walls with each classic law: forces as LAMMPS', the energy balance
   foreach(case "pour;hooke" "pour;hooke/history" "pour;hertz/history" "shaker;hooke/history" "drum;hertz/history"
           "drum;hooke" "pour;hooke/history;hybrid" "pour;hooke;hybrid" "pour;hertz/history;freeze"

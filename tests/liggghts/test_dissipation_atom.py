@@ -47,6 +47,7 @@ CASE = ARGS[0]
 LAMMPS = ENGINE == "lammps"
 EXE = friction_env.LAMMPS_EXE if LAMMPS else friction_env.EXE
 RATES = columns.RATE  # the per-atom columns, in order; c.global_keys: [(sign, key)]
+RATES_KEYS = columns.RATE_KEYS
 NCOL = len(RATES)
 S = 0.000995  # lattice spacing [m]: grains of diameter 1 mm overlap by 5 um
 NX, NY = 6, 8
@@ -108,11 +109,11 @@ def dump_local_format(name):
     return f'dump_modify {name} format "' + " ".join(["%.17g"] * (NCOL + 2)) + '"\n'
 
 
-def outputs(start, every, dump_every):
+def outputs(start, every, dump_every, group="all"):
     atom_cols = " ".join(f"c_da[{k + 1}]" for k in range(NCOL))
     local_cols = " ".join(f"c_dl[{k + 1}]" for k in range(NCOL + 2))
-    return (f"compute da all dissipation/atom start {start} every {every}\n"
-            f"compute dl all dissipation/local start {start} every {every}\n"
+    return (f"compute da {group} dissipation/atom start {start} every {every}\n"
+            f"compute dl {group} dissipation/local start {start} every {every}\n"
             f"dump da all custom {dump_every} atom.*.txt id {atom_cols}\n" + dump_format("da", NCOL) +
             f"dump dl all local {dump_every} local.*.txt {local_cols}\n" + dump_local_format("dl"))
 
@@ -156,7 +157,12 @@ def spins():
     return "".join(out)
 
 
-def sums_script():
+# The grains of rows 1 .. NY - 2 (y from 0.5 S to (NY - 1.5) S): a group whose
+# contacts with the other grains count, half on each grain of the pair.
+FLOW = f"region inner block INF INF {0.5 * S} {(NY - 1.5) * S} INF INF units box\ngroup flow region inner\n"
+
+
+def sums_script(group="all"):
     lattice = f"""{material()}timestep 2e-7
 neighbor 0.0002 bin
 neigh_modify delay 0
@@ -166,15 +172,17 @@ variable vz atom 0.4*sin(5007*x+1007*y+3007*z+2)
 velocity all set v_vx v_vy v_vz
 {spins()}fix integ all nve/sphere
 """
-    return (head() + lattice + "thermo 10\nrun 1\n" + outputs(40, 100000, 40) + "run 39\n" +
+    return (head() + lattice + FLOW + "thermo 10\nrun 1\n" + outputs(40, 100000, 40, group) + "run 39\n" +
             print_global(40))
 
 
-def run_sums(np):
+SITES = [(q * S, r * S, p * S) for r in range(NY) for q in range(NX) for p in range(NX)]  # tag n + 1: SITES[n]
+
+
+def run_sums(np, group="all"):
     work = harness.tmpdir()
-    sites = [(q * S, r * S, p * S) for r in range(NY) for q in range(NX) for p in range(NX)]
-    write_data(os.path.join(work, "grains.data"), (-0.001, NY * S + 0.001), sites)
-    r = harness.run(sums_script(), np=np, exe=EXE, packing=False, workdir=work)
+    write_data(os.path.join(work, "grains.data"), (-0.001, NY * S + 0.001), SITES)
+    r = harness.run(sums_script(group), np=np, exe=EXE, packing=False, workdir=work)
     if r.returncode != 0:
         print(r.output[-3000:])
         raise SystemExit(f"the run on {np} ranks failed")
@@ -212,6 +220,22 @@ def case_sums():
         gs = RATES.index(next(col for col in RATES if col.key == "gs"))
         c.check(min(sum(1 for row in local if row[2 + gs] != 0), len(walls)) > 0 and
                 abs(global_sum(g, RATES[diss])) > 0, f"{np} ranks: the scene has sliding contacts and wall contacts")
+    # a group that is not all the grains: its contacts with the others count, half on each
+    g, atoms, local = run_sums(1, "flow")
+    in_flow = {n + 1 for n, p in enumerate(SITES) if 0.5 * S < p[1] < (NY - 1.5) * S}
+    worst = max(abs(math.fsum(v[k] for v in atoms.values()) - global_sum(g, col)) for k, col in enumerate(RATES))
+    scale = max(abs(global_sum(g, col)) for col in RATES)
+    c.check(worst < 1e-10 * scale, f"group flow: per-atom sums over all grains = global columns ({worst / scale:.2e})")
+    partners = {int(row[1]) for row in local if int(row[0]) in in_flow} | \
+        {int(row[0]) for row in local if row[1] != 0 and int(row[1]) in in_flow}
+    outside = [t for t in atoms if t not in in_flow]
+    work_k = RATES_KEYS.index("work")
+    booked = [t for t in outside if atoms[t][work_k] != 0.0]
+    c.check(set(booked) == partners - in_flow - {0} and booked and
+            all(row[1] != 0 and (int(row[0]) in in_flow or int(row[1]) in in_flow) for row in local
+                if not (int(row[0]) in in_flow and int(row[1]) in in_flow)),
+            f"group flow: the {len(booked)} grains outside it with values are exactly its contacts' partners; "
+            f"no wall row and no contact without a grain of the group")
     a1, a2 = results[1][1], results[2][1]
     scale = max(abs(x) for v in a1.values() for x in v)
     worst = max(abs(a1[t][k] - a2[t][k]) for t in a1 for k in range(NCOL)) / scale
@@ -221,5 +245,98 @@ def case_sums():
     c.done()
 
 
+def one_grain_script(body):
+    """One grain 2 um into a fix wall/gran floor (y = 0), sliding along x and
+    spinning, under gravity; the pair style is defined but has no pair."""
+    return (head() + material() + "timestep 2e-7\nneighbor 0.0002 bin\n" + wall("floor", 0.0) +
+            "fix grav all gravity 9.81 vector 0 -1 0\n" +
+            "velocity all set 0.3 -0.05 0.1\n" + ("set group all omega 0 0 200\n" if LAMMPS else
+                                                 "set group all omegaz 200\n") +
+            "fix integ all nve/sphere\nthermo 10\n" + body)
+
+
+def write_one_grain(work):
+    write_data(os.path.join(work, "grains.data"), (-0.001, 0.004), [(0.003, 0.0005 - 2e-6, 0.003)])
+
+
+def run_one_grain(body):
+    work = harness.tmpdir()
+    write_one_grain(work)
+    return harness.run(one_grain_script(body), np=1, exe=EXE, packing=False, workdir=work)
+
+
+def case_wall():
+    c = harness.Checks(f"test_dissipation_atom wall ({ENGINE})")
+    r = run_one_grain("run 1\n" + outputs(20, 100000, 20) + "run 19\n" + print_global(20))
+    if not c.check(r.returncode == 0, "the run ends normally"):
+        print(r.output[-3000:])
+        c.done()
+    g = r.printed("GLOBAL")
+    atoms = {int(row[0]): row[1:] for row in read_dump(os.path.join(r.workdir, "atom.20.txt"), NCOL + 1)}
+    local = read_dump(os.path.join(r.workdir, "local.20.txt"), NCOL + 2)
+    c.check(g["nc"] == 0 and g["wg_nc"] == 1, f"one wall contact and no pair contact (nc {g['nc']}, wg_nc {g['wg_nc']})")
+    scale = max(abs(global_sum(g, col)) for col in RATES)
+    worst = max(abs(atoms[1][k] - global_sum(g, col)) for k, col in enumerate(RATES)) / scale
+    for k, col in enumerate(RATES):
+        if atoms[1][k] or global_sum(g, col):
+            print(f"  {col.key:>12}: grain {atoms[1][k]:.12e}  global {global_sum(g, col):.12e}")
+    c.check(worst < 1e-12, f"the grain's row = the wall contact's global wg_* columns, all of it on the grain "
+            f"(largest difference {worst:.2e} of {scale:.3e} W)")
+    c.check(len(local) == 1 and local[0][0] == 1 and local[0][1] == 0 and
+            max(abs(local[0][2 + k] - atoms[1][k]) for k in range(NCOL)) <= 1e-12 * scale,
+            f"dissipation/local: one row, i = 1, j = 0 (the wall), the same rates ({len(local)} rows)")
+    c.check(atoms[1][RATES_KEYS.index("gs")] > 0 or atoms[1][RATES_KEYS.index("gt")] > 0,
+            "the contact dissipates tangentially (it slides or is damped)")
+    c.done()
+
+
+def case_misuse():
+    c = harness.Checks(f"test_dissipation_atom misuse ({ENGINE})")
+    style = {"da": "dissipation/atom", "dl": "dissipation/local"}
+
+    def expect(body, words, what):
+        r = run_one_grain(body)
+        errors = r.errors()
+        ok = r.returncode != 0 and errors and all(w in errors[0] for w in words)
+        c.check(ok, f"{what}: {errors[0] if errors else 'no ERROR (exit ' + str(r.returncode) + ')'}")
+
+    atom_dump = "dump d all custom {n} atom.*.txt id c_da[1] c_da[13]\n"
+    local_dump = "dump d all local {n} local.*.txt c_dl[1] c_dl[2] c_dl[15]\n"
+    expect(f"compute da all {style['da']} every 10 foo 1\nrun 1\n",
+           ["ERROR: compute dissipation/atom: keyword 'foo'", "unknown keyword"], "a bad keyword")
+    expect(f"compute dl all {style['dl']} every 0\nrun 1\n",
+           ["ERROR: compute dissipation/local: keyword 'every'", ">= 1"], "a bad value")
+    expect(f"compute da all {style['da']} values foo\nrun 1\n",
+           ["ERROR: compute dissipation/atom: keyword 'values'", "'foo'"], "a bad key of values")
+    # a dump between the sample steps (every 10; the dump every 5 writes at step 5)
+    expect(f"compute da all {style['da']} every 10\nrun 1\n" + atom_dump.format(n=5) + "run 20\n",
+           ["ERROR: compute dissipation/atom: da:", "step 5", "not one of its sample steps", "every 10"],
+           "dissipation/atom dumped at a step that is not a sample step")
+    expect(f"compute dl all {style['dl']} every 10\nrun 1\n" + local_dump.format(n=5) + "run 20\n",
+           ["ERROR: compute dissipation/local: dl:", "step 5", "not one of its sample steps"],
+           "dissipation/local dumped at a step that is not a sample step")
+    # a dump at a run's first step (set-up), which is never sampled
+    expect(f"compute da all {style['da']} every 10\n" + atom_dump.format(n=10) + "run 20\n",
+           ["ERROR: compute dissipation/atom: da:", "step 0", "the set-up of a run is never sampled"],
+           "dissipation/atom dumped at a run's set-up (step 0)")
+    # and on its sample steps it runs (a dump every 10 from step 1 on; LIGGGHTS: to VTK too, the docs' example)
+    vtk = "" if LAMMPS else "dump v all custom/vtk 10 post/diss_*.vtk id type x y z radius c_da[13]\n"
+    r = run_one_grain(f"compute da all {style['da']} every 10\nrun 1\n" + atom_dump.format(n=10) + vtk + "run 30\n")
+    files = sorted(f for f in os.listdir(r.workdir) if f.startswith("atom."))
+    c.check(r.returncode == 0 and files == ["atom.10.txt", "atom.20.txt", "atom.30.txt"],
+            f"dumped on its sample steps, the run ends normally ({files})")
+    if not LAMMPS:
+        # custom/vtk writes one compute column as a scalar field c_da[13] (several as one vector field)
+        post = os.path.join(r.workdir, "post")
+        vtks = sorted(f for f in os.listdir(post) if "bounding" not in f) if os.path.isdir(post) else []
+        lines = open(os.path.join(post, "diss_30.vtk")).read().splitlines() if "diss_30.vtk" in vtks else []
+        at = [n for n, line in enumerate(lines) if line.startswith("c_da[13] 1 1 double")]
+        value = float(lines[at[0] + 1]) if at else math.nan
+        want = read_dump(os.path.join(r.workdir, "atom.30.txt"), 3)[0][2]
+        c.check(len(vtks) == 3 and abs(value - want) <= 1e-5 * abs(want),  # (the text dump: 6 digits)
+                f"dump custom/vtk of the grain's diss (c_da[13]) at steps 10, 20, 30: {value} W = the dump's {want}")
+    c.done()
+
+
 if __name__ == "__main__":
-    {"sums": case_sums}[CASE]()
+    {"sums": case_sums, "wall": case_wall, "misuse": case_misuse}[CASE]()
