@@ -4,6 +4,7 @@ add_executable(core_tests
   core/test_pressure_servo.cpp
   core/test_dissipation_args.cpp
   core/test_contact_power.cpp
+  core/test_contact_rates_split.cpp
   core/test_contact_rolling.cpp
   core/test_contact_cohesion.cpp
   core/test_contact_hysteresis.cpp

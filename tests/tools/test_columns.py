@@ -5,7 +5,9 @@
   compute dissipation or fix pressure/wall column by its full-layout position
   (c_diss[12], f_walls[5]): they use ${col_...}, harness.diss() or keyword
   values, so a moved column cannot shift them silently;
-- the docs list every column of each style exactly once, in order.
+- the docs list every column of each style exactly once, in order (compute
+  dissipation/atom and /local: docs/compute-dissipation-atom.md), and the
+  per-atom columns' global sums name keys of the vector.
 """
 import os
 import re
@@ -98,7 +100,8 @@ for line in open(os.path.join(ROOT, "tests", "core", "layout1_keys.txt")):
         sections[name].append(line)
 for name, keys in (("[compute dissipation vector]", columns.diss_vector_keys()),
                    ("[compute dissipation profile]", columns.PROFILE_KEYS),
-                   ("[fix pressure/wall vector]", columns.WALL_KEYS)):
+                   ("[fix pressure/wall vector]", columns.WALL_KEYS),
+                   ("[compute dissipation/atom columns]", columns.RATE_KEYS)):
     frozen = sections.get(name, [])
     check(frozen and keys[:len(frozen)] == frozen, f"python/friction/columns.py's {name[1:-1]} starts with layout 1 "
                                                    f"({len(frozen)} keys)")
@@ -114,5 +117,18 @@ for doc, keys in (("docs/compute-dissipation.md", columns.diss_vector_keys()),
     means = [k for k in keys if not k.endswith("_std")]
     check([k for _, k in listed if k in means or k in columns.PROFILE_KEYS] != [] and
           all(k in [x for _, x in listed] for k in means), f"{doc} lists every column ({len(means)})")
+# compute dissipation/atom and /local: the page lists every column once, in order, and each
+# column's global keys are keys of compute dissipation's vector
+path = os.path.join(ROOT, "docs", "compute-dissipation-atom.md")
+text = open(path).read() if os.path.exists(path) else ""
+for marker, keys in (("dissipation-atom", columns.RATE_KEYS), ("dissipation-local", ["i", "j"] + columns.RATE_KEYS)):
+    m = re.search(rf"<!-- columns:{marker} -->\n(.*?)<!-- /columns:{marker} -->", text, flags=re.S)
+    listed = re.findall(r"^\| (\d+) \| `(\w+)` \|", m.group(1), flags=re.M) if m else []
+    check([k for _, k in listed] == keys and [int(n) for n, _ in listed] == list(range(1, len(keys) + 1)),
+          f"docs/compute-dissipation-atom.md lists the {marker} columns in order ({len(keys)})")
+vector = set(columns.diss_vector_keys())
+unknown = [k for c in columns.RATE for _, k in c.global_keys if k not in vector]
+check(not unknown, "contact_rate_columns.def's global sums name keys of the vector" +
+      (": unknown " + ", ".join(unknown) if unknown else ""))
 print(f"test_columns: {'FAIL' if failed else 'ok'}")
 sys.exit(1 if failed else 0)
