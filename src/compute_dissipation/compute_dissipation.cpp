@@ -264,6 +264,13 @@ void ComputeDissipation::print_output_map() {
     text += "compute dissipation " + std::string(id) + ": array of " + std::to_string(size_array_rows) +
             " bins x " + std::to_string(size_array_cols) + " columns:\n" +
             friction::profile_layout().map_text(c + "[bin]", profile_at_);
+  if (books_rates()) {  // dissipation/atom, dissipation/local
+    const bool per_atom = output_ == friction::DissipationOutput::kAtom;
+    const friction::OutputLayout rows(per_atom ? friction::rate_keys() : friction::local_keys());
+    text += "compute " + std::string(style) + " " + std::string(id) + ": " +
+            (per_atom ? "per-atom array of " : "local array (a row per contact) of ") + std::to_string(rows.size()) +
+            " columns, at its sample steps only (docs/compute-dissipation-atom.md):\n" + rows.map_text(c, {});
+  }
   if (screen) std::fputs(text.c_str(), screen);
   if (logfile) std::fputs(text.c_str(), logfile);
 }

@@ -4,6 +4,18 @@
 
 namespace friction {
 
+std::vector<std::string> rate_keys() {
+  std::vector<std::string> keys;
+  for (const ColumnInfo& c : rate::kInfo) keys.push_back(c.key);
+  return keys;
+}
+
+std::vector<std::string> local_keys() {
+  std::vector<std::string> keys = {"i", "j"};
+  for (const ColumnInfo& c : rate::kInfo) keys.push_back(c.key);
+  return keys;
+}
+
 void rate_columns(const ContactRates& r, double out[rate::kNumColumns]) {
   using namespace rate;
   out[kGn] = r.gamma_n;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "columns.h"
 #include "contact_power.h"
@@ -39,6 +40,10 @@ inline constexpr int kLocalColumns = kLocalTagColumns + kNumColumns;
 
 inline constexpr double kPairShare = 0.5;  // each grain of a grain-grain contact
 inline constexpr double kWallShare = 1.0;  // the grain of a wall contact
+
+// The keys of dissipation/atom's columns, and of dissipation/local's (i, j, then the same).
+std::vector<std::string> rate_keys();
+std::vector<std::string> local_keys();
 
 void rate_columns(const ContactRates& r, double out[rate::kNumColumns]);
 void book_contact(const double cols[rate::kNumColumns], double share, double* row);

@@ -325,6 +325,8 @@ def case_misuse():
     files = sorted(f for f in os.listdir(r.workdir) if f.startswith("atom."))
     c.check(r.returncode == 0 and files == ["atom.10.txt", "atom.20.txt", "atom.30.txt"],
             f"dumped on its sample steps, the run ends normally ({files})")
+    c.check("compute dissipation/atom da: per-atom array of 14 columns" in r.output and "c_da[13] diss" in r.output,
+            "the log names each per-atom column (c_da[13] diss)")
     if not LAMMPS:
         # custom/vtk writes one compute column as a scalar field c_da[13] (several as one vector field)
         post = os.path.join(r.workdir, "post")
