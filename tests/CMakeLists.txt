@@ -288,6 +288,7 @@ endforeach()
 friction_tools_test(test_doc_blocks TIMEOUT 120 LABELS "tools;docs")
 friction_tools_test(test_sweep_state TIMEOUT 120 LABELS "tools;sweep")
 friction_tools_test(test_sweep_editing TIMEOUT 300 LABELS "tools;sweep")
+friction_tools_test(test_sweep_segregated_start TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_table_readers TIMEOUT 600 LABELS "tools;input")
 
 # LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by

@@ -9,7 +9,10 @@ records). $FAKE_LIGGGHTS_CTRL (a JSON file) can make a run misbehave:
 {"rules": [{"script": "segment", "point": 1, "seg": 1, "mode": M, "times": 1}]}
 with M = error (exit 1 with an ERROR line), truncate (exit 0, restart cut at
 60 %), silent (exit 0, nothing printed), norestart (exit 0, no restart),
-wrongdt (a segment that prints 1.5 x the dt it was given)."""
+wrongdt (a segment that prints 1.5 x the dt it was given).
+$FAKE_LIGGGHTS_SEGREGATION=s: the segments print that size segregation
+(mean and end; default 0). inputs/sweep_warm.lmp (a warm start's rewrite)
+prints nothing and writes its restart file."""
 import json
 import os
 import struct
@@ -54,6 +57,9 @@ def main():
     if script == "sweep_pack.lmp":
         kind, point, seg = "pack", None, None
         lines = ["sweep pack: gap 0.01 lx 0.005 lz 0.005 dt 3e-06 walls_bottom 2 walls_top 2 flowing 6"]
+    elif script == "sweep_warm.lmp":
+        kind, point, seg = "warm", None, None
+        lines = []
     else:
         here = os.path.basename(os.getcwd())  # a sweep's point_KK (breathing.py: any directory)
         kind, point, seg = "segment", int(here[6:]) if here.startswith("point_") else None, int(out[4:6])
@@ -71,6 +77,8 @@ def main():
                  f"vx 0.05 shear_top 400 shear_bottom 400 power_shear 1 power_piston 0 vy2 0 gap2 1e-4 "
                  f"steps {nseg} dt {dt!r}",
                  "sweep diss: " + " ".join(f"{k} {v!r}" for k, v in diss.items())]
+        segregation = float(os.environ.get("FAKE_LIGGGHTS_SEGREGATION", "0"))
+        lines.append(f"sweep structure: segregation {segregation!r} segregation_end {segregation!r}")
     mode = rule(kind, point, seg)
     if mode == "wrongdt":  # an engine that ignored the sweep's dtfrac (a stale input)
         lines[0] = lines[0].replace(f"dt {dt!r}", f"dt {1.5 * dt!r}")

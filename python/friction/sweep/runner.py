@@ -94,6 +94,12 @@ def default_name(dataset, preset, engine):
     return f"{dataset}-{preset}" + ("-lammps" if engine == "lammps" else "")
 
 
+# |segregation| beyond which a warm start's state counts as size-segregated
+# (docs/sweeps.md, "Size segregation"): the DS1 packings read -0.017 and
+# +0.006, cold points after 15 strain -0.02 .. -0.05, the warm chains from
+# high I -0.10 .. -0.14 (studies/hurley2015/segregation.py on the committed states)
+SEGREGATED = 0.06
+
 class Sweep:
     """One data set at one preset on one engine: its work directory, table and runs."""
 
@@ -523,8 +529,18 @@ class Sweep:
         if rc != 0 or problem:
             return {"failed": f"the warm start from {last} failed: " + (failure(text, rc) if rc else problem)}
         self.cost_seconds += elapsed
-        write_json(os.path.join(pdir, "start.json"), dict(point=k + 1, restart=last))
+        # the size segregation the start inherits (segments of older builds do not say)
+        try:
+            seg_end = read_json(os.path.join(src, f"seg_{n - 1:02d}.json")).get("segregation_end")
+        except (BadFile, OSError):
+            seg_end = None
+        write_json(os.path.join(pdir, "start.json"), dict(point=k + 1, restart=last, segregation=seg_end))
         self.say(f"point {k}: starts from point {k + 1}'s last state ({last})")
+        if isinstance(seg_end, (int, float)) and abs(seg_end) > SEGREGATED:
+            self.say(f"WARNING: point {k} starts from a size-segregated state (point {k + 1}'s segregation "
+                     f"{seg_end:+.3f} at its end, beyond +-{SEGREGATED}): its rows inherit it; below I ~ 0.3 it "
+                     f"remixes far slower than a window (docs/sweeps.md, 'Size segregation'): start such points "
+                     f"from the packing")
         return dict(point=k + 1, restart=os.path.join(pdir, "start.restart"))
 
     def point_done(self, segs):
