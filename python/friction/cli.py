@@ -10,6 +10,7 @@ tools/friction COMMAND ..., which puts this package on PYTHONPATH).
   tutorials   LIGGGHTS' own tutorials with compute dissipation added
   lammps-examples  LAMMPS' own granular examples with compute dissipation added
   rolling     DS3 (rolling resistance) against DS1: figures and rolling.md
+  fields      pictures of the dissipation field (compute dissipation/atom, dissipation/local)
 
 Library code raises FrictionError; here it becomes one line
 `friction COMMAND: ...` on standard error and exit status 1 (warnings:
@@ -121,7 +122,7 @@ def columns_main(a, out):
 
 
 def parser():
-    from . import lammps_examples, profiles, rolling, tutorials
+    from . import fields, lammps_examples, profiles, rolling, tutorials
     from .sweep import cli as sweep_cli
     ap = argparse.ArgumentParser(prog="friction", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -134,6 +135,7 @@ def parser():
     tutorials.add_parser(sub)
     lammps_examples.add_parser(sub)
     rolling.add_parser(sub)
+    fields.add_parser(sub)
     return ap
 
 
@@ -161,6 +163,9 @@ def main(argv=None):
         if a.command == "rolling":
             from . import rolling
             return rolling.main(a, sys.stdout)
+        if a.command == "fields":
+            from . import fields
+            return fields.main(a, sys.stdout)
         return {"state": state_main, "figures": figures_main, "columns": columns_main}[a.command](a, sys.stdout)
     except FrictionError as e:
         print(f"friction {a.command}: {e}", file=sys.stderr, flush=True)
