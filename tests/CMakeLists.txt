@@ -171,6 +171,9 @@ friction_liggghts_test(test_dissipation_atom_wall SCRIPT test_dissipation_atom A
                        LABELS "dissipation;peratom;walls")
 friction_liggghts_test(test_dissipation_atom_misuse SCRIPT test_dissipation_atom ARGS misuse TIMEOUT 300
                        LABELS "dissipation;peratom;input")
+# tools/friction fields shear on the committed state's point 21, 400 steps on 1 and 2 ranks: the dumped
+# per-grain and per-contact diss sum to the global diss of each sample (1e-9), the pictures are written
+friction_liggghts_test(test_fields_shear TIMEOUT 300 LABELS "dissipation;peratom;tools;mpi" PROCESSORS 2)
 friction_liggghts_test(test_restart_records TIMEOUT 600 LABELS "dissipation;restart;mpi" PROCESSORS 2)
 friction_liggghts_test(test_named_outputs TIMEOUT 600 LABELS "dissipation;wall;input;mpi" PROCESSORS 2)
 friction_liggghts_test(test_quickstart TIMEOUT 600 LABELS "dissipation;docs")
@@ -289,6 +292,7 @@ friction_tools_test(test_doc_blocks TIMEOUT 120 LABELS "tools;docs")
 friction_tools_test(test_sweep_state TIMEOUT 120 LABELS "tools;sweep")
 friction_tools_test(test_sweep_editing TIMEOUT 300 LABELS "tools;sweep")
 friction_tools_test(test_table_readers TIMEOUT 600 LABELS "tools;input")
+friction_tools_test(test_fields TIMEOUT 120 LABELS "tools;peratom")  # friction.fields on synthetic dumps, misuse
 
 # LAMMPS runs of lammps-friction (tests/lammps/, label lammps), checked by
 # Python scripts like the LIGGGHTS ones; without LAMMPS one skipped test says so.

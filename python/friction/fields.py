@@ -236,7 +236,8 @@ def profile(frames, nbins, keys, coord="y", centre=True):
     all frames' grains (each frame's coordinate measured from the mean of its
     grains when centre): (edges, {key: mean per bin (NaN: empty)}, counts per bin).
     The mean of a bin is over every grain-sample in it (the sum over the frames
-    of the grains' values / the number of grain-samples)."""
+    of the grains' values / the number of grain-samples). Bins are [lo, hi),
+    the last one closed."""
     import numpy as np
     ys = [f["cols"][coord] - (f["cols"][coord].mean() if centre else 0.0) for f in frames]
     lo, hi = min(y.min() for y in ys), max(y.max() for y in ys)
@@ -535,7 +536,10 @@ def plot_contacts(points, path):
 
 
 def shear_main(a, out):
-    points = [int(v) for v in re.split(r"[,\s]+", a.point.strip()) if v] if a.point else []
+    words = [v for v in re.split(r"[,\s]+", a.point.strip()) if v]
+    if not words or not all(re.fullmatch(r"\d+", v) for v in words):
+        raise FrictionError(f"--point {a.point}: give one or more point numbers, e.g. --point 6,21")
+    points = [int(v) for v in words]
     if not points:
         raise FrictionError("--point: give one or more point numbers, e.g. --point 6,21")
     state_name = os.path.basename(os.path.normpath(a.state))
