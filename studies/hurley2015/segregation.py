@@ -37,7 +37,8 @@ def grains(restart, engine):
                 f.write(f"read_restart {restart}\nwrite_dump flow custom {dump} id radius y "
                         f"modify format \"%d %.15g %.15g\"\n")
         exe = LAMMPS_EXE if engine == "lammps" else EXE
-        p = subprocess.run([exe, "-in", script, "-log", "none", "-screen", "none"], capture_output=True, text=True)
+        p = subprocess.run([exe, "-in", script, "-log", "none", "-screen", "none"], capture_output=True, text=True,
+                           errors="replace")
         if p.returncode != 0 or not os.path.exists(dump):
             raise SystemExit(f"segregation.py: {restart}: {os.path.basename(exe)} could not read it back "
                              f"(exit {p.returncode}; a {engine} restart file of a sweep? --engine)")

@@ -44,7 +44,7 @@ def global_per_sample(log):
     """{step: this sample's diss + wg_diss} from the thermo rows step atoms samples diss wg_diss ..."""
     keys = ["step", "atoms", "samples", "diss", "wg_diss"]
     rows = {}
-    for line in open(log).read().splitlines():
+    for line in open(log, errors="replace").read().splitlines():
         w = line.split()
         if len(w) == 12 and re.fullmatch(r"\d+", w[0]):
             rows[int(w[0])] = dict(zip(keys, map(float, w[:5])))

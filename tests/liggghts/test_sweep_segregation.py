@@ -74,7 +74,7 @@ for engine, exe in engines.items():
         # all digits (LIGGGHTS 3.8 takes the whole line's format, LAMMPS the floats')
         fmt = "format float %.15g" if engine == "lammps" else 'format "%d %.15g %.15g"'
         f.write(f"write_dump flow custom {dump} id radius y modify {fmt}\n")
-    q = subprocess.run([exe, "-in", script, "-log", "none", "-screen", "none"], capture_output=True, text=True)
+    q = subprocess.run([exe, "-in", script, "-log", "none", "-screen", "none"], capture_output=True, text=True, errors="replace")
     if not c.check(q.returncode == 0 and os.path.exists(dump), f"{engine}: the last restart read back and dumped"):
         print(q.stdout[-2000:], q.stderr[-2000:])
         continue
@@ -91,7 +91,7 @@ for engine, exe in engines.items():
     c.check(all(-1.0 < s["segregation"] < 1.0 for s in segs), f"{engine}: every segment's mean in (-1, 1)")
     # studies/hurley2015/segregation.py, for states older than the column: the same value from the file
     study = os.path.join(REPO, "studies", "hurley2015", "segregation.py")
-    q = subprocess.run([sys.executable, study, "--engine", engine, restart], capture_output=True, text=True,
+    q = subprocess.run([sys.executable, study, "--engine", engine, restart], capture_output=True, text=True, errors="replace",
                        env=dict(os.environ, PYTHONPATH=os.pathsep.join(
                            [os.path.join(REPO, "python"), os.path.dirname(study)])))
     cells = [ln.split("|")[2].split("±")[0] for ln in q.stdout.splitlines() if restart in ln]
