@@ -79,7 +79,8 @@ STUDIES = {
                   # reference's points (`speed_error.py rules`, from the committed tables)
                   rules=[("fast, cold", os.path.join(ROOT, "results", "ds1-fast.csv")),
                          ("fast, cold, LAMMPS", os.path.join(ROOT, "results", "ds1-fast-lammps.csv")),
-                         ("quick, warm", os.path.join(ROOT, "results", "ds1-quick.csv"))],
+                         ("quick, warm", os.path.join(ROOT, "results", "ds1-quick.csv")),
+                         ("quick, warm at I >= 0.3, else cold", os.path.join(ROOT, "results", "ds1-quick-hybrid.csv"))],
                   work=os.path.join(ROOT, "runs", "speed-error"),
                   ref_work=os.path.join(ROOT, "runs", "ds1-paper"),
                   ref_csv=os.path.join(ROOT, "results", "ds1-paper.csv"),
