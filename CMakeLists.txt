@@ -71,6 +71,7 @@ set(FRICTION_ADAPTER_SOURCES
   src/compute_dissipation/dissipation_timestep.cpp
   src/compute_dissipation/dissipation_force_check.cpp
   src/compute_dissipation/dissipation_rates_output.cpp
+  src/compute_dissipation/dissipation_ledger.cpp
   src/compute_dissipation/fix_dissipation_sampler.cpp)
 
 # friction_engine(EXE LIB ENGINE_TARGET SOURCES...): the styles of one engine as
@@ -92,6 +93,7 @@ if(LIGGGHTS_FOUND)
   friction_engine(liggghts-friction friction_styles LIGGGHTS::LIGGGHTS
                   src/liggghts/dissipation_seam_liggghts.cpp src/liggghts/dissipation_wall_pass_liggghts.cpp
                   src/liggghts/contact_model_settings_liggghts.cpp
+                  src/liggghts/ledger_models_liggghts.cpp
                   src/register_styles.cpp)
   set_source_files_properties(src/liggghts/contact_model_settings_liggghts.cpp PROPERTIES
                               INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/src/liggghts/model_styles)

@@ -19,6 +19,7 @@
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
 #include "liggghts/dissipation_seam_liggghts.h"
+#include "liggghts/ledger_liggghts.h"
 
 namespace {
 
@@ -65,6 +66,9 @@ Compute* make_compute_dissipation(LAMMPS* lmp, int iarg, int narg, char** arg) {
 namespace friction {
 
 void register_styles(LAMMPS* lmp) {
+  // the energy ledger's wrapper contact models, under the stock models' names
+  // (src/liggghts/ledger_liggghts.h): before the input defines a pair style
+  friction_liggghts::register_ledger_models();
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag{}));
   fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
   fixes["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;

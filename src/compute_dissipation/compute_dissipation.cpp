@@ -74,6 +74,7 @@ void ComputeDissipation::construct(const std::vector<std::string>& tokens, frict
 }
 
 ComputeDissipation::~ComputeDissipation() {
+  if (args_.ledger && seam_) seam_->ledger_enable(false);
   if (modify && modify->find_fix(sampler_id_.c_str()) >= 0) modify->delete_fix(sampler_id_.c_str());
   delete[] vector;
   if (array) memory->destroy(array);
@@ -142,6 +143,7 @@ void ComputeDissipation::init() {
   if (group->count(igroup) > 0) check_group();
   seam_->find_gran_walls(args_, messages());
   print_output_map();
+  ledger_init();
   run_samples_ = run_top_touched_ = run_bottom_touched_ = run_phi_sum_ = run_empty_samples_ = 0;
   run_entries_ = run_entry_energy_ = 0;
   run_first_entry_ = -1;
@@ -244,6 +246,7 @@ void ComputeDissipation::compute_vector() {
   const double share = elapsed > 0 ? sample_time_ / elapsed : 0.0;
   MPI_Allreduce(&share, &full[friction::diss::vector_layout().extra_at[friction::diss::kTimeShare]], 1, MPI_DOUBLE,
                 MPI_MAX, world);
+  ledger_fill(full);
   for (int k = 0; k < size_vector; ++k) vector[k] = full[vector_at_.empty() ? k : vector_at_[k]];
 }
 
@@ -275,9 +278,37 @@ void ComputeDissipation::print_output_map() {
   if (logfile) std::fputs(text.c_str(), logfile);
 }
 
-std::vector<double> ComputeDissipation::statistics() const { return stats_.to_array(); }
+// The record: the statistics, then (keyword ledger) the ledger's values
+// followed by their count and kLedgerRecordMagic; records without it (written
+// before the ledger, or without the keyword) hold the statistics only.
+namespace {
+constexpr double kLedgerRecordMagic = -2.0261223e21;  // never a statistic's last value
+}
+
+std::vector<double> ComputeDissipation::statistics() const {
+  std::vector<double> out = stats_.to_array();
+  if (args_.ledger) {
+    const std::vector<double> l = ledger_to_array();
+    out.insert(out.end(), l.begin(), l.end());
+    out.push_back(static_cast<double>(l.size()));
+    out.push_back(kLedgerRecordMagic);
+  }
+  return out;
+}
 
 void ComputeDissipation::restore_statistics(const double* data, int n) {
+  if (n >= 2 && data[n - 1] == kLedgerRecordMagic) {
+    const double nl = data[n - 2];
+    if (!(nl >= 0 && nl <= n - 2 && nl == std::floor(nl)))
+      fail("cannot continue the energy ledger of compute " + std::string(id) + " from the restart file: its record is "
+           "corrupt; give this compute another ID to start anew");
+    const int m = static_cast<int>(nl);
+    if (args_.ledger) ledger_from_array(data + n - 2 - m, m);
+    n -= m + 2;
+  } else if (args_.ledger && stats_.samples() == 0 && n > 0) {
+    warn("keyword 'ledger': the restart file holds no ledger of compute " + std::string(id) +
+         " (written without keyword ledger): the ledger starts anew");
+  }
   const std::string why = stats_.from_array(data, n);
   if (!why.empty())
     fail("cannot continue the running statistics of compute " + std::string(id) + " from the restart file: " + why +

@@ -166,6 +166,14 @@ class ComputeDissipation : public Compute, private friction::WallContactSink {
   std::vector<double> statistics() const;
   void restore_statistics(const double* data, int n);  // ERROR if they do not fit this compute
 
+  // ---- keyword ledger, the every-step energy ledger (dissipation_ledger.cpp):
+  // the engine books each force pass's powers (LIGGGHTS: the package's wrapper
+  // contact models); the sampler fix hands them over at every step
+  bool ledger_on() const { return args_.ledger; }
+  void ledger_setup();        // the sampler's setup: the set-up pass's elastic energy; the start if due
+  void ledger_after_force();  // the sampler's post_force, every step: the pass's powers times dt
+  void ledger_end_of_step();  // the sampler's end_of_step: the start, if due at this step's end
+
  private:
   // ---- the engines' Compute constructor conventions
   // LIGGGHTS 3.8: the style's arguments start at iarg (advanced past them);
@@ -248,6 +256,29 @@ class ComputeDissipation : public Compute, private friction::WallContactSink {
   bool pending_ = false;
 
   friction::DissipationStatistics stats_;
+  // ---- the energy ledger (keyword ledger; dissipation_ledger.cpp). Sums are
+  // this rank's (the cumulative ones: this rank's share, restored on rank 0)
+  // unless marked global.
+  struct LedgerAccount {
+    bool begun = false, start_due = false;  // started (global); starting at this step's end
+    double start_step = -1.0, steps = 0.0;  // global
+    double cum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // gn, gamma_t, gs_act, gs_paper, stick [energy]
+    double gravity = 0.0;                        // work of the fix gravity styles [energy]
+    double rates[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // the last real pass's powers, as cum [energy/time]
+    double elastic = 0.0;                         // the last pass's elastic energy [energy]
+    double kinetic0 = 0.0, elastic0 = 0.0;        // global, at the start [energy]
+    double fp[4] = {0.0, 0.0, 0.0, 0.0};  // global: the last sample's gn, gamma_t, gs_act, stick with v(t+dt/2)
+  };
+  LedgerAccount ledger_;
+  double ledger_fp_local_[4] = {0.0, 0.0, 0.0, 0.0};  // this rank's part of fp at a sample
+  std::vector<std::pair<class Fix*, int>> ledger_gravity_;  // the fix gravity styles and their group bits
+  void ledger_init();
+  void ledger_start();          // the baseline (collective)
+  double kinetic_all() const;   // kinetic energy of all grains (collective)
+  void ledger_fill(double* full) const;  // its columns into the full vector (collective)
+  void ledger_sample_check();   // sample_forces(): fp with the force pass's velocities
+  std::vector<double> ledger_to_array() const;  // for restart data (collective)
+  void ledger_from_array(const double* data, int n);
   // published outputs: positions in the full layouts of keyword values /
   // profile_values (output_layout.h); empty: the full layout
   std::vector<int> vector_at_, profile_at_;

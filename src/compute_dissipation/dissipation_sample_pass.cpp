@@ -67,6 +67,7 @@ void ComputeDissipation::sample_forces() {
   const bool mirrors = output_ == friction::DissipationOutput::kAtom && !force->newton_pair;
   ContactRecorder t(stored_, groupbit, wall_top_bit_, wall_bottom_bit_, mirrors ? &mirrored_ : nullptr);
   seam_->contact_pass(t);
+  if (args_.ledger) ledger_sample_check();
   force_pass_ = friction::SampleInput();
   force_pass_.n_contacts = t.n_contacts;
   force_pass_.n_sliding = t.n_sliding;
@@ -116,6 +117,7 @@ void ComputeDissipation::finish_sample() {
   if (!pending_) return;
   pending_ = false;
   const double t0 = MPI_Wtime();
+  if (args_.ledger) MPI_Allreduce(ledger_fp_local_, ledger_.fp, 4, MPI_DOUBLE, MPI_SUM, world);
   // ---- stage 1: the force pass's sums and the grains, reduced
   friction::SampleInput local = force_pass_;
   gather_grains(local);

@@ -60,6 +60,17 @@ class DissipationSeam {
   virtual Law init_contact_law(const friction::DissipationArgs& args, const Messages& m) = 0;
   virtual void find_gran_walls(const friction::DissipationArgs& args, const Messages& m) = 0;
 
+  // keyword ledger (the every-step energy ledger, LIGGGHTS only): at init,
+  // "" if the pair style's contact model books it (the package's wrapper
+  // models), else what stops it (named in the compute's ERROR); the walls
+  // the ledger does not cover are named in a WARNING by the seam. Then
+  // ledger_enable() switches the booking on or off, and ledger_take() hands
+  // over the sums of the passes since the last call and zeroes them
+  // (friction_liggghts::LedgerStep order, kLedgerStepValues values).
+  virtual std::string ledger_problem(const Messages& /*m*/) { return std::string(engine_name()) + " has no energy ledger"; }
+  virtual void ledger_enable(bool /*on*/) {}
+  virtual void ledger_take(double* /*sums*/) {}
+
   // post_force of a sample step: every contact of the pair style with a grain
   // of the group, once over all ranks, re-evaluated with the engine's law and
   // handed to the recorder (the shared loop of contact_loop.h).

@@ -47,6 +47,7 @@ void FixDissipationSampler::setup(int) {
   // the advice needs the wall fix's pressure: if that fix sets up after this
   // one (the compute was defined first), check at the end of the first step
   timestep_check_pending_ = !compute_->check_timestep();
+  if (compute_->ledger_on()) compute_->ledger_setup();
   compute_->compute_vector();  // current after `run 0` too (init resets it), restored statistics included
   if (compute_->array_flag) compute_->compute_array();
 }
@@ -105,6 +106,7 @@ void FixDissipationSampler::restart(char* buf) {
 }
 
 void FixDissipationSampler::post_force(int) {
+  if (compute_->ledger_on()) compute_->ledger_after_force();
   if (compute_->tracks_events()) compute_->events_after_force();
   if (compute_->is_sample_step(update->ntimestep)) compute_->sample_forces();
 }
@@ -113,7 +115,12 @@ void FixDissipationSampler::end_of_step() {
   // the running means are current at every step (refreshed at each sample,
   // setup and the end of a run): lets scripts read c_ID[n] between runs
   // whether or not the last step was sampled
-  compute_->invoked_vector = update->ntimestep;
+  // (with keyword ledger the vector changes at every step: thermo and
+  // variables call compute_vector(), which sums the ledger over the ranks)
+  if (compute_->ledger_on())
+    compute_->ledger_end_of_step();
+  else
+    compute_->invoked_vector = update->ntimestep;
   if (compute_->array_flag) compute_->invoked_array = update->ntimestep;  // filled at each sample
   if (timestep_check_pending_) {
     compute_->check_timestep();

@@ -18,7 +18,7 @@ bool parse_on_off(const std::string& key, const std::string& v) {
 // The keywords of the style: a list of keys (values, profile_values) ends at the next one.
 const char* const kKeywords[] = {"wall", "wall_groups", "layer", "start", "every", "tangential_damping",
                                  "limitForce", "limit_damping", "profile", "impact_velocity", "values",
-                                 "profile_values", "timestep_check", "check_forces"};
+                                 "profile_values", "timestep_check", "check_forces", "ledger"};
 }  // namespace
 
 bool is_dissipation_keyword(const std::string& s) {
@@ -98,6 +98,10 @@ DissipationArgs parse_dissipation_args(const std::vector<std::string>& args, Dis
       used = 1 + list.size();
     } else if (key == "check_forces") {
       out.check_forces = parse_on_off(key, value_after(args, i));
+    } else if (key == "ledger") {
+      out.ledger = parse_on_off(key, value_after(args, i));
+      if (out.ledger && lammps)
+        throw ArgError(key, "the energy ledger is booked by the package's LIGGGHTS contact models; not available on LAMMPS");
     } else if (key == "timestep_check") {
       const std::string& v = value_after(args, i);
       if (v != "warn" && v != "error") throw ArgError(key, "expected 'warn' or 'error', got '" + v + "'");

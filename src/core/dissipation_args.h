@@ -4,7 +4,7 @@
 //   [profile N] [impact_velocity V] [tangential_damping on|off]
 //   [limitForce on|off] (LIGGGHTS) or [limit_damping on|off] (LAMMPS)
 //   [values KEY ...] [profile_values KEY ...] [timestep_check warn|error]
-//   [check_forces yes|no]
+//   [check_forces yes|no] [ledger yes|no]
 #pragma once
 #include <string>
 #include <vector>
@@ -36,6 +36,10 @@ struct DissipationArgs {
   // contact forces summed per grain against the engine's (force_check.h);
   // an ERROR naming the grain if they differ
   bool check_forces = false;
+  // keyword ledger: the every-step energy ledger booked in LIGGGHTS' own force
+  // pass by the package's wrapper contact models (cum_* columns,
+  // docs/compute-dissipation.md "Energy ledger"); LIGGGHTS only
+  bool ledger = false;
   bool has_walls() const { return !wall_fix.empty() || !wall_bottom.empty(); }
 };
 inline constexpr int kMaxProfileBins = 10000;

@@ -109,6 +109,7 @@ void DissipationStatistics::vector(double* out) const {
     out[at.std_at[k]] = any ? stats_[k].stddev() : std::nan("");
   }
   double extra[kNumExtra];
+  for (double& e : extra) e = std::nan("");  // the ones set outside the statistics (the ledger's) stay NaN here
   // undefined ratios (a zero or negative denominator) are NaN, as every column with nothing measured
   auto rel_cov = [](const RunningCovariance& c) {
     const double m = c.mean_x() * c.mean_y();

@@ -15,6 +15,8 @@
 #include "pair_gran_base.h"
 #include "pair_gran_proxy.h"
 
+#include "liggghts/ledger_models_liggghts.h"
+
 namespace {
 
 using namespace LIGGGHTS::ContactModels;
@@ -217,14 +219,34 @@ bool settings_of(const Epsd3& m, const ContactModelBase* cm, Out& o) {
   return true;
 }
 
+// The ledger's wrappers (ledger_models_liggghts.h) are read as the stock
+// models they derive from and call.
+template <class Model>
+struct WrapperOf {
+  using type = void;
+};
+template <>
+struct WrapperOf<HertzStiffness> {
+  using type = NormalModel<friction_liggghts::kLedgerHertzStiffness>;
+};
+template <>
+struct WrapperOf<Hertz> {
+  using type = NormalModel<friction_liggghts::kLedgerHertz>;
+};
+template <>
+struct WrapperOf<History> {
+  using type = TangentialModel<friction_liggghts::kLedgerHistory>;
+};
+
 // A model given by its base class: the settings of the model it is (by its
-// dynamic type), false (o.problem set) if it is none of `Models`.
+// dynamic type, or the stock model a ledger wrapper derives from), false
+// (o.problem set) if it is none of `Models`.
 template <class... Models, class Base>
 bool settings_of_any(const Base* m, const ContactModelBase* cm, const char* kind, Out& o) {
   bool read = false, found = false;
   auto try_one = [&](auto* tag) {
     using Model = std::remove_pointer_t<decltype(tag)>;
-    if (found || !m || typeid(*m) != typeid(Model)) return;
+    if (found || !m || (typeid(*m) != typeid(Model) && typeid(*m) != typeid(typename WrapperOf<Model>::type))) return;
     found = true;
     read = settings_of(static_cast<const Model&>(*m), cm, o);
   };
@@ -289,6 +311,18 @@ FRICTION_LAWS_OF(KsH, HOOKE_STIFFNESS, TANGENTIAL_HISTORY)
 FRICTION_LAWS_OF(KsN, HOOKE_STIFFNESS, TANGENTIAL_NO_HISTORY)
 FRICTION_LAWS_OF(HyH, HOOKE_HYSTERESIS, TANGENTIAL_HISTORY)
 FRICTION_LAWS_OF(HyN, HOOKE_HYSTERESIS, TANGENTIAL_NO_HISTORY)
+
+// the ledger's contact models: pair styles only (walls keep the stock models)
+#define FRICTION_LEDGER_LAW(N, CMT, M)                                                                     \
+  using LedgerPair_##N = LIGGGHTS::PairStyles::Granular<CMT>;                                              \
+  FRICTION_EXPOSE(LedgerPairModel_##N, LedgerPair_##N, CMT, cmodel)                                        \
+  FRICTION_EXPOSE(LedgerNormal_##N, CMT::Ids, NormalModel<M>, normalModel)                                 \
+  FRICTION_EXPOSE(LedgerTangential_##N, CMT::Ids, TangentialModel<friction_liggghts::kLedgerHistory>, tangentialModel) \
+  FRICTION_EXPOSE(LedgerSurface_##N, CMT::Ids, Surface, surfaceModel)                                      \
+  FRICTION_EXPOSE(LedgerCohesion_##N, CMT::Ids, CohesionModel<COHESION_OFF>, cohesionModel)                \
+  FRICTION_EXPOSE(LedgerRolling_##N, CMT::Ids, RollingModel<ROLLING_OFF>, rollingModel)
+FRICTION_LEDGER_LAW(Hs, friction_liggghts::LedgerHertzStiffnessModel, friction_liggghts::kLedgerHertzStiffness)
+FRICTION_LEDGER_LAW(Hz, friction_liggghts::LedgerHertzModel, friction_liggghts::kLedgerHertz)
 
 using Generic = ContactModel<GranStyle<>>;
 FRICTION_EXPOSE(GenericPairModel, LIGGGHTS::PairStyles::Granular<Generic>, Generic, cmodel)
@@ -368,6 +402,12 @@ ContactModelSettings read_model_settings(LAMMPS_NS::PairGran* pair) {
     return none;
   }
   LIGGGHTS::PairStyles::IGranularPairStyle* impl = proxy->*member(PairImpl{});
+#define FRICTION_TRY_LEDGER(N, CMT)                                                                              \
+  if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, LedgerPair_##N>(impl))                        \
+    return settings_of_model<CMT, LedgerNormal_##N, LedgerTangential_##N, LedgerCohesion_##N, LedgerSurface_##N, \
+                             LedgerRolling_##N>(p->*member(LedgerPairModel_##N{}), false);
+  FRICTION_TRY_LEDGER(Hs, friction_liggghts::LedgerHertzStiffnessModel)
+  FRICTION_TRY_LEDGER(Hz, friction_liggghts::LedgerHertzModel)
   FRICTION_TRY_EVERY(FRICTION_TRY_PAIR)
   if (auto* p = as_law<LIGGGHTS::PairStyles::IGranularPairStyle, LIGGGHTS::PairStyles::Granular<Generic>>(impl))
     return settings_of_generic(p->*member(GenericPairModel{}), false);

@@ -22,6 +22,7 @@
 #include "compute_dissipation/compute_dissipation.h"
 #include "liggghts/contact_model_settings_liggghts.h"
 #include "liggghts/dissipation_seam_liggghts.h"
+#include "liggghts/ledger_liggghts.h"
 #include "compute_dissipation/contact_loop.h"
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "core/contact_law.h"
@@ -336,6 +337,40 @@ bool LiggghtsDissipationSeam::gravity_of(Fix* gravity, double g[3]) const {
   FixGravity* fg = dynamic_cast<FixGravity*>(gravity);
   if (fg) fg->get_gravity(g);
   return fg != nullptr;
+}
+
+// ---- the energy ledger (ledger_liggghts.h)
+std::string LiggghtsDissipationSeam::ledger_problem(const Messages& m) {
+  auto* pair = dynamic_cast<PairGran*>(force->pair);
+  if (!pair || std::strcmp(force->pair_style, "gran") != 0)
+    return std::string("pair style '") + (force->pair_style ? force->pair_style : "none") +
+           "' has no energy ledger; the ledger needs " + friction_liggghts::ledger_models_text();
+  if (!friction_liggghts::pair_has_ledger(pair)) {
+    const LawFound f = law_of(pair);
+    return "the pair style's contact model (pair_style gran " + f.found + ") books no energy ledger; the ledger needs " +
+           friction_liggghts::ledger_models_text() + " (run by liggghts-friction, which replaces these stock models)";
+  }
+  for (int k = 0; k < modify->nfix; ++k) {
+    const Fix* f = modify->fix[k];
+    if (std::strncmp(f->style, "wall/gran", 9) == 0)
+      m.warn(std::string("keyword 'ledger': fix ") + f->id + " (" + f->style + ") is not in the ledger: its contacts "
+             "keep LIGGGHTS' stock wall models, whose dissipation and work are not booked, so the ledger's residual "
+             "holds them");
+  }
+  return "";
+}
+
+void LiggghtsDissipationSeam::ledger_enable(bool on) {
+  friction_liggghts::g_ledger.on = on;
+  friction_liggghts::g_ledger.step = friction_liggghts::LedgerStep();
+}
+
+void LiggghtsDissipationSeam::ledger_take(double* sums) {
+  friction_liggghts::LedgerStep& s = friction_liggghts::g_ledger.step;
+  const double v[friction_liggghts::kLedgerStepValues] = {s.gn,       s.gamma_t, s.gs_act, s.gs_paper,       s.stick,
+                                                          s.elastic,  s.contacts, s.sliding, s.booked, s.elastic_booked};
+  std::copy(v, v + friction_liggghts::kLedgerStepValues, sums);
+  s = friction_liggghts::LedgerStep();
 }
 
 int FixDissipationSampler::pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) {

@@ -58,6 +58,9 @@ class LiggghtsDissipationSeam : public DissipationSeam, protected Pointers {
   void gather_gran_walls(int groupbit, friction::GranWallSums& out) const override;
   bool gran_wall_forces(const Fix* wall, int groupbit, double* per_atom) const override;
   bool gravity_of(Fix* gravity, double g[3]) const override;
+  std::string ledger_problem(const Messages& m) override;
+  void ledger_enable(bool on) override;
+  void ledger_take(double* sums) override;
 
  private:
   PairGran* pair_ = nullptr;

@@ -6,8 +6,10 @@ from .rule import COST_KEYS
 
 COMPUTE_MEANS = columns.DISS_MEANS  # the compute's columns (src/core/dissipation_columns.def)
 # (the values at the last sample are a state, not a sweep point's measurement)
+# nor is the energy ledger (keyword ledger: cum_*, ledger_*, fp_*), a run's account, not in the tables
 COMPUTE_EXTRAS = [k for k in columns.DISS_EXTRAS if k not in ("last_kinetic", "last_elastic", "last_cohesive_energy",
-                                                              "last_wg_cohesive_energy")]
+                                                              "last_wg_cohesive_energy")
+                  and not k.startswith(("cum_", "ledger_", "fp_"))]
 _N1, _E1 = columns._layout1_counts()
 # The compute's keys the table held first (layout 1) and those appended since,
 # by the change that added them; a new key goes into a new group at the end.
