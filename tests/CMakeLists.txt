@@ -92,6 +92,12 @@ friction_liggghts_test(test_dissipation_bad_input TIMEOUT 600 LABELS "dissipatio
 # The energy closure at dt, dt/2, dt/4 (phase-averaged collisions): second order; a window cut through
 # contacts: first order, its half sample (label convergence)
 friction_liggghts_test(test_dissipation_dt TIMEOUT 300 LABELS "dissipation;convergence" PROCESSORS 2)
+# the every-step energy ledger (keyword ledger; tests/liggghts/test_ledger.py)
+foreach(part forces rates closure misuse)
+  friction_liggghts_test(test_ledger_${part} SCRIPT test_ledger ARGS ${part} TIMEOUT 600 LABELS "dissipation;ledger")
+endforeach()
+friction_liggghts_test(test_ledger_ranks SCRIPT test_ledger ARGS ranks TIMEOUT 600 LABELS "dissipation;ledger;mpi" PROCESSORS 2)
+friction_liggghts_test(test_ledger_restart SCRIPT test_ledger ARGS restart TIMEOUT 600 LABELS "dissipation;ledger;restart")
 # Each supported contact law against LIGGGHTS' forces and energy (label laws).
 foreach(law hertz hooke hooke/stiffness hertz/stiffness)
   string(REPLACE "/" "_" tag ${law})

@@ -350,6 +350,10 @@ std::string LiggghtsDissipationSeam::ledger_problem(const Messages& m) {
     return "the pair style's contact model (pair_style gran " + f.found + ") books no energy ledger; the ledger needs " +
            friction_liggghts::ledger_models_text() + " (run by liggghts-friction, which replaces these stock models)";
   }
+  const ContactModelSettings settings = read_model_settings(pair);
+  if (!settings.problem.empty()) return "the settings of the pair style's contact model could not be read (" + settings.problem + ")";
+  if (settings.on("limitForce"))
+    return "the pair style has limitForce on, whose clipped normal force the ledger does not book; switch it off";
   for (int k = 0; k < modify->nfix; ++k) {
     const Fix* f = modify->fix[k];
     if (std::strncmp(f->style, "wall/gran", 9) == 0)
