@@ -10,6 +10,12 @@ running the same number of steps:
   diss100    + compute dissipation every 100 steps (the default)
   diss10     + compute dissipation every 10 steps
   diss1      + compute dissipation every step
+  ledger1    fix pressure/wall + compute dissipation with the every-step energy
+             ledger (keyword ledger) and no sample in the run (every 10^9)
+  ledger100  the same sampling every 100 steps (diss100 + the ledger)
+  stock_exe  `stock` run by Debian's /usr/bin/liggghts: the stock contact
+             models, against liggghts-friction's wrappers with no ledger
+             asked (skipped if it is not installed)
   pgl100     the users' alternative: stock walls (fix move) + compute
              pair/gran/local + dump local of per-contact data every 100 steps
              (offline recomputation not included; bytes written reported)
@@ -44,6 +50,7 @@ neigh_modify    delay 0
 include ${{inputs}}/contact_law.lmp
 """ + bench_rounds.STOCK_WALLS
 TAIL = bench_rounds.TAIL
+STOCK_EXE = "/usr/bin/liggghts"  # Debian's LIGGGHTS executable
 
 
 def offline_recompute(path):
@@ -110,6 +117,12 @@ def main():
         configs[f"diss{every}"] = (WALL.format(**fmt) +
                                    f"compute diss flow dissipation wall walls every {every}\n" +
                                    TAIL.format(extra=f"c_diss[{harness.diss('time_share')}]", **fmt))
+    # the every-step ledger (the wrapper models book in the force pass); a
+    # thermo column not named diss* (bench_rounds reads those as time shares)
+    for name, every in (("ledger1", 10 ** 9), ("ledger100", 100)):
+        configs[name] = (WALL.format(**fmt) +
+                         f"compute diss flow dissipation wall walls every {every} ledger yes\n" +
+                         TAIL.format(extra=f"c_diss[{harness.diss('cum_diss')}]", **fmt))
     configs["pgl100"] = (STOCK.format(**fmt) +
                          "compute pgl all pair/gran/local pos vel id force\n"
                          # pos (6) vel (6) id (3) force (3) = 18 columns per contact
@@ -117,6 +130,9 @@ def main():
                          " ".join(f"c_pgl[{k}]" for k in range(1, 19)) + "\n" +
                          TAIL.format(extra="", **fmt))
     dump_sizes, offline = [], []
+    runs = [(name, script, {}) for name, script in configs.items()]
+    if os.path.exists(STOCK_EXE):
+        runs.append(("stock_exe", configs["stock"], {"exe": STOCK_EXE}))
 
     def after(name, res):  # the users' way: the dump's size, its offline recomputation
         if name == "pgl100":
@@ -125,7 +141,7 @@ def main():
             offline.append(offline_recompute(dump))
 
     times, extra, per_sample = bench_rounds.timed_rounds(
-        a.rounds, [(name, script, {}) for name, script in configs.items()],
+        a.rounds, runs,
         functools.partial(harness.run, np=a.np, variables=cell, timeout=3600), a.steps, pair_time, after)
     dump_bytes = dump_sizes[-1] if dump_sizes else 0
     print(f"\n{a.grains} grains, {a.steps} steps, {a.np} rank(s), {a.rounds} rounds; median of per-round ratios:")
@@ -134,6 +150,12 @@ def main():
         ratio = statistics.median(t / s for t, s in zip(ts, times["stock"]))
         share = f"{extra[name]:.4f}" if name in extra else ""
         print(f"{name:<10} {statistics.median(ts):>9.3f} {ratio:>15.4f} {share:>14}")
+    if "stock_exe" in times:
+        r = statistics.median(t / s for t, s in zip(times["stock"], times["stock_exe"]))
+        print(f"liggghts-friction's wrapper models without a ledger against Debian's liggghts (stock / stock_exe): {r:.4f}")
+    for name, ref in (("ledger1", "wall"), ("ledger100", "diss100")):
+        r = statistics.median(t / s for t, s in zip(times[name], times[ref]))
+        print(f"the every-step ledger: {name} / {ref} = {r:.4f}")
     print(f"one sample of compute dissipation (every step: its own time / samples) costs "
           f"{statistics.median(per_sample):.3f} contact passes (LIGGGHTS' Pair time / steps of the same run)")
     print(f"pgl100 wrote {dump_bytes / 1e6:.2f} MB of per-contact data for {a.steps // 100} samples")

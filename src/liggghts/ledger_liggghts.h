@@ -36,6 +36,7 @@ constexpr int kLedgerStepValues = 10;
 struct LedgerState {
   bool on = false;  // set by a compute dissipation with `ledger yes`; off: the wrappers add one test per contact
   LedgerStep step;  // the current pass's sums (reset by the compute after reading them)
+  bool books = false;  // the normal wrapper's decision for the current contact, which the tangential one reuses
 };
 // This process's ledger (one LIGGGHTS instance per process).
 extern LedgerState g_ledger;

@@ -60,7 +60,9 @@ class LedgerNormal : public LIGGGHTS::ContactModels::NormalModel<Stock> {
   inline void surfacesIntersect(LIGGGHTS::SurfacesIntersectData& sd, LIGGGHTS::ForceData& fi,
                                 LIGGGHTS::ForceData& fj) {
     Base::surfacesIntersect(sd, fi, fj);
-    if (!g_ledger.on || !sd.computeflag || sd.is_wall || !ledger_books(this->atom, sd.i, sd.j)) return;
+    if (!g_ledger.on || !sd.computeflag || sd.is_wall) return;
+    // (ContactModel calls the normal model before the tangential one, which reuses this)
+    if (!(g_ledger.books = ledger_books(this->atom, sd.i, sd.j))) return;
     LedgerStep& s = g_ledger.step;
     s.elastic += 0.4 * sd.kn * sd.deltan * sd.deltan;  // both laws: F_n^el = kn deltan, kn ~ sqrt(deltan)
     s.elastic_booked = 1.0;
@@ -82,14 +84,13 @@ class LedgerHistory : public LIGGGHTS::ContactModels::TangentialModel<LIGGGHTS::
   using Base::Base;
   inline void surfacesIntersect(const LIGGGHTS::SurfacesIntersectData& sd, LIGGGHTS::ForceData& fi,
                                 LIGGGHTS::ForceData& fj) {
-    if (!g_ledger.on || !sd.computeflag || !sd.shearupdate || sd.is_wall) {
+    if (!g_ledger.on || !sd.computeflag || !sd.shearupdate || sd.is_wall || !g_ledger.books) {
       Base::surfacesIntersect(sd, fi, fj);
       return;
     }
     const double* shear = &sd.contact_history[this->*member(LedgerHistoryOffset{})];
     double xi[3] = {shear[0], shear[1], shear[2]};
     Base::surfacesIntersect(sd, fi, fj);
-    if (!ledger_books(this->atom, sd.i, sd.j)) return;
     const double dt = this->update->dt;
     const double* en = sd.en;
     xi[0] += sd.vtr1 * dt;
