@@ -97,3 +97,19 @@ TEST(DissipationArgs, EachEngineNamesTheForceLimitItsWay) {
     }
   }
 }
+
+TEST(DissipationArgs, LedgerOnLiggghtsOnly) {
+  using friction::DissipationEngine;
+  EXPECT_FALSE(parse_dissipation_args({}).ledger);
+  EXPECT_TRUE(parse_dissipation_args({"ledger", "yes", "every", "10"}).ledger);
+  EXPECT_FALSE(parse_dissipation_args({"ledger", "no"}).ledger);
+  EXPECT_EQ(error_keyword({"ledger", "maybe"}), "ledger");
+  EXPECT_FALSE(parse_dissipation_args({"ledger", "no"}, DissipationEngine::kLammps).ledger);
+  try {
+    parse_dissipation_args({"ledger", "yes"}, DissipationEngine::kLammps);
+    ADD_FAILURE() << "ledger yes accepted on LAMMPS";
+  } catch (const ArgError& e) {
+    EXPECT_EQ(e.keyword(), "ledger");
+    EXPECT_NE(std::string(e.what()).find("not available on LAMMPS"), std::string::npos) << e.what();
+  }
+}

@@ -21,6 +21,7 @@ fp_* columns. Truths that do not come from the ledger's code:
   restart  N/2 + N/2 in one process, or N/2 + write_restart, read_restart
            (a fresh process) + N/2: the same ledger (relative 1e-9; a run
            split changes LIGGGHTS' own trajectory, stock too, see test_restart);
+           Debian's liggghts reads the restart file and continues identically;
   misuse   `ledger yes` with a model the wrappers do not cover (hooke/stiffness, or
            hertz/stiffness with rolling_friction epsd2), with limitForce on,
            or on a second compute: ERROR naming the compute, the keyword and
@@ -259,6 +260,17 @@ run {steps // 2}
         worst = max(worst, r)
         c.check(r < 1e-9, f"{k}: two runs {whole[k]:.15g}, across the restart {p[k]:.15g} (rel {r:.2g} < 1e-9)")
     print(f"  largest relative difference {worst:.2g}")
+    # the file (pair style hash, model names) is the stock style's: Debian's liggghts reads it and
+    # continues exactly as liggghts-friction does
+    if os.path.exists(STOCK):
+        plain = second_script.replace(comp, "thermo_style custom step ke\nthermo_modify format float %.17g\n")
+        plain = plain.replace(var, "").replace(pr, "")
+        ke = {}
+        for name, exe in (("stock", STOCK), ("wrapper", None)):
+            r = harness.run(plain, variables={"dt": dt}, exe=exe, packing=False)
+            ke[name] = r.runs()[0]["KinEng"] if r.returncode == 0 and r.runs() else None
+        c.check(ke["stock"] is not None and ke["stock"] == ke["wrapper"],
+                f"Debian's liggghts reads liggghts-friction's restart file and continues identically (KE {ke})")
 
 
 def test_misuse(c):
