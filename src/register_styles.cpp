@@ -2,8 +2,9 @@
 // Modify::fix_map and Modify::compute_map, filled in the Modify constructor.
 // C++ allows an explicit template instantiation to name a private member
 // ([temp.explicit]/12), so the templates below hand out pointers-to-member for
-// the two maps; registration then inserts our creators. This is the only place
-// in the project that reaches into LIGGGHTS internals.
+// the two maps; registration then inserts our creators. (The other places that
+// reach into LIGGGHTS internals are src/liggghts/: the contact models'
+// settings, and the energy ledger's wrapper models registered below.)
 #include "register_styles.h"
 
 #include <map>
