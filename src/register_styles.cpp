@@ -2,8 +2,9 @@
 // Modify::fix_map and Modify::compute_map, filled in the Modify constructor.
 // C++ allows an explicit template instantiation to name a private member
 // ([temp.explicit]/12), so the templates below hand out pointers-to-member for
-// the two maps; registration then inserts our creators. This is the only place
-// in the project that reaches into LIGGGHTS internals.
+// the two maps; registration then inserts our creators. (The other places that
+// reach into LIGGGHTS internals are src/liggghts/: the contact models'
+// settings, and the energy ledger's wrapper models registered below.)
 #include "register_styles.h"
 
 #include <map>
@@ -19,6 +20,7 @@
 #include "compute_dissipation/fix_dissipation_sampler.h"
 #include "fix_pressure_wall/fix_pressure_wall.h"
 #include "liggghts/dissipation_seam_liggghts.h"
+#include "liggghts/ledger_liggghts.h"
 
 namespace {
 
@@ -65,6 +67,9 @@ Compute* make_compute_dissipation(LAMMPS* lmp, int iarg, int narg, char** arg) {
 namespace friction {
 
 void register_styles(LAMMPS* lmp) {
+  // the energy ledger's wrapper contact models, under the stock models' names
+  // (src/liggghts/ledger_liggghts.h): before the input defines a pair style
+  friction_liggghts::register_ledger_models();
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag{}));
   fixes["pressure/wall"] = &make_fix<LAMMPS_NS::FixPressureWall>;
   fixes["dissipation/sampler"] = &make_fix<LAMMPS_NS::FixDissipationSampler>;
