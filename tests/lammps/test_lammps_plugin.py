@@ -23,6 +23,9 @@ if not (LOADER and LIB and os.path.exists(LOADER)):
     sys.exit(77)
 
 checks = h.Checks("test_lammps_plugin")
+# the package's styles (src/lammps/register_styles_lammps.cpp): each must be registered by the plugin
+STYLES = [("fix", "pressure/wall"), ("fix", "dissipation/sampler"), ("compute", "dissipation"),
+          ("compute", "dissipation/atom"), ("compute", "dissipation/local")]
 work = tempfile.mkdtemp(prefix="friction-plugin-")
 wrapper = os.path.join(work, "lmp-plugin")
 with open(wrapper, "w") as f:
@@ -38,9 +41,9 @@ for np in (1, 2):
     loaded = h.run(script, np=np, exe=wrapper)
     ok = checks.check(direct.returncode == 0 and loaded.returncode == 0,
                       f"{np} rank(s): both runs complete ({direct.errors()[:1]} {loaded.errors()[:1]})")
-    checks.check("registered styles: 3" in loaded.output and "registered compute dissipation" in loaded.output,
-                 f"{np} rank(s): lammpsplugin_init registers fix pressure/wall, fix dissipation/sampler, compute "
-                 "dissipation")
+    names = [f"registered {kind} {name} " for kind, name in STYLES]
+    checks.check(f"registered styles: {len(STYLES)}" in loaded.output and all(n in loaded.output for n in names),
+                 f"{np} rank(s): lammpsplugin_init registers {', '.join(f'{k} {n}' for k, n in STYLES)}")
     if ok:
         # value by value, NaN (mu7 before the contacts carry stress) equal to NaN
         a, b = (repr(r.runs()[-1]) for r in (direct, loaded))
