@@ -300,8 +300,11 @@ def case_misuse():
         ok = r.returncode != 0 and errors and all(w in errors[0] for w in words)
         c.check(ok, f"{what}: {errors[0] if errors else 'no ERROR (exit ' + str(r.returncode) + ')'}")
 
-    atom_dump = "dump d all custom {n} atom.*.txt id c_da[1] c_da[13]\n"
-    local_dump = "dump d all local {n} local.*.txt c_dl[1] c_dl[2] c_dl[15]\n"
+    # the columns by name (src/core/contact_rate_columns.def), as a user's inputs/columns.lmp gives them
+    GN, DISS = columns.rate_index("gn"), columns.rate_index("diss")
+    LI, LJ, LDISS = (columns.local_index(k) for k in ("i", "j", "diss"))
+    atom_dump = f"dump d all custom {{n}} atom.*.txt id c_da[{GN}] c_da[{DISS}]\n"
+    local_dump = f"dump d all local {{n}} local.*.txt c_dl[{LI}] c_dl[{LJ}] c_dl[{LDISS}]\n"
     expect(f"compute da all {style['da']} every 10 foo 1\nrun 1\n",
            ["ERROR: compute dissipation/atom: keyword 'foo'", "unknown keyword"], "a bad keyword")
     expect(f"compute dl all {style['dl']} every 0\nrun 1\n",
@@ -320,23 +323,23 @@ def case_misuse():
            ["ERROR: compute dissipation/atom: da:", "step 0", "the set-up of a run is never sampled"],
            "dissipation/atom dumped at a run's set-up (step 0)")
     # and on its sample steps it runs (a dump every 10 from step 1 on; LIGGGHTS: to VTK too, the docs' example)
-    vtk = "" if LAMMPS else "dump v all custom/vtk 10 post/diss_*.vtk id type x y z radius c_da[13]\n"
+    vtk = "" if LAMMPS else f"dump v all custom/vtk 10 post/diss_*.vtk id type x y z radius c_da[{DISS}]\n"
     r = run_one_grain(f"compute da all {style['da']} every 10\nrun 1\n" + atom_dump.format(n=10) + vtk + "run 30\n")
     files = sorted(f for f in os.listdir(r.workdir) if f.startswith("atom."))
     c.check(r.returncode == 0 and files == ["atom.10.txt", "atom.20.txt", "atom.30.txt"],
             f"dumped on its sample steps, the run ends normally ({files})")
-    c.check("compute dissipation/atom da: per-atom array of 14 columns" in r.output and "c_da[13] diss" in r.output,
-            "the log names each per-atom column (c_da[13] diss)")
+    c.check(f"compute dissipation/atom da: per-atom array of {len(columns.RATE_KEYS)} columns" in r.output
+            and f"c_da[{DISS}] diss" in r.output, f"the log names each per-atom column (c_da[{DISS}] diss)")
     if not LAMMPS:
-        # custom/vtk writes one compute column as a scalar field c_da[13] (several as one vector field)
+        # custom/vtk writes one compute column as a scalar field c_da[diss] (several as one vector field)
         post = os.path.join(r.workdir, "post")
         vtks = sorted(f for f in os.listdir(post) if "bounding" not in f) if os.path.isdir(post) else []
         lines = open(os.path.join(post, "diss_30.vtk")).read().splitlines() if "diss_30.vtk" in vtks else []
-        at = [n for n, line in enumerate(lines) if line.startswith("c_da[13] 1 1 double")]
+        at = [n for n, line in enumerate(lines) if line.startswith(f"c_da[{DISS}] 1 1 double")]
         value = float(lines[at[0] + 1]) if at else math.nan
         want = read_dump(os.path.join(r.workdir, "atom.30.txt"), 3)[0][2]
         c.check(len(vtks) == 3 and abs(value - want) <= 1e-5 * abs(want),  # (the text dump: 6 digits)
-                f"dump custom/vtk of the grain's diss (c_da[13]) at steps 10, 20, 30: {value} W = the dump's {want}")
+                f"dump custom/vtk of the grain's diss (c_da[{DISS}]) at steps 10, 20, 30: {value} W = the dump's {want}")
     c.done()
 
 
